@@ -1,0 +1,111 @@
+// `cohabit plan PROBLEM.yaml`: load, ground and solve a problem; print the conditional plan and the
+// search's figures; optionally write the policy as JSON and DOT.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/loader/yaml_loader.h"
+#include "planner/grounding.h"
+#include "planner/policy.h"
+#include "planner/search.h"
+
+namespace cohabit::app {
+
+namespace {
+
+struct PlanArgs {
+  std::string file;
+  std::string control = "none";
+  double succ = -1;
+  std::string json;
+  std::string dot;
+  std::uint64_t max_nodes = 0;
+  double max_seconds = 0;
+  double max_memory_mb = 0;
+  bool brute_force = false;
+};
+
+/// Writes `text` to `path` through a temporary file, so a failed run leaves no half-written file.
+bool write_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) return false;
+    out << text;
+    if (!out.flush()) return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  return !ec;
+}
+
+int run_plan(const PlanArgs& args) {
+  planner::Diagnostics diags;
+  auto spec = load_problem_file(args.file, diags);
+  std::unique_ptr<planner::Problem> problem;
+  if (spec) problem = planner::ground(*spec, diags);
+  if (!problem || !diags.ok()) {
+    diags.sort();
+    std::cerr << diags.format();
+    return kExitBadInput;
+  }
+  planner::SearchOptions opt;
+  opt.use_control = args.control == "domain";
+  opt.prune = !args.brute_force;
+  if (args.succ >= 0) opt.success_threshold = args.succ;
+  else opt.success_threshold = problem->success_threshold;
+  if (args.max_nodes > 0) opt.max_expansions = args.max_nodes;
+  if (args.max_seconds > 0) opt.max_seconds = args.max_seconds;
+  if (args.max_memory_mb > 0) opt.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
+
+  planner::Search search(*problem, opt);
+  const planner::SearchStatus status = search.solve();
+  const planner::Policy policy = planner::extract_policy(search);
+
+  std::cout << planner::format_plan(policy, search.space());
+  char line[256];
+  std::snprintf(line, sizeof line, "value: %.6f\ncost: %.6f\nexpanded: %llu\nseconds: %.6f\nstatus: %s\n",
+                policy.root().value, policy.root().cost,
+                static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
+                planner::to_string(status));
+  std::cout << line;
+  if (!args.json.empty() && !write_file(args.json, planner::policy_json(policy, search))) {
+    std::cerr << args.json << ": error: cannot write the policy\n";
+    return kExitBadInput;
+  }
+  if (!args.dot.empty() && !write_file(args.dot, planner::policy_dot(policy, search.space()))) {
+    std::cerr << args.dot << ": error: cannot write the policy\n";
+    return kExitBadInput;
+  }
+  return status == planner::SearchStatus::Budget ? kExitBudgetExhausted : kExitDone;
+}
+
+}  // namespace
+
+void register_plan(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a policy for a problem file and print it");
+  auto args = std::make_shared<PlanArgs>();
+  cmd->add_option("PROBLEM", args->file, "problem file (YAML)")->required();
+  cmd->add_option("--control", args->control, "search control: none, or domain (the problem's search-control rules)")
+      ->check(CLI::IsMember({"none", "domain"}))
+      ->capture_default_str();
+  cmd->add_option("--succ", args->succ, "stop at the first policy with at least this value (default: the problem's success-threshold, else optimal)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--json", args->json, "write the policy graph as JSON to this file");
+  cmd->add_option("--dot", args->dot, "write the policy graph as Graphviz DOT to this file");
+  cmd->add_option("--max-nodes", args->max_nodes, "budget: belief situations expanded");
+  cmd->add_option("--max-seconds", args->max_seconds, "budget: wall-clock seconds");
+  cmd->add_option("--max-memory", args->max_memory_mb, "budget: search memory in MiB");
+  cmd->add_flag("--brute-force", args->brute_force, "no pruning at all (the paper's exhaustive search)");
+  cmd->footer("Exit status: 0 solved, 2 bad input, 3 a budget ran out (the best policy found so far is printed).");
+  cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
+}
+
+}  // namespace cohabit::app

@@ -1,0 +1,27 @@
+// The subcommands of `cohabit`, each registered from its own file (app/cmd_<name>.cpp).
+//
+// main() builds the CLI11 app and calls every register_* function; each one adds its subcommand,
+// options and a callback. The callback runs after a successful parse and stores the command's
+// result (an app/exit_codes.h code) in `exit_code`, which main returns. A new subcommand adds one
+// declaration here, one file, and one call in main.cpp.
+#pragma once
+
+#include <string>
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace cohabit::app {
+
+/// `cohabit check FILE`: load and ground a problem file; print the grounded summary on success,
+/// the errors (exit 2) otherwise.
+void register_check(CLI::App& app, int& exit_code);
+
+/// `cohabit plan PROBLEM`: solve a problem, print the plan and figures, write JSON/DOT.
+void register_plan(CLI::App& app, int& exit_code);
+
+/// The result of `cohabit check` on `path`: prints to stdout/stderr and returns an exit code.
+int run_check(const std::string& path);
+
+}  // namespace cohabit::app

@@ -1,0 +1,19 @@
+// Exit codes of the `cohabit` program, in bands shared by every subcommand.
+//
+// Scripts and tests rely on these: 0 when the command did its job, 1 for a bug in cohabit itself
+// (an exception reached main), 2 when the input was wrong (bad flags, unreadable or invalid problem
+// file; the errors are on stderr), 3 when a search ran out of its time or node budget.
+#pragma once
+
+namespace cohabit::app {
+
+/// The command did its job.
+inline constexpr int kExitDone = 0;
+/// An internal error: an exception reached main (`cohabit: internal error: ...` on stderr).
+inline constexpr int kExitInternalError = 1;
+/// Bad input: bad command line, or a problem file with errors (listed on stderr).
+inline constexpr int kExitBadInput = 2;
+/// A budget (time, nodes) ran out before the command finished.
+inline constexpr int kExitBudgetExhausted = 3;
+
+}  // namespace cohabit::app

@@ -1,0 +1,203 @@
+// Loading of one file and its includes, and dispatch of the top-level sections.
+#include "app/loader/yaml_loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "app/loader/yaml_reader.h"
+#include "app/loader/yaml_sections.h"
+
+namespace cohabit::app {
+
+using planner::Diagnostics;
+using planner::ProblemSpec;
+using planner::SourceLoc;
+using planner::Text;
+
+namespace {
+
+namespace fs = std::filesystem;
+using yaml::Entry;
+using yaml::Fields;
+using yaml::FileReader;
+
+/// Reads a whole file; nullopt when it cannot be opened or is not a regular file.
+std::optional<std::string> read_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream out;
+  out << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return out.str();
+}
+
+/// The identity of a file for cycle and diamond detection.
+std::string identity(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(path, ec);
+  if (ec) p = fs::absolute(path, ec).lexically_normal();
+  return p.string();
+}
+
+/// The path of `entry` as written in `including`'s include list.
+std::string resolve(const std::string& including, const std::string& entry) {
+  const fs::path p(entry);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (fs::path(including).parent_path() / p).lexically_normal().string();
+}
+
+/// Loads files recursively into one ProblemSpec.
+class Loader {
+ public:
+  explicit Loader(Diagnostics& diags) : diags_(diags) {}
+
+  /// Loads `path`; `from` is the include entry naming it (nullptr for the top-level file).
+  void load(const std::string& path, const SourceLoc* from, ProblemSpec& spec);
+
+ private:
+  void read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& spec);
+  void read_includes(FileReader& reader, const Entry& entry, ProblemSpec& spec);
+  void read_scalars(FileReader& reader, Fields& f, ProblemSpec& spec);
+
+  Diagnostics& diags_;
+  std::vector<std::string> stack_;        ///< identities of the files being loaded
+  std::vector<std::string> stack_names_;  ///< the same, as displayed
+  std::set<std::string> done_;
+};
+
+void Loader::load(const std::string& path, const SourceLoc* from, ProblemSpec& spec) {
+  const SourceLoc at = from ? *from : SourceLoc{path, 0, 0};
+  const std::string id = identity(path);
+  for (std::size_t i = 0; i < stack_.size(); ++i) {
+    if (stack_[i] != id) continue;
+    std::string chain;
+    for (std::size_t j = i; j < stack_.size(); ++j) chain += stack_names_[j] + " -> ";
+    diags_.error(at, "include cycle: " + chain + path);
+    return;
+  }
+  if (done_.contains(id)) return;  // already merged through another include
+  done_.insert(id);
+
+  const std::optional<std::string> source = read_file(path);
+  if (!source) {
+    diags_.error(at, "cannot open file '" + path + "'");
+    return;
+  }
+  FileReader reader(path, *source, diags_);
+  YAML::Node root;
+  try {
+    root = YAML::Load(*source);
+  } catch (const YAML::Exception& e) {
+    std::string msg = "yaml syntax error: " + e.msg;
+    if (e.msg == "illegal map value") msg += " (quote text that contains ': ')";
+    diags_.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
+                 std::move(msg));
+    return;
+  }
+  stack_.push_back(id);
+  stack_names_.push_back(path);
+  try {
+    read_root(reader, root, spec);
+  } catch (const YAML::Exception& e) {
+    diags_.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
+                 "cannot read yaml: " + e.msg);
+  }
+  stack_.pop_back();
+  stack_names_.pop_back();
+}
+
+void Loader::read_includes(FileReader& reader, const Entry& entry, ProblemSpec& spec) {
+  for (const Text& file : reader.text_list(entry.value, "include", entry.key.loc)) {
+    load(resolve(reader.path(), file.text), &file.loc, spec);
+  }
+}
+
+void Loader::read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& spec) {
+  if (root.IsNull() || !root.IsDefined()) return;  // an empty file says nothing
+  if (!root.IsMap()) {
+    reader.error(reader.loc(root, SourceLoc{reader.path(), 1, 1}),
+                 "expected a map of sections at the top level, got " + yaml::describe_node(root));
+    return;
+  }
+  Fields f(reader, root, "at the top level",
+           {"include", "problem", "domain", "types", "objects", "functions", "definitions", "robot-actions",
+            "human-actions", "agendas", "initial-state", "initial-states", "goals", "constraints",
+            "interaction-constraints", "search-control", "success-threshold", "horizon", "robot-time",
+            "human-time", "require-agendas"});
+  // Included files first, so that this file's single values win and its lists come after.
+  if (const Entry* include = f.find("include")) read_includes(reader, *include, spec);
+
+  for (const Entry& e : f.entries()) {
+    const std::string& key = e.key.text;
+    if (key == "types") yaml::read_types(reader, e, spec.types);
+    else if (key == "objects") yaml::read_objects(reader, e, spec.objects);
+    else if (key == "functions") yaml::read_functions(reader, e, spec.functions);
+    else if (key == "definitions") yaml::read_definitions(reader, e, spec.definitions);
+    else if (key == "robot-actions") yaml::read_actions(reader, e, false, spec.robot_actions);
+    else if (key == "human-actions") yaml::read_actions(reader, e, true, spec.human_actions);
+    else if (key == "agendas") yaml::read_agendas(reader, e, spec.agendas);
+    else if (key == "initial-state") yaml::read_assignments(reader, e, spec.initial_state);
+    else if (key == "initial-states") yaml::read_initial_states(reader, e, spec.initial_states);
+    else if (key == "goals") yaml::read_named_formulas(reader, e, yaml::FormulaKind::Goal, spec.goals);
+    else if (key == "constraints" || key == "interaction-constraints")
+      yaml::read_named_formulas(reader, e, yaml::FormulaKind::Constraint, spec.constraints);
+    else if (key == "search-control")
+      yaml::read_named_formulas(reader, e, yaml::FormulaKind::SearchControl, spec.search_control);
+  }
+  read_scalars(reader, f, spec);
+}
+
+void Loader::read_scalars(FileReader& reader, Fields& f, ProblemSpec& spec) {
+  // `problem:` wins over `domain:` in the same file.
+  for (const char* key : {"domain", "problem"}) {
+    const Entry* e = f.find(key);
+    if (e == nullptr) continue;
+    if (std::optional<Text> name = reader.text(e->value, key, e->key.loc)) {
+      spec.name = name->text;
+      spec.loc = name->loc;
+    }
+  }
+  if (const Entry* e = f.find("success-threshold")) {
+    if (auto n = reader.positive(e->value, "success-threshold", e->key.loc)) spec.success_threshold = n;
+  }
+  if (const Entry* e = f.find("horizon")) {
+    if (auto n = reader.minutes(e->value, "horizon", e->key.loc, true)) spec.horizon = n;
+  }
+  if (const Entry* e = f.find("robot-time")) {
+    if (auto n = reader.minutes(e->value, "robot-time", e->key.loc, false)) spec.robot_time = n;
+  }
+  if (const Entry* e = f.find("human-time")) {
+    if (auto n = reader.minutes(e->value, "human-time", e->key.loc, false)) spec.human_time = n;
+  }
+  if (const Entry* e = f.find("require-agendas")) {
+    if (std::optional<Text> t = reader.text(e->value, "require-agendas", e->key.loc)) {
+      if (t->text == "any") spec.require_agendas = planner::AgendaRequirement::Any;
+      else if (t->text == "completed") spec.require_agendas = planner::AgendaRequirement::Completed;
+      else if (t->text == "not-completed") spec.require_agendas = planner::AgendaRequirement::NotCompleted;
+      else
+        reader.error(t->loc, "expected one of 'any', 'completed', 'not-completed' for 'require-agendas', got '" +
+                                 t->text + "'");
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<ProblemSpec> load_problem_file(const std::string& path, Diagnostics& diags) {
+  const std::size_t before = diags.items().size();
+  ProblemSpec spec;
+  try {
+    Loader(diags).load(path, nullptr, spec);
+  } catch (const std::exception& e) {
+    diags.error(SourceLoc{path, 0, 0}, std::string("cannot read file: ") + e.what());
+  }
+  if (diags.items().size() != before) return std::nullopt;
+  return spec;
+}
+
+}  // namespace cohabit::app

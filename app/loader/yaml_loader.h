@@ -1,0 +1,29 @@
+// The YAML problem loader: reads a problem (or domain) file into a planner::ProblemSpec.
+//
+// Every name, formula, effect and term comes out as a planner::Text tagged with its file:line:col
+// (for quoted single-line text, the column of the first character inside the quotes), so the
+// planner can point at the exact character of a mistake. A file may `include:` other files
+// (paths relative to it); those are read first and their sections merged: lists concatenate,
+// single values (name, horizon, ...) of the including file win. A file included twice (a diamond)
+// is read once; an include cycle is an error naming the chain.
+//
+// All errors are collected in the Diagnostics, never only the first: YAML syntax errors (one per
+// file, where yaml-cpp stops), unknown keys (with a did-you-mean), missing keys, wrong kinds of
+// values, numbers that must be positive. The meaning of the text (names, formula syntax,
+// probability sums) is checked by planner grounding, not here. The key reference is
+// docs/domain-language-keys.md.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "planner/spec.h"
+
+namespace cohabit::app {
+
+/// Loads `path` and everything it includes. Returns the spec when no error was found; otherwise
+/// nullopt, with every error recorded in `diags` (locations use the file paths as given, included
+/// files relative to their includer). Never throws on bad input.
+std::optional<planner::ProblemSpec> load_problem_file(const std::string& path, planner::Diagnostics& diags);
+
+}  // namespace cohabit::app

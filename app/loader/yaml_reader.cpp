@@ -1,0 +1,273 @@
+// Checked access to YAML nodes: locations, scalars, numbers, lists and keyed maps.
+#include "app/loader/yaml_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+#include "planner/suggest.h"
+
+namespace cohabit::app::yaml {
+
+using planner::Number;
+using planner::SourceLoc;
+using planner::Text;
+
+std::string describe_node(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined: break;
+  }
+  return "nothing";
+}
+
+namespace {
+
+std::vector<std::string> split_lines(const std::string& source) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= source.size()) {
+    std::size_t end = source.find('\n', start);
+    if (end == std::string::npos) end = source.size();
+    std::string line = source.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+    start = end + 1;
+  }
+  return lines;
+}
+
+std::string quote(std::string_view s) {
+  std::string out;  // built step by step: `"'" + std::string(s)` trips a GCC 12 -Wrestrict false positive
+  out.reserve(s.size() + 2);
+  out += '\'';
+  out += s;
+  out += '\'';
+  return out;
+}
+
+/// Parses the whole of `s` as a finite decimal number.
+std::optional<double> parse_number(std::string_view s) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return std::nullopt;
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+FileReader::FileReader(std::string path, const std::string& source, planner::Diagnostics& diags)
+    : path_(std::move(path)), lines_(split_lines(source)), diags_(diags) {}
+
+SourceLoc FileReader::loc(const YAML::Node& node) const { return loc(node, SourceLoc{path_, 0, 0}); }
+
+SourceLoc FileReader::loc(const YAML::Node& node, const SourceLoc& fallback) const {
+  if (!node.IsDefined() || node.IsNull()) return fallback;  // an empty value's mark is the next token
+  const YAML::Mark m = node.Mark();
+  if (m.is_null() || m.line < 0) return fallback;
+  return SourceLoc{path_, m.line + 1, m.column + 1};
+}
+
+std::optional<Text> FileReader::text(const YAML::Node& node, std::string_view what, const SourceLoc& where) {
+  if (!node.IsScalar()) {
+    error(loc(node, where), "expected a string for " + quote(what) + ", got " + describe_node(node));
+    return std::nullopt;
+  }
+  Text t;
+  t.text = node.Scalar();
+  t.loc = loc(node, where);
+  t.col_step = 0;
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0 || static_cast<std::size_t>(m.line) >= lines_.size()) return t;
+  const std::string& line = lines_[static_cast<std::size_t>(m.line)];
+  std::size_t c = static_cast<std::size_t>(m.column);
+  // Skip a tag or anchor in front of the scalar (`!!str "x"`, `&a x`).
+  while (c < line.size() && (line[c] == '!' || line[c] == '&')) {
+    while (c < line.size() && line[c] != ' ' && line[c] != '\t') ++c;
+    while (c < line.size() && (line[c] == ' ' || line[c] == '\t')) ++c;
+  }
+  if (c >= line.size()) return t;
+  const char open = line[c];
+  const bool quoted = open == '"' || open == '\'';
+  const std::size_t start = quoted ? c + 1 : c;
+  t.loc.col = static_cast<int>(start) + 1;
+  const std::size_t end = start + t.text.size();
+  // Columns map one-to-one only when the source spells the value literally on this line
+  // (no escapes, no folding), and for quoted text the closing quote follows.
+  const bool literal = end <= line.size() && line.compare(start, t.text.size(), t.text) == 0 &&
+                       (!quoted || (end < line.size() && line[end] == open));
+  if (literal) t.col_step = 1;
+  return t;
+}
+
+std::optional<Number> FileReader::number(const YAML::Node& node, std::string_view what, const SourceLoc& where) {
+  const SourceLoc at = loc(node, where);
+  if (!node.IsScalar()) {
+    error(at, "expected a number for " + quote(what) + ", got " + describe_node(node));
+    return std::nullopt;
+  }
+  const std::optional<double> v = parse_number(node.Scalar());
+  if (!v) {
+    error(at, "expected a number for " + quote(what) + ", got " + describe_node(node));
+    return std::nullopt;
+  }
+  return Number{*v, at};
+}
+
+std::optional<Number> FileReader::positive(const YAML::Node& node, std::string_view what, const SourceLoc& where) {
+  std::optional<Number> n = number(node, what, where);
+  if (n && !(n->value > 0.0)) {
+    error(n->loc, quote(what) + " must be positive, got " + node.Scalar());
+    return std::nullopt;
+  }
+  return n;
+}
+
+std::optional<Number> FileReader::minutes(const YAML::Node& node, std::string_view what, const SourceLoc& where,
+                                          bool strictly_positive) {
+  std::optional<Number> n = number(node, what, where);
+  if (!n) return n;
+  if (n->value != std::floor(n->value) || std::fabs(n->value) > 1e9) {
+    error(n->loc, "expected a whole number of minutes for " + quote(what) + ", got " + node.Scalar());
+    return std::nullopt;
+  }
+  if (strictly_positive && n->value <= 0.0) {
+    error(n->loc, quote(what) + " must be positive, got " + node.Scalar());
+    return std::nullopt;
+  }
+  if (!strictly_positive && n->value < 0.0) {
+    error(n->loc, quote(what) + " must not be negative, got " + node.Scalar());
+    return std::nullopt;
+  }
+  return n;
+}
+
+std::vector<Text> FileReader::text_list(const YAML::Node& node, std::string_view what, const SourceLoc& where) {
+  std::vector<Text> out;
+  if (node.IsScalar()) {
+    if (auto t = text(node, what, where)) out.push_back(std::move(*t));
+    return out;
+  }
+  if (!node.IsSequence()) {
+    error(loc(node, where), "expected a list of strings for " + quote(what) + ", got " + describe_node(node));
+    return out;
+  }
+  for (const YAML::Node& item : node) {
+    if (!item.IsScalar()) {
+      error(loc(item, loc(node, where)),
+            "expected a list of strings for " + quote(what) + ", got " + describe_node(item) + " in the list");
+      continue;
+    }
+    if (auto t = text(item, what, where)) out.push_back(std::move(*t));
+  }
+  return out;
+}
+
+bool FileReader::expect_map(const YAML::Node& node, std::string_view what, const SourceLoc& where, bool null_ok) {
+  if (node.IsMap() || (null_ok && (node.IsNull() || !node.IsDefined()))) return true;
+  error(loc(node, where), "expected a map for " + quote(what) + ", got " + describe_node(node));
+  return false;
+}
+
+bool FileReader::expect_list(const YAML::Node& node, std::string_view what, const SourceLoc& where, bool null_ok) {
+  if (node.IsSequence() || (null_ok && (node.IsNull() || !node.IsDefined()))) return true;
+  error(loc(node, where), "expected a list for " + quote(what) + ", got " + describe_node(node));
+  return false;
+}
+
+Fields::Fields(FileReader& reader, const YAML::Node& map, std::string context,
+               std::initializer_list<std::string_view> keys)
+    : reader_(reader), context_(std::move(context)), loc_(reader.loc(map)) {
+  const std::vector<std::string> known(keys.begin(), keys.end());
+  std::set<std::string, std::less<>> seen;
+  if (!map.IsMap()) return;
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) {
+      reader_.error(reader_.loc(kv.first, loc_), "expected a key name " + context_ + ", got " + describe_node(kv.first));
+      continue;
+    }
+    std::optional<Text> key = reader_.text(kv.first, "key", loc_);
+    if (!key) continue;
+    if (std::find(known.begin(), known.end(), key->text) == known.end()) {
+      std::string msg = "unknown key " + quote(key->text) + " " + context_;
+      const std::string hint = planner::did_you_mean(key->text, known);
+      if (!hint.empty()) {
+        msg += hint;
+      } else {
+        msg += " (expected one of:";
+        for (std::size_t i = 0; i < known.size(); ++i) msg += (i ? ", " : " ") + known[i];
+        msg += ")";
+      }
+      reader_.error(key->loc, std::move(msg));
+      continue;
+    }
+    if (!seen.insert(key->text).second) {
+      reader_.error(key->loc, "duplicate key " + quote(key->text) + " " + context_);
+      continue;
+    }
+    entries_.push_back(Entry{std::move(*key), kv.second});
+  }
+}
+
+const Entry* Fields::find(std::string_view key) const {
+  for (const Entry& e : entries_)
+    if (e.key.text == key) return &e;
+  return nullptr;
+}
+
+const Entry* Fields::require(std::string_view key) {
+  const Entry* e = find(key);
+  if (e == nullptr) reader_.error(loc_, "missing key " + quote(key) + " " + context_);
+  return e;
+}
+
+std::optional<Text> Fields::required_text(std::string_view key) {
+  const Entry* e = require(key);
+  return e ? reader_.text(e->value, key, e->key.loc) : std::nullopt;
+}
+
+std::optional<Text> Fields::optional_text(std::string_view key) {
+  const Entry* e = find(key);
+  return e ? reader_.text(e->value, key, e->key.loc) : std::nullopt;
+}
+
+std::optional<Number> Fields::required_positive(std::string_view key) {
+  const Entry* e = require(key);
+  return e ? reader_.positive(e->value, key, e->key.loc) : std::nullopt;
+}
+
+std::optional<Number> Fields::optional_positive(std::string_view key) {
+  const Entry* e = find(key);
+  return e ? reader_.positive(e->value, key, e->key.loc) : std::nullopt;
+}
+
+std::vector<Entry> named_entries(FileReader& reader, const YAML::Node& map, std::string_view what,
+                                 const SourceLoc& where) {
+  std::vector<Entry> out;
+  if (!reader.expect_map(map, what, where) || !map.IsMap()) return out;
+  std::set<std::string, std::less<>> seen;
+  for (const auto& kv : map) {
+    const SourceLoc at = reader.loc(kv.first, reader.loc(map, where));
+    if (!kv.first.IsScalar()) {
+      reader.error(at, "expected a name as key in " + quote(what) + ", got " + describe_node(kv.first) +
+                           " (quote names that contain ': ')");
+      continue;
+    }
+    std::optional<Text> key = reader.text(kv.first, what, where);
+    if (!key) continue;
+    if (!seen.insert(key->text).second) {
+      reader.error(key->loc, "duplicate key " + quote(key->text) + " in " + quote(what));
+      continue;
+    }
+    out.push_back(Entry{std::move(*key), kv.second});
+  }
+  return out;
+}
+
+}  // namespace cohabit::app::yaml

@@ -1,0 +1,44 @@
+// Entry point of the `cohabit` command-line program: builds the CLI11 app from the subcommands
+// declared in app/commands.h, parses the command line and maps every outcome to an exit code of
+// app/exit_codes.h (bad command lines exit 2, exceptions exit 1 with `cohabit: internal error`).
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+
+namespace {
+
+/// Builds the app, parses `argv` and runs the chosen subcommand.
+int run(int argc, char** argv) {
+  using namespace cohabit::app;
+  CLI::App app{"cohabit: plans a robot's actions around a human's uncertain agenda", "cohabit"};
+  app.require_subcommand(1);
+  app.footer("Run `cohabit COMMAND --help` for the options of a command.\n"
+             "Exit status: 0 done, 1 internal error, 2 bad input, 3 budget exhausted.");
+  int exit_code = kExitDone;
+  register_check(app, exit_code);
+  register_plan(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help or the parse error
+    return code == 0 ? kExitDone : kExitBadInput;
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "cohabit: internal error: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "cohabit: internal error: unknown exception\n";
+  }
+  return cohabit::app::kExitInternalError;
+}

@@ -1,0 +1,8 @@
+# One Google Benchmark executable per bench/<name>.cpp -> bench_<name>.
+file(GLOB COHABIT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src IN LISTS COHABIT_BENCH_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_link_libraries(bench_${name} PRIVATE
+    cohabit_warnings benchmark::benchmark cohabit_loader cohabit_planner cohabit_executor)
+endforeach()

@@ -1,0 +1,650 @@
+#include "planner/binder.h"
+
+#include <algorithm>
+#include <functional>
+#include <iterator>
+
+#include "planner/suggest.h"
+
+namespace cohabit::planner {
+namespace {
+
+using K = Syntax::Kind;
+
+bool is_bool_word(const std::string& s) { return s == "true" || s == "false" || s == "t" || s == "f"; }
+bool bool_word_value(const std::string& s) { return s == "true" || s == "t"; }
+
+CmpOp cmp_of(K k) {
+  switch (k) {
+    case K::Eq: return CmpOp::Eq;
+    case K::Ne: return CmpOp::Ne;
+    case K::Lt: return CmpOp::Lt;
+    case K::Le: return CmpOp::Le;
+    case K::Gt: return CmpOp::Gt;
+    default: return CmpOp::Ge;
+  }
+}
+
+bool is_cmp(K k) { return k == K::Eq || k == K::Ne || k == K::Lt || k == K::Le || k == K::Gt || k == K::Ge; }
+
+}  // namespace
+
+Binder::Binder(Problem& problem, Diagnostics& diags, const std::map<std::string, TypeId>& types,
+               const std::map<std::string, ObjectId>& objects, const std::map<std::string, std::int32_t>& functions,
+               const std::map<std::string, Definition>& definitions)
+    : p_(problem), diags_(diags), types_(types), objects_(objects), functions_(functions), definitions_(definitions) {}
+
+std::string Binder::suggest(const std::string& name, const std::vector<std::string>& candidates) {
+  return did_you_mean(name, candidates);
+}
+
+void Binder::fail(const Ctx& c, std::size_t offset, const std::string& message) {
+  diags_.error(c.text->at(offset), message);
+  throw Fail{};
+}
+
+std::string Binder::type_text(const TermType& t) const {
+  switch (t.kind) {
+    case TermType::Kind::Bool: return "a boolean";
+    case TermType::Kind::Int: return "a number";
+    case TermType::Kind::Object:
+      if (t.type >= 0) return "a " + p_.types[t.type].name;
+      if (t.object >= 0) return "a " + p_.types[p_.object_type[t.object]].name;
+      return "an object";
+  }
+  return "?";
+}
+
+TermType Binder::type_of_range(const Range& r) const {
+  TermType t;
+  switch (r.kind) {
+    case Range::Kind::Object:
+      t.kind = TermType::Kind::Object;
+      t.type = r.type;
+      break;
+    case Range::Kind::Bool: t.kind = TermType::Kind::Bool; break;
+    case Range::Kind::Int:
+      t.kind = TermType::Kind::Int;
+      t.lo = r.lo;
+      t.hi = r.hi;
+      break;
+  }
+  return t;
+}
+
+const Binding* Binder::lookup(const Ctx& c, const std::string& name) const {
+  for (auto it = c.env.rbegin(); it != c.env.rend(); ++it)
+    if (it->name == name) return &*it;
+  return nullptr;
+}
+
+// --- Entry points ------------------------------------------------------------------------------
+
+std::optional<FormulaId> Binder::formula(const Text& text, std::vector<Binding> env, FormulaRole role) {
+  ParseResult r = parse_expression(text.text);
+  if (r.error) {
+    diags_.error(text.at(r.error->offset), "syntax error: " + r.error->message);
+    return std::nullopt;
+  }
+  return formula(*r.tree, text, std::move(env), role);
+}
+
+std::optional<TypedTerm> Binder::term(const Text& text, std::vector<Binding> env) {
+  ParseResult r = parse_expression(text.text);
+  if (r.error) {
+    diags_.error(text.at(r.error->offset), "syntax error: " + r.error->message);
+    return std::nullopt;
+  }
+  return term(*r.tree, text, std::move(env));
+}
+
+std::optional<FormulaId> Binder::formula(const Syntax& tree, const Text& text, std::vector<Binding> env,
+                                         FormulaRole role) {
+  Ctx c{&text, std::move(env), role};
+  try {
+    std::vector<std::string> bound;
+    for (const auto& b : c.env) bound.push_back(b.name);
+    std::vector<std::pair<std::string, std::size_t>> free;
+    free_names(tree, bound, free, c);
+    if (free.empty()) return bind_formula(tree, c);
+    if (role != FormulaRole::Constraint && role != FormulaRole::Control) {
+      std::vector<std::string> cands;
+      for (const auto& [n, _] : objects_) cands.push_back(n);
+      for (const auto& [n, _] : functions_) cands.push_back(n);
+      for (const auto& [n, _] : definitions_) cands.push_back(n);
+      for (const auto& b : c.env) cands.push_back(b.name);
+      fail(c, free[0].second, "unknown name '" + free[0].first + "'" + suggest(free[0].first, cands));
+    }
+    // Free variables of constraints and search control are universally quantified outermost
+    // (the paper's search-control rule uses `d` so).
+    std::vector<FormulaId> parts;
+    std::function<void(std::size_t)> expand = [&](std::size_t i) {
+      if (i == free.size()) {
+        parts.push_back(bind_formula(tree, c));
+        return;
+      }
+      auto dom = domain_of(free[i].first, free[i].second, "", 0, tree, c);
+      for (const Binding& b : dom) {
+        c.env.push_back(b);
+        expand(i + 1);
+        c.env.pop_back();
+      }
+    };
+    expand(0);
+    return p_.pool.conj(parts);
+  } catch (const Fail&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<TypedTerm> Binder::term(const Syntax& tree, const Text& text, std::vector<Binding> env) {
+  Ctx c{&text, std::move(env), FormulaRole::Condition};
+  try {
+    return bind_term(tree, c);
+  } catch (const Fail&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<TypedTerm> Binder::target(const Syntax& tree, const Text& text, std::vector<Binding> env) {
+  Ctx c{&text, std::move(env), FormulaRole::Condition};
+  try {
+    const std::string& name = tree.text;
+    auto fit = functions_.find(name);
+    if ((tree.kind != K::Name && tree.kind != K::Call) || fit == functions_.end() || lookup(c, name)) {
+      std::vector<std::string> cands;
+      for (const auto& [n, _] : functions_) cands.push_back(n);
+      fail(c, tree.offset, "expected a state variable to assign to, found '" + name + "'" + suggest(name, cands));
+    }
+    return bind_function(tree, fit->second, c);
+  } catch (const Fail&) {
+    return std::nullopt;
+  }
+}
+
+bool Binder::check_assignable(const TermType& v, const Range& range, const Text& text, std::size_t offset,
+                              const std::string& what) {
+  const TermType want = type_of_range(range);
+  bool ok = v.kind == want.kind;
+  if (ok && v.kind == TermType::Kind::Object) {
+    const Type& target = p_.types[range.type];
+    if (v.object >= 0) {
+      ok = target.index[v.object] >= 0;
+    } else if (v.type >= 0) {
+      for (ObjectId o : p_.types[v.type].objects) ok = ok && target.index[o] >= 0;
+    }
+  }
+  if (ok && v.kind == TermType::Kind::Int && v.literal && v.lo) ok = range.contains(*v.lo, p_.types);
+  if (!ok) {
+    diags_.error(text.at(offset), "type mismatch: " + what + " takes " + type_text(want) +
+                                      (range.kind == Range::Kind::Int
+                                           ? " in " + std::to_string(range.lo) + ".." + std::to_string(range.hi)
+                                           : "") +
+                                      ", got " + type_text(v));
+  }
+  return ok;
+}
+
+// --- Formulas ----------------------------------------------------------------------------------
+
+FormulaId Binder::bind_formula(const Syntax& s, Ctx& c) {
+  FormulaPool& pool = p_.pool;
+  switch (s.kind) {
+    case K::And:
+    case K::Or: {
+      std::vector<FormulaId> parts;
+      for (const auto& k : s.kids) parts.push_back(bind_formula(*k, c));
+      return s.kind == K::And ? pool.conj(parts) : pool.disj(parts);
+    }
+    case K::Implies: {
+      const FormulaId l = bind_formula(*s.kids[0], c);
+      const FormulaId r = bind_formula(*s.kids[1], c);
+      return pool.disj(pool.negate(l), r);
+    }
+    case K::Not: return pool.negate(bind_formula(*s.kids[0], c));
+    case K::Always:
+    case K::Eventually:
+    case K::Next:
+    case K::Until:
+    case K::Release: {
+      if (c.role == FormulaRole::Precondition || c.role == FormulaRole::Goal || c.role == FormulaRole::Condition) {
+        const char* word = s.kind == K::Always ? "always" : s.kind == K::Eventually ? "eventually"
+                         : s.kind == K::Next ? "next" : s.kind == K::Until ? "until" : "release";
+        fail(c, s.offset, std::string("temporal operator '") + word +
+                              "' is not allowed here: preconditions, goals and conditions are state formulas");
+      }
+      const FormulaId a = bind_formula(*s.kids[0], c);
+      switch (s.kind) {
+        case K::Always: return pool.always(a);
+        case K::Eventually: return pool.eventually(a);
+        case K::Next: return pool.next(a);
+        case K::Until: return pool.until(a, bind_formula(*s.kids[1], c));
+        default: return pool.release(a, bind_formula(*s.kids[1], c));
+      }
+    }
+    case K::Forall:
+    case K::Exists: return bind_quant(s, c);
+    case K::Name: return bind_name_formula(s, c);
+    case K::Call: return bind_call_formula(s, c);
+    default:
+      if (is_cmp(s.kind)) return bind_compare(s, c);
+      fail(c, s.offset, "expected a formula, found a term");
+  }
+}
+
+FormulaId Binder::bind_quant(const Syntax& s, Ctx& c) {
+  std::vector<FormulaId> parts;
+  std::function<void(std::size_t)> expand = [&](std::size_t i) {
+    if (i == s.vars.size()) {
+      parts.push_back(bind_formula(*s.kids[0], c));
+      return;
+    }
+    auto dom = domain_of(s.vars[i], s.var_offsets[i], s.type_name, s.type_offset, *s.kids[0], c);
+    for (const Binding& b : dom) {
+      c.env.push_back(b);
+      expand(i + 1);
+      c.env.pop_back();
+    }
+  };
+  expand(0);
+  return s.kind == K::Forall ? p_.pool.conj(parts) : p_.pool.disj(parts);
+}
+
+FormulaId Binder::bind_compare(const Syntax& s, Ctx& c) {
+  TypedTerm l = bind_term(*s.kids[0], c);
+  TypedTerm r = bind_term(*s.kids[1], c);
+  const CmpOp op = cmp_of(s.kind);
+  const bool ordering = op != CmpOp::Eq && op != CmpOp::Ne;
+  auto mismatch = [&]() {
+    fail(c, s.kids[1]->offset, "type mismatch: cannot compare " + type_text(l.type) + " with " + type_text(r.type));
+  };
+  if (l.type.kind != r.type.kind) mismatch();
+  if (ordering && l.type.kind != TermType::Kind::Int)
+    fail(c, s.offset, "'" + std::string(op == CmpOp::Lt ? "<" : op == CmpOp::Le ? "<=" : op == CmpOp::Gt ? ">" : ">=") +
+                          "' compares numbers, not " + type_text(l.type) + "s");
+  if (l.type.kind == TermType::Kind::Object) {
+    // A literal object that can never be a value of the other side is a mistake in the text.
+    auto check = [&](const TypedTerm& lit, const TypedTerm& other, std::size_t off) {
+      if (!lit.type.literal || lit.type.object < 0 || other.type.type < 0) return;
+      if (p_.types[other.type.type].index[lit.type.object] < 0)
+        fail(c, off, "type mismatch: '" + p_.objects[lit.type.object] + "' is not " + type_text(other.type));
+    };
+    check(r, l, s.kids[1]->offset);
+    check(l, r, s.kids[0]->offset);
+  }
+  return p_.pool.cmp(op, l.id, r.id);
+}
+
+FormulaId Binder::bind_name_formula(const Syntax& s, Ctx& c) {
+  if (s.text == "true" && !lookup(c, s.text)) return FormulaPool::kTrue;
+  if (s.text == "false" && !lookup(c, s.text)) return FormulaPool::kFalse;
+  if (!lookup(c, s.text)) {
+    auto d = definitions_.find(s.text);
+    if (d != definitions_.end() && d->second.params.empty()) {
+      if (!d->second.tree) throw Fail{};
+      if (++c.depth > 32) fail(c, s.offset, "definition '" + s.text + "' refers to itself");
+      Ctx inner{&d->second.body, {}, c.role, c.depth};
+      const FormulaId f = bind_formula(*d->second.tree, inner);
+      --c.depth;
+      return f;
+    }
+  }
+  TypedTerm t = bind_term(s, c);
+  if (t.type.kind != TermType::Kind::Bool)
+    fail(c, s.offset, "expected a formula, but '" + s.text + "' is " + type_text(t.type));
+  return p_.pool.cmp(CmpOp::Eq, t.id, p_.pool.constant(1));
+}
+
+FormulaId Binder::bind_call_formula(const Syntax& s, Ctx& c) {
+  auto ty = types_.find(s.text);
+  if (ty != types_.end() && functions_.find(s.text) == functions_.end()) {
+    if (s.kids.size() != 1)
+      fail(c, s.offset, "type test '" + s.text + "' takes 1 argument, got " + std::to_string(s.kids.size()));
+    TypedTerm arg = bind_term(*s.kids[0], c);
+    if (arg.type.kind != TermType::Kind::Object)
+      fail(c, s.kids[0]->offset, "type test '" + s.text + "' needs an object, got " + type_text(arg.type));
+    const Type& type = p_.types[ty->second];
+    if (p_.pool.term_is_constant(arg.id)) {
+      const Value v = p_.pool.term(arg.id).a;
+      return type.index[v] >= 0 ? FormulaPool::kTrue : FormulaPool::kFalse;
+    }
+    std::vector<FormulaId> parts;
+    for (ObjectId o : type.objects) parts.push_back(p_.pool.cmp(CmpOp::Eq, arg.id, p_.pool.constant(o)));
+    return p_.pool.disj(parts);
+  }
+  auto d = definitions_.find(s.text);
+  if (d != definitions_.end() && functions_.find(s.text) == functions_.end()) {
+    auto env = bind_definition_args(d->second, s, c);
+    if (!d->second.tree) throw Fail{};
+    if (++c.depth > 32) fail(c, s.offset, "definition '" + s.text + "' refers to itself");
+    Ctx inner{&d->second.body, std::move(env), c.role, c.depth};
+    const FormulaId f = bind_formula(*d->second.tree, inner);
+    --c.depth;
+    return f;
+  }
+  TypedTerm t = bind_term(s, c);
+  if (t.type.kind != TermType::Kind::Bool)
+    fail(c, s.offset, "expected a formula, but '" + s.text + "(...)' is " + type_text(t.type));
+  return p_.pool.cmp(CmpOp::Eq, t.id, p_.pool.constant(1));
+}
+
+std::vector<Binding> Binder::bind_definition_args(const Definition& d, const Syntax& s, Ctx& c) {
+  if (s.kids.size() != d.params.size())
+    fail(c, s.offset, "'" + d.name + "' takes " + std::to_string(d.params.size()) + " argument" +
+                          (d.params.size() == 1 ? "" : "s") + ", got " + std::to_string(s.kids.size()));
+  std::vector<Binding> env;
+  for (std::size_t i = 0; i < s.kids.size(); ++i) {
+    TypedTerm a = bind_term(*s.kids[i], c);
+    if (!p_.pool.term_is_constant(a.id) || a.type.kind != TermType::Kind::Object)
+      fail(c, s.kids[i]->offset, "argument " + std::to_string(i + 1) + " of '" + d.name +
+                                     "' must be an object or a quantified variable");
+    const Value v = p_.pool.term(a.id).a;
+    if (p_.types[d.param_types[i]].index[v] < 0)
+      fail(c, s.kids[i]->offset, "type mismatch: argument " + std::to_string(i + 1) + " of '" + d.name +
+                                     "' must be a " + p_.types[d.param_types[i]].name + ", '" + p_.objects[v] +
+                                     "' is not");
+    Binding b;
+    b.name = d.params[i];
+    b.type.kind = TermType::Kind::Object;
+    b.type.type = d.param_types[i];
+    b.value = v;
+    env.push_back(b);
+  }
+  return env;
+}
+
+// --- Terms -------------------------------------------------------------------------------------
+
+TypedTerm Binder::bind_term(const Syntax& s, Ctx& c) {
+  FormulaPool& pool = p_.pool;
+  switch (s.kind) {
+    case K::Int: {
+      TypedTerm t;
+      t.id = pool.constant(static_cast<Value>(s.value));
+      t.type.kind = TermType::Kind::Int;
+      t.type.literal = true;
+      t.type.lo = t.type.hi = static_cast<Value>(s.value);
+      return t;
+    }
+    case K::Negate:
+    case K::Add:
+    case K::Sub: {
+      std::vector<TypedTerm> parts;
+      for (const auto& k : s.kids) {
+        parts.push_back(bind_term(*k, c));
+        if (parts.back().type.kind != TermType::Kind::Int)
+          fail(c, k->offset, "arithmetic needs numbers, got " + type_text(parts.back().type));
+      }
+      TypedTerm t;
+      t.type.kind = TermType::Kind::Int;
+      if (s.kind == K::Negate) t.id = pool.sub(pool.constant(0), parts[0].id);
+      else if (s.kind == K::Add) t.id = pool.add(parts[0].id, parts[1].id);
+      else t.id = pool.sub(parts[0].id, parts[1].id);
+      if (pool.term_is_constant(t.id)) t.type.lo = t.type.hi = pool.term(t.id).a, t.type.literal = true;
+      return t;
+    }
+    case K::Name: return bind_name_term(s, c);
+    case K::Call: return bind_call_term(s, c);
+    default: fail(c, s.offset, "expected a term (a value), found a formula");
+  }
+}
+
+TypedTerm Binder::bind_name_term(const Syntax& s, Ctx& c) {
+  TypedTerm t;
+  if (const Binding* b = lookup(c, s.text)) {
+    t.id = p_.pool.constant(b->value);
+    t.type = b->type;
+    t.type.literal = false;
+    if (t.type.kind == TermType::Kind::Object) t.type.object = b->value;
+    return t;
+  }
+  if (auto o = objects_.find(s.text); o != objects_.end()) {
+    t.id = p_.pool.constant(o->second);
+    t.type.kind = TermType::Kind::Object;
+    t.type.object = o->second;
+    t.type.literal = true;
+    return t;
+  }
+  if (auto f = functions_.find(s.text); f != functions_.end()) return bind_function(s, f->second, c);
+  if (auto d = definitions_.find(s.text); d != definitions_.end() && d->second.params.empty()) {
+    if (!d->second.tree) throw Fail{};
+    if (++c.depth > 32) fail(c, s.offset, "definition '" + s.text + "' refers to itself");
+    Ctx inner{&d->second.body, {}, c.role, c.depth};
+    TypedTerm r = bind_term(*d->second.tree, inner);
+    --c.depth;
+    return r;
+  }
+  if (s.text == "time") {
+    t.id = p_.pool.time();
+    t.type.kind = TermType::Kind::Int;
+    return t;
+  }
+  if (is_bool_word(s.text)) {
+    t.id = p_.pool.constant(bool_word_value(s.text) ? 1 : 0);
+    t.type.kind = TermType::Kind::Bool;
+    t.type.literal = true;
+    return t;
+  }
+  std::vector<std::string> cands;
+  for (const auto& [n, _] : objects_) cands.push_back(n);
+  for (const auto& [n, _] : functions_) cands.push_back(n);
+  for (const auto& [n, _] : definitions_) cands.push_back(n);
+  for (const auto& b : c.env) cands.push_back(b.name);
+  fail(c, s.offset, "unknown name '" + s.text + "'" + suggest(s.text, cands));
+}
+
+TypedTerm Binder::bind_call_term(const Syntax& s, Ctx& c) {
+  if (auto f = functions_.find(s.text); f != functions_.end()) return bind_function(s, f->second, c);
+  if (auto d = definitions_.find(s.text); d != definitions_.end()) {
+    auto env = bind_definition_args(d->second, s, c);
+    if (!d->second.tree) throw Fail{};
+    if (++c.depth > 32) fail(c, s.offset, "definition '" + s.text + "' refers to itself");
+    Ctx inner{&d->second.body, std::move(env), c.role, c.depth};
+    TypedTerm r = bind_term(*d->second.tree, inner);
+    --c.depth;
+    return r;
+  }
+  if (types_.count(s.text)) fail(c, s.offset, "type test '" + s.text + "(...)' is a formula, not a value");
+  std::vector<std::string> cands;
+  for (const auto& [n, _] : functions_) cands.push_back(n);
+  for (const auto& [n, _] : definitions_) cands.push_back(n);
+  fail(c, s.offset, "unknown function '" + s.text + "'" + suggest(s.text, cands));
+}
+
+TypedTerm Binder::bind_function(const Syntax& s, std::int32_t fn, Ctx& c) {
+  const Function& f = p_.functions[fn];
+  const std::size_t given = s.kind == K::Call ? s.kids.size() : 0;
+  if (given != f.params.size())
+    fail(c, s.offset, "wrong number of arguments: '" + f.name + "' takes " + std::to_string(f.params.size()) +
+                          ", got " + std::to_string(given));
+  std::vector<TermId> args;
+  bool all_const = true;
+  std::vector<Value> values;
+  for (std::size_t i = 0; i < given; ++i) {
+    TypedTerm a = bind_term(*s.kids[i], c);
+    const Type& pt = p_.types[f.params[i]];
+    if (a.type.kind != TermType::Kind::Object)
+      fail(c, s.kids[i]->offset, "type mismatch: argument " + std::to_string(i + 1) + " of '" + f.name +
+                                     "' must be a " + pt.name + ", got " + type_text(a.type));
+    if (p_.pool.term_is_constant(a.id)) {
+      const Value v = p_.pool.term(a.id).a;
+      if (pt.index[v] < 0) {
+        if (a.type.literal)
+          fail(c, s.kids[i]->offset, "type mismatch: argument " + std::to_string(i + 1) + " of '" + f.name +
+                                         "' must be a " + pt.name + ", '" + p_.objects[v] + "' is not");
+        // A quantified variable ranging over a wider type: reads as 0 like any out-of-type access.
+        all_const = false;
+      }
+      values.push_back(v);
+    } else {
+      all_const = false;
+    }
+    args.push_back(a.id);
+  }
+  TypedTerm t;
+  t.type = type_of_range(f.range);
+  if (all_const) {
+    t.id = p_.pool.slot(p_.slot_of(fn, values));
+  } else {
+    t.id = p_.pool.dyn_slot(fn, args);
+  }
+  return t;
+}
+
+// --- Quantifier domains ------------------------------------------------------------------------
+
+std::vector<Binding> Binder::domain_of(const std::string& var, std::size_t var_offset, const std::string& type_name,
+                                       std::size_t type_offset, const Syntax& body, Ctx& c) {
+  std::vector<Binding> out;
+  if (!type_name.empty()) {
+    if (type_name == "bool") {
+      for (Value v : {0, 1}) out.push_back({var, TermType::of(TermType::Kind::Bool), v});
+      return out;
+    }
+    auto ty = types_.find(type_name);
+    if (ty == types_.end()) {
+      std::vector<std::string> cands;
+      for (const auto& [n, _] : types_) cands.push_back(n);
+      fail(c, type_offset, "unknown type '" + type_name + "'" + suggest(type_name, cands));
+    }
+    for (ObjectId o : p_.types[ty->second].objects) {
+      Binding b{var, {}, o};
+      b.type.kind = TermType::Kind::Object;
+      b.type.type = ty->second;
+      out.push_back(b);
+    }
+    return out;
+  }
+  std::optional<TermType> acc;
+  std::set<ObjectId> objs;
+  bool objs_set = false;
+  infer(var, body, c, acc, &objs, objs_set);
+  if (!acc)
+    fail(c, var_offset, "cannot infer what '" + var + "' ranges over; write 'in TYPE' after it");
+  switch (acc->kind) {
+    case TermType::Kind::Object:
+      for (ObjectId o : objs) {
+        Binding b{var, {}, o};
+        b.type.kind = TermType::Kind::Object;
+        b.type.type = p_.object_type[o];
+        out.push_back(b);
+      }
+      break;
+    case TermType::Kind::Bool:
+      for (Value v : {0, 1}) out.push_back({var, TermType::of(TermType::Kind::Bool), v});
+      break;
+    case TermType::Kind::Int:
+      if (!acc->lo || !acc->hi)
+        fail(c, var_offset, "cannot infer a finite range for '" + var +
+                                "': compare it with a state variable of bounded integer range");
+      for (Value v = *acc->lo; v <= *acc->hi; ++v) {
+        Binding b{var, {}, v};
+        b.type.kind = TermType::Kind::Int;
+        out.push_back(b);
+      }
+      break;
+  }
+  return out;
+}
+
+std::optional<TermType> Binder::static_type(const Syntax& s, const Ctx& c) {
+  if (s.kind == K::Int) {
+    TermType t;
+    t.kind = TermType::Kind::Int;
+    return t;
+  }
+  if (s.kind == K::Name || s.kind == K::Call) {
+    if (const Binding* b = lookup(c, s.text)) return b->type;
+    if (auto f = functions_.find(s.text); f != functions_.end()) return type_of_range(p_.functions[f->second].range);
+    if (s.kind == K::Name && s.text == "time") return TermType::of(TermType::Kind::Int);
+  }
+  if (s.kind == K::Add || s.kind == K::Sub || s.kind == K::Negate) return TermType::of(TermType::Kind::Int);
+  return std::nullopt;
+}
+
+void Binder::infer(const std::string& var, const Syntax& s, const Ctx& c, std::optional<TermType>& acc,
+                   std::set<ObjectId>* objs, bool& objs_set) {
+  auto constrain = [&](const TermType& t) {
+    if (!acc) {
+      acc = t;
+      acc->lo.reset();
+      acc->hi.reset();
+    } else if (acc->kind != t.kind) {
+      return;  // conflicting uses are reported when the instances are bound
+    }
+    if (t.kind == TermType::Kind::Object && t.type >= 0) {
+      std::set<ObjectId> these(p_.types[t.type].objects.begin(), p_.types[t.type].objects.end());
+      if (!objs_set) {
+        *objs = these;
+        objs_set = true;
+      } else {
+        std::set<ObjectId> both;
+        std::set_intersection(objs->begin(), objs->end(), these.begin(), these.end(),
+                              std::inserter(both, both.begin()));
+        *objs = both;
+      }
+    }
+    if (t.kind == TermType::Kind::Int && t.lo && t.hi) {
+      acc->lo = acc->lo ? std::max(*acc->lo, *t.lo) : *t.lo;
+      acc->hi = acc->hi ? std::min(*acc->hi, *t.hi) : *t.hi;
+    }
+  };
+  auto is_var = [&](const Syntax& k) { return k.kind == K::Name && k.text == var; };
+  // A nested quantifier over the same name hides it.
+  if ((s.kind == K::Forall || s.kind == K::Exists) &&
+      std::find(s.vars.begin(), s.vars.end(), var) != s.vars.end())
+    return;
+  if (s.kind == K::Call) {
+    if (auto f = functions_.find(s.text); f != functions_.end()) {
+      const Function& fn = p_.functions[f->second];
+      for (std::size_t i = 0; i < s.kids.size() && i < fn.params.size(); ++i) {
+        if (is_var(*s.kids[i])) {
+          TermType t;
+          t.kind = TermType::Kind::Object;
+          t.type = fn.params[i];
+          constrain(t);
+        }
+      }
+    } else if (auto d = definitions_.find(s.text); d != definitions_.end()) {
+      for (std::size_t i = 0; i < s.kids.size() && i < d->second.param_types.size(); ++i) {
+        if (is_var(*s.kids[i])) {
+          TermType t;
+          t.kind = TermType::Kind::Object;
+          t.type = d->second.param_types[i];
+          constrain(t);
+        }
+      }
+    }
+  }
+  if (is_cmp(s.kind)) {
+    for (int side = 0; side < 2; ++side) {
+      if (is_var(*s.kids[side])) {
+        if (auto t = static_type(*s.kids[1 - side], c)) constrain(*t);
+      }
+    }
+  }
+  for (const auto& k : s.kids) infer(var, *k, c, acc, objs, objs_set);
+  if (acc && acc->kind == TermType::Kind::Object && !objs_set) acc.reset();
+}
+
+void Binder::free_names(const Syntax& s, std::vector<std::string>& bound,
+                        std::vector<std::pair<std::string, std::size_t>>& out, const Ctx& c) {
+  if (s.kind == K::Forall || s.kind == K::Exists) {
+    const std::size_t n = bound.size();
+    bound.insert(bound.end(), s.vars.begin(), s.vars.end());
+    free_names(*s.kids[0], bound, out, c);
+    bound.resize(n);
+    return;
+  }
+  if (s.kind == K::Name) {
+    const std::string& n = s.text;
+    const bool known = std::find(bound.begin(), bound.end(), n) != bound.end() || objects_.count(n) ||
+                       functions_.count(n) || definitions_.count(n) || n == "time" || is_bool_word(n);
+    if (!known && std::none_of(out.begin(), out.end(), [&](const auto& p) { return p.first == n; }))
+      out.emplace_back(n, s.offset);
+    return;
+  }
+  for (const auto& k : s.kids) free_names(*k, bound, out, c);
+}
+
+}  // namespace cohabit::planner

@@ -1,0 +1,221 @@
+#include "planner/policy.h"
+
+#include <deque>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace cohabit::planner {
+
+Policy extract_policy(const Search& search) {
+  Policy p;
+  std::map<BeliefId, std::int32_t> ids;
+  std::deque<BeliefId> queue;
+  auto id_of = [&](BeliefId b) {
+    auto it = ids.find(b);
+    if (it != ids.end()) return it->second;
+    const auto id = static_cast<std::int32_t>(p.nodes.size());
+    ids.emplace(b, id);
+    PolicyNode n;
+    n.id = id;
+    n.belief = b;
+    p.nodes.push_back(n);
+    queue.push_back(b);
+    return id;
+  };
+  id_of(search.root());
+  while (!queue.empty()) {
+    const BeliefId b = queue.front();
+    queue.pop_front();
+    const NodeInfo& info = search.node(b);
+    const std::int32_t id = ids.at(b);
+    std::vector<PolicyEdge> edges;
+    for (const Edge& e : info.edges) edges.push_back({e.obs, e.probability, id_of(e.target)});
+    PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
+    n.action = info.action;
+    n.value = info.value;
+    n.cost = info.cost;
+    n.edges = std::move(edges);
+  }
+  return p;
+}
+
+std::string action_name(const PolicyNode& node, const Space& space) {
+  if (node.terminal()) return node.success() ? "success" : "failure";
+  return space.problem().robot_actions[static_cast<std::size_t>(node.action)].name;
+}
+
+namespace {
+
+std::string fixed(double v, int digits = 4) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+void print_from(const Policy& p, const Space& space, std::int32_t id, int indent, std::vector<bool>& printed,
+                std::string& out);
+
+void print_branches(const Policy& p, const Space& space, const PolicyNode& n, int indent, std::vector<bool>& printed,
+                    std::string& out) {
+  const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
+  for (const PolicyEdge& e : n.edges) {
+    out += pad + "  if " + space.observation_text(e.obs) + "  (p=" + fixed(e.probability) + "):\n";
+    print_from(p, space, e.target, indent + 2, printed, out);
+  }
+}
+
+/// Prints a chain of actions from `id`; at a branch, one indented block per observation sequence.
+void print_from(const Policy& p, const Space& space, std::int32_t id, int indent, std::vector<bool>& printed,
+                std::string& out) {
+  const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
+  for (;;) {
+    const PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
+    if (printed[static_cast<std::size_t>(id)]) {
+      out += pad + "goto " + std::to_string(id) + "\n";
+      return;
+    }
+    printed[static_cast<std::size_t>(id)] = true;
+    const Time rt = space.robot_time(n.belief);
+    // A run of the same action along a single path prints as one line: `robot-wait x7`.
+    std::int32_t last = id;
+    int repeats = 1;
+    while (!n.terminal() && p.nodes[static_cast<std::size_t>(last)].edges.size() == 1) {
+      const std::int32_t nx = p.nodes[static_cast<std::size_t>(last)].edges[0].target;
+      const PolicyNode& m = p.nodes[static_cast<std::size_t>(nx)];
+      if (m.action != n.action || printed[static_cast<std::size_t>(nx)] || m.edges.size() != 1) break;
+      printed[static_cast<std::size_t>(nx)] = true;
+      last = nx;
+      ++repeats;
+    }
+    std::string ids = std::to_string(id);
+    std::string what = action_name(n, space);
+    std::string when = "t=" + std::to_string(rt);
+    if (repeats > 1) {
+      ids += ".." + std::to_string(last);
+      what += " x" + std::to_string(repeats);
+      when += ".." + std::to_string(space.robot_time(p.nodes[static_cast<std::size_t>(last)].belief));
+    }
+    out += pad + ids + ": " + what + "  (" + when + ", value " + fixed(n.value) + ", cost " + fixed(n.cost) + ")\n";
+    if (n.terminal()) return;
+    const PolicyNode& tail = p.nodes[static_cast<std::size_t>(last)];
+    if (tail.edges.size() == 1) {
+      id = tail.edges[0].target;
+      continue;
+    }
+    if (last != id) {
+      print_branches(p, space, tail, indent, printed, out);
+      return;
+    }
+    print_branches(p, space, n, indent, printed, out);
+    return;
+  }
+}
+
+}  // namespace
+
+std::string format_plan(const Policy& policy, const Space& space) {
+  std::string out;
+  std::vector<bool> printed(policy.nodes.size(), false);
+  print_from(policy, space, 0, 0, printed, out);
+  return out;
+}
+
+std::string policy_json(const Policy& policy, const Search& search) {
+  using nlohmann::json;
+  const Space& space = search.space();
+  const Problem& prob = space.problem();
+  json doc;
+  doc["problem"] = prob.name;
+  doc["status"] = to_string(search.status());
+  doc["root"] = 0;
+  doc["value"] = policy.root().value;
+  doc["cost"] = policy.root().cost;
+  doc["expanded"] = search.stats().expanded;
+  json nodes = json::array();
+  for (const PolicyNode& n : policy.nodes) {
+    json jn;
+    jn["id"] = n.id;
+    jn["action"] = action_name(n, space);
+    jn["value"] = n.value;
+    jn["cost"] = n.cost;
+    jn["time"] = space.robot_time(n.belief);
+    json belief = json::array();
+    for (const Weighted& w : space.belief(n.belief)) {
+      const Situation& s = space.situation(w.situation);
+      json js;
+      js["probability"] = w.probability;
+      json vars = json::object();
+      const auto values = space.state(s.state);
+      for (std::size_t i = 0; i < prob.slots.size(); ++i) {
+        const Range& r = prob.functions[prob.slots[i].function].range;
+        if (r.kind == Range::Kind::Int) vars[prob.slots[i].name] = values[i];
+        else if (r.kind == Range::Kind::Bool) vars[prob.slots[i].name] = values[i] != 0;
+        else vars[prob.slots[i].name] = prob.objects[static_cast<std::size_t>(values[i])];
+      }
+      js["state"] = vars;
+      js["rt"] = s.rt;
+      js["ht"] = s.ht;
+      json agenda = json::array();
+      for (std::int32_t a : space.remaining(s.rest)) agenda.push_back(prob.human_actions[static_cast<std::size_t>(a)].name);
+      js["agenda"] = agenda;
+      belief.push_back(js);
+    }
+    jn["belief"] = belief;
+    json edges = json::array();
+    for (const PolicyEdge& e : n.edges) {
+      json je;
+      json seq = json::array();
+      for (const Observation& o : space.observations(e.obs)) {
+        json lits = json::array();
+        for (const Literal& l : o)
+          lits.push_back({{"variable", prob.slots[static_cast<std::size_t>(l.slot)].name},
+                          {"value", prob.slot_value_name(l.slot, l.value)}});
+        seq.push_back(lits);
+      }
+      je["observations"] = seq;
+      je["probability"] = e.probability;
+      je["target"] = e.target;
+      edges.push_back(je);
+    }
+    jn["edges"] = edges;
+    nodes.push_back(jn);
+  }
+  doc["nodes"] = nodes;
+  return doc.dump(2) + "\n";
+}
+
+std::string policy_dot(const Policy& policy, const Space& space) {
+  auto esc = [](std::string s) {
+    std::string out;
+    for (char c : s) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out;
+  };
+  std::string out = "digraph policy {\n  rankdir=TB;\n  node [shape=box, style=\"rounded,filled\", fontname=\"DejaVu Sans\"];\n";
+  for (const PolicyNode& n : policy.nodes) {
+    const std::string name = action_name(n, space);
+    std::string color = "#dbe9f6";
+    if (n.terminal()) color = n.success() ? "#c9efc9" : "#f6c9c9";
+    else if (name.find("clean") != std::string::npos) color = "#fff2b3";
+    else if (name.find("move") != std::string::npos) color = "#e3dcf5";
+    out += "  n" + std::to_string(n.id) + " [label=\"" + esc(name) + "\\nt=" +
+           std::to_string(space.robot_time(n.belief)) + " v=" + fixed(n.value, 3) + "\", fillcolor=\"" + color +
+           "\"" + (n.terminal() ? ", shape=ellipse" : "") + "];\n";
+  }
+  for (const PolicyNode& n : policy.nodes)
+    for (const PolicyEdge& e : n.edges) {
+      std::string label = space.observation_text(e.obs);
+      out += "  n" + std::to_string(n.id) + " -> n" + std::to_string(e.target) + " [label=\"" + esc(label) +
+             (n.edges.size() > 1 ? "\\np=" + fixed(e.probability, 3) : "") + "\"];\n";
+    }
+  out += "}\n";
+  return out;
+}
+
+}  // namespace cohabit::planner

@@ -1,0 +1,52 @@
+// A policy: the graph of belief situations a solved search reaches by following its best actions,
+// renumbered 0..n-1 from the root, with writers for the readable plan, JSON and Graphviz DOT.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/search.h"
+
+namespace cohabit::planner {
+
+struct PolicyEdge {
+  ObsSeqId obs;
+  double probability;
+  std::int32_t target;  ///< policy node id
+};
+
+struct PolicyNode {
+  std::int32_t id = 0;
+  BeliefId belief = 0;
+  std::int32_t action = -1;  ///< robot action index; -1 = terminal
+  double value = 0;
+  double cost = 0;
+  std::vector<PolicyEdge> edges;
+  [[nodiscard]] bool terminal() const { return action < 0; }
+  /// success (value > 0) or failure (value 0) for terminal nodes.
+  [[nodiscard]] bool success() const { return value > kValueEps; }
+};
+
+struct Policy {
+  std::vector<PolicyNode> nodes;  ///< nodes[0] is the root
+  [[nodiscard]] const PolicyNode& root() const { return nodes.front(); }
+};
+
+/// The policy a finished (or stopped) search implies.
+Policy extract_policy(const Search& search);
+
+/// The conditional plan, indented like the paper's Figure 8: one action per line, a branch per
+/// observation sequence where the plan branches, `goto n` where branches join again.
+std::string format_plan(const Policy& policy, const Space& space);
+
+/// The JSON document described in docs/planner.md.
+std::string policy_json(const Policy& policy, const Search& search);
+
+/// The policy graph for Graphviz.
+std::string policy_dot(const Policy& policy, const Space& space);
+
+/// The name of a policy node's action: the robot action, `success` or `failure`.
+std::string action_name(const PolicyNode& node, const Space& space);
+
+}  // namespace cohabit::planner

@@ -1,0 +1,77 @@
+#include "planner/problem.h"
+
+#include <algorithm>
+
+namespace cohabit::planner {
+
+bool Range::contains(Value v, const std::vector<Type>& types) const {
+  switch (kind) {
+    case Kind::Object: return v >= 0 && static_cast<std::size_t>(v) < types[type].index.size() && types[type].index[v] >= 0;
+    case Kind::Bool: return v == 0 || v == 1;
+    case Kind::Int: return v >= lo && v <= hi;
+  }
+  return false;
+}
+
+Time Agenda::duration(const std::vector<Action>& human) const {
+  Time t = 0;
+  for (std::int32_t a : actions) t += human[a].duration;
+  return t;
+}
+
+SlotId Problem::slot_of(std::int32_t fn, std::span<const Value> args) const {
+  const Function& f = functions[fn];
+  std::size_t idx = 0;
+  for (std::size_t i = 0; i < f.params.size(); ++i) {
+    const Type& t = types[f.params[i]];
+    const Value a = args[i];
+    if (a < 0 || static_cast<std::size_t>(a) >= t.index.size() || t.index[a] < 0) return -1;
+    idx = idx * t.objects.size() + static_cast<std::size_t>(t.index[a]);
+  }
+  return f.first_slot + static_cast<SlotId>(idx);
+}
+
+std::size_t Problem::arity(std::int32_t fn) const { return functions[fn].params.size(); }
+
+std::string Problem::slot_value_name(SlotId s, Value v) const {
+  const Range& r = functions[slots[s].function].range;
+  switch (r.kind) {
+    case Range::Kind::Object:
+      return v >= 0 && static_cast<std::size_t>(v) < objects.size() ? objects[v] : std::to_string(v);
+    case Range::Kind::Bool: return v ? "true" : "false";
+    case Range::Kind::Int: return std::to_string(v);
+  }
+  return std::to_string(v);
+}
+
+const Range* Problem::range_of_term(TermId t) const {
+  const TermNode& n = pool.term(t);
+  if (n.op == TermOp::Slot) return &functions[slots[n.a].function].range;
+  if (n.op == TermOp::DynSlot) return &functions[n.a].range;
+  return nullptr;
+}
+
+std::string Problem::value_name(TermId other, Value v) const {
+  if (const Range* r = range_of_term(other)) {
+    if (r->kind == Range::Kind::Object && v >= 0 && static_cast<std::size_t>(v) < objects.size()) return objects[v];
+    if (r->kind == Range::Kind::Bool) return v ? "true" : "false";
+  }
+  return std::to_string(v);
+}
+
+std::string Problem::state_to_string(std::span<const Value> state) const {
+  std::string out;
+  for (std::size_t s = 0; s < slots.size(); ++s) {
+    if (!out.empty()) out += ' ';
+    out += slots[s].name + "=" + slot_value_name(static_cast<SlotId>(s), state[s]);
+  }
+  return out;
+}
+
+Time Problem::longest_agenda_end() const {
+  Time longest = 0;
+  for (const Agenda& a : agendas) longest = std::max(longest, a.duration(human_actions));
+  return human_time + longest;
+}
+
+}  // namespace cohabit::planner

@@ -1,0 +1,155 @@
+// The grounded planning problem: what the search reads.
+//
+// Built from a ProblemSpec by planner/grounding.h. Every state variable of every object tuple has
+// a slot in a flat state vector; every action schema is instantiated for each parameter tuple;
+// every formula is grounded in the problem's FormulaPool. After grounding nothing refers to names
+// any more, except for printing.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "planner/formula.h"
+#include "planner/spec.h"
+#include "planner/types.h"
+
+namespace cohabit::planner {
+
+/// A finite set of objects; a type that includes others holds their objects too.
+struct Type {
+  std::string name;
+  std::vector<ObjectId> objects;    ///< sorted
+  std::vector<std::int32_t> index;  ///< per object id: its position in `objects`, or -1
+};
+
+/// What values a state variable can take.
+struct Range {
+  enum class Kind { Object, Bool, Int } kind = Kind::Int;
+  TypeId type = -1;  ///< Kind::Object
+  Value lo = 0;      ///< Kind::Int (Bool: 0..1)
+  Value hi = 0;
+  [[nodiscard]] bool contains(Value v, const std::vector<Type>& types) const;
+};
+
+/// A state-variable family `dirt(room)`: one slot per argument tuple, slots contiguous, first
+/// argument most significant.
+struct Function {
+  std::string name;
+  std::vector<TypeId> params;
+  Range range;
+  SlotId first_slot = 0;
+  std::size_t slot_count = 1;
+};
+
+/// One grounded state variable.
+struct Slot {
+  std::int32_t function = 0;
+  std::vector<ObjectId> args;
+  std::string name;  ///< `dirt(r1)`
+};
+
+/// `f(args) := value`; `target` is a Slot or DynSlot term, `value` any term; both evaluated in
+/// the state before the outcome and at the outcome's time.
+struct Assignment {
+  TermId target;
+  TermId value;
+};
+
+struct Outcome {
+  double probability = 1.0;
+  std::vector<Assignment> effects;
+};
+
+/// An observation literal `slot = value`, emitted when `when` holds in the resulting state.
+struct ObservationRule {
+  TermId target;  ///< Slot or DynSlot
+  TermId value;   ///< constant for a fixed literal, the target itself for `sense`
+  FormulaId when = FormulaPool::kTrue;
+};
+
+/// A grounded action (robot or human).
+struct Action {
+  std::string name;  ///< `robot-clean(r1)`
+  FormulaId precondition = FormulaPool::kTrue;
+  Time duration = 1;
+  TermId cost = 0;  ///< a term evaluated in the start state
+  std::vector<Outcome> outcomes;
+  std::vector<ObservationRule> observations;
+};
+
+struct Agenda {
+  std::string name;
+  double probability = 1.0;
+  std::vector<std::int32_t> actions;  ///< indices into Problem::human_actions
+  [[nodiscard]] Time duration(const std::vector<Action>& human) const;
+};
+
+struct InitialState {
+  double probability = 1.0;
+  std::vector<Value> values;  ///< one per slot
+};
+
+struct Goal {
+  std::string name;
+  FormulaId formula = FormulaPool::kTrue;
+  double weight = 1.0;
+  std::string text;  ///< as written
+};
+
+struct NamedFormula {
+  std::string name;
+  FormulaId formula = FormulaPool::kTrue;
+  std::string text;
+};
+
+/// The grounded problem.
+class Problem : public SlotResolver, public FormulaPool::Namer {
+ public:
+  std::string name;
+  std::vector<Type> types;
+  std::vector<std::string> objects;
+  std::vector<TypeId> object_type;  ///< the most specific declared type of each object
+  std::vector<Function> functions;
+  std::vector<Slot> slots;
+  std::vector<Action> robot_actions;
+  std::vector<Action> human_actions;
+  std::vector<Agenda> agendas;
+  std::vector<InitialState> initial_states;
+  std::vector<Goal> goals;
+  std::vector<NamedFormula> constraints;
+  std::vector<NamedFormula> search_control;
+  /// The conjunction of all constraints / all search-control rules.
+  FormulaId constraint = FormulaPool::kTrue;
+  FormulaId control = FormulaPool::kTrue;
+  std::optional<double> success_threshold;
+  Time horizon = 0;  ///< robot actions may not start at rt >= horizon
+  Time robot_time = 0;
+  Time human_time = 0;
+  AgendaRequirement require_agendas = AgendaRequirement::Any;
+
+  /// Formulas and terms live here; mutable because progression interns new formulas.
+  mutable FormulaPool pool;
+
+  // SlotResolver
+  SlotId slot_of(std::int32_t fn, std::span<const Value> args) const override;
+  std::size_t arity(std::int32_t fn) const override;
+  // Namer
+  std::string slot_name(SlotId s) const override { return slots[s].name; }
+  std::string function_name(std::int32_t fn) const override { return functions[fn].name; }
+  std::string value_name(TermId other, Value v) const override;
+
+  /// The name of value `v` of slot `s` (`r1`, `true`, `3`).
+  [[nodiscard]] std::string slot_value_name(SlotId s, Value v) const;
+  /// `dirt(r1)=1 robot-in=dock ...`
+  [[nodiscard]] std::string state_to_string(std::span<const Value> state) const;
+  [[nodiscard]] std::string formula_text(FormulaId f) const { return pool.to_string(f, *this); }
+  /// The range of the slot or function a term reads, or nullptr for arithmetic/time/constants.
+  [[nodiscard]] const Range* range_of_term(TermId t) const;
+  /// The end of the longest agenda (human_time + its duration).
+  [[nodiscard]] Time longest_agenda_end() const;
+};
+
+}  // namespace cohabit::planner

@@ -1,0 +1,174 @@
+#include "planner/search.h"
+
+#include <algorithm>
+
+namespace cohabit::planner {
+
+const char* to_string(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::InProgress: return "in-progress";
+    case SearchStatus::Optimal: return "optimal";
+    case SearchStatus::Threshold: return "threshold";
+    case SearchStatus::Budget: return "budget";
+  }
+  return "?";
+}
+
+Search::Search(const Problem& problem, SearchOptions options)
+    : problem_(problem), options_(options), space_(problem, SpaceOptions{options.use_control}) {}
+
+NodeInfo& Search::info(BeliefId b) {
+  if (static_cast<std::size_t>(b) >= nodes_.size()) nodes_.resize(static_cast<std::size_t>(b) + 1);
+  return nodes_[static_cast<std::size_t>(b)];
+}
+
+void Search::initialize() {
+  start_ = std::chrono::steady_clock::now();
+  root_ = space_.initial_belief();
+  threshold_pass_ = options_.success_threshold.has_value();
+  status_ = SearchStatus::InProgress;
+  push(root_);
+}
+
+void Search::push(BeliefId b) {
+  Frame f;
+  f.belief = b;
+  f.bound = options_.prune ? space_.value_bound(b) : 1.0;
+  // Stopping is always possible; it is the first option and wins every tie.
+  f.best_value = space_.stop_value(b);
+  f.best_cost = 0;
+  ++stats_.expanded;
+  stack_.push_back(std::move(f));
+}
+
+bool Search::better(double v, double c, const Frame& f) const {
+  if (v > f.best_value + kValueEps) return true;
+  return v >= f.best_value - kValueEps && c < f.best_cost - 1e-12;
+}
+
+void Search::finish_top(bool exact) {
+  Frame& f = stack_.back();
+  NodeInfo& n = info(f.belief);
+  n.value = f.best_value;
+  n.cost = f.best_cost;
+  n.action = f.best_action;
+  n.edges = std::move(f.best_edges);
+  n.solved = true;
+  n.exact = exact;
+  stack_.pop_back();
+}
+
+bool Search::over_budget() {
+  if (stats_.expanded >= options_.max_expansions) return true;
+  if ((stats_.generated & 63) == 0) {
+    const std::size_t bytes = space_.bytes() + nodes_.capacity() * sizeof(NodeInfo);
+    stats_.peak_bytes = std::max(stats_.peak_bytes, bytes);
+    if (bytes >= options_.max_bytes) return true;
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (secs >= options_.max_seconds) return true;
+  }
+  return false;
+}
+
+void Search::stop_on_budget() {
+  // Every frame keeps the best option it has fully evaluated; the action under evaluation is
+  // dropped (its children are not all known).
+  while (!stack_.empty()) finish_top(false);
+  status_ = SearchStatus::Budget;
+}
+
+SearchStatus Search::step() {
+  if (status_ != SearchStatus::InProgress) return status_;
+  if (stack_.empty()) {
+    const NodeInfo& r = node(root_);
+    if (threshold_pass_ && r.value < *options_.success_threshold - kValueEps) {
+      // Cut-off nodes may hide a better policy: search again, reusing only exact nodes.
+      threshold_pass_ = false;
+      for (NodeInfo& n : nodes_)
+        if (!n.exact) n = NodeInfo{};
+      push(root_);
+      return status_;
+    }
+    status_ = r.exact ? SearchStatus::Optimal : SearchStatus::Threshold;
+    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    stats_.peak_bytes = std::max(stats_.peak_bytes, space_.bytes() + nodes_.capacity() * sizeof(NodeInfo));
+    return status_;
+  }
+  if (over_budget()) {
+    stop_on_budget();
+    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return status_;
+  }
+  Frame& f = stack_.back();
+  const bool cut = threshold_pass_ && f.best_value >= *options_.success_threshold - kValueEps;
+
+  if (f.action >= 0 && !cut) {
+    // Fold in solved children; descend into the first unsolved one.
+    while (f.child < f.edges.size()) {
+      const Edge& e = f.edges[f.child];
+      const NodeInfo& c = info(e.target);
+      if (!c.solved) {
+        push(e.target);  // invalidates f
+        return status_;
+      }
+      f.exact = f.exact && c.exact;
+      f.value += e.probability * c.value;
+      f.cost += e.probability * c.cost;
+      f.mass_left -= e.probability;
+      ++f.child;
+      if (options_.prune && f.child < f.edges.size()) {
+        const double reach = f.value + std::max(0.0, f.mass_left) * f.bound;
+        const bool hopeless = reach < f.best_value - kValueEps ||
+                              (reach <= f.best_value + kValueEps && f.cost >= f.best_cost - 1e-12);
+        if (hopeless) {
+          ++stats_.pruned_bound;
+          f.action = -1;
+          return status_;
+        }
+      }
+    }
+    if (better(f.value, f.cost, f)) {
+      f.best_value = f.value;
+      f.best_cost = f.cost;
+      f.best_action = f.action;
+      f.best_edges = std::move(f.edges);
+    }
+    f.action = -1;
+    return status_;
+  }
+
+  // Choose the next admissible action, or finish the node.
+  const auto n_actions = static_cast<std::int32_t>(problem_.robot_actions.size());
+  while (!cut && f.next_action < n_actions) {
+    const std::int32_t a = f.next_action++;
+    Expansion ex = space_.expand(f.belief, a);
+    ++stats_.generated;
+    if (ex.status == ExpandStatus::Horizon) {
+      f.next_action = n_actions;
+      break;
+    }
+    if (ex.status != ExpandStatus::Ok) continue;
+    if (options_.prune && f.best_value >= f.bound - kValueEps && ex.cost >= f.best_cost - 1e-12) {
+      ++stats_.pruned_bound;  // cannot beat a policy that already has the best possible value
+      continue;
+    }
+    f.action = a;
+    f.edges = std::move(ex.edges);
+    f.child = 0;
+    f.value = 0;
+    f.cost = ex.cost;
+    f.mass_left = 1;
+    return status_;
+  }
+  finish_top(f.exact && !cut);
+  return status_;
+}
+
+SearchStatus Search::solve() {
+  initialize();
+  while (step() == SearchStatus::InProgress) {
+  }
+  return status_;
+}
+
+}  // namespace cohabit::planner

@@ -1,0 +1,122 @@
+// The human-aware planner's search: the best admissible policy over belief situations.
+//
+// A memoised depth-first AND-OR evaluation of the Bellman equations over the acyclic (in robot
+// time) graph of belief situations. Each node may stop (worth its success degree) or take an
+// admissible robot action (worth the expectation over its observation branches). Values are
+// compared first, costs second (within kValueEps of the best value, the cheaper option wins).
+// Written as an initialize()/step() loop, Fast Downward style: step() does one unit of work and
+// says whether the search is still running, so budgets (nodes, bytes, seconds) are checked between
+// steps and a stopped search still yields the best policy found so far.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "planner/space.h"
+
+namespace cohabit::planner {
+
+/// How a search ended.
+enum class SearchStatus {
+  InProgress,
+  Optimal,    ///< the best value, and the lowest cost among policies of that value
+  Threshold,  ///< a policy with value >= the success threshold (cost not minimised)
+  Budget,     ///< a budget ran out: the best policy found so far
+};
+
+const char* to_string(SearchStatus s);
+
+/// Two values closer than this count as equal, and the cost decides.
+inline constexpr double kValueEps = 1e-9;
+
+struct SearchOptions {
+  /// Apply the problem's search-control formulas (domain knowledge).
+  bool use_control = false;
+  /// Stop as soon as a policy of at least this value is proved (the paper's `succ`).
+  std::optional<double> success_threshold;
+  /// Prune with bounds that cannot change the result (off = the paper's brute force).
+  bool prune = true;
+  /// Budgets: belief situations expanded, bytes of search memory, wall-clock seconds.
+  std::uint64_t max_expansions = UINT64_MAX;
+  std::size_t max_bytes = std::size_t{4} << 30;
+  double max_seconds = 1e18;
+};
+
+/// What the search knows about one belief situation.
+struct NodeInfo {
+  double value = 0;
+  double cost = 0;
+  std::int32_t action = -1;  ///< -1: stop here
+  std::vector<Edge> edges;   ///< of `action`
+  bool solved = false;
+  bool exact = true;  ///< false when a threshold or budget cut the node's search short
+};
+
+struct SearchStats {
+  std::uint64_t expanded = 0;     ///< belief situations whose actions were generated
+  std::uint64_t generated = 0;    ///< (belief, action) expansions computed
+  std::uint64_t pruned_bound = 0; ///< actions abandoned by the value/cost bounds
+  double seconds = 0;
+  std::size_t peak_bytes = 0;
+};
+
+class Search {
+ public:
+  Search(const Problem& problem, SearchOptions options);
+
+  /// Sets up the root; must be called once before step().
+  void initialize();
+  /// One unit of work; returns InProgress until the search ends.
+  SearchStatus step();
+  /// Runs step() to the end.
+  SearchStatus solve();
+
+  [[nodiscard]] BeliefId root() const { return root_; }
+  [[nodiscard]] const NodeInfo& node(BeliefId b) const { return nodes_[static_cast<std::size_t>(b)]; }
+  [[nodiscard]] Space& space() { return space_; }
+  [[nodiscard]] const Space& space() const { return space_; }
+  [[nodiscard]] const SearchStats& stats() const { return stats_; }
+  [[nodiscard]] SearchStatus status() const { return status_; }
+  [[nodiscard]] const SearchOptions& options() const { return options_; }
+
+ private:
+  struct Frame {
+    BeliefId belief;
+    std::int32_t next_action = 0;
+    double bound = 1;
+    double best_value = 0;
+    double best_cost = 0;
+    std::int32_t best_action = -1;
+    std::vector<Edge> best_edges;
+    // The action being evaluated: its successors, how far through them, what they add up to.
+    std::int32_t action = -1;
+    std::vector<Edge> edges;
+    std::size_t child = 0;
+    double value = 0;
+    double cost = 0;
+    double mass_left = 1;
+    bool exact = true;  ///< no child used so far was cut short
+  };
+
+  NodeInfo& info(BeliefId b);
+  void push(BeliefId b);
+  void finish_top(bool exact);
+  bool better(double v, double c, const Frame& f) const;
+  bool over_budget();
+  void stop_on_budget();
+
+  const Problem& problem_;
+  SearchOptions options_;
+  Space space_;
+  std::vector<NodeInfo> nodes_;
+  std::vector<Frame> stack_;
+  BeliefId root_ = -1;
+  SearchStatus status_ = SearchStatus::InProgress;
+  SearchStats stats_;
+  std::chrono::steady_clock::time_point start_;
+  bool threshold_pass_ = false;
+};
+
+}  // namespace cohabit::planner

@@ -1,0 +1,361 @@
+#include "planner/space.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cohabit::planner {
+namespace {
+
+constexpr double kQuantum = 1125899906842624.0;  // 2^50: beliefs equal to ~1e-15 are one node
+
+}  // namespace
+
+Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), options_(options) {
+  ic_timed_ = problem_.pool.node(problem_.constraint).mentions_time;
+  suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
+}
+
+// --- Interning ---------------------------------------------------------------------------------
+
+SituationId Space::intern_situation(const Situation& s) {
+  const std::int32_t row[7] = {s.state, s.rt, s.ht, s.rest, s.ic, s.sc, s.since};
+  const std::size_t before = situation_rows_.size();
+  const SituationId id = situation_rows_.intern(row);
+  if (situation_rows_.size() != before) situations_.push_back(s);
+  return id;
+}
+
+BeliefId Space::intern_belief(std::vector<Weighted>& entries) {
+  std::sort(entries.begin(), entries.end(),
+            [](const Weighted& a, const Weighted& b) { return a.situation < b.situation; });
+  // Merge identical situations reached by different outcomes.
+  std::size_t w = 0;
+  for (std::size_t r = 0; r < entries.size(); ++r) {
+    if (w > 0 && entries[w - 1].situation == entries[r].situation) {
+      entries[w - 1].probability += entries[r].probability;
+    } else {
+      entries[w++] = entries[r];
+    }
+  }
+  entries.resize(w);
+  std::vector<std::int64_t> row;
+  row.reserve(entries.size() * 2);
+  for (const Weighted& e : entries) {
+    row.push_back(e.situation);
+    row.push_back(std::llround(e.probability * kQuantum));
+  }
+  const std::size_t before = belief_rows_.size();
+  const BeliefId id = belief_rows_.intern(row);
+  if (belief_rows_.size() != before) {
+    beliefs_.push_back(entries);
+    stop_cache_.push_back(-1.0);
+  }
+  return id;
+}
+
+ObsSeqId Space::intern_observations(const ObservationSequence& seq) {
+  std::vector<std::int32_t> row;
+  for (const Observation& o : seq) {
+    row.push_back(static_cast<std::int32_t>(o.size()));
+    for (const Literal& l : o) {
+      row.push_back(l.slot);
+      row.push_back(l.value);
+    }
+  }
+  return obs_rows_.intern(row);
+}
+
+ObservationSequence Space::observations(ObsSeqId o) const {
+  ObservationSequence seq;
+  auto row = obs_rows_.get(o);
+  for (std::size_t i = 0; i < row.size();) {
+    const auto n = static_cast<std::size_t>(row[i++]);
+    Observation obs;
+    for (std::size_t k = 0; k < n; ++k, i += 2) obs.push_back({row[i], row[i + 1]});
+    seq.push_back(std::move(obs));
+  }
+  return seq;
+}
+
+std::string Space::observation_text(ObsSeqId o) const {
+  std::string out;
+  for (const Observation& obs : observations(o)) {
+    if (!out.empty()) out += ' ';
+    out += '[';
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (i) out += ", ";
+      out += problem_.slots[obs[i].slot].name + " = " + problem_.slot_value_name(obs[i].slot, obs[i].value);
+    }
+    out += ']';
+  }
+  return out;
+}
+
+SuffixId Space::suffix(std::span<const std::int32_t> actions) {
+  SuffixId id = 0;
+  for (std::size_t i = actions.size(); i-- > 0;) {
+    const std::int64_t key = (static_cast<std::int64_t>(actions[i]) << 32) | static_cast<std::uint32_t>(id);
+    auto it = suffix_index_.find(key);
+    if (it == suffix_index_.end()) {
+      const auto next = static_cast<SuffixId>(suffixes_.size());
+      suffixes_.emplace_back(actions[i], id);
+      it = suffix_index_.emplace(key, next).first;
+    }
+    id = it->second;
+  }
+  return id;
+}
+
+std::vector<std::int32_t> Space::remaining(SuffixId s) const {
+  std::vector<std::int32_t> out;
+  while (s != 0) {
+    out.push_back(suffixes_[static_cast<std::size_t>(s)].first);
+    s = suffixes_[static_cast<std::size_t>(s)].second;
+  }
+  return out;
+}
+
+std::span<const Weighted> Space::belief(BeliefId b) const { return beliefs_[static_cast<std::size_t>(b)]; }
+
+Time Space::robot_time(BeliefId b) const { return situation(belief(b).front().situation).rt; }
+
+std::size_t Space::bytes() const {
+  std::size_t n = states_.bytes() + situation_rows_.bytes() + belief_rows_.bytes() + obs_rows_.bytes();
+  n += situations_.capacity() * sizeof(Situation);
+  for (const auto& b : beliefs_) n += b.capacity() * sizeof(Weighted) + sizeof(b);
+  n += progress_memo_.size() * 32 + progress_memo_.bucket_count() * 8;
+  n += problem_.pool.formula_count() * 64;
+  return n;
+}
+
+// --- Semantics ---------------------------------------------------------------------------------
+
+FormulaId Space::progress(FormulaId f, StateId state, Time t) {
+  if (f == FormulaPool::kTrue || f == FormulaPool::kFalse) return f;
+  const ProgressKey key{f, state, problem_.pool.node(f).mentions_time ? t : 0};
+  auto it = progress_memo_.find(key);
+  if (it != progress_memo_.end()) return it->second;
+  const FormulaId r = problem_.pool.progress(f, states_.get(state), t, problem_);
+  progress_memo_.emplace(key, r);
+  return r;
+}
+
+void Space::apply(const Outcome& outcome, std::span<const Value> before, Time t, std::vector<Value>& after) const {
+  after.assign(before.begin(), before.end());
+  const FormulaPool& pool = problem_.pool;
+  // Assignments are simultaneous: every right-hand side reads the state before the outcome.
+  for (const Assignment& a : outcome.effects) {
+    const TermNode& target = pool.term(a.target);
+    SlotId slot = target.a;
+    if (target.op == TermOp::DynSlot) {
+      const auto arg_terms = pool.term_args(a.target, problem_.arity(target.a));
+      std::vector<Value> args;
+      for (TermId at : arg_terms) args.push_back(pool.eval(at, before, t, problem_));
+      slot = problem_.slot_of(target.a, args);
+      if (slot < 0) continue;  // an argument outside its type: nothing to assign
+    }
+    Value v = pool.eval(a.value, before, t, problem_);
+    const Range& r = problem_.functions[problem_.slots[static_cast<std::size_t>(slot)].function].range;
+    if (r.kind == Range::Kind::Int) v = std::clamp(v, r.lo, r.hi);  // integer variables saturate
+    else if (!r.contains(v, problem_.types)) continue;
+    after[static_cast<std::size_t>(slot)] = v;
+  }
+}
+
+Observation Space::observe(const Action& a, std::span<const Value> state, Time t) const {
+  Observation obs;
+  const FormulaPool& pool = problem_.pool;
+  for (const ObservationRule& rule : a.observations) {
+    if (!pool.holds(rule.when, state, t, problem_)) continue;
+    const TermNode& target = pool.term(rule.target);
+    SlotId slot = target.a;
+    if (target.op == TermOp::DynSlot) {
+      std::vector<Value> args;
+      for (TermId at : pool.term_args(rule.target, problem_.arity(target.a))) args.push_back(pool.eval(at, state, t, problem_));
+      slot = problem_.slot_of(target.a, args);
+      if (slot < 0) continue;
+    }
+    obs.push_back({slot, pool.eval(rule.value, state, t, problem_)});
+  }
+  std::sort(obs.begin(), obs.end());
+  obs.erase(std::unique(obs.begin(), obs.end()), obs.end());
+  return obs;
+}
+
+BeliefId Space::initial_belief(std::string* why) {
+  std::vector<Weighted> entries;
+  const FormulaPool& pool = problem_.pool;
+  for (const InitialState& is : problem_.initial_states) {
+    const StateId s = states_.intern(is.values);
+    for (const Agenda& ag : problem_.agendas) {
+      const double p = is.probability * ag.probability;
+      if (p <= 0) continue;
+      Situation sit;
+      sit.state = s;
+      sit.rt = problem_.robot_time;
+      sit.ht = problem_.human_time;
+      sit.rest = suffix(ag.actions);
+      sit.ic = problem_.constraint;
+      sit.since = ic_timed_ ? std::min(sit.rt, sit.ht) : 0;
+      if (why && progress(sit.ic, s, sit.since) == FormulaPool::kFalse)
+        *why = "the initial state violates an interaction constraint: " + problem_.state_to_string(is.values);
+      sit.sc = options_.use_control ? progress(problem_.control, s, sit.rt) : FormulaPool::kTrue;
+      entries.push_back({intern_situation(sit), p});
+    }
+  }
+  (void)pool;
+  return intern_belief(entries);
+}
+
+ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::vector<Branch>& out) {
+  out.clear();
+  const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
+  const FormulaPool& pool = problem_.pool;
+  auto start_state = states_.get(from.state);
+  if (!pool.holds(a.precondition, start_state, from.rt, problem_)) return ExpandStatus::Inapplicable;
+  const Time end = from.rt + a.duration;
+
+  struct Partial {
+    double p;
+    StateId state;
+    FormulaId ic;
+    Time since;
+    ObservationSequence obs;
+  };
+  std::vector<Partial> cur{{1.0, from.state, from.ic, from.since, {}}};
+  std::vector<Partial> next;
+  std::vector<Value> scratch;
+  Time ht = from.ht;
+  SuffixId rest = from.rest;
+  const bool timed = ic_timed_;
+
+  // Moves every partial timeline to the state `outcome` produces at time t; false on violation.
+  auto step = [&](const Action& act, Time t, bool robot) -> bool {
+    next.clear();
+    for (Partial& pt : cur) {
+      // The current state held until t: check its end when a constraint reads the clock.
+      if (timed && progress(pt.ic, pt.state, t) == FormulaPool::kFalse) return false;
+      const FormulaId after = progress(pt.ic, pt.state, pt.since);
+      if (after == FormulaPool::kFalse) return false;
+      for (const Outcome& o : act.outcomes) {
+        if (o.probability <= 0) continue;
+        apply(o, states_.get(pt.state), t, scratch);
+        const StateId ns = states_.intern(scratch);
+        if (progress(after, ns, t) == FormulaPool::kFalse) return false;
+        Partial np{pt.p * o.probability, ns, after, timed ? t : 0, pt.obs};
+        Observation seen = observe(act, states_.get(ns), t);
+        if (robot || !seen.empty()) np.obs.push_back(std::move(seen));
+        next.push_back(std::move(np));
+      }
+    }
+    cur.swap(next);
+    return true;
+  };
+
+  // Human actions that complete no later than the robot's (a tie counts as the human first).
+  while (rest != 0) {
+    const auto [first, tail] = suffixes_[static_cast<std::size_t>(rest)];
+    const Action& h = problem_.human_actions[static_cast<std::size_t>(first)];
+    if (ht + h.duration > end) break;
+    ht += h.duration;
+    if (!step(h, ht, false)) return ExpandStatus::Violates;
+    rest = tail;
+  }
+  if (!step(a, end, true)) return ExpandStatus::Violates;
+
+  for (Partial& pt : cur) {
+    Situation s;
+    s.state = pt.state;
+    s.rt = end;
+    s.ht = ht;
+    s.rest = rest;
+    s.ic = pt.ic;
+    s.since = pt.since;
+    s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
+    if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
+    out.push_back({pt.p, s, std::move(pt.obs)});
+  }
+  return ExpandStatus::Ok;
+}
+
+Expansion Space::expand(BeliefId b, std::int32_t action) {
+  Expansion ex;
+  if (robot_time(b) >= problem_.horizon) {
+    ex.status = ExpandStatus::Horizon;
+    return ex;
+  }
+  const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
+  struct Group {
+    ObsSeqId obs;
+    double total = 0;
+    std::vector<Weighted> entries;
+  };
+  std::vector<Group> groups;
+  std::vector<Branch> branches;
+  // Copy: interning below may grow beliefs_.
+  const std::vector<Weighted> entries(belief(b).begin(), belief(b).end());
+  for (const Weighted& w : entries) {
+    const Situation from = situation(w.situation);
+    const ExpandStatus st = transition(from, action, branches);
+    if (st != ExpandStatus::Ok) {
+      ex.status = st;
+      ex.edges.clear();
+      return ex;
+    }
+    ex.cost += w.probability * std::max<Value>(0, problem_.pool.eval(a.cost, states_.get(from.state), from.rt, problem_));
+    for (Branch& br : branches) {
+      const double p = w.probability * br.probability;
+      if (p <= 0) continue;
+      const ObsSeqId o = intern_observations(br.observations);
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.obs == o; });
+      if (g == groups.end()) {
+        groups.push_back({o, 0, {}});
+        g = groups.end() - 1;
+      }
+      g->total += p;
+      g->entries.push_back({intern_situation(br.next), p});
+    }
+  }
+  // Successors in a canonical order (by observation-sequence id) so runs are reproducible.
+  std::sort(groups.begin(), groups.end(), [](const Group& x, const Group& y) { return x.obs < y.obs; });
+  for (Group& g : groups) {
+    for (Weighted& w : g.entries) w.probability /= g.total;
+    ex.edges.push_back({g.obs, g.total, intern_belief(g.entries)});
+  }
+  return ex;
+}
+
+double Space::stop_value(BeliefId b) {
+  double& cached = stop_cache_[static_cast<std::size_t>(b)];
+  if (cached >= 0) return cached;
+  const auto entries = belief(b);
+  const FormulaPool& pool = problem_.pool;
+  double value = 0;
+  bool admissible = true;
+  for (const Weighted& w : entries) {
+    const Situation& s = situation(w.situation);
+    if (problem_.require_agendas == AgendaRequirement::Completed && s.rest != 0) admissible = false;
+    if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0) admissible = false;
+    // Obligations the constraints still have (an `eventually` not yet met) fail when the policy ends.
+    if (!pool.holds_at_end(progress(s.ic, s.state, s.since))) admissible = false;
+    if (!admissible) break;
+    double g = 0;
+    for (const Goal& goal : problem_.goals)
+      if (pool.holds(goal.formula, states_.get(s.state), s.rt, problem_)) g += goal.weight;
+    value += w.probability * g;
+  }
+  cached = admissible ? value : 0.0;
+  return cached;
+}
+
+double Space::value_bound(BeliefId b) const {
+  if (problem_.require_agendas == AgendaRequirement::NotCompleted) {
+    for (const Weighted& w : belief(b))
+      if (situation(w.situation).rest == 0) return 0.0;  // agendas only advance
+  }
+  double total = 0;
+  for (const Goal& g : problem_.goals) total += g.weight;
+  return total;
+}
+
+}  // namespace cohabit::planner

@@ -1,0 +1,172 @@
+// The belief-situation space of a problem: situations, belief situations and the paper's
+// transition and observation functions, with every object interned once.
+//
+// Data flow: Space::initial_belief() builds b0 from the problem's initial states and agendas.
+// Space::expand(b, a) applies robot action `a` to every situation of `b` (situation.cpp: the
+// human actions that complete first, then the robot's outcome, checking the interaction
+// constraints on every state of the way and progressing search control), groups the resulting
+// situations by observation sequence and returns one successor belief per sequence with its
+// probability. Stop values (success degrees) come from Space::stop_value(b).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/interner.h"
+#include "planner/problem.h"
+
+namespace cohabit::planner {
+
+using StateId = std::int32_t;
+using SituationId = std::int32_t;
+using BeliefId = std::int32_t;
+using ObsSeqId = std::int32_t;
+/// A remaining human agenda, interned as a suffix: 0 is the empty agenda.
+using SuffixId = std::int32_t;
+
+/// <state, rt, ht, remaining agenda>, plus what the constraints and search control still demand.
+/// `ic` must hold of the timeline from the current state on; that state began at `since` (kept
+/// only when a constraint mentions time, 0 otherwise). `sc` is search control already progressed
+/// through the current state.
+struct Situation {
+  StateId state = 0;
+  Time rt = 0;
+  Time ht = 0;
+  SuffixId rest = 0;
+  FormulaId ic = FormulaPool::kTrue;
+  FormulaId sc = FormulaPool::kTrue;
+  Time since = 0;
+};
+
+/// One literal of an observation: a state variable and the value seen.
+struct Literal {
+  SlotId slot;
+  Value value;
+  friend bool operator==(const Literal&, const Literal&) = default;
+  friend auto operator<=>(const Literal&, const Literal&) = default;
+};
+/// An observation: a set of literals, sorted. An observation sequence: the non-empty observations
+/// of the human actions completed during a robot action, in order, then the robot action's own.
+using Observation = std::vector<Literal>;
+using ObservationSequence = std::vector<Observation>;
+
+/// One entry of a belief situation.
+struct Weighted {
+  SituationId situation;
+  double probability;
+};
+
+/// Why an action cannot be taken in a belief situation.
+enum class ExpandStatus : std::uint8_t {
+  Ok,
+  Horizon,       ///< the robot's time has reached the horizon
+  Inapplicable,  ///< the precondition fails in some situation
+  Violates,      ///< an interaction constraint fails on some reachable state
+  Pruned,        ///< search control fails in some successor situation
+};
+
+/// One successor of (b, a): the observation sequence, its probability P(w|b,a) and the belief.
+struct Edge {
+  ObsSeqId obs;
+  double probability;
+  BeliefId target;
+};
+
+struct Expansion {
+  ExpandStatus status = ExpandStatus::Ok;
+  double cost = 0;  ///< expected immediate cost of the action
+  std::vector<Edge> edges;
+};
+
+/// Options that change the semantics of expansion.
+struct SpaceOptions {
+  bool use_control = true;  ///< progress and apply the search-control formulas
+};
+
+class Space {
+ public:
+  explicit Space(const Problem& problem, SpaceOptions options = {});
+  Space(const Space&) = delete;
+  Space& operator=(const Space&) = delete;
+
+  [[nodiscard]] const Problem& problem() const { return problem_; }
+
+  /// b0, or -1 when every initial situation already violates a constraint (then `why` says which).
+  BeliefId initial_belief(std::string* why = nullptr);
+  /// Applies robot action `action` (index into Problem::robot_actions) in `b`.
+  Expansion expand(BeliefId b, std::int32_t action);
+  /// The success degree of stopping in `b`: sum_g P(g|b) V(g), 0 when the agenda requirement or a
+  /// constraint's pending obligation fails.
+  double stop_value(BeliefId b);
+  /// The best value any policy could reach from `b` (an upper bound for pruning).
+  double value_bound(BeliefId b) const;
+
+  // --- Access --------------------------------------------------------------------------------
+  [[nodiscard]] std::span<const Weighted> belief(BeliefId b) const;
+  [[nodiscard]] const Situation& situation(SituationId s) const { return situations_[static_cast<std::size_t>(s)]; }
+  [[nodiscard]] std::span<const Value> state(StateId s) const { return states_.get(s); }
+  [[nodiscard]] ObservationSequence observations(ObsSeqId o) const;
+  /// The remaining agenda's actions (indices into Problem::human_actions), in order.
+  [[nodiscard]] std::vector<std::int32_t> remaining(SuffixId s) const;
+  /// The robot's time in `b` (the same in every situation of a belief).
+  [[nodiscard]] Time robot_time(BeliefId b) const;
+  [[nodiscard]] std::size_t belief_count() const { return beliefs_.size(); }
+  [[nodiscard]] std::size_t situation_count() const { return situations_.size(); }
+  /// Approximate bytes held by the registries.
+  [[nodiscard]] std::size_t bytes() const;
+  /// `[human-in = r1] [] ` style text for an observation sequence.
+  [[nodiscard]] std::string observation_text(ObsSeqId o) const;
+
+  /// One outcome of applying a robot action to one situation.
+  struct Branch {
+    double probability;
+    Situation next;
+    ObservationSequence observations;
+  };
+  /// The paper's Res_a and Obs_a for one situation: every (probability, successor, observation
+  /// sequence), or a status saying why the action is not admissible there.
+  ExpandStatus transition(const Situation& from, std::int32_t action, std::vector<Branch>& out);
+
+  /// progress(f, state, t), memoised.
+  FormulaId progress(FormulaId f, StateId state, Time t);
+
+ private:
+  SituationId intern_situation(const Situation& s);
+  BeliefId intern_belief(std::vector<Weighted>& entries);
+  ObsSeqId intern_observations(const ObservationSequence& seq);
+  SuffixId suffix(std::span<const std::int32_t> actions);
+  void apply(const Outcome& outcome, std::span<const Value> before, Time t, std::vector<Value>& after) const;
+  Observation observe(const Action& a, std::span<const Value> state, Time t) const;
+
+  const Problem& problem_;
+  SpaceOptions options_;
+  bool ic_timed_ = false;
+  RowInterner<Value> states_;
+  RowInterner<std::int32_t> situation_rows_;
+  std::vector<Situation> situations_;
+  RowInterner<std::int64_t> belief_rows_;
+  std::vector<std::vector<Weighted>> beliefs_;
+  RowInterner<std::int32_t> obs_rows_;
+  // Suffix trie: (first action, rest) -> id.
+  std::unordered_map<std::int64_t, SuffixId> suffix_index_;
+  std::vector<std::pair<std::int32_t, SuffixId>> suffixes_;
+  struct ProgressKey {
+    FormulaId f;
+    StateId s;
+    Time t;
+    friend bool operator==(const ProgressKey&, const ProgressKey&) = default;
+  };
+  struct ProgressHash {
+    std::size_t operator()(const ProgressKey& k) const {
+      return (static_cast<std::size_t>(k.f) * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::size_t>(k.s) << 20) ^
+             static_cast<std::size_t>(k.t);
+    }
+  };
+  std::unordered_map<ProgressKey, FormulaId, ProgressHash> progress_memo_;
+  std::vector<double> stop_cache_;
+};
+
+}  // namespace cohabit::planner

@@ -1,0 +1,173 @@
+// The problem as written: what a loader hands to the planner before anything is resolved.
+//
+// A loader (app/loader for YAML) fills a ProblemSpec with the raw text of every name, formula,
+// effect and term, each tagged with where it stands in its file. planner/grounding.h turns a
+// ProblemSpec into a grounded Problem (planner/problem.h), parsing formula text itself and reporting
+// every mistake through Diagnostics with the exact file:line:col. Nothing here is interpreted.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cohabit::planner {
+
+/// Where a piece of text starts: file, 1-based line and column.
+struct SourceLoc {
+  std::string file;
+  int line = 0;
+  int col = 0;
+};
+
+/// A piece of source text (a name, formula, term, effect) with the location of its first character.
+/// `col_step` is 1 when columns inside the text map one-to-one onto the file (a plain or
+/// single-line quoted scalar); 0 when they cannot be mapped (block scalars): then every error inside
+/// it is reported at `loc`.
+struct Text {
+  std::string text;
+  SourceLoc loc;
+  int col_step = 1;
+
+  /// The location of character `offset` of the text.
+  [[nodiscard]] SourceLoc at(std::size_t offset) const {
+    SourceLoc l = loc;
+    if (col_step != 0) l.col += static_cast<int>(offset);
+    return l;
+  }
+};
+
+/// A number read from the file, with its location.
+struct Number {
+  double value = 0.0;
+  SourceLoc loc;
+};
+
+/// One error (or note) about the input.
+struct Diagnostic {
+  SourceLoc loc;
+  std::string message;
+};
+
+/// Collects every error of an input instead of stopping at the first.
+class Diagnostics {
+ public:
+  /// Records an error at `loc`.
+  void error(const SourceLoc& loc, std::string message) {
+    items_.push_back({loc, std::move(message)});
+  }
+  /// True when no error was recorded.
+  [[nodiscard]] bool ok() const { return items_.empty(); }
+  /// The errors, in the order they were found.
+  [[nodiscard]] const std::vector<Diagnostic>& items() const { return items_; }
+  /// Sorts the errors by file, line and column (stable), for output.
+  void sort();
+  /// `file:line:col: error: message`, one line each.
+  [[nodiscard]] std::string format() const;
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+/// `room: {}` or `location: {includes: [room]}`: a type; its objects are its own plus those of the
+/// types it includes.
+struct TypeSpec {
+  Text name;
+  std::vector<Text> includes;
+};
+
+/// `room: [r1, r2, r3]` in a problem's `objects`.
+struct ObjectsSpec {
+  Text type;
+  std::vector<Text> names;
+};
+
+/// `dirt(room): int 0..9`: a state variable family; signature text and range text.
+struct FunctionSpec {
+  Text signature;  ///< `dirt(room)` or `robot-in`
+  Text range;      ///< `location`, `bool`, `int 0..9`
+};
+
+/// `time-elapsed-since-request: "time - request-time"`: a named term or formula, expanded where used.
+struct DefinitionSpec {
+  Text name;  ///< may carry parameters: `near(r: room)`
+  Text body;
+};
+
+/// One probabilistic outcome of an action: its probability and its assignments `f(x) := term`.
+struct OutcomeSpec {
+  Number probability;
+  std::vector<Text> effects;
+  SourceLoc loc;
+};
+
+/// One observation an action can produce: `human-in = r1` (a fixed literal) or `sense dirt(r)`
+/// (the variable's value in the resulting state), optionally only `when` a formula holds there.
+struct ObservationSpec {
+  Text literal;
+  std::optional<Text> when;
+};
+
+/// A robot action schema (`robot-clean(r: room)`) or a human action (no precondition).
+struct ActionSpec {
+  Text signature;
+  std::optional<Text> precondition;  ///< robot actions only; absent = always applicable
+  Text duration;                     ///< a term over the parameters, minutes, > 0
+  std::optional<Text> cost;          ///< a term over parameters and state, >= 0; absent = 0
+  std::vector<OutcomeSpec> outcomes; ///< empty = one outcome with no effects
+  std::vector<ObservationSpec> observations;
+  SourceLoc loc;
+};
+
+/// One candidate human agenda: a list of human action instances (`watch-tv`, `move(r2)`).
+struct AgendaSpec {
+  Text name;
+  Number probability;
+  std::vector<Text> actions;
+  SourceLoc loc;
+};
+
+/// One initial state with its probability; `assignments` are (`dirt(r1)`, `1`) pairs.
+struct InitialStateSpec {
+  Number probability;
+  std::vector<std::pair<Text, Text>> assignments;
+  SourceLoc loc;
+};
+
+/// A goal (with weight V(g)) or a constraint / search-control rule (weight unused).
+struct NamedFormulaSpec {
+  Text name;
+  Text formula;
+  std::optional<Number> weight;
+  SourceLoc loc;
+};
+
+/// Whether success nodes need the human agendas finished.
+enum class AgendaRequirement { Any, Completed, NotCompleted };
+
+/// Everything a problem file (with its included domain files) says.
+struct ProblemSpec {
+  std::string name;
+  SourceLoc loc;
+  std::vector<TypeSpec> types;
+  std::vector<ObjectsSpec> objects;
+  std::vector<FunctionSpec> functions;
+  std::vector<DefinitionSpec> definitions;
+  std::vector<ActionSpec> robot_actions;
+  std::vector<ActionSpec> human_actions;
+  std::vector<AgendaSpec> agendas;
+  /// Assignments common to every initial state (`initial-state`).
+  std::vector<std::pair<Text, Text>> initial_state;
+  /// Alternatives layered over `initial_state` (`initial-states`); empty = the one common state.
+  std::vector<InitialStateSpec> initial_states;
+  std::vector<NamedFormulaSpec> goals;
+  std::vector<NamedFormulaSpec> constraints;
+  std::vector<NamedFormulaSpec> search_control;
+  std::optional<Number> success_threshold;
+  std::optional<Number> horizon;
+  std::optional<Number> robot_time;  ///< rt of the initial situations, default 0
+  std::optional<Number> human_time;  ///< ht of the initial situations, default 0
+  AgendaRequirement require_agendas = AgendaRequirement::Any;
+};
+
+}  // namespace cohabit::planner

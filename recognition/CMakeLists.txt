@@ -1,0 +1,4 @@
+file(GLOB COHABIT_RECOGNITION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+cohabit_add_library(cohabit_recognition ALIAS cohabit::recognition
+  SOURCES ${COHABIT_RECOGNITION_SOURCES}
+  PUBLIC Eigen3::Eigen)

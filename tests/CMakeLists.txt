@@ -1,0 +1,48 @@
+include(GoogleTest)
+
+# One GoogleTest executable per tests/<folder> that contains *.cpp files.
+#   folder -> project library under test
+set(COHABIT_TEST_SUITES
+  planner:cohabit_planner
+  app:cohabit_loader
+  sim:cohabit_sim
+  recognition:cohabit_recognition
+  render:cohabit_render
+  executor:cohabit_executor)
+
+foreach(suite IN LISTS COHABIT_TEST_SUITES)
+  string(REPLACE ":" ";" suite "${suite}")
+  list(GET suite 0 folder)
+  list(GET suite 1 lib)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT test_sources)
+    continue()
+  endif()
+  set(target test_${folder})
+  add_executable(${target} ${test_sources})
+  target_link_libraries(${target} PRIVATE cohabit_warnings ${lib} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${target} PRIVATE
+    COHABIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COHABIT_BINARY="$<TARGET_FILE:cohabit>")
+  # Tests may run the command line, so make sure it is built first.
+  add_dependencies(${target} cohabit)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# Include-layering rules (cmake/check_layering.cmake).
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+
+# Self-test: the checker must reject a tree with a known violation ...
+set(_bad_root ${CMAKE_CURRENT_SOURCE_DIR}/layering/fixture_bad)
+add_test(NAME layering_detects_violation
+  COMMAND ${CMAKE_COMMAND} -DROOT=${_bad_root}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering_detects_violation PROPERTIES WILL_FAIL TRUE)
+# ... and name the offending file:line and include (not just fail somehow).
+add_test(NAME layering_reports_location
+  COMMAND ${CMAKE_COMMAND} -DROOT=${_bad_root}
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering_reports_location PROPERTIES
+  PASS_REGULAR_EXPRESSION "planner/bad\\.h:[0-9]+: .*sim/world\\.h")

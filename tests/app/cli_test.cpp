@@ -1,0 +1,61 @@
+// Tests of the `cohabit` command line: exit-code bands and messages that need no grounding.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace cohabit::app {
+namespace {
+
+struct CliResult {
+  int code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs `cohabit ARGS` and returns its exit code and output.
+CliResult run_cohabit(const std::string& args) {
+  CliResult r;
+  const std::string command = std::string("'") + COHABIT_BINARY + "' " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, NoSubcommandIsBadInput) {
+  const CliResult r = run_cohabit("");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("A subcommand is required"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownFlagIsBadInput) {
+  const CliResult r = run_cohabit("check --no-such-flag x.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--no-such-flag"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpExitsZero) {
+  const CliResult top = run_cohabit("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.output.find("check"), std::string::npos) << top.output;
+  const CliResult check = run_cohabit("check --help");
+  EXPECT_EQ(check.code, 0);
+  EXPECT_NE(check.output.find("FILE"), std::string::npos) << check.output;
+}
+
+TEST(Cli, CheckMissingFileIsBadInput) {
+  const CliResult r = run_cohabit("check /nonexistent/cohabit-problem.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output, "/nonexistent/cohabit-problem.yaml: error: cannot open file "
+                      "'/nonexistent/cohabit-problem.yaml'\n");
+}
+
+}  // namespace
+}  // namespace cohabit::app
