@@ -91,7 +91,11 @@ std::vector<Token> lex(std::string_view s) {
           t.kind = two('>') ? Tok::Arrow : Tok::Minus;
           len = two('>') ? 2 : 1;
           break;
-        default: t.kind = Tok::Bad; break;
+        default:
+          t.kind = Tok::Bad;
+          // A non-ASCII character: report all of its UTF-8 bytes, not a broken first byte.
+          while (i + len < s.size() && (static_cast<unsigned char>(s[i + len]) & 0xC0) == 0x80) ++len;
+          break;
       }
       t.text.assign(s.data() + i, len);
       i += len;
@@ -123,14 +127,22 @@ class Parser {
   Token take() { return toks_[pos_ < toks_.size() - 1 ? pos_++ : pos_]; }
 
   [[noreturn]] void fail(const Token& t, const std::string& expected) const {
+    // A character outside the language is the error, whatever was expected there.
+    if (t.kind == Tok::Bad) throw Failure{{t.offset, describe(t) + hint(t.text)}};
     throw Failure{{t.offset, "expected " + expected + ", found " + describe(t)}};
+  }
+  static std::string hint(const std::string& bad) {
+    if (bad == "!") return " (write 'not' or '!=')";
+    if (bad == "&") return " (write 'and')";
+    if (bad == "|") return " (write 'or')";
+    return "";
   }
   void expect(Tok k, const char* what) {
     if (peek().kind != k) fail(peek(), what);
     take();
   }
-  void expect_end() {
-    if (peek().kind != Tok::End) fail(peek(), "an operator or end of text");
+  void expect_end(const char* what = "an operator or end of text") {
+    if (peek().kind != Tok::End) fail(peek(), what);
   }
 
   static std::unique_ptr<Syntax> node(Syntax::Kind k, std::size_t off) {
@@ -350,8 +362,10 @@ class Parser {
         expect(Tok::RParen, "',' or ')'");
         break;
       }
+      expect_end("end of text");
+    } else {
+      expect_end("'(' or end of text");
     }
-    expect_end();
     return sig;
   }
 
@@ -376,8 +390,10 @@ class Parser {
         expect(Tok::RParen, "',' or ')'");
         break;
       }
+      expect_end("end of text");
+    } else {
+      expect_end("'(' or end of text");
     }
-    expect_end();
     return in;
   }
 
