@@ -3,7 +3,7 @@ include(GoogleTest)
 # One GoogleTest executable per tests/<folder> that contains *.cpp files.
 #   folder -> project library under test
 set(COHABIT_TEST_SUITES
-  planner:cohabit_planner
+  planner:cohabit_loader   # planner tests read problems written in YAML (the loader links the planner)
   app:cohabit_loader
   sim:cohabit_sim
   recognition:cohabit_recognition
