@@ -11,7 +11,7 @@
 // file, where yaml-cpp stops), unknown keys (with a did-you-mean), missing keys, wrong kinds of
 // values, numbers that must be positive. The meaning of the text (names, formula syntax,
 // probability sums) is checked by planner grounding, not here. The key reference is
-// docs/domain-language-keys.md.
+// docs/domain-language.md ("Key reference").
 #pragma once
 
 #include <optional>

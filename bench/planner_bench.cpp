@@ -1,0 +1,63 @@
+// Planner throughput: belief situations expanded per second on the shipped mid-sized vacuum
+// problem (scenarios/vacuum/mid.yaml) and on the two examples, with and without pruning and
+// search control. Run: build/bench/bench_planner_bench  (figures recorded in docs/planner.md).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "app/loader/yaml_loader.h"
+#include "planner/grounding.h"
+#include "planner/search.h"
+
+namespace {
+
+using namespace cohabit;
+
+std::unique_ptr<planner::Problem> load(const std::string& rel) {
+  planner::Diagnostics diags;
+  const std::string path = std::string(COHABIT_SOURCE_DIR) + "/" + rel;
+  auto spec = app::load_problem_file(path, diags);
+  std::unique_ptr<planner::Problem> p;
+  if (spec) p = planner::ground(*spec, diags);
+  if (!p) {
+    diags.sort();
+    std::cerr << diags.format();
+    std::abort();
+  }
+  return p;
+}
+
+void run(benchmark::State& state, const char* file, bool prune, bool control) {
+  auto problem = load(file);
+  std::uint64_t expanded = 0;
+  for (auto _ : state) {
+    planner::SearchOptions opt;
+    opt.prune = prune;
+    opt.use_control = control;
+    planner::Search search(*problem, opt);
+    search.solve();
+    expanded += search.stats().expanded;
+    benchmark::DoNotOptimize(search.node(search.root()).value);
+  }
+  state.counters["expanded/s"] = benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
+  state.counters["expanded"] = static_cast<double>(expanded) / static_cast<double>(state.iterations());
+}
+
+void BM_VacuumMid(benchmark::State& s) { run(s, "scenarios/vacuum/mid.yaml", true, false); }
+void BM_VacuumMidBruteForce(benchmark::State& s) { run(s, "scenarios/vacuum/mid.yaml", false, false); }
+void BM_VacuumMidDomain(benchmark::State& s) { run(s, "scenarios/vacuum/mid.yaml", true, true); }
+void BM_VacuumExample(benchmark::State& s) { run(s, "scenarios/vacuum/example.yaml", true, false); }
+void BM_TableExample(benchmark::State& s) { run(s, "scenarios/moving-table/example.yaml", true, false); }
+
+BENCHMARK(BM_VacuumMid)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VacuumMidBruteForce)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VacuumMidDomain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VacuumExample)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TableExample)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
