@@ -1,33 +1,15 @@
 // Tests of the `cohabit` command line: exit-code bands and messages that need no grounding.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <cstdlib>
 #include <string>
+
+#include "tests/app/run_cohabit.h"
 
 namespace cohabit::app {
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string output;  ///< stdout and stderr together
-};
-
-/// Runs `cohabit ARGS` and returns its exit code and output.
-CliResult run_cohabit(const std::string& args) {
-  CliResult r;
-  const std::string command = std::string("'") + COHABIT_BINARY + "' " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using testing::CliResult;
+using testing::run_cohabit;
 
 TEST(Cli, NoSubcommandIsBadInput) {
   const CliResult r = run_cohabit("");
