@@ -8,15 +8,6 @@ cohabit_add_library(cohabit_loader ALIAS cohabit::loader
 
 # The command-line program, placed at build/cohabit.
 file(GLOB COHABIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT COHABIT_APP_SOURCES)
-  # No app/*.cpp yet: build a stub so `cohabit` (and $<TARGET_FILE:cohabit>) exist.
-  message(STATUS "cohabit: no app/*.cpp yet, building a stub executable")
-  set(_stub ${CMAKE_CURRENT_BINARY_DIR}/cohabit_stub.cpp)
-  file(WRITE ${_stub}
-    "#include <cstdio>\n"
-    "int main() { std::fputs(\"cohabit: not implemented yet\\n\", stderr); return 1; }\n")
-  set(COHABIT_APP_SOURCES ${_stub})
-endif()
 add_executable(cohabit ${COHABIT_APP_SOURCES})
 target_link_libraries(cohabit PRIVATE
   cohabit_warnings cohabit_loader cohabit_executor cohabit_render CLI11::CLI11 TBB::tbb)
