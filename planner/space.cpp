@@ -13,6 +13,7 @@ constexpr double kQuantum = 1125899906842624.0;  // 2^50: beliefs equal to ~1e-1
 Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), options_(options) {
   ic_timed_ = problem_.pool.node(problem_.constraint).mentions_time;
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
+  belief_offsets_.push_back(0);
 }
 
 // --- Interning ---------------------------------------------------------------------------------
@@ -38,31 +39,19 @@ BeliefId Space::intern_belief(std::vector<Weighted>& entries) {
     }
   }
   entries.resize(w);
-  std::vector<std::int64_t> row;
-  row.reserve(entries.size() * 2);
+  belief_row_.clear();
   for (const Weighted& e : entries) {
-    row.push_back(e.situation);
-    row.push_back(std::llround(e.probability * kQuantum));
+    belief_row_.push_back(e.situation);
+    belief_row_.push_back(std::llround(e.probability * kQuantum));
   }
   const std::size_t before = belief_rows_.size();
-  const BeliefId id = belief_rows_.intern(row);
+  const BeliefId id = belief_rows_.intern(belief_row_);
   if (belief_rows_.size() != before) {
-    beliefs_.push_back(entries);
+    belief_entries_.insert(belief_entries_.end(), entries.begin(), entries.end());
+    belief_offsets_.push_back(static_cast<std::uint32_t>(belief_entries_.size()));
     stop_cache_.push_back(-1.0);
   }
   return id;
-}
-
-ObsSeqId Space::intern_observations(const ObservationSequence& seq) {
-  std::vector<std::int32_t> row;
-  for (const Observation& o : seq) {
-    row.push_back(static_cast<std::int32_t>(o.size()));
-    for (const Literal& l : o) {
-      row.push_back(l.slot);
-      row.push_back(l.value);
-    }
-  }
-  return obs_rows_.intern(row);
 }
 
 ObservationSequence Space::observations(ObsSeqId o) const {
@@ -115,14 +104,17 @@ std::vector<std::int32_t> Space::remaining(SuffixId s) const {
   return out;
 }
 
-std::span<const Weighted> Space::belief(BeliefId b) const { return beliefs_[static_cast<std::size_t>(b)]; }
+std::span<const Weighted> Space::belief(BeliefId b) const {
+  const auto i = static_cast<std::size_t>(b);
+  return {belief_entries_.data() + belief_offsets_[i], belief_offsets_[i + 1] - belief_offsets_[i]};
+}
 
 Time Space::robot_time(BeliefId b) const { return situation(belief(b).front().situation).rt; }
 
 std::size_t Space::bytes() const {
   std::size_t n = states_.bytes() + situation_rows_.bytes() + belief_rows_.bytes() + obs_rows_.bytes();
   n += situations_.capacity() * sizeof(Situation);
-  for (const auto& b : beliefs_) n += b.capacity() * sizeof(Weighted) + sizeof(b);
+  n += belief_entries_.capacity() * sizeof(Weighted) + belief_offsets_.capacity() * 4;
   n += progress_memo_.size() * 32 + progress_memo_.bucket_count() * 8;
   n += problem_.pool.formula_count() * 64;
   return n;
@@ -140,20 +132,24 @@ FormulaId Space::progress(FormulaId f, StateId state, Time t) {
   return r;
 }
 
+SlotId Space::resolve_slot(TermId target, std::span<const Value> state, Time t) const {
+  const FormulaPool& pool = problem_.pool;
+  const TermNode& n = pool.term(target);
+  if (n.op == TermOp::Slot) return n.a;
+  const auto arg_terms = pool.term_args(target, problem_.arity(n.a));
+  Value args[16];
+  if (arg_terms.size() > 16) return -1;
+  for (std::size_t i = 0; i < arg_terms.size(); ++i) args[i] = pool.eval(arg_terms[i], state, t, problem_);
+  return problem_.slot_of(n.a, std::span<const Value>(args, arg_terms.size()));
+}
+
 void Space::apply(const Outcome& outcome, std::span<const Value> before, Time t, std::vector<Value>& after) const {
   after.assign(before.begin(), before.end());
   const FormulaPool& pool = problem_.pool;
   // Assignments are simultaneous: every right-hand side reads the state before the outcome.
   for (const Assignment& a : outcome.effects) {
-    const TermNode& target = pool.term(a.target);
-    SlotId slot = target.a;
-    if (target.op == TermOp::DynSlot) {
-      const auto arg_terms = pool.term_args(a.target, problem_.arity(target.a));
-      std::vector<Value> args;
-      for (TermId at : arg_terms) args.push_back(pool.eval(at, before, t, problem_));
-      slot = problem_.slot_of(target.a, args);
-      if (slot < 0) continue;  // an argument outside its type: nothing to assign
-    }
+    const SlotId slot = resolve_slot(a.target, before, t);
+    if (slot < 0) continue;  // an argument outside its type: nothing to assign
     Value v = pool.eval(a.value, before, t, problem_);
     const Range& r = problem_.functions[problem_.slots[static_cast<std::size_t>(slot)].function].range;
     if (r.kind == Range::Kind::Int) v = std::clamp(v, r.lo, r.hi);  // integer variables saturate
@@ -162,24 +158,22 @@ void Space::apply(const Outcome& outcome, std::span<const Value> before, Time t,
   }
 }
 
-Observation Space::observe(const Action& a, std::span<const Value> state, Time t) const {
-  Observation obs;
+void Space::observe(const Action& a, std::span<const Value> state, Time t, std::vector<std::int32_t>& out) {
   const FormulaPool& pool = problem_.pool;
+  literals_.clear();
   for (const ObservationRule& rule : a.observations) {
     if (!pool.holds(rule.when, state, t, problem_)) continue;
-    const TermNode& target = pool.term(rule.target);
-    SlotId slot = target.a;
-    if (target.op == TermOp::DynSlot) {
-      std::vector<Value> args;
-      for (TermId at : pool.term_args(rule.target, problem_.arity(target.a))) args.push_back(pool.eval(at, state, t, problem_));
-      slot = problem_.slot_of(target.a, args);
-      if (slot < 0) continue;
-    }
-    obs.push_back({slot, pool.eval(rule.value, state, t, problem_)});
+    const SlotId slot = resolve_slot(rule.target, state, t);
+    if (slot < 0) continue;
+    literals_.push_back({slot, pool.eval(rule.value, state, t, problem_)});
   }
-  std::sort(obs.begin(), obs.end());
-  obs.erase(std::unique(obs.begin(), obs.end()), obs.end());
-  return obs;
+  std::sort(literals_.begin(), literals_.end());
+  literals_.erase(std::unique(literals_.begin(), literals_.end()), literals_.end());
+  out.push_back(static_cast<std::int32_t>(literals_.size()));
+  for (const Literal& l : literals_) {
+    out.push_back(l.slot);
+    out.push_back(l.value);
+  }
 }
 
 BeliefId Space::initial_belief(std::string* why) {
@@ -211,44 +205,41 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
   out.clear();
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   const FormulaPool& pool = problem_.pool;
-  auto start_state = states_.get(from.state);
-  if (!pool.holds(a.precondition, start_state, from.rt, problem_)) return ExpandStatus::Inapplicable;
+  if (!pool.holds(a.precondition, states_.get(from.state), from.rt, problem_)) return ExpandStatus::Inapplicable;
   const Time end = from.rt + a.duration;
 
-  struct Partial {
-    double p;
-    StateId state;
-    FormulaId ic;
-    Time since;
-    ObservationSequence obs;
-  };
-  std::vector<Partial> cur{{1.0, from.state, from.ic, from.since, {}}};
-  std::vector<Partial> next;
-  std::vector<Value> scratch;
+  cur_.clear();
+  obs_arena_.clear();
+  cur_.push_back({1.0, from.state, from.ic, from.since, 0, 0});
   Time ht = from.ht;
   SuffixId rest = from.rest;
   const bool timed = ic_timed_;
 
-  // Moves every partial timeline to the state `outcome` produces at time t; false on violation.
+  // Moves every partial timeline to the states `act`'s outcomes produce at time t; false when a
+  // constraint fails on the way.
   auto step = [&](const Action& act, Time t, bool robot) -> bool {
-    next.clear();
-    for (Partial& pt : cur) {
+    next_.clear();
+    for (const Partial& pt : cur_) {
       // The current state held until t: check its end when a constraint reads the clock.
       if (timed && progress(pt.ic, pt.state, t) == FormulaPool::kFalse) return false;
       const FormulaId after = progress(pt.ic, pt.state, pt.since);
       if (after == FormulaPool::kFalse) return false;
       for (const Outcome& o : act.outcomes) {
         if (o.probability <= 0) continue;
-        apply(o, states_.get(pt.state), t, scratch);
-        const StateId ns = states_.intern(scratch);
+        apply(o, states_.get(pt.state), t, scratch_state_);
+        const StateId ns = states_.intern(scratch_state_);
         if (progress(after, ns, t) == FormulaPool::kFalse) return false;
-        Partial np{pt.p * o.probability, ns, after, timed ? t : 0, pt.obs};
-        Observation seen = observe(act, states_.get(ns), t);
-        if (robot || !seen.empty()) np.obs.push_back(std::move(seen));
-        next.push_back(std::move(np));
+        // This timeline's observations so far, then the new one (a human's only when non-empty).
+        const auto begin = static_cast<std::uint32_t>(obs_arena_.size());
+        for (std::uint32_t k = pt.obs_begin; k < pt.obs_end; ++k) obs_arena_.push_back(obs_arena_[k]);
+        const std::size_t mark = obs_arena_.size();
+        observe(act, states_.get(ns), t, obs_arena_);
+        if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
+        next_.push_back({pt.p * o.probability, ns, after, timed ? t : 0, begin,
+                         static_cast<std::uint32_t>(obs_arena_.size())});
       }
     }
-    cur.swap(next);
+    cur_.swap(next_);
     return true;
   };
 
@@ -263,7 +254,7 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
   }
   if (!step(a, end, true)) return ExpandStatus::Violates;
 
-  for (Partial& pt : cur) {
+  for (const Partial& pt : cur_) {
     Situation s;
     s.state = pt.state;
     s.rt = end;
@@ -273,7 +264,8 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
     s.since = pt.since;
     s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
     if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
-    out.push_back({pt.p, s, std::move(pt.obs)});
+    const std::span<const std::int32_t> row(obs_arena_.data() + pt.obs_begin, pt.obs_end - pt.obs_begin);
+    out.push_back({pt.p, s, obs_rows_.intern(row)});
   }
   return ExpandStatus::Ok;
 }
@@ -285,42 +277,42 @@ Expansion Space::expand(BeliefId b, std::int32_t action) {
     return ex;
   }
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
-  struct Group {
-    ObsSeqId obs;
-    double total = 0;
-    std::vector<Weighted> entries;
-  };
-  std::vector<Group> groups;
-  std::vector<Branch> branches;
-  // Copy: interning below may grow beliefs_.
-  const std::vector<Weighted> entries(belief(b).begin(), belief(b).end());
-  for (const Weighted& w : entries) {
+  pending_.clear();
+  groups_.clear();
+  const std::uint32_t begin = belief_offsets_[static_cast<std::size_t>(b)];
+  const std::uint32_t end = belief_offsets_[static_cast<std::size_t>(b) + 1];
+  for (std::uint32_t i = begin; i < end; ++i) {
+    // By index: interning below may grow belief_entries_.
+    const Weighted w = belief_entries_[i];
     const Situation from = situation(w.situation);
-    const ExpandStatus st = transition(from, action, branches);
+    const ExpandStatus st = transition(from, action, branches_);
     if (st != ExpandStatus::Ok) {
       ex.status = st;
-      ex.edges.clear();
       return ex;
     }
     ex.cost += w.probability * std::max<Value>(0, problem_.pool.eval(a.cost, states_.get(from.state), from.rt, problem_));
-    for (Branch& br : branches) {
+    for (const Branch& br : branches_) {
       const double p = w.probability * br.probability;
       if (p <= 0) continue;
-      const ObsSeqId o = intern_observations(br.observations);
-      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.obs == o; });
-      if (g == groups.end()) {
-        groups.push_back({o, 0, {}});
-        g = groups.end() - 1;
-      }
-      g->total += p;
-      g->entries.push_back({intern_situation(br.next), p});
+      std::uint32_t g = 0;
+      while (g < groups_.size() && groups_[g].first != br.observations) ++g;
+      if (g == groups_.size()) groups_.emplace_back(br.observations, 0.0);
+      groups_[g].second += p;
+      pending_.push_back({g, {intern_situation(br.next), p}});
     }
   }
   // Successors in a canonical order (by observation-sequence id) so runs are reproducible.
-  std::sort(groups.begin(), groups.end(), [](const Group& x, const Group& y) { return x.obs < y.obs; });
-  for (Group& g : groups) {
-    for (Weighted& w : g.entries) w.probability /= g.total;
-    ex.edges.push_back({g.obs, g.total, intern_belief(g.entries)});
+  order_.resize(groups_.size());
+  for (std::uint32_t g = 0; g < order_.size(); ++g) order_[g] = g;
+  std::sort(order_.begin(), order_.end(),
+            [&](std::uint32_t x, std::uint32_t y) { return groups_[x].first < groups_[y].first; });
+  ex.edges.reserve(order_.size());
+  for (const std::uint32_t g : order_) {
+    entries_.clear();
+    const double total = groups_[g].second;
+    for (const Pending& pe : pending_)
+      if (pe.group == g) entries_.push_back({pe.entry.situation, pe.entry.probability / total});
+    ex.edges.push_back({groups_[g].first, total, intern_belief(entries_)});
   }
   return ex;
 }

@@ -113,7 +113,7 @@ class Space {
   [[nodiscard]] std::vector<std::int32_t> remaining(SuffixId s) const;
   /// The robot's time in `b` (the same in every situation of a belief).
   [[nodiscard]] Time robot_time(BeliefId b) const;
-  [[nodiscard]] std::size_t belief_count() const { return beliefs_.size(); }
+  [[nodiscard]] std::size_t belief_count() const { return belief_offsets_.size() - 1; }
   [[nodiscard]] std::size_t situation_count() const { return situations_.size(); }
   /// Approximate bytes held by the registries.
   [[nodiscard]] std::size_t bytes() const;
@@ -124,7 +124,7 @@ class Space {
   struct Branch {
     double probability;
     Situation next;
-    ObservationSequence observations;
+    ObsSeqId observations;
   };
   /// The paper's Res_a and Obs_a for one situation: every (probability, successor, observation
   /// sequence), or a status saying why the action is not admissible there.
@@ -135,11 +135,13 @@ class Space {
 
  private:
   SituationId intern_situation(const Situation& s);
+  /// Sorts and merges `entries` (in place) and interns the belief they make.
   BeliefId intern_belief(std::vector<Weighted>& entries);
-  ObsSeqId intern_observations(const ObservationSequence& seq);
   SuffixId suffix(std::span<const std::int32_t> actions);
   void apply(const Outcome& outcome, std::span<const Value> before, Time t, std::vector<Value>& after) const;
-  Observation observe(const Action& a, std::span<const Value> state, Time t) const;
+  /// Appends `a`'s observation in `state` to `out` as [count, slot, value, ...].
+  void observe(const Action& a, std::span<const Value> state, Time t, std::vector<std::int32_t>& out);
+  SlotId resolve_slot(TermId target, std::span<const Value> state, Time t) const;
 
   const Problem& problem_;
   SpaceOptions options_;
@@ -148,7 +150,8 @@ class Space {
   RowInterner<std::int32_t> situation_rows_;
   std::vector<Situation> situations_;
   RowInterner<std::int64_t> belief_rows_;
-  std::vector<std::vector<Weighted>> beliefs_;
+  std::vector<Weighted> belief_entries_;       // every belief's entries, back to back
+  std::vector<std::uint32_t> belief_offsets_;  // belief b is [offsets[b], offsets[b+1])
   RowInterner<std::int32_t> obs_rows_;
   // Suffix trie: (first action, rest) -> id.
   std::unordered_map<std::int64_t, SuffixId> suffix_index_;
@@ -167,6 +170,30 @@ class Space {
   };
   std::unordered_map<ProgressKey, FormulaId, ProgressHash> progress_memo_;
   std::vector<double> stop_cache_;
+
+  // Scratch space reused by every expansion, so expanding allocates nothing in the steady state.
+  struct Partial {
+    double p;
+    StateId state;
+    FormulaId ic;
+    Time since;
+    std::uint32_t obs_begin;  // this timeline's observations: obs_arena_[obs_begin, obs_end)
+    std::uint32_t obs_end;
+  };
+  std::vector<Partial> cur_, next_;
+  std::vector<std::int32_t> obs_arena_;
+  std::vector<Literal> literals_;
+  std::vector<Value> scratch_state_;
+  std::vector<Branch> branches_;
+  struct Pending {
+    std::uint32_t group;
+    Weighted entry;
+  };
+  std::vector<Pending> pending_;
+  std::vector<std::pair<ObsSeqId, double>> groups_;
+  std::vector<Weighted> entries_;
+  std::vector<std::int64_t> belief_row_;
+  std::vector<std::uint32_t> order_;
 };
 
 }  // namespace cohabit::planner
