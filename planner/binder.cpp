@@ -113,10 +113,40 @@ std::optional<FormulaId> Binder::formula(const Syntax& tree, const Text& text, s
       for (const auto& [n, _] : functions_) cands.push_back(n);
       for (const auto& [n, _] : definitions_) cands.push_back(n);
       for (const auto& b : c.env) cands.push_back(b.name);
-      fail(c, free[0].second, "unknown name '" + free[0].first + "'" + suggest(free[0].first, cands));
+      std::string hint = suggest(free[0].first, cands);
+      if (hint.empty())
+        hint = role == FormulaRole::Precondition
+                   ? " (not a parameter of the action, an object, a state variable or a definition)"
+                   : " (not an object, a state variable or a definition; quantify a variable with 'forall " +
+                         free[0].first + ":' or 'exists " + free[0].first + ":')";
+      fail(c, free[0].second, "unknown name '" + free[0].first + "'" + hint);
     }
     // Free variables of constraints and search control are universally quantified outermost
     // (the paper's search-control rule uses `d` so).
+    for (const auto& [name, offset] : free) {
+      // A free name whose uses say nothing about its values is most likely a misspelt name, not a
+      // variable: say so rather than asking for an `in TYPE` there is no quantifier to put on.
+      std::optional<TermType> acc;
+      std::set<ObjectId> objs;
+      bool objs_set = false;
+      infer(name, tree, c, acc, &objs, objs_set);
+      std::vector<std::string> cands;
+      for (const auto& [n, _] : objects_) cands.push_back(n);
+      for (const auto& [n, _] : functions_) cands.push_back(n);
+      for (const auto& [n, _] : definitions_) cands.push_back(n);
+      std::string hint = suggest(name, cands);
+      // A free name that is one or two letters away from a declared name is a typo, not a
+      // variable (`robot-in != dokc` would otherwise mean "for every location").
+      if (acc) {
+        const std::string typo = likely_typo_of(name, cands);
+        if (!typo.empty()) fail(c, offset, "unknown name '" + name + "' (did you mean '" + typo + "'?)");
+      }
+      if (acc) continue;
+      if (hint.empty())
+        hint = " (as a free variable, its range cannot be inferred: compare it with a state variable, or "
+               "quantify it with 'forall " + name + " in TYPE:')";
+      fail(c, offset, "unknown name '" + name + "'" + hint);
+    }
     std::vector<FormulaId> parts;
     std::function<void(std::size_t)> expand = [&](std::size_t i) {
       if (i == free.size()) {
@@ -176,11 +206,16 @@ bool Binder::check_assignable(const TermType& v, const Range& range, const Text&
   }
   if (ok && v.kind == TermType::Kind::Int && v.literal && v.lo) ok = range.contains(*v.lo, p_.types);
   if (!ok) {
+    // Name a literal value itself: `got 5`, `got 'dock' (a location)`.
+    std::string got = type_text(v);
+    if (v.literal && v.kind == TermType::Kind::Int && v.lo && v.hi && *v.lo == *v.hi) got = std::to_string(*v.lo);
+    if (v.literal && v.kind == TermType::Kind::Object && v.object >= 0)
+      got = "'" + p_.objects[v.object] + "' (" + type_text(v) + ")";
     diags_.error(text.at(offset), "type mismatch: " + what + " takes " + type_text(want) +
                                       (range.kind == Range::Kind::Int
                                            ? " in " + std::to_string(range.lo) + ".." + std::to_string(range.hi)
                                            : "") +
-                                      ", got " + type_text(v));
+                                      ", got " + got);
   }
   return ok;
 }
@@ -210,8 +245,12 @@ FormulaId Binder::bind_formula(const Syntax& s, Ctx& c) {
       if (c.role == FormulaRole::Precondition || c.role == FormulaRole::Goal || c.role == FormulaRole::Condition) {
         const char* word = s.kind == K::Always ? "always" : s.kind == K::Eventually ? "eventually"
                          : s.kind == K::Next ? "next" : s.kind == K::Until ? "until" : "release";
-        fail(c, s.offset, std::string("temporal operator '") + word +
-                              "' is not allowed here: preconditions, goals and conditions are state formulas");
+        const char* where = c.role == FormulaRole::Precondition ? "in a precondition"
+                          : c.role == FormulaRole::Goal         ? "in a goal"
+                                                                : "in a condition";
+        fail(c, s.offset, std::string("temporal operator '") + word + "' is not allowed " + where +
+                              ": preconditions, goals and conditions are state formulas (temporal "
+                              "requirements belong in constraints or search control)");
       }
       const FormulaId a = bind_formula(*s.kids[0], c);
       switch (s.kind) {
@@ -261,7 +300,7 @@ FormulaId Binder::bind_compare(const Syntax& s, Ctx& c) {
   if (l.type.kind != r.type.kind) mismatch();
   if (ordering && l.type.kind != TermType::Kind::Int)
     fail(c, s.offset, "'" + std::string(op == CmpOp::Lt ? "<" : op == CmpOp::Le ? "<=" : op == CmpOp::Gt ? ">" : ">=") +
-                          "' compares numbers, not " + type_text(l.type) + "s");
+                          "' compares numbers, got " + type_text(l.type));
   if (l.type.kind == TermType::Kind::Object) {
     // A literal object that can never be a value of the other side is a mistake in the text.
     auto check = [&](const TypedTerm& lit, const TypedTerm& other, std::size_t off) {
@@ -522,14 +561,24 @@ std::vector<Binding> Binder::domain_of(const std::string& var, std::size_t var_o
   if (!acc)
     fail(c, var_offset, "cannot infer what '" + var + "' ranges over; write 'in TYPE' after it");
   switch (acc->kind) {
-    case TermType::Kind::Object:
+    case TermType::Kind::Object: {
+      // Every value has the type of the whole domain (the declared type with exactly these
+      // objects, or -1 when there is none), not the type of the value itself: otherwise a
+      // comparison with the variable would narrow another variable's domain, or reject an object
+      // of the domain, depending on which value is being expanded.
+      TypeId domain = -1;
+      for (std::size_t t = 0; t < p_.types.size() && domain < 0; ++t) {
+        const auto& o = p_.types[t].objects;
+        if (std::equal(o.begin(), o.end(), objs.begin(), objs.end())) domain = static_cast<TypeId>(t);
+      }
       for (ObjectId o : objs) {
         Binding b{var, {}, o};
         b.type.kind = TermType::Kind::Object;
-        b.type.type = p_.object_type[o];
+        b.type.type = domain;
         out.push_back(b);
       }
       break;
+    }
     case TermType::Kind::Bool:
       for (Value v : {0, 1}) out.push_back({var, TermType::of(TermType::Kind::Bool), v});
       break;

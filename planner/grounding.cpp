@@ -1,5 +1,6 @@
 #include "planner/grounding.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -109,25 +110,38 @@ class Grounder {
         own[*ty].push_back(id);
       }
     }
-    // Included types, transitively; a cycle is an error.
+    // Included types, transitively; a cycle is an error. Types are collected once per type, so
+    // each bad include and each cycle is reported only the first time it is met.
     std::vector<int> state(p_->types.size(), 0);
+    std::vector<TypeId> stack;
+    std::set<TypeId> in_reported_cycle;
+    std::set<const Text*> reported_unknown;
     std::function<std::set<ObjectId>(TypeId)> collect = [&](TypeId t) -> std::set<ObjectId> {
       std::set<ObjectId> out(own[t].begin(), own[t].end());
-      if (state[t] == 1) return out;
       state[t] = 1;
+      stack.push_back(t);
       for (const Text& inc : specs[t]->includes) {
         auto it = type_ids_.find(inc.text);
         if (it == type_ids_.end()) {
-          error(inc.loc, "unknown type '" + inc.text + "'" + did_you_mean(inc.text, names_of(type_ids_)));
+          if (reported_unknown.insert(&inc).second)
+            error(inc.loc, "unknown type '" + inc.text + "'" + did_you_mean(inc.text, names_of(type_ids_)));
           continue;
         }
         if (state[it->second] == 1) {
-          error(inc.loc, "type '" + specs[t]->name.text + "' includes itself through '" + inc.text + "'");
+          if (!in_reported_cycle.count(it->second)) {
+            std::string path;
+            for (auto k = std::find(stack.begin(), stack.end(), it->second); k != stack.end(); ++k) {
+              path += p_->types[*k].name + " -> ";
+              in_reported_cycle.insert(*k);
+            }
+            error(inc.loc, "type include cycle: " + path + inc.text);
+          }
           continue;
         }
         auto sub = collect(it->second);
         out.insert(sub.begin(), sub.end());
       }
+      stack.pop_back();
       state[t] = 2;
       return out;
     };
@@ -139,6 +153,15 @@ class Grounder {
       type.index.assign(p_->objects.size(), -1);
       for (std::size_t i = 0; i < type.objects.size(); ++i) type.index[type.objects[i]] = static_cast<std::int32_t>(i);
     }
+  }
+
+  /// What `name` is already declared as (`a type`, ...), or nullptr.
+  const char* declared_as(const std::string& name) const {
+    if (type_ids_.count(name)) return "a type";
+    if (object_ids_.count(name)) return "an object";
+    if (function_ids_.count(name)) return "a state variable";
+    if (definitions_.count(name)) return "a definition";
+    return nullptr;
   }
 
   // --- State variables ---------------------------------------------------------------------------
@@ -155,8 +178,9 @@ class Grounder {
     if (s.rfind("int", 0) == 0) {
       long long lo = 0, hi = 0;
       char dots[3] = {0};
-      if (std::sscanf(s.c_str(), "int %lld %2[.] %lld", &lo, dots, &hi) == 3 ||
-          std::sscanf(s.c_str(), "int %lld..%lld", &lo, &hi) == 2) {
+      int used = -1;  // characters read: the whole text must be the range
+      if (std::sscanf(s.c_str(), "int %lld %2[.] %lld %n", &lo, dots, &hi, &used) == 3 && used >= 0 &&
+          static_cast<std::size_t>(used) == s.size() && std::string(dots) == "..") {
         if (lo > hi) {
           error(t.loc, "empty integer range '" + s + "': the lower bound is above the upper");
           return std::nullopt;
@@ -185,8 +209,8 @@ class Grounder {
     for (const FunctionSpec& fs : spec_.functions) {
       SignatureSyntax sig;
       if (!parse_sig(fs.signature, sig)) continue;
-      if (function_ids_.count(sig.name) || type_ids_.count(sig.name) || object_ids_.count(sig.name)) {
-        error(fs.signature.loc, "'" + sig.name + "' is already declared");
+      if (const char* what = declared_as(sig.name)) {
+        error(fs.signature.loc, "'" + sig.name + "' is already declared as " + what);
         continue;
       }
       Function f;
@@ -231,8 +255,8 @@ class Grounder {
     for (const DefinitionSpec& ds : spec_.definitions) {
       SignatureSyntax sig;
       if (!parse_sig(ds.name, sig)) continue;
-      if (definitions_.count(sig.name) || function_ids_.count(sig.name) || object_ids_.count(sig.name)) {
-        error(ds.name.loc, "'" + sig.name + "' is already declared");
+      if (const char* what = declared_as(sig.name)) {
+        error(ds.name.loc, "'" + sig.name + "' is already declared as " + what);
         continue;
       }
       Definition d;
@@ -501,7 +525,8 @@ class Grounder {
         const Schema& s = hs->second;
         if (in.args.size() != s.param_types.size()) {
           error(t.loc, "human action '" + in.name + "' takes " + std::to_string(s.param_types.size()) +
-                           " argument(s), got " + std::to_string(in.args.size()));
+                           (s.param_types.size() == 1 ? " argument" : " arguments") + ", got " +
+                           std::to_string(in.args.size()));
           continue;
         }
         std::vector<ObjectId> args;
@@ -522,12 +547,16 @@ class Grounder {
         }
         if (!ok) continue;
         std::string key = in.name;
-        for (ObjectId o : args) key += "," + std::to_string(o);
+        for (ObjectId o : args) {
+          key += ',';  // (not `"," + to_string`: GCC 12 warns falsely, -Wrestrict)
+          key += std::to_string(o);
+        }
+        if (failed_human_.count(in.name)) continue;  // its errors are reported once
         auto it = instances.find(key);
         if (it == instances.end()) {
           auto act = instance(s, args, false);
           if (!act) {
-            instances[key] = -1;
+            failed_human_.insert(in.name);
             continue;
           }
           it = instances.emplace(key, static_cast<std::int32_t>(p_->human_actions.size())).first;
@@ -556,6 +585,18 @@ class Grounder {
     }
     const SlotId slot = p_->pool.term(target->id).a;
     const Range& r = p_->functions[p_->slots[slot].function].range;
+    if (r.kind == Range::Kind::Object) {
+      // A name that is nothing known where an object is expected: an unknown object.
+      ParseResult pr = parse_expression(a.second.text);
+      if (pr.tree && pr.tree->kind == Syntax::Kind::Name && !object_ids_.count(pr.tree->text) &&
+          !function_ids_.count(pr.tree->text) && !definitions_.count(pr.tree->text)) {
+        std::vector<std::string> cands;
+        for (ObjectId o : p_->types[r.type].objects) cands.push_back(p_->objects[o]);
+        error(a.second.at(pr.tree->offset), "unknown object '" + pr.tree->text + "'" +
+                                                did_you_mean(pr.tree->text, cands));
+        return false;
+      }
+    }
     auto value = binder_->term(a.second, {});
     if (!value) return false;
     if (!p_->pool.term_is_constant(value->id)) {
