@@ -1,0 +1,273 @@
+#include "planner/evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "planner/reference.h"
+
+namespace cohabit::planner {
+namespace {
+
+using nlohmann::json;
+/// A belief situation: situations sorted, each once, with their probabilities.
+using Belief = std::vector<std::pair<RefSituation, double>>;
+
+Belief canonical(std::vector<std::pair<RefSituation, double>> entries) {
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  Belief out;
+  for (auto& [s, p] : entries) {
+    if (!out.empty() && out.back().first == s) out.back().second += p;
+    else out.emplace_back(std::move(s), p);
+  }
+  return out;
+}
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+bool differ(double a, double b) { return !(std::fabs(a - b) <= kCheckEps); }
+
+class Checker {
+ public:
+  Checker(const Problem& problem, const json& doc, bool use_control, PolicyCheck& out)
+      : problem_(problem), doc_(doc), model_(problem, use_control), out_(out) {}
+
+  void run() {
+    for (std::size_t i = 0; i < problem_.robot_actions.size(); ++i)
+      actions_.emplace(problem_.robot_actions[i].name, static_cast<std::int32_t>(i));
+    if (doc_.contains("problem") && doc_.at("problem").get<std::string>() != problem_.name)
+      report("the policy is for problem '" + doc_.at("problem").get<std::string>() + "', not '" + problem_.name + "'");
+    for (const json& n : doc_.at("nodes")) {
+      const int id = n.at("id").get<int>();
+      if (!nodes_.emplace(id, &n).second) report("node id " + std::to_string(id) + " appears twice");
+    }
+    const int root = doc_.at("root").get<int>();
+    if (!nodes_.count(root)) {
+      report("the root node " + std::to_string(root) + " does not exist");
+      return;
+    }
+    const Belief b0 = canonical(model_.initial());
+    if (b0.empty()) {
+      report("the problem has no initial situation");
+      return;
+    }
+    const auto [value, cost] = visit(root, b0, 0);
+    out_.value = value;
+    out_.cost = cost;
+    const json& r = *nodes_.at(root);
+    if (differ(doc_.at("value").get<double>(), r.at("value").get<double>()) ||
+        differ(doc_.at("cost").get<double>(), r.at("cost").get<double>()))
+      report("the policy's value/cost " + num(doc_.at("value").get<double>()) + "/" + num(doc_.at("cost").get<double>()) +
+             " are not its root's " + num(r.at("value").get<double>()) + "/" + num(r.at("cost").get<double>()));
+    for (const auto& [id, n] : nodes_)
+      if (!reached_.count(id)) report("node " + std::to_string(id) + " is not reachable from the root");
+  }
+
+  void report(std::string what) {
+    out_.ok = false;
+    if (out_.problems.size() < PolicyCheck::kMaxProblems) out_.problems.push_back(std::move(what));
+  }
+
+ private:
+  std::string describe(const RefSituation& s) const {
+    std::string agenda;
+    for (std::int32_t a : s.agenda) {
+      if (!agenda.empty()) agenda += ' ';
+      agenda += problem_.human_actions[static_cast<std::size_t>(a)].name;
+    }
+    std::string out = "{";
+    out += problem_.state_to_string(s.state);
+    out += " rt=" + std::to_string(s.rt) + " ht=" + std::to_string(s.ht) + " agenda=[" + agenda + "]}";
+    return out;
+  }
+
+  /// The part of a situation policy JSON shows, as a canonical string.
+  std::string visible(const RefSituation& s) const {
+    json vars = json::object();
+    for (std::size_t i = 0; i < problem_.slots.size(); ++i) {
+      const Range& r = problem_.functions[problem_.slots[i].function].range;
+      const Value v = s.state[i];
+      if (r.kind == Range::Kind::Int) vars[problem_.slots[i].name] = v;
+      else if (r.kind == Range::Kind::Bool) vars[problem_.slots[i].name] = v != 0;
+      else vars[problem_.slots[i].name] = model_.value_text(static_cast<SlotId>(i), v);
+    }
+    json agenda = json::array();
+    for (std::int32_t a : s.agenda) agenda.push_back(problem_.human_actions[static_cast<std::size_t>(a)].name);
+    return json{{"state", vars}, {"rt", s.rt}, {"ht", s.ht}, {"agenda", agenda}}.dump();
+  }
+
+  void compare_belief(const json& node, const Belief& b, const std::string& where) {
+    std::map<std::string, double> stated, derived;
+    for (const json& e : node.at("belief")) {
+      const json k{{"state", e.at("state")}, {"rt", e.at("rt")}, {"ht", e.at("ht")}, {"agenda", e.at("agenda")}};
+      stated[k.dump()] += e.at("probability").get<double>();
+    }
+    for (const auto& [s, p] : b) derived[visible(s)] += p;
+    std::size_t wrong = 0;
+    std::string first;
+    for (const auto& [k, p] : derived) {
+      auto it = stated.find(k);
+      const double q = it == stated.end() ? 0.0 : it->second;
+      if (differ(p, q) && wrong++ == 0) first = k + " has probability " + num(q) + ", recomputed " + num(p);
+    }
+    for (const auto& [k, q] : stated)
+      if (!derived.count(k) && wrong++ == 0) first = k + " (probability " + num(q) + ") is not a possible situation";
+    if (wrong > 0)
+      report(where + ": the belief differs from the recomputed one in " + std::to_string(wrong) + " situation(s); " + first);
+  }
+
+  double stop_value(const Belief& b) const {
+    double v = 0;
+    for (const auto& [s, p] : b) {
+      if (!model_.may_stop(s)) return 0.0;
+      v += p * model_.goal_weight(s);
+    }
+    return v;
+  }
+
+  /// The recomputed (value, cost) of node `id` reached with belief `b`.
+  std::pair<double, double> visit(int id, const Belief& b, int depth) {
+    const auto key = std::make_pair(id, b);
+    if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    const auto result = evaluate(id, b, depth);
+    memo_.emplace(key, result);
+    return result;
+  }
+
+  std::pair<double, double> evaluate(int id, const Belief& b, int depth) {
+    ++out_.visits;
+    reached_.insert(id);
+    const json& node = *nodes_.at(id);
+    const std::string action = node.at("action").get<std::string>();
+    const std::string where = "node " + std::to_string(id) + " (" + action + ")";
+    compare_belief(node, b, where);
+    const Time rt = b.front().first.rt;
+    if (node.at("time").get<Time>() != rt)
+      report(where + ": time " + std::to_string(node.at("time").get<Time>()) + ", but the robot's time is " + std::to_string(rt));
+    const json& edges = node.at("edges");
+    const double stop = stop_value(b);
+    double value = 0, cost = 0;
+    if (action == "success" || action == "failure") {
+      if (!edges.empty()) report(where + ": a terminal node has " + std::to_string(edges.size()) + " edge(s)");
+      value = stop;
+      if ((action == "success") != (value > kCheckEps)) report(where + ": marked " + action + " with value " + num(value));
+    } else {
+      const auto act = actions_.find(action);
+      if (act == actions_.end()) {
+        report(where + ": '" + action + "' is not a robot action");
+        return {0.0, 0.0};
+      }
+      if (rt >= problem_.horizon) {
+        report(where + ": starts at t=" + std::to_string(rt) + ", not before the horizon " + std::to_string(problem_.horizon));
+        return {0.0, 0.0};
+      }
+      if (depth > 100000) {
+        report(where + ": the policy is too deep");
+        return {0.0, 0.0};
+      }
+      const auto [v, c] = expand(act->second, b, edges, where, depth);
+      value = v;
+      cost = c;
+      if (value < stop - kCheckEps) report(where + ": worth " + num(value) + ", less than stopping (" + num(stop) + ")");
+    }
+    if (differ(node.at("value").get<double>(), value))
+      report(where + ": value " + num(node.at("value").get<double>()) + ", recomputed " + num(value));
+    if (differ(node.at("cost").get<double>(), cost))
+      report(where + ": cost " + num(node.at("cost").get<double>()) + ", recomputed " + num(cost));
+    return {value, cost};
+  }
+
+  /// Checks robot action `a` in `b` and its edges; returns the recomputed (value, cost).
+  std::pair<double, double> expand(std::int32_t a, const Belief& b, const json& edges, const std::string& where, int depth) {
+    std::map<ObservationKey, std::pair<double, std::vector<std::pair<RefSituation, double>>>> groups;
+    double cost = 0;
+    bool inapplicable = false, violates = false, pruned = false;
+    for (const auto& [s, p] : b) {
+      if (!model_.applicable(s, a) && !inapplicable) {
+        inapplicable = true;
+        report(where + ": the precondition fails in " + describe(s));
+      }
+      cost += p * model_.cost(s, a);
+      for (RefBranch& br : model_.branches(s, a)) {
+        const double q = p * br.probability;
+        if (q <= 0) continue;
+        if (br.violates && !violates) {
+          violates = true;
+          report(where + ": violates an interaction constraint from " + describe(s) + " (reaching " + describe(br.next) + ")");
+        }
+        if (br.pruned && !pruned) {
+          pruned = true;
+          report(where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
+        }
+        auto& g = groups[model_.key(br.observations)];
+        g.first += q;
+        g.second.emplace_back(std::move(br.next), q);
+      }
+    }
+    std::map<ObservationKey, const json*> stated;
+    for (const json& e : edges) {
+      const ObservationKey k = observation_key(e.at("observations"));
+      if (!stated.emplace(k, &e).second) report(where + ": two edges for " + observation_text(k));
+    }
+    double value = 0;
+    for (auto& [k, g] : groups) {
+      auto& [total, entries] = g;
+      auto it = stated.find(k);
+      if (it == stated.end()) {
+        report(where + ": no edge for the observation sequence " + observation_text(k) + " (p=" + num(total) + ")");
+        continue;
+      }
+      const json& e = *it->second;
+      if (differ(e.at("probability").get<double>(), total))
+        report(where + ": edge " + observation_text(k) + " has probability " + num(e.at("probability").get<double>()) +
+               ", recomputed " + num(total));
+      const int target = e.at("target").get<int>();
+      if (!nodes_.count(target)) {
+        report(where + ": edge " + observation_text(k) + " leads to node " + std::to_string(target) + ", which does not exist");
+        continue;
+      }
+      for (auto& entry : entries) entry.second /= total;
+      const auto [v, c] = visit(target, canonical(std::move(entries)), depth + 1);
+      value += total * v;
+      cost += total * c;
+    }
+    for (const auto& [k, e] : stated)
+      if (!groups.count(k)) report(where + ": edge " + observation_text(k) + " is not a possible observation sequence");
+    return {value, cost};
+  }
+
+  const Problem& problem_;
+  const json& doc_;
+  ReferenceModel model_;
+  PolicyCheck& out_;
+  std::map<int, const json*> nodes_;
+  std::map<std::string, std::int32_t> actions_;
+  std::set<int> reached_;
+  std::map<std::pair<int, Belief>, std::pair<double, double>> memo_;
+};
+
+}  // namespace
+
+PolicyCheck check_policy(const Problem& problem, const nlohmann::json& policy, bool use_control) {
+  PolicyCheck out;
+  Checker checker(problem, policy, use_control, out);
+  try {
+    checker.run();
+  } catch (const nlohmann::json::exception& e) {
+    checker.report(std::string("malformed policy JSON: ") + e.what());
+  }
+  return out;
+}
+
+PolicyCheck check_policy(const Policy& policy, const Search& search) {
+  return check_policy(search.space().problem(), nlohmann::json::parse(policy_json(policy, search)), search.options().use_control);
+}
+
+}  // namespace cohabit::planner

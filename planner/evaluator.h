@@ -1,0 +1,48 @@
+// An independent checker of the policies the planner writes.
+//
+// check_policy() reads the JSON of planner/policy.h's policy_json() and re-derives everything from
+// the grounded Problem alone, with the reference semantics of planner/reference.h (no Space, no
+// Search): starting from b0 it recomputes the belief situation of every node from its parent's
+// belief and action, and checks that
+//   - the node's stated belief is the recomputed one (states, rt, ht, remaining agendas,
+//     probabilities within kCheckEps) and its time is the robot's time there;
+//   - a non-terminal node's action is a robot action, starts before the horizon, has its
+//     precondition in every situation, violates no interaction constraint in any outcome and, with
+//     search control on, is not pruned by it;
+//   - its edges are exactly the recomputed observation sequences, with their probabilities (none
+//     missing, none extra), and terminal nodes (`success` / `failure`) have none;
+//   - the values and costs, recomputed bottom-up (Bellman backup of the policy's own choices), are
+//     the stated ones, no node that acts is worth less than stopping there, and every node is
+//     reachable from the root.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "planner/policy.h"
+#include "planner/problem.h"
+
+namespace cohabit::planner {
+
+/// Tolerance of every comparison of probabilities, values and costs.
+inline constexpr double kCheckEps = 1e-9;
+
+/// What check_policy() found.
+struct PolicyCheck {
+  bool ok = true;                     ///< no problem found
+  std::vector<std::string> problems;  ///< readable, one per problem (at most kMaxProblems)
+  double value = 0;                   ///< the root's value, recomputed
+  double cost = 0;                    ///< the root's expected cost, recomputed
+  std::size_t visits = 0;             ///< (node, belief) pairs checked
+  static constexpr std::size_t kMaxProblems = 200;
+};
+
+/// Checks policy JSON (as policy_json() writes it) against `problem`; `use_control` says whether
+/// the planner applied the problem's search-control formulas.
+PolicyCheck check_policy(const Problem& problem, const nlohmann::json& policy, bool use_control);
+
+/// Checks a policy extracted from `search`, through its JSON.
+PolicyCheck check_policy(const Policy& policy, const Search& search);
+
+}  // namespace cohabit::planner

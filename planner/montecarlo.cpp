@@ -1,0 +1,124 @@
+#include "planner/montecarlo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "planner/reference.h"
+
+namespace cohabit::planner {
+namespace {
+
+using nlohmann::json;
+
+/// A policy node as the simulation needs it.
+struct SimNode {
+  std::int32_t action = -1;  ///< robot action index; -1 = terminal
+  std::string name;
+  std::map<ObservationKey, int> edges;  ///< observation sequence -> target node id
+};
+
+std::map<int, SimNode> read_policy(const Problem& problem, const json& policy) {
+  std::map<std::string, std::int32_t> actions;
+  for (std::size_t i = 0; i < problem.robot_actions.size(); ++i)
+    actions.emplace(problem.robot_actions[i].name, static_cast<std::int32_t>(i));
+  std::map<int, SimNode> nodes;
+  for (const json& n : policy.at("nodes")) {
+    SimNode s;
+    s.name = n.at("action").get<std::string>();
+    if (s.name != "success" && s.name != "failure") {
+      auto it = actions.find(s.name);
+      if (it == actions.end()) throw std::runtime_error("'" + s.name + "' is not a robot action");
+      s.action = it->second;
+    }
+    for (const json& e : n.at("edges")) s.edges.emplace(observation_key(e.at("observations")), e.at("target").get<int>());
+    nodes.emplace(n.at("id").get<int>(), std::move(s));
+  }
+  return nodes;
+}
+
+/// Index drawn with probability proportional to `weights`.
+std::size_t draw(const std::vector<double>& weights, std::mt19937_64& rng) {
+  double total = 0;
+  for (double w : weights) total += w;
+  double u = std::uniform_real_distribution<double>(0.0, total)(rng);
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    if (weights[i] <= 0) continue;
+    last = i;
+    if (u < weights[i]) return i;
+    u -= weights[i];
+  }
+  return last;
+}
+
+}  // namespace
+
+MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& policy, std::uint64_t seed, int runs) {
+  const ReferenceModel model(problem, false);
+  std::map<int, SimNode> nodes;
+  int root = 0;
+  try {
+    nodes = read_policy(problem, policy);
+    root = policy.at("root").get<int>();
+  } catch (const json::exception& e) {
+    throw std::runtime_error(std::string("malformed policy JSON: ") + e.what());
+  }
+  const auto b0 = model.initial();
+  if (b0.empty()) throw std::runtime_error("the problem has no initial situation");
+  std::vector<double> weights;
+  for (const auto& entry : b0) weights.push_back(entry.second);
+
+  std::mt19937_64 rng(seed);
+  // Welford's running mean and sum of squared deviations (exactly 0 for constant samples).
+  struct Running {
+    double mean = 0, m2 = 0;
+    int n = 0;
+    void add(double x) {
+      ++n;
+      const double d = x - mean;
+      mean += d / n;
+      m2 += d * (x - mean);
+    }
+    [[nodiscard]] double stderr_of_mean() const { return n < 2 ? 0.0 : std::sqrt(std::max(0.0, m2 / (n - 1)) / n); }
+  } value, cost_stats;
+  for (int run = 0; run < runs; ++run) {
+    RefSituation truth = b0[draw(weights, rng)].first;
+    int id = root;
+    double cost = 0;
+    for (;;) {
+      auto it = nodes.find(id);
+      if (it == nodes.end()) throw std::runtime_error("node " + std::to_string(id) + " does not exist");
+      const SimNode& n = it->second;
+      if (n.action < 0) break;
+      const std::string where = "node " + std::to_string(id) + " (" + n.name + ")";
+      if (truth.rt >= problem.horizon) throw std::runtime_error(where + ": starts at or after the horizon");
+      if (!model.applicable(truth, n.action))
+        throw std::runtime_error(where + ": the precondition fails in " + problem.state_to_string(truth.state));
+      cost += model.cost(truth, n.action);
+      RefBranch b = model.sample(truth, n.action, rng);
+      if (b.violates) throw std::runtime_error(where + ": an interaction constraint is violated");
+      const ObservationKey key = model.key(b.observations);
+      auto e = n.edges.find(key);
+      if (e == n.edges.end())
+        throw std::runtime_error(where + ": no edge matches the observations " + observation_text(key));
+      truth = std::move(b.next);
+      id = e->second;
+    }
+    value.add(model.may_stop(truth) ? model.goal_weight(truth) : 0.0);
+    cost_stats.add(cost);
+  }
+  MonteCarloResult r;
+  r.runs = value.n;
+  r.mean_value = value.mean;
+  r.mean_cost = cost_stats.mean;
+  r.value_stderr = value.stderr_of_mean();
+  r.cost_stderr = cost_stats.stderr_of_mean();
+  return r;
+}
+
+}  // namespace cohabit::planner

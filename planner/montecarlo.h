@@ -1,0 +1,40 @@
+// Monte Carlo execution of a policy, as a check of its value by sampling.
+//
+// simulate_policy() plays a policy (the JSON of policy_json()) against sampled true situations:
+// each run draws an initial state and an agenda from b0, then repeatedly takes the current node's
+// action in the true situation (human actions with their nominal durations, probabilistic outcomes
+// sampled), computes the observation sequence that actually occurs and follows the edge marked with
+// it, until a terminal node. The run's success is the success degree of its final true situation
+// (the sum of the weights of the goals holding there; 0 when the agenda requirement fails or a
+// constraint's obligation is still pending), its cost the sum of the costs of the actions taken.
+// Uses the reference semantics of planner/reference.h, not the planner's Space.
+//
+// The mean success is an unbiased estimate of the policy's value, except where a terminal belief
+// mixes situations that may stop with situations that may not (an agenda requirement or a pending
+// obligation failing in some of them only): the planner values such a belief 0 as a whole, while a
+// run still scores the situation it ends in, so there the mean can only be higher.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+
+#include "planner/problem.h"
+
+namespace cohabit::planner {
+
+/// What simulate_policy() measured.
+struct MonteCarloResult {
+  double mean_value = 0;    ///< mean success degree of the runs
+  double value_stderr = 0;  ///< standard error of mean_value (sample standard deviation / sqrt(runs))
+  double mean_cost = 0;     ///< mean cost of the runs
+  double cost_stderr = 0;   ///< standard error of mean_cost
+  int runs = 0;
+};
+
+/// Runs `policy` `runs` times against `problem` with a std::mt19937_64 seeded from `seed`.
+/// Throws std::runtime_error when the policy cannot be executed: no edge matches the observations
+/// that occur, a node or action is unknown, or the action is not admissible in the true situation
+/// (precondition, horizon, an interaction constraint).
+MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& policy, std::uint64_t seed, int runs);
+
+}  // namespace cohabit::planner

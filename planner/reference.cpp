@@ -1,0 +1,258 @@
+#include "planner/reference.h"
+
+#include <algorithm>
+
+namespace cohabit::planner {
+
+ReferenceModel::ReferenceModel(const Problem& problem, bool use_control)
+    : problem_(problem), use_control_(use_control), timed_(problem.pool.node(problem.constraint).mentions_time) {}
+
+std::vector<std::pair<RefSituation, double>> ReferenceModel::initial() const {
+  std::vector<std::pair<RefSituation, double>> out;
+  for (const InitialState& is : problem_.initial_states) {
+    for (const Agenda& ag : problem_.agendas) {
+      const double p = is.probability * ag.probability;
+      if (p <= 0) continue;
+      RefSituation s;
+      s.state = is.values;
+      s.rt = problem_.robot_time;
+      s.ht = problem_.human_time;
+      s.agenda = ag.actions;
+      s.ic = problem_.constraint;
+      // The initial state is taken to have begun when the earlier of the two agents' clocks starts.
+      s.since = timed_ ? std::min(s.rt, s.ht) : 0;
+      s.sc = use_control_ ? problem_.pool.progress(problem_.control, s.state, s.rt, problem_) : FormulaPool::kTrue;
+      out.emplace_back(std::move(s), p);
+    }
+  }
+  return out;
+}
+
+bool ReferenceModel::applicable(const RefSituation& s, std::int32_t action) const {
+  const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
+  return problem_.pool.holds(a.precondition, s.state, s.rt, problem_);
+}
+
+double ReferenceModel::cost(const RefSituation& s, std::int32_t action) const {
+  const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
+  return std::max<double>(0.0, problem_.pool.eval(a.cost, s.state, s.rt, problem_));
+}
+
+double ReferenceModel::goal_weight(const RefSituation& s) const {
+  double w = 0;
+  for (const Goal& g : problem_.goals)
+    if (problem_.pool.holds(g.formula, s.state, s.rt, problem_)) w += g.weight;
+  return w;
+}
+
+bool ReferenceModel::may_stop(const RefSituation& s) const {
+  if (problem_.require_agendas == AgendaRequirement::Completed && !s.agenda.empty()) return false;
+  if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.agenda.empty()) return false;
+  // The timeline ends in the current state: progress through it, then read the rest weakly.
+  return problem_.pool.holds_at_end(problem_.pool.progress(s.ic, s.state, s.since, problem_));
+}
+
+std::string ReferenceModel::value_text(SlotId slot, Value v) const {
+  const Range& r = problem_.functions[problem_.slots[static_cast<std::size_t>(slot)].function].range;
+  if (r.kind == Range::Kind::Bool) return v != 0 ? "true" : "false";
+  if (r.kind == Range::Kind::Object && v >= 0 && static_cast<std::size_t>(v) < problem_.objects.size())
+    return problem_.objects[static_cast<std::size_t>(v)];
+  return std::to_string(v);
+}
+
+ObservationKey ReferenceModel::key(const RefObservations& obs) const {
+  ObservationKey out;
+  for (const RefObservation& o : obs) {
+    std::vector<std::pair<std::string, std::string>> lits;
+    for (const auto& [slot, v] : o) lits.emplace_back(problem_.slots[static_cast<std::size_t>(slot)].name, value_text(slot, v));
+    std::sort(lits.begin(), lits.end());
+    out.push_back(std::move(lits));
+  }
+  return out;
+}
+
+SlotId ReferenceModel::target_slot(TermId target, const std::vector<Value>& state, Time t) const {
+  const FormulaPool& pool = problem_.pool;
+  const TermNode& n = pool.term(target);
+  if (n.op == TermOp::Slot) return n.a;
+  std::vector<Value> args;
+  for (TermId at : pool.term_args(target, problem_.arity(n.a))) args.push_back(pool.eval(at, state, t, problem_));
+  return problem_.slot_of(n.a, args);  // -1 when an argument is outside its type
+}
+
+std::vector<Value> ReferenceModel::apply(const Outcome& outcome, const std::vector<Value>& before, Time t) const {
+  std::vector<Value> after = before;
+  for (const Assignment& as : outcome.effects) {
+    const SlotId slot = target_slot(as.target, before, t);
+    if (slot < 0) continue;
+    Value v = problem_.pool.eval(as.value, before, t, problem_);
+    const Range& r = problem_.functions[problem_.slots[static_cast<std::size_t>(slot)].function].range;
+    if (r.kind == Range::Kind::Int) {
+      v = std::min(std::max(v, r.lo), r.hi);  // integer variables saturate at their bounds
+    } else if (!r.contains(v, problem_.types)) {
+      continue;  // not a value of the variable: nothing is assigned
+    }
+    after[static_cast<std::size_t>(slot)] = v;
+  }
+  return after;
+}
+
+RefObservation ReferenceModel::observe(const Action& action, const std::vector<Value>& state, Time t) const {
+  RefObservation obs;
+  for (const ObservationRule& rule : action.observations) {
+    if (!problem_.pool.holds(rule.when, state, t, problem_)) continue;
+    const SlotId slot = target_slot(rule.target, state, t);
+    if (slot < 0) continue;
+    obs.emplace_back(slot, problem_.pool.eval(rule.value, state, t, problem_));
+  }
+  std::sort(obs.begin(), obs.end());
+  obs.erase(std::unique(obs.begin(), obs.end()), obs.end());
+  return obs;
+}
+
+bool ReferenceModel::advance(RefSituation& s, std::vector<Value> next, Time t) const {
+  FormulaPool& pool = problem_.pool;
+  bool ok = true;
+  // The current state held over [since, t]: it must satisfy the constraints at both ends.
+  if (pool.progress(s.ic, s.state, t, problem_) == FormulaPool::kFalse) ok = false;
+  const FormulaId rest = pool.progress(s.ic, s.state, s.since, problem_);
+  if (rest == FormulaPool::kFalse) ok = false;
+  s.state = std::move(next);
+  s.ic = rest;
+  s.since = timed_ ? t : 0;
+  // The new state, at its start.
+  if (pool.progress(s.ic, s.state, t, problem_) == FormulaPool::kFalse) ok = false;
+  return ok;
+}
+
+std::size_t ReferenceModel::completing(const RefSituation& s, Time end) const {
+  std::size_t n = 0;
+  Time t = s.ht;
+  while (n < s.agenda.size()) {
+    const Time done = t + problem_.human_actions[static_cast<std::size_t>(s.agenda[n])].duration;
+    if (done > end) break;
+    t = done;
+    ++n;
+  }
+  return n;
+}
+
+namespace {
+
+/// One step of a timeline: `act` ends at `t` with `outcome`.
+struct Stepper {
+  const ReferenceModel& model;
+  void operator()(RefBranch& b, const Action& act, const Outcome& outcome, Time t, bool robot) const {
+    b.probability *= outcome.probability;
+    std::vector<Value> next = model.apply(outcome, b.next.state, t);
+    if (!model.advance(b.next, std::move(next), t)) b.violates = true;
+    RefObservation seen = model.observe(act, b.next.state, t);
+    if (robot || !seen.empty()) b.observations.push_back(std::move(seen));
+    if (robot) {
+      b.next.rt = t;
+    } else {
+      b.next.ht = t;
+      b.next.agenda.erase(b.next.agenda.begin());
+    }
+  }
+};
+
+}  // namespace
+
+void ReferenceModel::finish(RefBranch& b, Time end) const {
+  if (!use_control_) return;
+  b.next.sc = problem_.pool.progress(b.next.sc, b.next.state, end, problem_);
+  if (b.next.sc == FormulaPool::kFalse) b.pruned = true;
+}
+
+std::vector<RefBranch> ReferenceModel::branches(const RefSituation& s, std::int32_t action) const {
+  const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
+  const Time end = s.rt + a.duration;
+  const std::size_t n = completing(s, end);
+  const Stepper step{*this};
+  std::vector<RefBranch> cur{RefBranch{1.0, s, {}, false, false}};
+  auto all_outcomes = [&](const Action& act, Time t, bool robot) {
+    std::vector<RefBranch> next;
+    for (const RefBranch& b : cur) {
+      for (const Outcome& o : act.outcomes) {
+        if (o.probability <= 0) continue;
+        RefBranch nb = b;
+        step(nb, act, o, t, robot);
+        next.push_back(std::move(nb));
+      }
+    }
+    cur = std::move(next);
+  };
+  Time t = s.ht;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Action& h = problem_.human_actions[static_cast<std::size_t>(s.agenda[i])];
+    t += h.duration;
+    all_outcomes(h, t, false);
+  }
+  all_outcomes(a, end, true);
+  for (RefBranch& b : cur) finish(b, end);
+  return cur;
+}
+
+namespace {
+
+const Outcome& pick(const Action& act, std::mt19937_64& rng) {
+  double total = 0;
+  for (const Outcome& o : act.outcomes) total += std::max(0.0, o.probability);
+  double u = std::uniform_real_distribution<double>(0.0, total)(rng);
+  const Outcome* last = &act.outcomes.front();
+  for (const Outcome& o : act.outcomes) {
+    if (o.probability <= 0) continue;
+    last = &o;
+    if (u < o.probability) return o;
+    u -= o.probability;
+  }
+  return *last;  // rounding at the top end
+}
+
+}  // namespace
+
+RefBranch ReferenceModel::sample(const RefSituation& s, std::int32_t action, std::mt19937_64& rng) const {
+  const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
+  const Time end = s.rt + a.duration;
+  const std::size_t n = completing(s, end);
+  const Stepper step{*this};
+  RefBranch b{1.0, s, {}, false, false};
+  Time t = s.ht;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Action& h = problem_.human_actions[static_cast<std::size_t>(s.agenda[i])];
+    t += h.duration;
+    step(b, h, pick(h, rng), t, false);
+  }
+  step(b, a, pick(a, rng), end, true);
+  finish(b, end);
+  return b;
+}
+
+ObservationKey observation_key(const nlohmann::json& observations) {
+  ObservationKey key;
+  for (const nlohmann::json& obs : observations) {
+    std::vector<std::pair<std::string, std::string>> lits;
+    for (const nlohmann::json& lit : obs)
+      lits.emplace_back(lit.at("variable").get<std::string>(), lit.at("value").get<std::string>());
+    std::sort(lits.begin(), lits.end());
+    key.push_back(std::move(lits));
+  }
+  return key;
+}
+
+std::string observation_text(const ObservationKey& key) {
+  std::string out;
+  for (const auto& obs : key) {
+    if (!out.empty()) out += ' ';
+    out += '[';
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (i) out += ", ";
+      out += obs[i].first + " = " + obs[i].second;
+    }
+    out += ']';
+  }
+  return out;
+}
+
+}  // namespace cohabit::planner

@@ -1,0 +1,123 @@
+// A plain, slow reference implementation of the planner's semantics, for checking the planner.
+//
+// Written from the semantics (the paper's "States, situations and actions", "Partial
+// observability" and "Planning problem and policy", as this project reads them) and sharing no code
+// with planner/space.h: states are plain value vectors, remaining agendas plain index vectors, and
+// every successor is enumerated outcome by outcome. Only the grounded Problem and its FormulaPool
+// (holds / progress / eval) are used. planner/evaluator.h checks a policy with it and
+// planner/montecarlo.h executes one with it.
+//
+// What a robot action `a` started in <s, rt, ht, agenda> does: every next human action a' with
+// ht + t_a' <= rt + t_a completes first, in agenda order (a tie counts as the human first), applying
+// one of its outcomes and emitting its observation; then a's outcome is applied to the state they
+// left, a's own observation is taken and rt' = rt + t_a. Each of these state changes is one step of
+// the situation's timeline, along which the interaction constraints are progressed.
+//
+// Conventions the semantics leave open, taken as the planner takes them: the initial state began
+// at min(rt0, ht0); `time` in an effect or observation is the time the action ends; an assignment
+// whose target's arguments fall outside their types, or whose value is no value of a boolean or
+// object variable, assigns nothing; a cost below 0 counts as 0.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planner/problem.h"
+
+namespace cohabit::planner {
+
+/// One observed literal: a state variable and the value seen.
+using RefLiteral = std::pair<SlotId, Value>;
+/// An observation (sorted, no duplicates) and an observation sequence.
+using RefObservation = std::vector<RefLiteral>;
+using RefObservations = std::vector<RefObservation>;
+
+/// An observation sequence by names, as policy JSON writes it: one list of (variable, value text)
+/// per observation, each list sorted. Equal sequences have equal keys.
+using ObservationKey = std::vector<std::vector<std::pair<std::string, std::string>>>;
+
+/// A situation <state, rt, ht, remaining agenda>, with its constraint and search-control
+/// bookkeeping: `ic` is what the interaction constraints demand of the timeline from `state` on,
+/// `state` having begun at `since` (0 when no constraint reads the clock); `sc` is search control
+/// progressed through the state of every node so far.
+struct RefSituation {
+  std::vector<Value> state;
+  Time rt = 0;
+  Time ht = 0;
+  std::vector<std::int32_t> agenda;  ///< indices into Problem::human_actions
+  FormulaId ic = FormulaPool::kTrue;
+  Time since = 0;
+  FormulaId sc = FormulaPool::kTrue;
+  friend auto operator<=>(const RefSituation&, const RefSituation&) = default;
+  friend bool operator==(const RefSituation&, const RefSituation&) = default;
+};
+
+/// One way a robot action can play out from one situation.
+struct RefBranch {
+  double probability = 1.0;
+  RefSituation next;
+  RefObservations observations;
+  bool violates = false;  ///< an interaction constraint became false on the way
+  bool pruned = false;    ///< search control became false in `next`
+};
+
+/// The semantics of one problem.
+class ReferenceModel {
+ public:
+  /// `use_control`: progress the problem's search-control formulas.
+  ReferenceModel(const Problem& problem, bool use_control);
+
+  [[nodiscard]] const Problem& problem() const { return problem_; }
+
+  /// The situations of b0 (every initial state with every agenda, probability > 0), unmerged.
+  [[nodiscard]] std::vector<std::pair<RefSituation, double>> initial() const;
+  /// Whether robot action `action`'s precondition holds where the robot would start it.
+  [[nodiscard]] bool applicable(const RefSituation& s, std::int32_t action) const;
+  /// The action's cost in the state where it starts (never below 0).
+  [[nodiscard]] double cost(const RefSituation& s, std::int32_t action) const;
+  /// Every outcome of robot action `action` from `s`, with its probability (> 0).
+  [[nodiscard]] std::vector<RefBranch> branches(const RefSituation& s, std::int32_t action) const;
+  /// One outcome of robot action `action` from `s`, sampled with `rng`.
+  [[nodiscard]] RefBranch sample(const RefSituation& s, std::int32_t action, std::mt19937_64& rng) const;
+
+  /// Sum of the weights of the goals holding in `s`'s state.
+  [[nodiscard]] double goal_weight(const RefSituation& s) const;
+  /// Whether the policy may end in `s`: the agenda requirement is met and no constraint still has
+  /// an obligation pending.
+  [[nodiscard]] bool may_stop(const RefSituation& s) const;
+
+  /// The key of an observation sequence, by variable and value names.
+  [[nodiscard]] ObservationKey key(const RefObservations& obs) const;
+  /// A state variable's value by name (`r1`, `true`, `3`).
+  [[nodiscard]] std::string value_text(SlotId slot, Value v) const;
+
+  /// The outcome's assignments applied to `before` at time `t`, all reading `before`.
+  [[nodiscard]] std::vector<Value> apply(const Outcome& outcome, const std::vector<Value>& before, Time t) const;
+  /// What `action` shows in the state it resulted in, at time `t`.
+  [[nodiscard]] RefObservation observe(const Action& action, const std::vector<Value>& state, Time t) const;
+  /// Moves `s` on to state `next`, begun at `t`, progressing the constraints; false on violation.
+  bool advance(RefSituation& s, std::vector<Value> next, Time t) const;
+
+ private:
+  /// The human actions that complete while a robot action ending at `end` runs from `s`.
+  [[nodiscard]] std::size_t completing(const RefSituation& s, Time end) const;
+  SlotId target_slot(TermId target, const std::vector<Value>& state, Time t) const;
+  void finish(RefBranch& b, Time end) const;
+
+  const Problem& problem_;
+  bool use_control_;
+  bool timed_;  ///< an interaction constraint reads the clock
+};
+
+/// The key of the `observations` of a policy JSON edge. Throws nlohmann::json::exception when
+/// malformed.
+ObservationKey observation_key(const nlohmann::json& observations);
+
+/// Text of an observation-sequence key: `[human-in = r1] []`.
+std::string observation_text(const ObservationKey& key);
+
+}  // namespace cohabit::planner

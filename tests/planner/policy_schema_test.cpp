@@ -1,0 +1,123 @@
+// The policy JSON the planner writes (planner/policy.h, policy_json) against its JSON Schema,
+// docs/policy.schema.json (draft 7), with valijson: every policy of the shipped examples and their
+// variants conforms (optimal, threshold and budget-stopped searches), and the schema is strict
+// enough to reject documents that differ from what policy_json emits.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validator.hpp>
+
+#include "planner/policy.h"
+#include "planner/search.h"
+#include "tests/planner/problems.h"
+
+namespace cohabit::planner {
+namespace {
+
+using nlohmann::json;
+
+class PolicySchemaTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/docs/policy.schema.json");
+    ASSERT_TRUE(in) << "cannot read docs/policy.schema.json";
+    schema_doc_ = new json(json::parse(in));
+    schema_ = new valijson::Schema;
+    valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
+    valijson::adapters::NlohmannJsonAdapter adapter(*schema_doc_);
+    parser.populateSchema(adapter, *schema_);
+  }
+  static void TearDownTestSuite() {
+    delete schema_;
+    delete schema_doc_;
+  }
+
+  /// The validation errors of `doc`, one per line; empty when it conforms.
+  static std::string errors(const json& doc) {
+    valijson::Validator validator;
+    valijson::ValidationResults results;
+    valijson::adapters::NlohmannJsonAdapter target(doc);
+    if (validator.validate(*schema_, target, &results)) return "";
+    std::string out;
+    valijson::ValidationResults::Error e;
+    while (results.popError(e)) {
+      std::string where;
+      for (const auto& c : e.context) where += c;
+      out += where + ": " + e.description + "\n";
+    }
+    return out.empty() ? "invalid\n" : out;
+  }
+
+  static json plan(const Problem& p, SearchOptions o) {
+    Search s(p, o);
+    s.solve();
+    return json::parse(policy_json(extract_policy(s), s));
+  }
+
+  static json* schema_doc_;
+  static valijson::Schema* schema_;
+};
+
+json* PolicySchemaTest::schema_doc_ = nullptr;
+valijson::Schema* PolicySchemaTest::schema_ = nullptr;
+
+TEST_F(PolicySchemaTest, EveryPlannedPolicyConforms) {
+  int checked = 0;
+  for (auto build : {fixtures::vacuum_example, fixtures::vacuum_slippery, fixtures::vacuum_uncertain,
+                     fixtures::moving_table_example, fixtures::moving_table_sticky}) {
+    const auto p = fixtures::ground_or_throw(build().spec);
+    SCOPED_TRACE(p->name);
+    for (const bool control : {false, true}) {
+      SearchOptions o;
+      o.use_control = control;
+      const json optimal = plan(*p, o);
+      EXPECT_EQ(errors(optimal), "");
+      EXPECT_EQ(optimal["status"], "optimal");
+      o.success_threshold = 0.5;
+      EXPECT_EQ(errors(plan(*p, o)), "");
+      o.success_threshold.reset();
+      o.max_expansions = 5;
+      const json stopped = plan(*p, o);
+      EXPECT_EQ(errors(stopped), "");
+      EXPECT_EQ(stopped["status"], "budget");
+      checked += 3;
+    }
+  }
+  EXPECT_EQ(checked, 30);
+}
+
+TEST_F(PolicySchemaTest, RejectsWhatThePlannerNeverWrites) {
+  const auto p = fixtures::ground_or_throw(fixtures::vacuum_example().spec);
+  const json good = plan(*p, SearchOptions{});
+  ASSERT_EQ(errors(good), "");
+  auto broken = [&](auto&& change) {
+    json doc = good;
+    change(doc);
+    return !errors(doc).empty();
+  };
+  EXPECT_TRUE(broken([](json& d) { d.erase("expanded"); }));
+  EXPECT_TRUE(broken([](json& d) { d["extra"] = 1; }));
+  EXPECT_TRUE(broken([](json& d) { d["status"] = "solved"; }));
+  EXPECT_TRUE(broken([](json& d) { d["root"] = 3; }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"] = json::array(); }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["time"] = 1.5; }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["belief"] = json::array(); }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["belief"][0]["state"]["dirt(kitchen)"] = 0.5; }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["belief"][0]["agenda"].push_back(1); }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["belief"][0]["probability"] = 0; }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["observations"] = json::array(); }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["observations"][0].push_back({{"variable", "x"}}); }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["observations"][0].push_back({{"variable", "x"}, {"value", 1}}); }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["target"] = -1; }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["value"] = -0.5; }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0].erase("cost"); }));
+}
+
+}  // namespace
+}  // namespace cohabit::planner
