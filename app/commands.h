@@ -21,6 +21,14 @@ void register_check(CLI::App& app, int& exit_code);
 /// `cohabit plan PROBLEM`: solve a problem, print the plan and figures, write JSON/DOT.
 void register_plan(CLI::App& app, int& exit_code);
 
+/// `cohabit generate --setup NAME --out DIR`: write the problems of one of the paper's experimental
+/// setups (app/generate.h) as YAML problem files plus DIR/index.csv.
+void register_generate(CLI::App& app, int& exit_code);
+
+/// `cohabit bench --setup NAME --out DIR`: generate (or take) a setup's problems, solve each with
+/// and without search control over worker threads, write results.csv, summary.md and a box plot.
+void register_bench(CLI::App& app, int& exit_code);
+
 /// The result of `cohabit check` on `path`: prints to stdout/stderr and returns an exit code.
 int run_check(const std::string& path);
 

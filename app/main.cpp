@@ -21,6 +21,8 @@ int run(int argc, char** argv) {
   int exit_code = kExitDone;
   register_check(app, exit_code);
   register_plan(app, exit_code);
+  register_generate(app, exit_code);
+  register_bench(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

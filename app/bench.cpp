@@ -1,0 +1,238 @@
+// The run loop of `cohabit bench` (app/bench.h): collect the problems, skip the runs results.csv
+// already holds (--resume), solve the rest over worker threads (hardest cells first, so the longest
+// runs do not all start last), append each finished run, then write the summary and the plot.
+#include <sys/resource.h>
+#include <time.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "app/bench.h"
+#include "app/exit_codes.h"
+#include "app/loader/yaml_loader.h"
+#include "planner/evaluator.h"
+#include "planner/grounding.h"
+#include "planner/policy.h"
+#include "planner/search.h"
+
+namespace cohabit::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+/// One run to do.
+struct Task {
+  const GeneratedProblem* problem;
+  std::string control;
+};
+
+/// Loads, grounds and solves `path` with `control`, and checks the policy independently.
+bool run_one(const std::string& path, const GeneratedProblem& p, const std::string& control, double max_seconds,
+             RunRecord& r, std::string& error) {
+  planner::Diagnostics diags;
+  auto spec = load_problem_file(path, diags);
+  std::unique_ptr<planner::Problem> problem;
+  if (spec) problem = planner::ground(*spec, diags);
+  if (!problem || !diags.ok()) {
+    diags.sort();
+    error = diags.format();
+    return false;
+  }
+  planner::SearchOptions opt;
+  opt.use_control = control == "domain";
+  opt.prune = true;  // exact: only options that cannot change the result are skipped
+  opt.success_threshold.reset();
+  if (max_seconds > 0) opt.max_seconds = max_seconds;
+
+  planner::Search search(*problem, opt);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
+  const planner::SearchStatus status = search.solve();
+  const double cpu1 = thread_cpu_seconds();
+  const auto wall1 = std::chrono::steady_clock::now();
+  const planner::Policy policy = planner::extract_policy(search);
+  const planner::PolicyCheck check = planner::check_policy(policy, search);
+
+  r.file = p.file;
+  r.agendas = p.key.agendas;
+  r.events = p.key.events;
+  r.control = control;
+  r.cpu_seconds = cpu1 - cpu0;
+  r.wall_seconds = std::chrono::duration<double>(wall1 - wall0).count();
+  r.expanded = search.stats().expanded;
+  r.value = policy.root().value;
+  r.cost = policy.root().cost;
+  r.status = planner::to_string(status);
+  r.peak_bytes = search.stats().peak_bytes;
+  r.verified = check.ok ? "yes" : "no";
+  if (!check.ok && !check.problems.empty())
+    error = p.file + " (" + control + "): the evaluator rejects the policy: " + check.problems.front();
+  return true;
+}
+
+/// Fills `problems` (and `dir`, the folder they are in): the index of --problems, or a generated
+/// (or, with --resume, previously generated) set. Returns an exit code.
+int collect_problems(const BenchOptions& o, std::string& dir, std::vector<GeneratedProblem>& problems,
+                     double& generate_seconds) {
+  std::string error;
+  if (!o.problems_dir.empty()) {
+    dir = o.problems_dir;
+    if (!read_index((fs::path(dir) / "index.csv").string(), problems, error)) {
+      std::cerr << "cohabit bench: error: " << error << " (--problems takes a folder written by `cohabit generate`)\n";
+      return kExitBadInput;
+    }
+    for (const GeneratedProblem& p : problems)
+      if (p.setup != o.setup->name) {
+        std::cerr << "cohabit bench: error: " << dir << ": " << p.file << " is a problem of the setup '" << p.setup
+                  << "', not of --setup " << o.setup->name << '\n';
+        return kExitBadInput;
+      }
+    if (o.limit > 0 && problems.size() > o.limit) problems.resize(o.limit);
+    return kExitDone;
+  }
+  dir = (fs::path(o.out_dir) / "problems").string();
+  GenerateOptions g;
+  g.setup = o.setup;
+  g.seed = o.seed;
+  g.out_dir = dir;
+  g.domain_file = o.domain_file;
+  g.count_per_cell = o.count_per_cell;
+  g.limit = o.limit;
+  g.jobs = o.jobs;
+  g.progress = false;
+  if (o.resume) {  // reuse the problems of the interrupted bench when they are the same set
+    std::vector<ProblemKey> keys = problem_keys(*o.setup, o.count_per_cell > 0 ? o.count_per_cell : o.setup->count_per_cell);
+    if (o.limit > 0 && keys.size() > o.limit) keys.resize(o.limit);
+    std::vector<GeneratedProblem> old;
+    if (read_index((fs::path(dir) / "index.csv").string(), old, error) && old.size() == keys.size() &&
+        std::equal(old.begin(), old.end(), keys.begin(), [&](const GeneratedProblem& p, const ProblemKey& k) {
+          return p.file == problem_name(*o.setup, k) + ".yaml" && p.seed == problem_seed(o.seed, *o.setup, k);
+        })) {
+      problems = std::move(old);
+      return kExitDone;
+    }
+  }
+  std::cerr << "bench: generating the " << o.setup->name << " problems into " << dir << " ...\n";
+  GenerateResult gen = generate_problems(g);
+  if (gen.exit_code != kExitDone) {
+    std::cerr << "cohabit bench: error: " << gen.error << '\n';
+    return gen.exit_code;
+  }
+  generate_seconds = gen.seconds;
+  std::cerr << "bench: generated " << gen.problems.size() << " problems in " << gen.seconds << " s\n";
+  problems = std::move(gen.problems);
+  return kExitDone;
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty()) {
+    std::cerr << "cohabit bench: error: a setup, --out, --jobs >= 1 and at least one --control are required\n";
+    return kExitBadInput;
+  }
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (!fs::is_directory(o.out_dir, ec)) {
+    std::cerr << "cohabit bench: error: " << o.out_dir << ": cannot create the folder\n";
+    return kExitBadInput;
+  }
+  std::string dir;
+  std::vector<GeneratedProblem> problems;
+  BenchTotals totals;
+  if (const int code = collect_problems(o, dir, problems, totals.generate_seconds); code != kExitDone) return code;
+  totals.problems = problems.size();
+
+  const std::string results_path = (fs::path(o.out_dir) / "results.csv").string();
+  const std::vector<RunRecord> previous = o.resume ? read_results(results_path) : std::vector<RunRecord>{};
+  std::set<std::pair<std::string, std::string>> done;
+  for (const RunRecord& r : previous) done.insert({r.file, r.control});
+  std::vector<Task> tasks;
+  for (const GeneratedProblem& p : problems)
+    for (const std::string& c : o.controls)
+      if (!done.count({p.file, c})) tasks.push_back({&p, c});
+  std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) {
+    return a.problem->key.agendas * a.problem->key.events > b.problem->key.agendas * b.problem->key.events;
+  });
+  ResultsFile results(results_path, previous, o.resume);
+  if (!results.ok()) {
+    std::cerr << "cohabit bench: error: " << results_path << ": cannot write\n";
+    return kExitBadInput;
+  }
+  if (!previous.empty())
+    std::cerr << "bench: resuming: " << previous.size() << " runs already in " << results_path << ", "
+              << tasks.size() << " to go\n";
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex mutex;  // guards `rows`, `results`, `progress`, `failure` and stderr
+  std::vector<RunRecord> rows = previous;
+  Progress progress(tasks.size());
+  std::string failure;
+  auto worker = [&] {
+    for (std::size_t i; (i = next++) < tasks.size() && !failed;) {
+      const Task& t = tasks[i];
+      RunRecord r;
+      std::string error;
+      const bool ok = run_one((fs::path(dir) / t.problem->file).string(), *t.problem, t.control, o.max_seconds, r, error);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!ok) {
+        if (!failed.exchange(true)) failure = (fs::path(dir) / t.problem->file).string() + ":\n" + error;
+        return;
+      }
+      if (!error.empty()) std::cerr << (progress.tty() ? "\n" : "") << "bench: warning: " << error << '\n';
+      if (!results.append(r) && !failed.exchange(true)) failure = results_path + ": cannot write";
+      rows.push_back(r);
+      progress.step(t.problem->file.substr(0, t.problem->file.rfind('.')), t.control, r.cpu_seconds);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(tasks.size(), 1))); ++j)
+    pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  progress.finish();
+  if (failed) {
+    std::cerr << "cohabit bench: error: " << failure << '\n';
+    return kExitBadInput;
+  }
+
+  // The summary covers this bench's problems and modes, resumed runs included.
+  std::set<std::string> files;
+  for (const GeneratedProblem& p : problems) files.insert(p.file);
+  const std::set<std::string> controls(o.controls.begin(), o.controls.end());
+  std::vector<RunRecord> mine;
+  for (const RunRecord& r : rows)
+    if (files.count(r.file) && controls.count(r.control)) mine.push_back(r);
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  totals.max_rss_kib = usage.ru_maxrss;
+  totals.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string summary_path = (fs::path(o.out_dir) / "summary.md").string();
+  if (!write_file_atomically(summary_path, summary_markdown(*o.setup, mine, totals))) {
+    std::cerr << "cohabit bench: error: " << summary_path << ": cannot write\n";
+    return kExitBadInput;
+  }
+  std::string message;
+  if (!write_plot(o.out_dir, *o.setup, mine, message)) std::cerr << "bench: " << message << '\n';
+  std::cerr << "bench: " << mine.size() << " runs; wrote " << results_path << ", " << summary_path << "\n";
+  const bool budget = std::any_of(mine.begin(), mine.end(), [](const RunRecord& r) { return r.status == "budget"; });
+  return budget ? kExitBudgetExhausted : kExitDone;
+}
+
+}  // namespace cohabit::app

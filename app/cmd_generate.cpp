@@ -1,0 +1,99 @@
+// `cohabit generate --setup NAME --seed S --out DIR`: write the problems of one of the paper's
+// experimental setups as YAML problem files, plus DIR/index.csv (app/generate.h).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/generate.h"
+
+namespace cohabit::app {
+
+namespace {
+
+struct GenerateArgs {
+  std::string setup;
+  std::uint64_t seed = 1;
+  std::string out;
+  std::string domain;
+  int count_per_cell = 0;
+  std::size_t limit = 0;
+  int jobs = 1;
+  double max_seconds = 10;
+  std::uint64_t max_nodes = 1'000'000;
+  int max_attempts = 10'000;
+  bool quiet = false;
+};
+
+int run_generate(const GenerateArgs& args) {
+  GenerateOptions o;
+  o.setup = find_setup(args.setup);
+  if (o.setup == nullptr) {
+    std::cerr << "cohabit generate: error: unknown setup '" << args.setup << "' (expected one of: " << setup_names()
+              << ")\n";
+    return kExitBadInput;
+  }
+  o.seed = args.seed;
+  o.out_dir = args.out;
+  o.domain_file = args.domain;
+  o.count_per_cell = args.count_per_cell;
+  o.limit = args.limit;
+  o.jobs = args.jobs;
+  o.max_seconds = args.max_seconds;
+  o.max_nodes = args.max_nodes;
+  o.max_attempts = args.max_attempts;
+  o.progress = !args.quiet;
+  const GenerateResult r = generate_problems(o);
+  if (r.exit_code != kExitDone) {
+    std::cerr << "cohabit generate: error: " << r.error << '\n';
+    return r.exit_code;
+  }
+  int attempts = 0;
+  for (const GeneratedProblem& p : r.problems) attempts += p.attempts;
+  std::printf("generated %zu problems in %s in %.1f s: %d candidates, %d rejected on their optimum, %d on the "
+              "search budget; slowest candidate search %.3f s\n",
+              r.problems.size(), args.out.c_str(), r.seconds, attempts, r.value_rejections, r.budget_rejections,
+              r.max_search_seconds);
+  if (r.time_rejections > 0)
+    std::cerr << "cohabit generate: warning: " << r.time_rejections
+              << " candidates were rejected on the wall-clock budget (--max-seconds); the output may depend on"
+                 " the machine's speed\n";
+  return kExitDone;
+}
+
+}  // namespace
+
+void register_generate(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand("generate", "Generate the problems of one of the paper's experimental setups");
+  auto args = std::make_shared<GenerateArgs>();
+  cmd->add_option("--setup", args->setup, "vacuum-1, vacuum-2, vacuum-3 or table")->required();
+  cmd->add_option("--seed", args->seed, "seed of the generator")->capture_default_str();
+  cmd->add_option("--out", args->out, "output folder (created if missing)")->required();
+  cmd->add_option("--count-per-cell", args->count_per_cell,
+                  "problems per (agendas x events) cell (default: the paper's: 9, 9, 50, 50)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--domain", args->domain, "the domain file to include (default: the shipped scenarios/<domain>/domain.yaml)");
+  cmd->add_option("--limit", args->limit, "only the first K problems (cells in order)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", args->jobs, "worker threads (the output does not depend on it)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-seconds", args->max_seconds, "per candidate: reject it when its search takes longer")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-nodes", args->max_nodes, "per candidate: reject it when its search expands more")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-attempts", args->max_attempts, "per problem: give up after this many candidates")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
+  cmd->footer("Writes DIR/<setup>-a<A>-e<E>-<k>.yaml and DIR/index.csv. Exit status: 0 done, 2 bad arguments,"
+              " 3 a problem found no acceptable candidate.");
+  cmd->callback([args, &exit_code] { exit_code = run_generate(*args); });
+}
+
+}  // namespace cohabit::app

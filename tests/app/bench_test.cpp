@@ -1,0 +1,167 @@
+// Scenario tests of `cohabit generate` and `cohabit bench`: a few problems of each of the paper's
+// setups are generated and solved in both search-control modes, and results.csv is checked
+// (optimal, value in [0, 1], domain knowledge never above brute force, every policy verified by the
+// independent evaluator); generation is deterministic and independent of --jobs and of the cell
+// sizes; --resume does not run anything twice; bad arguments exit 2.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/app/run_cohabit.h"
+
+namespace cohabit::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliResult;
+using testing::run_cohabit;
+
+/// A fresh folder under the temporary directory, removed at the end of the test.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() / ("cohabit-bench-test-" + name + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  [[nodiscard]] std::string str() const { return path_.string(); }
+
+ private:
+  fs::path path_;
+};
+
+/// The rows of a CSV file as column name -> cell maps.
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::map<std::string, std::string>> rows;
+  std::string line;
+  if (!std::getline(in, line)) return rows;
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::map<std::string, std::string> row;
+    std::size_t i = 0;
+    for (std::string cell; std::getline(ss, cell, ',') && i < header.size(); ++i) row[header[i]] = cell;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class BenchSetup : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BenchSetup, FewProblemsAreOptimalVerifiedAndControlNeverBeatsBruteForce) {
+  const std::string setup = GetParam();
+  TempDir dir(setup);
+  const CliResult r = run_cohabit("bench --setup " + setup + " --out " + dir.str() +
+                                  " --limit 3 --count-per-cell 1 --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+
+  const auto index = read_csv(dir.str() + "/problems/index.csv");
+  ASSERT_EQ(index.size(), 3u);
+  for (const auto& p : index) {
+    EXPECT_EQ(p.at("setup"), setup);
+    EXPECT_TRUE(fs::exists(dir.str() + "/problems/" + p.at("file"))) << p.at("file");
+    EXPECT_GE(std::stoi(p.at("attempts")), 1);
+  }
+
+  const auto rows = read_csv(dir.str() + "/results.csv");
+  ASSERT_EQ(rows.size(), 6u) << slurp(dir.str() + "/results.csv");
+  std::map<std::string, double> none, domain;
+  for (const auto& row : rows) {
+    const std::string& file = row.at("file");
+    EXPECT_EQ(row.at("status"), "optimal") << file << " " << row.at("control");
+    const double value = std::stod(row.at("value"));
+    EXPECT_GE(value, 0.0) << file;
+    EXPECT_LE(value, 1.0 + 1e-9) << file;
+    if (row.count("verified")) {
+      EXPECT_EQ(row.at("verified"), "yes") << file << " " << row.at("control");
+    }
+    (row.at("control") == "none" ? none : domain)[file] = value;
+  }
+  ASSERT_EQ(none.size(), 3u);
+  ASSERT_EQ(domain.size(), 3u);
+  for (const auto& [file, v] : domain) {
+    ASSERT_TRUE(none.count(file)) << file;
+    EXPECT_LE(v, none[file] + 1e-9) << file << ": domain knowledge above the exhaustive optimum";
+  }
+  // Brute force finds the optimum the generator accepted the problem for.
+  for (const auto& p : index) EXPECT_NEAR(none[p.at("file")], std::stod(p.at("value")), 1e-9) << p.at("file");
+
+  const std::string summary = slurp(dir.str() + "/summary.md");
+  EXPECT_NE(summary.find("## Planning time (CPU seconds)"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("6 policies pass, 0 fail"), std::string::npos) << summary;
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, BenchSetup, ::testing::Values("vacuum-1", "vacuum-2", "vacuum-3", "table"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
+
+TEST(Generate, DeterministicAndIndependentOfJobsAndCellSize) {
+  TempDir dir("generate");
+  const std::string a = dir.str() + "/a", b = dir.str() + "/b";
+  ASSERT_EQ(run_cohabit("generate --setup vacuum-1 --seed 7 --count-per-cell 2 --limit 4 --quiet --out " + a).code, 0);
+  ASSERT_EQ(run_cohabit("generate --setup vacuum-1 --seed 7 --count-per-cell 3 --limit 5 --jobs 2 --quiet --out " + b).code, 0);
+  // Problem k of a cell is the same whatever the other cells hold and however many threads drew it.
+  for (const char* f : {"vacuum-1-a1-e1-0.yaml", "vacuum-1-a1-e1-1.yaml"}) {
+    ASSERT_TRUE(fs::exists(a + "/" + f)) << f;
+    EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
+  }
+  const std::string text = slurp(a + "/vacuum-1-a1-e1-0.yaml");
+  EXPECT_NE(text.find("include: "), std::string::npos);
+  EXPECT_NE(text.find("require-agendas: completed"), std::string::npos);
+  // The include is relative to the output folder and resolves: the file checks.
+  EXPECT_EQ(run_cohabit("check " + a + "/vacuum-1-a1-e1-0.yaml").code, 0);
+  const std::string c = dir.str() + "/c";
+  ASSERT_EQ(run_cohabit("generate --setup vacuum-1 --seed 8 --count-per-cell 2 --limit 1 --quiet --out " + c).code, 0);
+  EXPECT_NE(slurp(c + "/vacuum-1-a1-e1-0.yaml"), text) << "another seed, another problem";
+}
+
+TEST(Bench, ResumeRunsNothingTwice) {
+  TempDir dir("resume");
+  const std::string args = "bench --setup vacuum-1 --limit 2 --count-per-cell 1 --control none --out " + dir.str();
+  ASSERT_EQ(run_cohabit(args).code, 0);
+  ASSERT_EQ(read_csv(dir.str() + "/results.csv").size(), 2u);
+  // A killed bench leaves a partial last line: resume drops it and keeps the complete rows.
+  { std::ofstream(dir.str() + "/results.csv", std::ios::app) << "vacuum-1-a1-e3-0.yaml,1,3,dom"; }
+  const CliResult r = run_cohabit(args + " --control none,domain --resume");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = read_csv(dir.str() + "/results.csv");
+  EXPECT_EQ(rows.size(), 4u) << slurp(dir.str() + "/results.csv");
+  std::map<std::string, int> runs;
+  for (const auto& row : rows) ++runs[row.at("file") + " " + row.at("control")];
+  for (const auto& [k, n] : runs) EXPECT_EQ(n, 1) << k;
+}
+
+TEST(Bench, BadArgumentsExitTwo) {
+  EXPECT_EQ(run_cohabit("bench --setup vacuum-9 --out /tmp/cohabit-bench-never").code, 2);
+  EXPECT_EQ(run_cohabit("bench --setup vacuum-1 --control fast --out /tmp/cohabit-bench-never").code, 2);
+  EXPECT_EQ(run_cohabit("bench --setup vacuum-1 --problems /nonexistent --out /tmp/cohabit-bench-never").code, 2);
+  const CliResult g = run_cohabit("generate --setup nope --out /tmp/cohabit-bench-never");
+  EXPECT_EQ(g.code, 2);
+  EXPECT_NE(g.output.find("unknown setup 'nope'"), std::string::npos) << g.output;
+  EXPECT_EQ(run_cohabit("generate --setup table --domain /nonexistent.yaml --out /tmp/cohabit-bench-never").code, 2);
+  fs::remove_all("/tmp/cohabit-bench-never");
+}
+
+}  // namespace
+}  // namespace cohabit::app
