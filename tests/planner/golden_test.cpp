@@ -2,6 +2,7 @@
 // the paper's own Figure 1 transition.
 #include <gtest/gtest.h>
 
+#include "planner/evaluator.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "planner/space.h"
@@ -11,6 +12,14 @@ namespace cohabit::planner {
 namespace {
 
 using testing::problem_from_yaml;
+
+/// Solves `p` and checks the policy with the independent evaluator.
+void expect_verified(const Search& search) {
+  const PolicyCheck check = check_policy(extract_policy(search), search);
+  std::string all;
+  for (const std::string& s : check.problems) all += s + "\n";
+  EXPECT_TRUE(check.ok) << all;
+}
 
 std::int32_t action_index(const Problem& p, const std::string& name) {
   for (std::size_t i = 0; i < p.robot_actions.size(); ++i)
@@ -141,6 +150,7 @@ TEST(Golden, TwoAgendasBranchOnObservation) {
   ASSERT_TRUE(p);
   Search search(*p, {});
   EXPECT_EQ(search.solve(), SearchStatus::Optimal);
+  expect_verified(search);
   const Policy policy = extract_policy(search);
   EXPECT_NEAR(policy.root().value, 0.46, 1e-12);
   EXPECT_NEAR(policy.root().cost, 3.0, 1e-12);
@@ -162,6 +172,7 @@ TEST(Golden, TwoAgendasBranchOnObservation) {
   brute.prune = false;
   Search exhaustive(*p, brute);
   exhaustive.solve();
+  expect_verified(exhaustive);
   EXPECT_NEAR(exhaustive.node(exhaustive.root()).value, 0.46, 1e-12);
   EXPECT_NEAR(exhaustive.node(exhaustive.root()).cost, 3.0, 1e-12);
   EXPECT_GE(exhaustive.stats().expanded, search.stats().expanded);
@@ -237,6 +248,7 @@ TEST(Golden, ValueFirstThenCost) {
   ASSERT_TRUE(p);
   Search search(*p, {});
   search.solve();
+  expect_verified(search);
   const Policy policy = extract_policy(search);
   EXPECT_NEAR(policy.root().value, 0.7, 1e-12);
   EXPECT_NEAR(policy.root().cost, 1.0, 1e-12);  // walk(far), not taxi(far)
@@ -268,6 +280,7 @@ TEST(Golden, AgendasCompletedRequirement) {
   ASSERT_TRUE(free);
   Search s1(*free, {});
   s1.solve();
+  expect_verified(s1);
   EXPECT_NEAR(s1.node(s1.root()).value, 1.0, 1e-12);
   EXPECT_NEAR(s1.node(s1.root()).cost, 0.0, 1e-12);
   EXPECT_EQ(s1.node(s1.root()).action, -1);
@@ -276,6 +289,7 @@ TEST(Golden, AgendasCompletedRequirement) {
   ASSERT_TRUE(done);
   Search s2(*done, {});
   s2.solve();
+  expect_verified(s2);
   EXPECT_NEAR(s2.node(s2.root()).value, 1.0, 1e-12);
   EXPECT_NEAR(s2.node(s2.root()).cost, 3.0, 1e-12);
 
@@ -284,6 +298,7 @@ TEST(Golden, AgendasCompletedRequirement) {
   ASSERT_TRUE(open);
   Search s3(*open, {});
   s3.solve();
+  expect_verified(s3);
   EXPECT_NEAR(s3.node(s3.root()).value, 1.0, 1e-12);
   EXPECT_EQ(s3.node(s3.root()).action, -1);
 }
@@ -315,6 +330,7 @@ TEST(Golden, Horizon) {
   ASSERT_TRUE(wide);
   Search s1(*wide, {});
   s1.solve();
+  expect_verified(s1);
   EXPECT_NEAR(s1.node(s1.root()).value, 1.0, 1e-12);
   EXPECT_NEAR(s1.node(s1.root()).cost, 2.0, 1e-12);
 
@@ -322,6 +338,7 @@ TEST(Golden, Horizon) {
   ASSERT_TRUE(narrow);
   Search s2(*narrow, {});
   s2.solve();
+  expect_verified(s2);
   EXPECT_NEAR(s2.node(s2.root()).value, 0.5, 1e-12);
   EXPECT_NEAR(s2.node(s2.root()).cost, 1.0, 1e-12);
 
@@ -339,6 +356,7 @@ TEST(Golden, BudgetReturnsBestSoFar) {
   opt.max_expansions = 5;
   Search search(*p, opt);
   EXPECT_EQ(search.solve(), SearchStatus::Budget);
+  expect_verified(search);
   const Policy policy = extract_policy(search);
   EXPECT_LE(policy.root().value, 0.46 + 1e-12);
   for (const PolicyNode& n : policy.nodes) {
@@ -350,10 +368,12 @@ TEST(Golden, BudgetReturnsBestSoFar) {
   tiny.max_bytes = 1;
   Search small(*p, tiny);
   EXPECT_EQ(small.solve(), SearchStatus::Budget);
+  expect_verified(small);
   SearchOptions instant;
   instant.max_seconds = 0;
   Search quick(*p, instant);
   EXPECT_EQ(quick.solve(), SearchStatus::Budget);
+  expect_verified(quick);
 }
 
 // The success threshold: stop at the first policy of value >= succ.
@@ -370,6 +390,7 @@ TEST(Golden, SuccessThreshold) {
   opt.success_threshold = 0.9;
   Search high(*p, opt);
   EXPECT_EQ(high.solve(), SearchStatus::Optimal);
+  expect_verified(high);
   EXPECT_NEAR(high.node(high.root()).value, 0.7, 1e-12);
   EXPECT_NEAR(high.node(high.root()).cost, 1.0, 1e-12);
 }
