@@ -3,6 +3,8 @@
 // app/exit_codes.h (bad command lines exit 2, exceptions exit 1 with `cohabit: internal error`).
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 
@@ -35,6 +37,12 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The planner's tables grow by doubling; with glibc's defaults every large block is a fresh
+  // mmap whose pages fault in again, and freed blocks go back to the system. Keep them in the heap
+  // and reuse them instead: this cut planning time by about a fifth (docs/experiments.md).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {

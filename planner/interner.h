@@ -4,79 +4,90 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <functional>
 #include <span>
-#include <unordered_set>
 #include <vector>
 
 namespace cohabit::planner {
 
-/// Interns fixed-width rows of `T` (a state vector, an encoded belief, ...) into one flat array.
+/// Interns rows of `T` (a state vector, an encoded belief, ...) into one flat array, indexed by an
+/// open-addressing hash table of ids (no allocation per row, one probe sequence per lookup).
 template <typename T>
 class RowInterner {
  public:
-  RowInterner() = default;
-  RowInterner(const RowInterner&) = delete;  // the index's functors point at this object
-  RowInterner& operator=(const RowInterner&) = delete;
+  RowInterner() { table_.assign(kInitialSlots, kEmpty); }
 
   /// The id of `row`, adding it when new.
   std::int32_t intern(std::span<const T> row) {
-    probe_ = row;
-    auto it = index_.find(kProbe);
-    if (it != index_.end()) return *it;
+    const std::uint64_t h = hash(row);
+    std::size_t i = static_cast<std::size_t>(h) & (table_.size() - 1);
+    while (table_[i] != kEmpty) {
+      const std::int32_t id = table_[i];
+      if (hashes_[static_cast<std::size_t>(id)] == h && equal(get(id), row)) return id;
+      i = (i + 1) & (table_.size() - 1);
+    }
     const auto id = static_cast<std::int32_t>(offsets_.size());
     offsets_.push_back(static_cast<std::uint32_t>(data_.size()));
     sizes_.push_back(static_cast<std::uint32_t>(row.size()));
+    hashes_.push_back(h);
     data_.insert(data_.end(), row.begin(), row.end());
-    index_.insert(id);
+    table_[i] = id;
+    if (offsets_.size() * 2 > table_.size()) grow();
     return id;
   }
+
   /// The id of `row`, or -1.
   [[nodiscard]] std::int32_t find(std::span<const T> row) const {
-    probe_ = row;
-    auto it = index_.find(kProbe);
-    return it == index_.end() ? -1 : *it;
+    const std::uint64_t h = hash(row);
+    std::size_t i = static_cast<std::size_t>(h) & (table_.size() - 1);
+    while (table_[i] != kEmpty) {
+      const std::int32_t id = table_[i];
+      if (hashes_[static_cast<std::size_t>(id)] == h && equal(get(id), row)) return id;
+      i = (i + 1) & (table_.size() - 1);
+    }
+    return -1;
   }
+
   [[nodiscard]] std::span<const T> get(std::int32_t id) const {
     return {data_.data() + offsets_[static_cast<std::size_t>(id)], sizes_[static_cast<std::size_t>(id)]};
   }
   [[nodiscard]] std::size_t size() const { return offsets_.size(); }
   [[nodiscard]] std::size_t bytes() const {
-    return data_.capacity() * sizeof(T) + offsets_.capacity() * 8 + index_.size() * 24 + index_.bucket_count() * 8;
+    return data_.capacity() * sizeof(T) + offsets_.capacity() * 4 + sizes_.capacity() * 4 + hashes_.capacity() * 8 +
+           table_.capacity() * 4;
   }
 
  private:
-  static constexpr std::int32_t kProbe = -1;
-  std::span<const T> row_of(std::int32_t id) const { return id == kProbe ? probe_ : get(id); }
+  static constexpr std::int32_t kEmpty = -1;
+  static constexpr std::size_t kInitialSlots = 64;
 
-  struct Hash {
-    const RowInterner* self;
-    std::size_t operator()(std::int32_t id) const {
-      std::uint64_t h = 1469598103934665603ull;
-      for (const T& v : self->row_of(id)) {
-        std::uint64_t x = static_cast<std::uint64_t>(v);
-        x ^= x >> 33;
-        x *= 0xff51afd7ed558ccdull;
-        x ^= x >> 33;
-        h = (h ^ x) * 1099511628211ull;
-      }
-      return static_cast<std::size_t>(h);
+  static std::uint64_t hash(std::span<const T> row) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull ^ row.size();
+    for (const T& v : row) {
+      std::uint64_t x = static_cast<std::uint64_t>(v) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+      h ^= x;
+      h *= 0xff51afd7ed558ccdull;
     }
-  };
-  struct Eq {
-    const RowInterner* self;
-    bool operator()(std::int32_t a, std::int32_t b) const {
-      auto ra = self->row_of(a);
-      auto rb = self->row_of(b);
-      return ra.size() == rb.size() && std::equal(ra.begin(), ra.end(), rb.begin());
+    h ^= h >> 32;
+    return h;
+  }
+  static bool equal(std::span<const T> a, std::span<const T> b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+  }
+  void grow() {
+    std::vector<std::int32_t> bigger(table_.size() * 2, kEmpty);
+    for (std::size_t id = 0; id < offsets_.size(); ++id) {
+      std::size_t i = static_cast<std::size_t>(hashes_[id]) & (bigger.size() - 1);
+      while (bigger[i] != kEmpty) i = (i + 1) & (bigger.size() - 1);
+      bigger[i] = static_cast<std::int32_t>(id);
     }
-  };
+    table_.swap(bigger);
+  }
 
   std::vector<T> data_;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> sizes_;
-  mutable std::span<const T> probe_;
-  std::unordered_set<std::int32_t, Hash, Eq> index_{64, Hash{this}, Eq{this}};
+  std::vector<std::uint64_t> hashes_;
+  std::vector<std::int32_t> table_;
 };
 
 }  // namespace cohabit::planner

@@ -31,7 +31,7 @@ Policy extract_policy(const Search& search) {
     const NodeInfo& info = search.node(b);
     const std::int32_t id = ids.at(b);
     std::vector<PolicyEdge> edges;
-    for (const Edge& e : info.edges) edges.push_back({e.obs, e.probability, id_of(e.target)});
+    for (const Edge& e : search.edges(b)) edges.push_back({e.obs, e.probability, id_of(e.target)});
     PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
     n.action = info.action;
     n.value = info.value;

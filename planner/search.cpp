@@ -18,7 +18,8 @@ Search::Search(const Problem& problem, SearchOptions options)
     : problem_(problem), options_(options), space_(problem, SpaceOptions{options.use_control}) {}
 
 NodeInfo& Search::info(BeliefId b) {
-  if (static_cast<std::size_t>(b) >= nodes_.size()) nodes_.resize(static_cast<std::size_t>(b) + 1);
+  // Every belief the space has interned may become a node: size the table to the space.
+  if (static_cast<std::size_t>(b) >= nodes_.size()) nodes_.resize(std::max(space_.belief_count(), static_cast<std::size_t>(b) + 1));
   return nodes_[static_cast<std::size_t>(b)];
 }
 
@@ -52,7 +53,9 @@ void Search::finish_top(bool exact) {
   n.value = f.best_value;
   n.cost = f.best_cost;
   n.action = f.best_action;
-  n.edges = std::move(f.best_edges);
+  n.edges_begin = static_cast<std::uint32_t>(edges_.size());
+  n.edges_count = static_cast<std::uint32_t>(f.best_edges.size());
+  edges_.insert(edges_.end(), f.best_edges.begin(), f.best_edges.end());
   n.solved = true;
   n.exact = exact;
   stack_.pop_back();
@@ -61,7 +64,7 @@ void Search::finish_top(bool exact) {
 bool Search::over_budget() {
   if (stats_.expanded >= options_.max_expansions) return true;
   if ((stats_.generated & 63) == 0) {
-    const std::size_t bytes = space_.bytes() + nodes_.capacity() * sizeof(NodeInfo);
+    const std::size_t bytes = space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) + edges_.capacity() * sizeof(Edge);
     stats_.peak_bytes = std::max(stats_.peak_bytes, bytes);
     if (bytes >= options_.max_bytes) return true;
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -91,7 +94,8 @@ SearchStatus Search::step() {
     }
     status_ = r.exact ? SearchStatus::Optimal : SearchStatus::Threshold;
     stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    stats_.peak_bytes = std::max(stats_.peak_bytes, space_.bytes() + nodes_.capacity() * sizeof(NodeInfo));
+    stats_.peak_bytes = std::max(stats_.peak_bytes, space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) +
+                                                        edges_.capacity() * sizeof(Edge));
     return status_;
   }
   if (over_budget()) {
@@ -115,11 +119,17 @@ SearchStatus Search::step() {
       f.value += e.probability * c.value;
       f.cost += e.probability * c.cost;
       f.mass_left -= e.probability;
+      if (options_.prune) {
+        f.value_left -= e.probability * space_.value_bound(e.target);
+        f.cost_left -= e.probability * space_.cost_bound(e.target);
+      }
       ++f.child;
       if (options_.prune && f.child < f.edges.size()) {
-        const double reach = f.value + std::max(0.0, f.mass_left) * f.bound;
+        // What the action can still reach, and (if it can at most tie) what it must still cost.
+        const double reach = f.value + std::max(0.0, f.value_left);
         const bool hopeless = reach < f.best_value - kValueEps ||
-                              (reach <= f.best_value + kValueEps && f.cost >= f.best_cost - 1e-12);
+                              (reach <= f.best_value + kValueEps &&
+                               f.cost + std::max(0.0, f.cost_left) >= f.best_cost - 1e-12);
         if (hopeless) {
           ++stats_.pruned_bound;
           f.action = -1;
@@ -148,9 +158,18 @@ SearchStatus Search::step() {
       break;
     }
     if (ex.status != ExpandStatus::Ok) continue;
-    if (options_.prune && f.best_value >= f.bound - kValueEps && ex.cost >= f.best_cost - 1e-12) {
-      ++stats_.pruned_bound;  // cannot beat a policy that already has the best possible value
-      continue;
+    double value_left = 0, cost_left = 0;
+    if (options_.prune) {
+      for (const Edge& e : ex.edges) {
+        value_left += e.probability * space_.value_bound(e.target);
+        cost_left += e.probability * space_.cost_bound(e.target);
+      }
+      // Cannot beat the best option: it reaches less, or at most ties and costs at least as much.
+      if (value_left < f.best_value - kValueEps ||
+          (value_left <= f.best_value + kValueEps && ex.cost + cost_left >= f.best_cost - 1e-12)) {
+        ++stats_.pruned_bound;
+        continue;
+      }
     }
     f.action = a;
     f.edges = std::move(ex.edges);
@@ -158,6 +177,8 @@ SearchStatus Search::step() {
     f.value = 0;
     f.cost = ex.cost;
     f.mass_left = 1;
+    f.value_left = value_left;
+    f.cost_left = cost_left;
     return status_;
   }
   finish_top(f.exact && !cut);

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "planner/space.h"
@@ -48,8 +49,9 @@ struct SearchOptions {
 struct NodeInfo {
   double value = 0;
   double cost = 0;
-  std::int32_t action = -1;  ///< -1: stop here
-  std::vector<Edge> edges;   ///< of `action`
+  std::int32_t action = -1;       ///< -1: stop here
+  std::uint32_t edges_begin = 0;  ///< the edges of `action`, in Search::edges()
+  std::uint32_t edges_count = 0;
   bool solved = false;
   bool exact = true;  ///< false when a threshold or budget cut the node's search short
 };
@@ -75,6 +77,11 @@ class Search {
 
   [[nodiscard]] BeliefId root() const { return root_; }
   [[nodiscard]] const NodeInfo& node(BeliefId b) const { return nodes_[static_cast<std::size_t>(b)]; }
+  /// The successors of a solved node's chosen action.
+  [[nodiscard]] std::span<const Edge> edges(BeliefId b) const {
+    const NodeInfo& n = node(b);
+    return {edges_.data() + n.edges_begin, n.edges_count};
+  }
   [[nodiscard]] Space& space() { return space_; }
   [[nodiscard]] const Space& space() const { return space_; }
   [[nodiscard]] const SearchStats& stats() const { return stats_; }
@@ -97,6 +104,8 @@ class Search {
     double value = 0;
     double cost = 0;
     double mass_left = 1;
+    double value_left = 0;  ///< sum over the children not yet folded in of p * value_bound
+    double cost_left = 0;   ///< and of p * cost_bound
     bool exact = true;  ///< no child used so far was cut short
   };
 
@@ -111,6 +120,7 @@ class Search {
   SearchOptions options_;
   Space space_;
   std::vector<NodeInfo> nodes_;
+  std::vector<Edge> edges_;  // every solved node's chosen edges, back to back
   std::vector<Frame> stack_;
   BeliefId root_ = -1;
   SearchStatus status_ = SearchStatus::InProgress;

@@ -14,6 +14,123 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
   ic_timed_ = problem_.pool.node(problem_.constraint).mentions_time;
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
   belief_offsets_.push_back(0);
+  analyse_goals();
+}
+
+namespace {
+
+/// Adds the slots a term or formula reads (every slot of a function read through DynSlot).
+void reads_of_term(const Problem& p, TermId t, std::vector<bool>& slots) {
+  const TermNode& n = p.pool.term(t);
+  switch (n.op) {
+    case TermOp::Slot: slots[static_cast<std::size_t>(n.a)] = true; break;
+    case TermOp::DynSlot: {
+      const Function& f = p.functions[static_cast<std::size_t>(n.a)];
+      for (std::size_t k = 0; k < f.slot_count; ++k) slots[static_cast<std::size_t>(f.first_slot) + k] = true;
+      for (TermId a : p.pool.term_args(t, f.params.size())) reads_of_term(p, a, slots);
+      break;
+    }
+    case TermOp::Add:
+    case TermOp::Sub:
+      reads_of_term(p, n.a, slots);
+      reads_of_term(p, n.b, slots);
+      break;
+    default: break;
+  }
+}
+
+void reads_of_formula(const Problem& p, FormulaId f, std::vector<bool>& slots) {
+  const FormulaNode& n = p.pool.node(f);
+  switch (n.op) {
+    case FormulaOp::Cmp:
+      reads_of_term(p, n.a, slots);
+      reads_of_term(p, n.b, slots);
+      break;
+    case FormulaOp::And:
+    case FormulaOp::Or:
+      for (FormulaId k : p.pool.children(f)) reads_of_formula(p, k, slots);
+      break;
+    case FormulaOp::True:
+    case FormulaOp::False: break;
+    default:
+      reads_of_formula(p, n.a, slots);
+      if (n.op == FormulaOp::Until || n.op == FormulaOp::Release) reads_of_formula(p, n.b, slots);
+      break;
+  }
+}
+
+/// Whether some outcome of `a` may write a slot marked in `slots`.
+bool writes_any(const Problem& p, const Action& a, const std::vector<bool>& slots) {
+  std::vector<bool> written(p.slots.size(), false);
+  for (const Outcome& o : a.outcomes)
+    for (const Assignment& e : o.effects) {
+      const TermNode& t = p.pool.term(e.target);
+      if (t.op == TermOp::Slot) {
+        written[static_cast<std::size_t>(t.a)] = true;
+      } else {
+        const Function& f = p.functions[static_cast<std::size_t>(t.a)];
+        for (std::size_t k = 0; k < f.slot_count; ++k) written[static_cast<std::size_t>(f.first_slot) + k] = true;
+      }
+    }
+  for (std::size_t i = 0; i < slots.size(); ++i)
+    if (slots[i] && written[i]) return true;
+  return false;
+}
+
+}  // namespace
+
+void Space::analyse_goals() {
+  const Problem& p = problem_;
+  std::vector<std::vector<bool>> robot_writes(p.goals.size());
+  for (std::size_t g = 0; g < p.goals.size(); ++g) {
+    std::vector<bool> reads(p.slots.size(), false);
+    reads_of_formula(p, p.goals[g].formula, reads);
+    GoalWriters w;
+    w.human.assign(p.human_actions.size(), false);
+    for (std::size_t h = 0; h < p.human_actions.size(); ++h) w.human[h] = writes_any(p, p.human_actions[h], reads);
+    robot_writes[g].assign(p.robot_actions.size(), false);
+    for (std::size_t a = 0; a < p.robot_actions.size(); ++a) {
+      const Action& act = p.robot_actions[a];
+      if (!writes_any(p, act, reads)) continue;
+      robot_writes[g][a] = true;
+      const double c = p.pool.term_is_constant(act.cost) ? std::max<Value>(0, p.pool.term(act.cost).a) : 0.0;
+      w.min_robot_cost = w.robot_can_fix ? std::min(w.min_robot_cost, c) : c;
+      w.robot_can_fix = true;
+    }
+    goal_writers_.push_back(std::move(w));
+  }
+  // Costs of different goals add up only when no robot action can work towards two of them.
+  goal_costs_additive_ = true;
+  for (std::size_t a = 0; a < p.robot_actions.size(); ++a) {
+    int goals_written = 0;
+    for (std::size_t g = 0; g < p.goals.size(); ++g) goals_written += robot_writes[g][a] ? 1 : 0;
+    if (goals_written > 1) goal_costs_additive_ = false;
+  }
+}
+
+std::pair<double, double> Space::situation_bounds(const Situation& s) {
+  const auto state = states_.get(s.state);
+  double lost = 0, sum = 0, most = 0;
+  std::vector<std::int32_t> rest;
+  bool rest_known = false;
+  for (std::size_t g = 0; g < problem_.goals.size(); ++g) {
+    const Goal& goal = problem_.goals[g];
+    if (problem_.pool.holds(goal.formula, state, s.rt, problem_)) continue;
+    const GoalWriters& w = goal_writers_[g];
+    if (!rest_known) {
+      rest = remaining(s.rest);
+      rest_known = true;
+    }
+    const bool human_may_fix = std::any_of(rest.begin(), rest.end(), [&](std::int32_t h) { return w.human[static_cast<std::size_t>(h)]; });
+    if (human_may_fix) continue;
+    if (!w.robot_can_fix) {
+      lost += goal.weight;
+      continue;
+    }
+    sum += w.min_robot_cost;
+    most = std::max(most, w.min_robot_cost);
+  }
+  return {lost, goal_costs_additive_ ? sum : most};
 }
 
 // --- Interning ---------------------------------------------------------------------------------
@@ -340,14 +457,36 @@ double Space::stop_value(BeliefId b) {
   return cached;
 }
 
-double Space::value_bound(BeliefId b) const {
-  if (problem_.require_agendas == AgendaRequirement::NotCompleted) {
-    for (const Weighted& w : belief(b))
-      if (situation(w.situation).rest == 0) return 0.0;  // agendas only advance
+double Space::value_bound(BeliefId b) {
+  if (value_bound_cache_.size() < belief_count()) {
+    value_bound_cache_.resize(belief_count(), -1.0);
+    cost_bound_cache_.resize(belief_count(), -1.0);
   }
+  double& cached = value_bound_cache_[static_cast<std::size_t>(b)];
+  if (cached >= 0) return cached;
   double total = 0;
   for (const Goal& g : problem_.goals) total += g.weight;
-  return total;
+  double value = 0, cost = 0;
+  for (const Weighted& w : belief(b)) {
+    const Situation& s = situation(w.situation);
+    // Agendas only advance: once one is finished, `not-completed` can never be met again.
+    if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0) {
+      value = 0;
+      cost = 0;
+      break;
+    }
+    const auto [lost, lower] = situation_bounds(s);
+    value += w.probability * (total - lost);
+    cost += w.probability * lower;
+  }
+  cached = std::max(0.0, value);
+  cost_bound_cache_[static_cast<std::size_t>(b)] = cost;
+  return cached;
+}
+
+double Space::cost_bound(BeliefId b) {
+  value_bound(b);
+  return cost_bound_cache_[static_cast<std::size_t>(b)];
 }
 
 }  // namespace cohabit::planner

@@ -101,8 +101,13 @@ class Space {
   /// The success degree of stopping in `b`: sum_g P(g|b) V(g), 0 when the agenda requirement or a
   /// constraint's pending obligation fails.
   double stop_value(BeliefId b);
-  /// The best value any policy could reach from `b` (an upper bound for pruning).
-  double value_bound(BeliefId b) const;
+  /// The best value any policy could reach from `b` (an upper bound for pruning): the goal weight
+  /// of every situation, less the goals that are false and that nothing left can make true.
+  double value_bound(BeliefId b);
+  /// A lower bound on the expected cost of any policy from `b` that reaches value_bound(b): every
+  /// false goal that no remaining human action can fix needs a robot action that writes it (see
+  /// GoalWriters). 0 when the problem's goals share writers in a way that makes the sum unsound.
+  double cost_bound(BeliefId b);
 
   // --- Access --------------------------------------------------------------------------------
   [[nodiscard]] std::span<const Weighted> belief(BeliefId b) const;
@@ -170,6 +175,21 @@ class Space {
   };
   std::unordered_map<ProgressKey, FormulaId, ProgressHash> progress_memo_;
   std::vector<double> stop_cache_;
+  std::vector<double> value_bound_cache_;
+  std::vector<double> cost_bound_cache_;
+
+  /// For each goal: which robot actions and which human actions can change a state variable it
+  /// reads, and the cheapest such robot action's (constant) cost.
+  struct GoalWriters {
+    double min_robot_cost = 0;
+    bool robot_can_fix = false;
+    std::vector<bool> human;  ///< per human action
+  };
+  std::vector<GoalWriters> goal_writers_;
+  bool goal_costs_additive_ = false;
+  void analyse_goals();
+  /// Per situation: (unreachable goal weight, cost lower bound).
+  std::pair<double, double> situation_bounds(const Situation& s);
 
   // Scratch space reused by every expansion, so expanding allocates nothing in the steady state.
   struct Partial {
