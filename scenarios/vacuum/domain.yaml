@@ -26,11 +26,13 @@ robot-actions:
     duration: 10
     cost: 2
     effects: ["dirt(r) := dirt(r) - 1"]
+  # Every robot duration is an even number of minutes, so the robot's clock only takes even
+  # values: half as many belief situations as with odd waits, at a two-minute granularity.
   - action: robot-wait
-    duration: 5
+    duration: 2
     cost: 0
   - action: robot-wait-long
-    duration: 20
+    duration: 10
     cost: 0
 
 constraints:
@@ -44,3 +46,8 @@ search-control:
   # belief situation, the human is still not in the room and the dirt is unchanged, is pruned.
   - name: clean-whenever-possible
     formula: "forall r: always (not ([(robot-in=r) and (dirt(r)=d) and (d>0)] and [next ((dirt(r)=d) and (not (human-in=r)))]))"
+  # Move only where there is work, or home: to a dirty room or to the docking station (a clean
+  # room is never worth visiting; the dock is always free of the human, so hiding there loses
+  # nothing).
+  - name: move-only-to-dirt-or-dock
+    formula: "always (forall l in location: ((robot-in != l) and next (robot-in = l)) implies (l = dock or dirt(l) > 0))"
