@@ -19,12 +19,8 @@ class RowInterner {
   /// The id of `row`, adding it when new.
   std::int32_t intern(std::span<const T> row) {
     const std::uint64_t h = hash(row);
-    std::size_t i = static_cast<std::size_t>(h) & (table_.size() - 1);
-    while (table_[i] != kEmpty) {
-      const std::int32_t id = table_[i];
-      if (hashes_[static_cast<std::size_t>(id)] == h && equal(get(id), row)) return id;
-      i = (i + 1) & (table_.size() - 1);
-    }
+    const std::size_t i = probe(row, h);
+    if (table_[i] != kEmpty) return table_[i];
     const auto id = static_cast<std::int32_t>(offsets_.size());
     offsets_.push_back(static_cast<std::uint32_t>(data_.size()));
     sizes_.push_back(static_cast<std::uint32_t>(row.size()));
@@ -36,16 +32,7 @@ class RowInterner {
   }
 
   /// The id of `row`, or -1.
-  [[nodiscard]] std::int32_t find(std::span<const T> row) const {
-    const std::uint64_t h = hash(row);
-    std::size_t i = static_cast<std::size_t>(h) & (table_.size() - 1);
-    while (table_[i] != kEmpty) {
-      const std::int32_t id = table_[i];
-      if (hashes_[static_cast<std::size_t>(id)] == h && equal(get(id), row)) return id;
-      i = (i + 1) & (table_.size() - 1);
-    }
-    return -1;
-  }
+  [[nodiscard]] std::int32_t find(std::span<const T> row) const { return table_[probe(row, hash(row))]; }
 
   [[nodiscard]] std::span<const T> get(std::int32_t id) const {
     return {data_.data() + offsets_[static_cast<std::size_t>(id)], sizes_[static_cast<std::size_t>(id)]};
@@ -69,6 +56,16 @@ class RowInterner {
     }
     h ^= h >> 32;
     return h;
+  }
+  /// The table slot holding `row`, or the empty slot where it would go.
+  std::size_t probe(std::span<const T> row, std::uint64_t h) const {
+    std::size_t i = static_cast<std::size_t>(h) & (table_.size() - 1);
+    while (table_[i] != kEmpty) {
+      const std::int32_t id = table_[i];
+      if (hashes_[static_cast<std::size_t>(id)] == h && equal(get(id), row)) return i;
+      i = (i + 1) & (table_.size() - 1);
+    }
+    return i;
   }
   static bool equal(std::span<const T> a, std::span<const T> b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());

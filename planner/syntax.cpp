@@ -439,26 +439,29 @@ EffectParse parse_effect(std::string_view text) {
   return r;
 }
 
-SignatureParse parse_signature(std::string_view text) {
-  SignatureParse r;
+namespace {
+
+/// Runs one parse; a failure becomes the result's error.
+template <typename Result, typename Fn>
+Result parse_with(std::string_view text, Fn fn) {
+  Result r;
   try {
     Parser p(text);
-    r.signature = p.signature();
+    fn(p, r);
   } catch (const Failure& f) {
     r.error = f.error;
   }
   return r;
 }
 
+}  // namespace
+
+SignatureParse parse_signature(std::string_view text) {
+  return parse_with<SignatureParse>(text, [](Parser& p, SignatureParse& r) { r.signature = p.signature(); });
+}
+
 InstanceParse parse_instance(std::string_view text) {
-  InstanceParse r;
-  try {
-    Parser p(text);
-    r.instance = p.instance();
-  } catch (const Failure& f) {
-    r.error = f.error;
-  }
-  return r;
+  return parse_with<InstanceParse>(text, [](Parser& p, InstanceParse& r) { r.instance = p.instance(); });
 }
 
 }  // namespace cohabit::planner
