@@ -34,7 +34,6 @@ void Search::initialize() {
 void Search::push(BeliefId b) {
   Frame f;
   f.belief = b;
-  f.bound = options_.prune ? space_.value_bound(b) : 1.0;
   // Stopping is always possible; it is the first option and wins every tie.
   f.best_value = space_.stop_value(b);
   f.best_cost = 0;
@@ -118,7 +117,6 @@ SearchStatus Search::step() {
       f.exact = f.exact && c.exact;
       f.value += e.probability * c.value;
       f.cost += e.probability * c.cost;
-      f.mass_left -= e.probability;
       if (options_.prune) {
         f.value_left -= e.probability * space_.value_bound(e.target);
         f.cost_left -= e.probability * space_.cost_bound(e.target);
@@ -176,7 +174,6 @@ SearchStatus Search::step() {
     f.child = 0;
     f.value = 0;
     f.cost = ex.cost;
-    f.mass_left = 1;
     f.value_left = value_left;
     f.cost_left = cost_left;
     return status_;

@@ -92,7 +92,6 @@ class Search {
   struct Frame {
     BeliefId belief;
     std::int32_t next_action = 0;
-    double bound = 1;
     double best_value = 0;
     double best_cost = 0;
     std::int32_t best_action = -1;
@@ -103,7 +102,6 @@ class Search {
     std::size_t child = 0;
     double value = 0;
     double cost = 0;
-    double mass_left = 1;
     double value_left = 0;  ///< sum over the children not yet folded in of p * value_bound
     double cost_left = 0;   ///< and of p * cost_bound
     bool exact = true;  ///< no child used so far was cut short
