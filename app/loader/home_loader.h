@@ -1,0 +1,21 @@
+// The YAML loader for homes: a floor-plan file (docs/simulator.md, "Floor plans") into a
+// sim::FloorPlan, checked by sim::validate, every error reported as file:line:col.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "planner/spec.h"
+#include "sim/floor_plan.h"
+
+namespace cohabit::app {
+
+/// Loads and validates a home file. Returns the plan when neither the file nor the plan has an
+/// error; otherwise nullopt, with every error in `diags`. Never throws on bad input.
+std::optional<sim::FloorPlan> load_home_file(const std::string& path, planner::Diagnostics& diags);
+
+/// What a YAML file holds, judged by its top-level keys: a home (`rooms`), else a problem.
+enum class FileKind { Problem, Home, Unreadable };
+FileKind sniff_file(const std::string& path);
+
+}  // namespace cohabit::app

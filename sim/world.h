@@ -1,0 +1,199 @@
+// The physical home: a Box2D world with the walls of a floor plan, a robot
+// and a human.
+//
+// Walls (sim/floor_plan.h walls()) become two-sided static edge shapes. The
+// robot (radius 0.17 m) and the human (radius 0.25 m) are dynamic discs with
+// fixed rotation. Motion is kinematic in style: move_along() gives an agent a
+// list of waypoints (usually a Navigator path) and a speed; before each
+// physics step the agent's velocity is set toward its next waypoint (slowing
+// to land exactly on it), and Box2D only resolves contacts with walls and
+// with the other agent. An agent whose waypoints are used up stops; one that
+// makes no progress for WorldDef::stall_ms (blocked by a wall or the other
+// agent) gives up and stops too.
+//
+// Time: step(dt) advances the world by dt simulated milliseconds in physics
+// steps of WorldDef::step_ms (50 ms). The caller schedules step() on the
+// EventQueue only while moving() is true:
+//
+//   void tick() { world.step(50); handle(world.take_arrivals());
+//                 if (world.moving()) queue.schedule(50, tick); }
+//
+// Nothing is called back from inside Box2D: arrivals and robot-human contacts
+// (Box2D begin-contact events) are buffered during a step and collected with
+// take_arrivals() and take_contacts() afterwards. The world is deterministic:
+// the same plan, definition and calls give bitwise identical positions.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "sim/event_queue.h"
+#include "sim/floor_plan.h"
+#include "sim/geometry.h"
+
+class b2Body;
+class b2World;
+
+namespace cohabit::sim {
+
+/// The two bodies of the simulation.
+enum class Agent { robot = 0, human = 1 };
+
+/// "robot" or "human".
+[[nodiscard]] std::string_view to_string(Agent agent) noexcept;
+
+/// How one agent is built.
+struct AgentDef {
+  Vec2 start;           ///< initial position, metres
+  double heading = 0;   ///< initial heading, radians counter-clockwise from +x
+  double radius = 0.2;  ///< disc radius, metres
+  double speed = 0.5;   ///< default speed along waypoints, m/s
+  double mass = 10.0;   ///< kilograms; decides who pushes whom
+};
+
+/// How a World is built. Start from default_world_def(plan).
+struct WorldDef {
+  /// The robot: a 0.17 m disc moving at 0.3 m/s.
+  AgentDef robot{{0.0, 0.0}, 0.0, 0.17, 0.3, 4.0};
+  /// The human: a 0.25 m disc moving at 1.0 m/s.
+  AgentDef human{{0.0, 0.0}, 0.0, 0.25, 1.0, 70.0};
+  /// Length of one physics step, milliseconds.
+  SimTime step_ms = 50;
+  /// If true the discs push each other; if false they pass through each
+  /// other (contacts are still reported).
+  bool agents_collide = true;
+  /// An agent that gets no closer to its next waypoint for this long stops
+  /// and reports an arrival with reached == false.
+  SimTime stall_ms = 3000;
+};
+
+/// The default definition for a plan: the robot at the dock (or the centroid
+/// of the first room if there is no dock), the human at the centroid of the
+/// first room.
+[[nodiscard]] WorldDef default_world_def(const FloorPlan& plan);
+
+/// An agent finished its waypoints (or gave up).
+struct Arrival {
+  Agent agent = Agent::robot;  ///< who
+  SimTime time_ms = 0;         ///< world time (elapsed_ms()) at the end of the step
+  Vec2 position;               ///< where it stopped
+  bool reached = true;         ///< false if it stalled before the last waypoint
+};
+
+/// The robot and the human started touching.
+struct Contact {
+  SimTime time_ms = 0;  ///< world time at the end of the step
+  Vec2 robot;           ///< robot position then
+  Vec2 human;           ///< human position then
+};
+
+/// Box2D world of one floor plan with a robot and a human.
+class World {
+ public:
+  /// Builds the walls of `plan` and places both agents at their starts.
+  explicit World(const FloorPlan& plan, const WorldDef& def);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Sends `agent` through `waypoints` in order at `speed` m/s (default: its
+  /// AgentDef speed), replacing any current route. An empty list stops it.
+  /// Throws std::invalid_argument for a speed that is not positive and finite
+  /// or a waypoint that is not finite.
+  void move_along(Agent agent, std::vector<Vec2> waypoints, std::optional<double> speed = {});
+
+  /// Stops `agent` where it is; no arrival is reported.
+  void stop(Agent agent);
+
+  /// Puts `agent` at `position` (stopped, heading kept).
+  void place(Agent agent, Vec2 position);
+
+  /// True while either agent has waypoints left.
+  [[nodiscard]] bool moving() const noexcept;
+
+  /// True while `agent` has waypoints left.
+  [[nodiscard]] bool moving(Agent agent) const noexcept;
+
+  /// Advances by `dt_ms` milliseconds in physics steps of at most step_ms
+  /// (the last one shorter if dt_ms is not a multiple). Throws
+  /// std::invalid_argument if dt_ms <= 0.
+  void step(SimTime dt_ms);
+
+  /// Arrivals since the last call, in order of time, robot before human.
+  [[nodiscard]] std::vector<Arrival> take_arrivals();
+
+  /// Robot-human contacts begun since the last call, in order of time.
+  [[nodiscard]] std::vector<Contact> take_contacts();
+
+  /// Robot-human contacts begun since construction.
+  [[nodiscard]] std::size_t contact_count() const noexcept { return contact_count_; }
+
+  /// Current position of the agent's centre, metres.
+  [[nodiscard]] Vec2 position(Agent agent) const;
+
+  /// Direction of the agent's last commanded motion, radians CCW from +x.
+  [[nodiscard]] double heading(Agent agent) const noexcept;
+
+  /// Metres the agent's centre has moved since construction (pushes included).
+  [[nodiscard]] double distance_travelled(Agent agent) const noexcept;
+
+  /// Disc radius of the agent, metres.
+  [[nodiscard]] double radius(Agent agent) const noexcept;
+
+  /// Simulated milliseconds advanced by step() so far.
+  [[nodiscard]] SimTime elapsed_ms() const noexcept { return elapsed_ms_; }
+
+  /// The physics step length, milliseconds.
+  [[nodiscard]] SimTime step_ms() const noexcept { return def_.step_ms; }
+
+  /// The wall segments the world was built from.
+  [[nodiscard]] const std::vector<Segment>& walls() const noexcept { return walls_; }
+
+ private:
+  struct Mover {
+    b2Body* body = nullptr;
+    std::vector<Vec2> route;
+    std::size_t next = 0;  // index of the waypoint being approached
+    double speed = 0.0;
+    double heading = 0.0;
+    double travelled = 0.0;
+    SimTime stalled_ms = 0;
+    Vec2 last;  // position at the end of the previous step
+  };
+  class Listener;
+
+  Mover& mover(Agent agent) noexcept { return movers_[static_cast<std::size_t>(agent)]; }
+  const Mover& mover(Agent agent) const noexcept {
+    return movers_[static_cast<std::size_t>(agent)];
+  }
+  const AgentDef& agent_def(Agent agent) const noexcept {
+    return agent == Agent::robot ? def_.robot : def_.human;
+  }
+
+  /// Builds one agent's body (solid disc, plus a sensor when discs do not collide).
+  b2Body* make_body(Agent agent);
+
+  /// Sets the agent's velocity toward its next waypoint for a step of h seconds.
+  void steer(Agent agent, double h);
+
+  /// After a step of h_ms: distance, waypoint progress, arrival, stall.
+  void advance(Agent agent, SimTime h_ms);
+
+  /// One Box2D step of h_ms milliseconds.
+  void physics_step(SimTime h_ms);
+
+  WorldDef def_;
+  std::vector<Segment> walls_;
+  std::unique_ptr<b2World> world_;
+  std::unique_ptr<Listener> listener_;
+  Mover movers_[2];
+  SimTime elapsed_ms_ = 0;
+  std::vector<Arrival> arrivals_;
+  std::vector<Contact> contacts_;
+  std::size_t contact_count_ = 0;
+};
+
+}  // namespace cohabit::sim
