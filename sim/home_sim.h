@@ -1,0 +1,119 @@
+// A whole simulated home: the clock, the world, the human and the robot.
+//
+// HomeSim owns one of everything: the EventQueue (the clock), the World (the
+// Box2D home), the Navigator, the Motion driver (which schedules the 50 ms
+// physics step only while something moves), the HomeState, the EventLog, the
+// RngStreams (seeded from the scenario seed), the Human (with the agenda) and
+// the Robot. Nothing runs until start(); then run_until() advances the clock.
+// Commands are given to robot() directly, or from its callbacks.
+//
+// It also keeps the run's summary: metres travelled by each agent,
+// robot-human contacts (each logged as a "contact" event, who = ""), the
+// battery, and the simulated milliseconds the robot and the human spent in
+// the same room. Rooms only change during physics steps, so the shared time
+// is accounted after every step and at every query: exact to one step.
+//
+// Determinism: the same plan, definition, seed and commands give the same
+// event log, byte for byte (EventLog::hash()).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sim/event_log.h"
+#include "sim/event_queue.h"
+#include "sim/floor_plan.h"
+#include "sim/home_state.h"
+#include "sim/human.h"
+#include "sim/motion.h"
+#include "sim/navigation.h"
+#include "sim/rng.h"
+#include "sim/robot.h"
+#include "sim/world.h"
+
+namespace cohabit::sim {
+
+/// Everything a HomeSim is built from besides the plan.
+struct HomeSimDef {
+  std::uint64_t seed = 0;                ///< scenario seed for every RNG stream
+  std::optional<WorldDef> world;         ///< default: default_world_def(plan)
+  NavigatorDef navigator;                ///< route clearance
+  std::vector<Activity> agenda;          ///< the human's day
+  DurationModel durations;               ///< how actual durations are drawn
+  RobotDef robot;                        ///< robot figures
+  std::optional<HomeState> initial_state;  ///< default: HomeState::for_plan(plan)
+};
+
+/// One simulated home run.
+class HomeSim {
+ public:
+  /// Builds everything for `plan` (which validate() should accept).
+  HomeSim(FloorPlan plan, HomeSimDef def);
+  HomeSim(const HomeSim&) = delete;
+  HomeSim& operator=(const HomeSim&) = delete;
+
+  /// Starts the human's agenda now (logs "sim-start"). Call once.
+  void start();
+
+  /// Runs every event up to and including time `t`, then sets the clock to t.
+  void run_until(SimTime t);
+
+  /// Current simulated time.
+  [[nodiscard]] SimTime now() const noexcept { return queue_.now(); }
+
+  /// The home.
+  [[nodiscard]] const FloorPlan& plan() const noexcept { return plan_; }
+  /// The clock.
+  [[nodiscard]] EventQueue& queue() noexcept { return queue_; }
+  /// The physics world.
+  [[nodiscard]] World& world() noexcept { return *world_; }
+  /// The route planner.
+  [[nodiscard]] const Navigator& navigator() const noexcept { return nav_; }
+  /// The non-geometric state.
+  [[nodiscard]] HomeState& state() noexcept { return state_; }
+  /// The event log.
+  [[nodiscard]] const EventLog& log() const noexcept { return log_; }
+  /// The random streams.
+  [[nodiscard]] RngStreams& rng() noexcept { return rng_; }
+  /// The human.
+  [[nodiscard]] Human& human() noexcept { return *human_; }
+  /// The robot.
+  [[nodiscard]] Robot& robot() noexcept { return *robot_; }
+
+  /// Metres the agent has moved (pushes included).
+  [[nodiscard]] double distance_travelled(Agent agent) const noexcept {
+    return world_->distance_travelled(agent);
+  }
+  /// Robot-human contacts so far.
+  [[nodiscard]] std::size_t contacts() const noexcept { return world_->contact_count(); }
+  /// The robot's battery, 0..1.
+  [[nodiscard]] double battery() const noexcept { return state_.battery; }
+  /// Simulated ms the robot and the human have been in the same room.
+  [[nodiscard]] SimTime shared_room_ms();
+  /// shared_room_ms() in minutes.
+  [[nodiscard]] double shared_room_minutes() { return static_cast<double>(shared_room_ms()) / 60000.0; }
+
+ private:
+  /// Accounts the shared-room time since the last update.
+  void update_shared();
+
+  FloorPlan plan_;
+  EventQueue queue_;
+  std::unique_ptr<World> world_;
+  Navigator nav_;
+  std::unique_ptr<Motion> motion_;
+  HomeState state_;
+  EventLog log_;
+  RngStreams rng_;
+  std::unique_ptr<Human> human_;
+  std::unique_ptr<Robot> robot_;
+  bool started_ = false;
+  SimTime shared_ms_ = 0;
+  SimTime shared_since_ = 0;  // time of the last update
+  bool sharing_ = false;      // same room at the last update
+};
+
+}  // namespace cohabit::sim

@@ -1,0 +1,118 @@
+#include "sim/human.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace cohabit::sim {
+
+namespace {
+constexpr int kMaxAttempts = 4;         // the first walk and three re-plans
+constexpr SimTime kRetryDelayMs = 1000;  // wait after being blocked
+constexpr SimTime kMinDurationMs = 1000;
+}  // namespace
+
+Human::Human(SimContext ctx, RngStreams& rng, std::vector<Activity> agenda,
+             DurationModel durations)
+    : ctx_(ctx), rng_(rng.stream("human")), agenda_(std::move(agenda)), durations_(durations) {}
+
+void Human::start() {
+  if (started_) throw std::logic_error("Human::start: already started");
+  started_ = true;
+  index_ = 0;
+  begin_next();
+}
+
+void Human::begin_next() {
+  if (index_ >= agenda_.size()) {
+    ctx_.log.record(ctx_.queue.now(), "agenda-done", "human");
+    return;
+  }
+  attempts_ = 0;
+  const Activity& a = agenda_[index_];
+  const std::optional<PlaceSpot> spot = resolve_place(ctx_.plan, a.place);
+  if (spot) {
+    target_ = *spot;
+  } else {  // unknown place: do it where the human is
+    const Vec2 here = ctx_.world.position(Agent::human);
+    target_ = {here, room_at(ctx_.plan, here)};
+  }
+  walk();
+}
+
+void Human::walk() {
+  ++attempts_;
+  const Activity& a = agenda_[index_];
+  const Vec2 here = ctx_.world.position(Agent::human);
+  const std::optional<Path> path = ctx_.nav.plan(here, target_.at);
+  Event& e = ctx_.log.record(ctx_.queue.now(), "human-walk-start", "human");
+  e.with("activity", a.name).with("place", a.place).with("from", room_name_at(ctx_.plan, here));
+  if (!path) {
+    e.with("route", "none");
+    perform(false);
+    return;
+  }
+  e.with("length", path->length);
+  ctx_.motion.move(Agent::human, path->waypoints, [this](const Arrival& arr) { arrived(arr); });
+}
+
+void Human::arrived(const Arrival& a) {
+  if (!a.reached && attempts_ < kMaxAttempts) {
+    ctx_.log.record(ctx_.queue.now(), "human-blocked", "human")
+        .with("activity", agenda_[index_].name)
+        .with("room", room_name_at(ctx_.plan, a.position));
+    ctx_.queue.schedule(kRetryDelayMs, [this] { walk(); });
+    return;
+  }
+  perform(a.reached);
+}
+
+void Human::perform(bool reached) {
+  const Activity& a = agenda_[index_];
+  const SimTime now = ctx_.queue.now();
+  const Vec2 here = ctx_.world.position(Agent::human);
+  room_ = reached && target_.room >= 0
+              ? ctx_.plan.rooms[static_cast<std::size_t>(target_.room)].name
+              : room_name_at(ctx_.plan, here);
+  ctx_.log.record(now, "human-arrive", "human")
+      .with("place", a.place)
+      .with("room", room_)
+      .with("reached", reached);
+  const SimTime actual = draw_duration(a);
+  performing_ = true;
+  ctx_.state.human_activity = a.name;
+  if (!a.appliance.empty()) ctx_.state.set_appliance(a.appliance, true);
+  if (a.drink_request) ctx_.state.human_wants_drink = true;
+  Event& e = ctx_.log.record(now, "activity-start", "human");
+  e.with("name", a.name).with("room", room_).with("duration", actual);
+  if (!a.appliance.empty()) e.with("appliance", a.appliance);
+  if (a.drink_request) e.with("drink-request", true);
+  ctx_.queue.schedule(actual, [this, actual] { finish(actual); });
+}
+
+void Human::finish(SimTime actual) {
+  const Activity& a = agenda_[index_];
+  const SimTime now = ctx_.queue.now();
+  performing_ = false;
+  if (a.dirt != 0 && !room_.empty()) ctx_.state.add_dirt(room_, a.dirt);
+  if (!a.appliance.empty()) ctx_.state.set_appliance(a.appliance, false);
+  ctx_.state.human_activity.clear();
+  Event& e = ctx_.log.record(now, "activity-end", "human");
+  e.with("name", a.name).with("room", room_).with("duration", actual).with("observable", a.observable);
+  if (a.dirt != 0) e.with("dirt", a.dirt);
+  if (on_end_) on_end_(a, now);
+  ++index_;
+  begin_next();
+}
+
+SimTime Human::draw_duration(const Activity& a) {
+  if (durations_.kind == DurationModel::Kind::exact) return a.duration;
+  const double d = static_cast<double>(a.duration);
+  const double drawn = normal(rng_, d, durations_.relative_sigma * d);
+  const double ms = std::round(drawn);
+  if (!(ms >= static_cast<double>(kMinDurationMs))) return kMinDurationMs;  // NaN too
+  return static_cast<SimTime>(ms);
+}
+
+}  // namespace cohabit::sim

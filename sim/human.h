@@ -1,0 +1,120 @@
+// The human: lives out an agenda of activities in the home.
+//
+// An agenda is a list of Activities, done in order. For each one the human
+// walks (physically, through the World, along a Navigator route at the
+// human's speed) to the activity's place (an item's position or a room's
+// interior point), then performs it for its duration and applies its effects:
+//
+//   - at the start: the activity becomes HomeState::human_activity, its
+//     appliance (if any) is switched on, and a drink request, if it has one,
+//     raises HomeState::human_wants_drink;
+//   - at the end: the activity's dirt is added to the room it happened in,
+//     the appliance is switched off, human_activity is cleared, and the
+//     on_activity_end callback runs (the executor will turn observable
+//     completions into observations).
+//
+// Durations follow a DurationModel: exact (as written), or normal around the
+// written duration with a relative sigma, drawn from the "human" RNG stream
+// and clamped to at least one second. Draws happen when an activity starts,
+// in agenda order, so they do not depend on walking times.
+//
+// If the robot blocks the way (the World reports reached == false) the human
+// waits a second and re-plans, up to three times, then performs the activity
+// where it stands. Events logged (who = "human"): human-walk-start,
+// human-blocked, human-arrive, activity-start, activity-end, agenda-done.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/event_queue.h"
+#include "sim/motion.h"
+#include "sim/rng.h"
+
+namespace cohabit::sim {
+
+/// One entry of the human's agenda.
+struct Activity {
+  std::string name;          ///< e.g. "cook", "watch-tv"
+  std::string place;         ///< a room or item name
+  SimTime duration = 0;      ///< milliseconds, as planned
+  double dirt = 0;           ///< added to the room where it happens, at its end
+  bool drink_request = false;  ///< the human asks for a drink when it starts
+  std::string appliance;     ///< item switched on during the activity ("" : none)
+  bool observable = false;   ///< whether sensors see it (for the executor)
+};
+
+/// How actual activity durations relate to the agenda's.
+struct DurationModel {
+  /// exact: as written; normal: N(d, (sigma * d)^2), at least 1 s.
+  enum class Kind { exact, normal };
+  Kind kind = Kind::exact;      ///< which model
+  double relative_sigma = 0.1;  ///< standard deviation as a fraction of the duration
+};
+
+/// Called when an activity ends, with the queue time.
+using ActivityEndHandler = std::function<void(const Activity&, SimTime)>;
+
+/// The human process.
+class Human {
+ public:
+  /// A human who will do `agenda`; draws come from `rng.stream("human")`.
+  /// Nothing happens until start().
+  Human(SimContext ctx, RngStreams& rng, std::vector<Activity> agenda,
+        DurationModel durations = {});
+
+  /// Begins the agenda now (at queue.now()). Throws std::logic_error if
+  /// already started.
+  void start();
+
+  /// Sets the callback run at every activity end.
+  void on_activity_end(ActivityEndHandler handler) { on_end_ = std::move(handler); }
+
+  /// The agenda.
+  [[nodiscard]] const std::vector<Activity>& agenda() const noexcept { return agenda_; }
+
+  /// Index of the current activity (walking to it or doing it);
+  /// agenda().size() once done.
+  [[nodiscard]] std::size_t current() const noexcept { return index_; }
+
+  /// True once every activity has ended.
+  [[nodiscard]] bool done() const noexcept { return started_ && index_ >= agenda_.size(); }
+
+  /// True while performing (not walking to) an activity.
+  [[nodiscard]] bool performing() const noexcept { return performing_; }
+
+ private:
+  /// Walks to activity index_ (or finishes the agenda).
+  void begin_next();
+
+  /// Plans and starts the walk to the current activity's place.
+  void walk();
+
+  /// The World reported the end of a walk.
+  void arrived(const Arrival& a);
+
+  /// Starts performing the current activity where the human stands.
+  void perform(bool reached);
+
+  /// Ends the current activity and moves on.
+  void finish(SimTime actual);
+
+  /// The actual duration of `a` under the duration model.
+  SimTime draw_duration(const Activity& a);
+
+  SimContext ctx_;
+  std::mt19937_64& rng_;
+  std::vector<Activity> agenda_;
+  DurationModel durations_;
+  ActivityEndHandler on_end_;
+  std::size_t index_ = 0;
+  bool started_ = false;
+  bool performing_ = false;
+  int attempts_ = 0;
+  PlaceSpot target_;
+  std::string room_;  // where the current activity happens
+};
+
+}  // namespace cohabit::sim

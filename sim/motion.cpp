@@ -1,0 +1,67 @@
+#include "sim/motion.h"
+
+#include <utility>
+
+namespace cohabit::sim {
+
+void Motion::move(Agent agent, std::vector<Vec2> waypoints, ArrivalHandler on_arrival,
+                  std::function<void()> on_step, std::optional<double> speed) {
+  world_.move_along(agent, std::move(waypoints), speed);
+  handlers_[static_cast<std::size_t>(agent)] = {std::move(on_arrival), std::move(on_step)};
+  ensure_ticking();
+}
+
+void Motion::stop(Agent agent) {
+  world_.stop(agent);
+  handlers_[static_cast<std::size_t>(agent)] = {};
+}
+
+void Motion::ensure_ticking() {
+  if (ticking_ || !world_.moving()) return;
+  ticking_ = true;
+  queue_.schedule(world_.step_ms(), [this] { tick(); });
+}
+
+void Motion::tick() {
+  ticking_ = false;
+  const bool moved[2] = {world_.moving(Agent::robot), world_.moving(Agent::human)};
+  world_.step(world_.step_ms());
+  ++steps_;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (moved[i] && handlers_[i].on_step) {
+      std::function<void()> f = handlers_[i].on_step;  // it may stop or replace the move
+      f();
+    }
+  }
+  for (const Arrival& a : world_.take_arrivals()) {
+    Handlers& h = handlers_[static_cast<std::size_t>(a.agent)];
+    ArrivalHandler f = std::move(h.on_arrival);
+    h = {};
+    if (f) f(a);  // may start a new move
+  }
+  for (const Contact& c : world_.take_contacts()) {
+    if (on_contact_) on_contact_(c);
+  }
+  if (after_step_) after_step_();
+  ensure_ticking();
+}
+
+std::optional<PlaceSpot> resolve_place(const FloorPlan& plan, std::string_view name) {
+  if (name == "dock") {
+    if (!plan.dock) return std::nullopt;
+    return PlaceSpot{plan.dock->position, room_at(plan, plan.dock->position)};
+  }
+  for (const Item& item : plan.items) {
+    if (item.name == name) return PlaceSpot{item.position, room_at(plan, item.position)};
+  }
+  const int r = room_index(plan, name);
+  if (r < 0) return std::nullopt;
+  return PlaceSpot{interior_point(plan.rooms[static_cast<std::size_t>(r)].outline), r};
+}
+
+std::string room_name_at(const FloorPlan& plan, Vec2 p) {
+  const int r = room_at(plan, p);
+  return r < 0 ? std::string() : plan.rooms[static_cast<std::size_t>(r)].name;
+}
+
+}  // namespace cohabit::sim

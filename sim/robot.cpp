@@ -1,0 +1,172 @@
+#include "sim/robot.h"
+
+#include <cmath>
+#include <utility>
+
+namespace cohabit::sim {
+
+namespace {
+constexpr double kMsPerMinute = 60000.0;
+constexpr double kAtDockM = 0.01;  // close enough to charge without driving
+}  // namespace
+
+Robot::Robot(SimContext ctx, RobotDef def) : ctx_(ctx), def_(def) {}
+
+bool Robot::begin(const std::string& name, const std::string& arg, CommandDone& done) {
+  if (busy_) {
+    ctx_.log.record(ctx_.queue.now(), "robot-command-rejected", "robot")
+        .with("command", name)
+        .with("running", command_);
+    ++failed_;
+    if (done) done(false, "busy");
+    return false;
+  }
+  busy_ = true;
+  command_ = name;
+  done_ = std::move(done);
+  Event& e = ctx_.log.record(ctx_.queue.now(), "robot-command-start", "robot");
+  e.with("command", name);
+  if (!arg.empty()) e.with("arg", arg);
+  e.with("battery", ctx_.state.battery);
+  return true;
+}
+
+void Robot::finish(bool ok, std::string why) {
+  ctx_.log.record(ctx_.queue.now(), "robot-command-end", "robot")
+      .with("command", command_)
+      .with("ok", ok)
+      .with("why", why)
+      .with("battery", ctx_.state.battery)
+      .with("room", room_name_at(ctx_.plan, ctx_.world.position(Agent::robot)));
+  ++(ok ? succeeded_ : failed_);
+  busy_ = false;
+  command_.clear();
+  CommandDone done = std::move(done_);
+  done_ = {};
+  if (done) done(ok, std::move(why));  // may start the next command
+}
+
+void Robot::finish_in(SimTime after, bool ok, std::string why) {
+  ctx_.queue.schedule(after, [this, ok, why = std::move(why)]() mutable {
+    finish(ok, std::move(why));
+  });
+}
+
+void Robot::drain_driving() {
+  const double now = ctx_.world.distance_travelled(Agent::robot);
+  const double d = now - mark_;
+  mark_ = now;
+  driven_m_ += d;
+  ctx_.state.change_battery(-d * def_.drain_per_metre);
+}
+
+void Robot::drive_to(Vec2 goal, std::function<void()> then) {
+  if (ctx_.state.battery_empty()) return finish(false, "battery empty");
+  const std::optional<Path> path = ctx_.nav.plan(ctx_.world.position(Agent::robot), goal);
+  if (!path) return finish(false, "no route");
+  mark_ = ctx_.world.distance_travelled(Agent::robot);
+  ctx_.motion.move(
+      Agent::robot, path->waypoints,
+      [this, then = std::move(then)](const Arrival& a) {
+        drain_driving();
+        if (!a.reached) return finish(false, "blocked");
+        then();
+      },
+      [this] {
+        drain_driving();
+        if (ctx_.state.battery_empty()) {
+          ctx_.motion.stop(Agent::robot);
+          finish(false, "battery empty");
+        }
+      });
+}
+
+void Robot::go_to(const std::string& place, CommandDone done) {
+  if (!begin("go-to", place, done)) return;
+  const std::optional<PlaceSpot> spot = resolve_place(ctx_.plan, place);
+  if (!spot) return finish(false, "unknown place " + place);
+  drive_to(spot->at, [this] { finish(true, {}); });
+}
+
+void Robot::clean(const std::string& room, CommandDone done) {
+  if (!begin("clean", room, done)) return;
+  if (room_index(ctx_.plan, room) < 0) return finish(false, "unknown room " + room);
+  if (room_name_at(ctx_.plan, ctx_.world.position(Agent::robot)) != room) {
+    return finish(false, "not in room " + room);
+  }
+  if (ctx_.state.battery_empty()) return finish(false, "battery empty");
+  const double full = static_cast<double>(def_.clean_duration);
+  const double needed = def_.drain_per_clean_minute * full / kMsPerMinute;
+  SimTime duration = def_.clean_duration;
+  bool ok = true;
+  if (needed > ctx_.state.battery && def_.drain_per_clean_minute > 0) {
+    duration = static_cast<SimTime>(
+        std::floor(ctx_.state.battery / def_.drain_per_clean_minute * kMsPerMinute));
+    ok = false;
+  }
+  ctx_.queue.schedule(duration, [this, room, duration, ok, full] {
+    const double share = full > 0 ? static_cast<double>(duration) / full : 1.0;
+    ctx_.state.add_dirt(room, -def_.dirt_per_clean * share);
+    ctx_.state.change_battery(ok ? -def_.drain_per_clean_minute *
+                                       static_cast<double>(duration) / kMsPerMinute
+                                 : -1.0);
+    finish(ok, ok ? std::string() : "battery empty");
+  });
+}
+
+void Robot::wait(SimTime duration, CommandDone done) {
+  if (!begin("wait", std::to_string(duration), done)) return;
+  if (duration < 0) return finish(false, "negative duration");
+  finish_in(duration, true);
+}
+
+void Robot::dock_and_charge(SimTime duration, CommandDone done) {
+  if (!begin("dock-and-charge", std::to_string(duration), done)) return;
+  if (duration < 0) return finish(false, "negative duration");
+  if (!ctx_.plan.dock) return finish(false, "no dock");
+  auto charge = [this, duration] {
+    ctx_.queue.schedule(duration, [this, duration] {
+      ctx_.state.change_battery(def_.charge_per_minute * static_cast<double>(duration) /
+                                kMsPerMinute);
+      finish(true, {});
+    });
+  };
+  const Vec2 dock = ctx_.plan.dock->position;
+  if (distance(ctx_.world.position(Agent::robot), dock) <= kAtDockM) return charge();
+  drive_to(dock, charge);
+}
+
+void Robot::get_drink(CommandDone done) {
+  if (!begin("get-drink", {}, done)) return;
+  const Vec2 here = ctx_.world.position(Agent::robot);
+  bool at_fridge = false;
+  for (const Item& item : ctx_.plan.items) {
+    if (item.kind == ItemKind::fridge && distance(here, item.position) <= def_.fridge_reach) {
+      at_fridge = true;
+    }
+  }
+  if (!at_fridge) return finish(false, "not at the fridge");
+  if (ctx_.state.drink != DrinkAt::fridge) return finish(false, "no drink in the fridge");
+  ctx_.queue.schedule(def_.get_drink_duration, [this] {
+    ctx_.state.drink = DrinkAt::robot;
+    finish(true, {});
+  });
+}
+
+void Robot::deliver(CommandDone done) {
+  if (!begin("deliver", {}, done)) return;
+  if (ctx_.state.drink != DrinkAt::robot) return finish(false, "not carrying the drink");
+  auto same_room = [this] {
+    const int r = room_at(ctx_.plan, ctx_.world.position(Agent::robot));
+    return r >= 0 && r == room_at(ctx_.plan, ctx_.world.position(Agent::human));
+  };
+  if (!same_room()) return finish(false, "not in the human's room");
+  ctx_.queue.schedule(def_.deliver_duration, [this, same_room] {
+    if (!same_room()) return finish(false, "the human left the room");
+    ctx_.state.drink = DrinkAt::delivered;
+    ctx_.state.human_wants_drink = false;
+    finish(true, {});
+  });
+}
+
+}  // namespace cohabit::sim
