@@ -31,9 +31,6 @@ class RowInterner {
     return id;
   }
 
-  /// The id of `row`, or -1.
-  [[nodiscard]] std::int32_t find(std::span<const T> row) const { return table_[probe(row, hash(row))]; }
-
   [[nodiscard]] std::span<const T> get(std::int32_t id) const {
     return {data_.data() + offsets_[static_cast<std::size_t>(id)], sizes_[static_cast<std::size_t>(id)]};
   }
