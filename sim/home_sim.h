@@ -76,6 +76,8 @@ class HomeSim {
   [[nodiscard]] HomeState& state() noexcept { return state_; }
   /// The event log.
   [[nodiscard]] const EventLog& log() const noexcept { return log_; }
+  /// The event log, for processes outside sim/ (the executor) to record into.
+  [[nodiscard]] EventLog& log() noexcept { return log_; }
   /// The random streams.
   [[nodiscard]] RngStreams& rng() noexcept { return rng_; }
   /// The human.

@@ -30,6 +30,7 @@ void Human::begin_next() {
     return;
   }
   attempts_ = 0;
+  walk_start_ = ctx_.queue.now();
   const Activity& a = agenda_[index_];
   const std::optional<PlaceSpot> spot = resolve_place(ctx_.plan, a.place);
   if (spot) {
@@ -79,7 +80,8 @@ void Human::perform(bool reached) {
       .with("place", a.place)
       .with("room", room_)
       .with("reached", reached);
-  const SimTime actual = draw_duration(a);
+  SimTime actual = draw_duration(a);
+  if (a.walk_within_duration) actual = std::max<SimTime>(0, actual - (now - walk_start_));
   performing_ = true;
   ctx_.state.human_activity = a.name;
   if (!a.appliance.empty()) ctx_.state.set_appliance(a.appliance, true);

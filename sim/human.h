@@ -13,6 +13,10 @@
 //     on_activity_end callback runs (the executor will turn observable
 //     completions into observations).
 //
+// With Activity::walk_within_duration the walk counts within the duration (the
+// activity ends `duration` after the walk began), which keeps the human on a
+// planner's timeline; by default the full duration is spent at the place.
+//
 // Durations follow a DurationModel: exact (as written), or normal around the
 // written duration with a relative sigma, drawn from the "human" RNG stream
 // and clamped to at least one second. Draws happen when an activity starts,
@@ -44,6 +48,9 @@ struct Activity {
   bool drink_request = false;  ///< the human asks for a drink when it starts
   std::string appliance;     ///< item switched on during the activity ("" : none)
   bool observable = false;   ///< whether sensors see it (for the executor)
+  /// If true the walk to `place` counts within `duration`: the activity ends `duration` after
+  /// the walk began (at once on arrival if the walk took longer), as a planner's action does.
+  bool walk_within_duration = false;
 };
 
 /// How actual activity durations relate to the agenda's.
@@ -115,6 +122,7 @@ class Human {
   int attempts_ = 0;
   PlaceSpot target_;
   std::string room_;  // where the current activity happens
+  SimTime walk_start_ = 0;  // when the walk to the current activity began
 };
 
 }  // namespace cohabit::sim

@@ -149,6 +149,11 @@ class World {
   /// The physics step length, milliseconds.
   [[nodiscard]] SimTime step_ms() const noexcept { return def_.step_ms; }
 
+  /// An agent's definition (radius, speed, ...).
+  [[nodiscard]] const AgentDef& agent_def(Agent agent) const noexcept {
+    return agent == Agent::robot ? def_.robot : def_.human;
+  }
+
   /// The wall segments the world was built from.
   [[nodiscard]] const std::vector<Segment>& walls() const noexcept { return walls_; }
 
@@ -169,10 +174,6 @@ class World {
   const Mover& mover(Agent agent) const noexcept {
     return movers_[static_cast<std::size_t>(agent)];
   }
-  const AgentDef& agent_def(Agent agent) const noexcept {
-    return agent == Agent::robot ? def_.robot : def_.human;
-  }
-
   /// Builds one agent's body (solid disc, plus a sensor when discs do not collide).
   b2Body* make_body(Agent agent);
 

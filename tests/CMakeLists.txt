@@ -1,19 +1,20 @@
 include(GoogleTest)
 
 # One GoogleTest executable per tests/<folder> that contains *.cpp files.
-#   folder -> project library under test
+#   folder -> project library under test (lib1+lib2: several)
 set(COHABIT_TEST_SUITES
   planner:cohabit_loader   # planner tests read problems written in YAML (the loader links the planner)
   app:cohabit_loader
   sim:cohabit_sim
   recognition:cohabit_recognition
   render:cohabit_render
-  executor:cohabit_executor)
+  executor:cohabit_executor+cohabit_loader)  # executor tests load YAML problems too
 
 foreach(suite IN LISTS COHABIT_TEST_SUITES)
   string(REPLACE ":" ";" suite "${suite}")
   list(GET suite 0 folder)
   list(GET suite 1 lib)
+  string(REPLACE "+" ";" lib "${lib}")  # folder:lib1+lib2 links several libraries
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT test_sources)
     continue()

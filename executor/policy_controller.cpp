@@ -1,0 +1,246 @@
+#include "executor/policy_controller.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "sim/motion.h"
+#include "sim/navigation.h"
+
+namespace cohabit::executor {
+
+namespace {
+constexpr const char* kWho = "controller";
+}  // namespace
+
+std::string_view to_string(RunOutcome outcome) noexcept {
+  switch (outcome) {
+    case RunOutcome::running: return "running";
+    case RunOutcome::success: return "success";
+    case RunOutcome::failure: return "failure";
+    case RunOutcome::unexpected_observation: return "unexpected-observation";
+    case RunOutcome::command_failed: return "command-failed";
+  }
+  return "?";
+}
+
+PolicyController::PolicyController(const planner::Search& search, const planner::Policy& policy,
+                                   sim::HomeSim& sim, ControllerOptions options)
+    : search_(search),
+      problem_(search.space().problem()),
+      policy_(policy),
+      sim_(sim),
+      options_(std::move(options)),
+      commands_(options_.binding.bind_all(problem_)) {
+  sim_.human().on_activity_end([this](const sim::Activity& a, sim::SimTime) { activity_end(a); });
+}
+
+void PolicyController::start() {
+  if (started_) return;
+  started_ = true;
+  sim_.start();
+  if (policy_.nodes.empty()) {
+    end(RunOutcome::failure);
+    return;
+  }
+  enter(0);
+}
+
+void PolicyController::run(sim::SimTime limit, sim::SimTime step_ms) {
+  start();
+  while (!finished() && sim_.now() < limit) sim_.run_until(std::min(limit, sim_.now() + step_ms));
+}
+
+planner::Time PolicyController::planner_now() const {
+  return node_rt_ + static_cast<planner::Time>((sim_.now() - node_start_) / kMsPerMinute);
+}
+
+std::vector<planner::Value> PolicyController::mapped_state() {
+  const planner::Space& space = search_.space();
+  std::vector<planner::Value> defaults = problem_.initial_states.front().values;
+  if (node_ >= 0) {
+    const auto belief = space.belief(policy_.nodes[static_cast<std::size_t>(node_)].belief);
+    if (!belief.empty()) {
+      const auto s = space.state(space.situation(belief.front().situation).state);
+      defaults.assign(s.begin(), s.end());
+    }
+  }
+  return planner_state(problem_, sim_, options_.mapping, defaults);
+}
+
+planner::Observation PolicyController::observe(const planner::Action& a, const std::vector<planner::Value>& state,
+                                               planner::Time t) const {
+  const planner::FormulaPool& pool = problem_.pool;
+  planner::Observation out;
+  for (const planner::ObservationRule& rule : a.observations) {
+    if (!pool.holds(rule.when, state, t, problem_)) continue;
+    const planner::TermNode& target = pool.term(rule.target);
+    planner::SlotId slot = -1;
+    if (target.op == planner::TermOp::Slot) {
+      slot = target.a;
+    } else if (target.op == planner::TermOp::DynSlot) {
+      const auto arg_terms = pool.term_args(rule.target, problem_.arity(target.a));
+      std::vector<planner::Value> args;
+      for (const planner::TermId arg : arg_terms) args.push_back(pool.eval(arg, state, t, problem_));
+      slot = problem_.slot_of(target.a, args);
+    }
+    if (slot < 0) continue;
+    out.push_back({slot, pool.eval(rule.value, state, t, problem_)});
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void PolicyController::enter(std::int32_t id) {
+  const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(id)];
+  node_ = id;
+  node_start_ = sim_.now();
+  node_rt_ = search_.space().robot_time(node.belief);
+  human_obs_.clear();
+  visited_.push_back(id);
+  sim_.log()
+      .record(sim_.now(), "policy-node", kWho)
+      .with("node", id)
+      .with("action", planner::action_name(node, search_.space()))
+      .with("rt", node_rt_);
+  if (node.terminal()) {
+    end(node.success() ? RunOutcome::success : RunOutcome::failure);
+    return;
+  }
+  const RobotCommand& cmd = commands_[static_cast<std::size_t>(node.action)];
+  auto done = [this](bool ok, std::string why) { command_done(ok, why); };
+  sim::Robot& robot = sim_.robot();
+  switch (cmd.kind) {
+    case CommandKind::go_to: {
+      // The planner changes robot-in when a move ends, so the robot stays where it is until the
+      // drive can end on time: wait first, then drive (estimated at the robot's speed along the
+      // navigator's route), and arrive when the planner's move ends.
+      const sim::SimTime wait_first = std::max<sim::SimTime>(0, cmd.nominal * kMsPerMinute - estimated_drive_ms(cmd.argument));
+      if (wait_first > 0) {
+        robot.wait(wait_first, [this, argument = cmd.argument, done](bool ok, std::string why) {
+          if (!ok) {
+            done(false, why);
+            return;
+          }
+          sim_.robot().go_to(argument, done);
+        });
+      } else {
+        robot.go_to(cmd.argument, done);
+      }
+      break;
+    }
+    case CommandKind::clean: robot.clean(cmd.argument, done); break;
+    case CommandKind::wait: robot.wait(cmd.nominal * kMsPerMinute, done); break;
+    case CommandKind::get_drink: robot.get_drink(done); break;
+    case CommandKind::deliver: robot.deliver(done); break;
+  }
+}
+
+sim::SimTime PolicyController::estimated_drive_ms(const std::string& place) const {
+  const auto spot = sim::resolve_place(sim_.plan(), place);
+  if (!spot) return 0;
+  const auto path = sim_.navigator().plan(sim_.world().position(sim::Agent::robot), spot->at);
+  if (!path) return 0;
+  // One physics step per waypoint of slack: the world rounds each leg up to whole steps.
+  return sim::travel_time_ms(path->length, sim_.world().agent_def(sim::Agent::robot).speed) +
+         static_cast<sim::SimTime>(path->waypoints.size()) * sim_.world().step_ms();
+}
+
+void PolicyController::command_done(bool ok, const std::string& why) {
+  if (finished()) return;
+  const RobotCommand& cmd = commands_[static_cast<std::size_t>(policy_.nodes[static_cast<std::size_t>(node_)].action)];
+  if (!ok) {
+    sim_.log()
+        .record(sim_.now(), "controller-command-failed", kWho)
+        .with("node", node_)
+        .with("action", cmd.action_name)
+        .with("why", why);
+    end(RunOutcome::command_failed);
+    return;
+  }
+  const sim::SimTime remaining = node_start_ + cmd.nominal * kMsPerMinute - sim_.now();
+  if (remaining > 0) {
+    sim_.robot().wait(remaining, [this](bool wait_ok, std::string wait_why) {
+      if (!wait_ok) {
+        command_done(false, wait_why);
+        return;
+      }
+      sim_.queue().schedule(0, [this] { action_end(); });
+    });
+    return;
+  }
+  if (remaining < 0) {
+    sim_.log()
+        .record(sim_.now(), "controller-late", kWho)
+        .with("node", node_)
+        .with("action", cmd.action_name)
+        .with("overrun-ms", static_cast<std::int64_t>(-remaining));
+  }
+  sim_.queue().schedule(0, [this] { action_end(); });
+}
+
+void PolicyController::activity_end(const sim::Activity& activity) {
+  if (!started_ || finished() || !activity.observable) return;
+  const auto it = std::find_if(problem_.human_actions.begin(), problem_.human_actions.end(),
+                               [&](const planner::Action& a) { return a.name == activity.name; });
+  if (it == problem_.human_actions.end()) {
+    sim_.log().record(sim_.now(), "controller-unknown-activity", kWho).with("activity", activity.name);
+    return;
+  }
+  planner::Observation obs = observe(*it, mapped_state(), planner_now());
+  if (!obs.empty()) human_obs_.push_back(std::move(obs));
+}
+
+void PolicyController::action_end() {
+  if (finished()) return;
+  const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(node_)];
+  const planner::Action& action = problem_.robot_actions[static_cast<std::size_t>(node.action)];
+  planner::ObservationSequence seq = human_obs_;
+  seq.push_back(observe(action, mapped_state(), planner_now()));
+  observed_.push_back(seq);
+  const planner::Space& space = search_.space();
+  for (const planner::PolicyEdge& edge : node.edges) {
+    if (space.observations(edge.obs) != seq) continue;
+    sim_.log()
+        .record(sim_.now(), "policy-edge", kWho)
+        .with("node", node_)
+        .with("observations", sequence_text(seq))
+        .with("target", edge.target);
+    enter(edge.target);
+    return;
+  }
+  std::string expected;
+  for (const planner::PolicyEdge& edge : node.edges) {
+    if (!expected.empty()) expected += " | ";
+    expected += sequence_text(space.observations(edge.obs));
+  }
+  sim_.log()
+      .record(sim_.now(), "unexpected-observation", kWho)
+      .with("node", node_)
+      .with("action", action.name)
+      .with("seen", sequence_text(seq))
+      .with("expected", expected);
+  end(RunOutcome::unexpected_observation);
+}
+
+void PolicyController::end(RunOutcome outcome) {
+  outcome_ = outcome;
+  sim_.log().record(sim_.now(), "controller-end", kWho).with("outcome", std::string(to_string(outcome))).with(
+      "node", node_);
+}
+
+std::string PolicyController::sequence_text(const planner::ObservationSequence& seq) const {
+  std::string out;
+  for (const planner::Observation& obs : seq) {
+    out += '[';
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (i) out += ' ';
+      out += problem_.slots[static_cast<std::size_t>(obs[i].slot)].name + " = " +
+             problem_.slot_value_name(obs[i].slot, obs[i].value);
+    }
+    out += ']';
+  }
+  return out;
+}
+
+}  // namespace cohabit::executor

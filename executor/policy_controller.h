@@ -1,0 +1,118 @@
+// Executes a planner policy on a simulated home, node by node.
+//
+// At a policy node the controller issues the node's robot action as a robot command
+// (executor/command_binding.h) and pads it with a wait so that the action takes exactly the
+// planner's nominal duration (minutes x 60 000 ms); a command that takes longer is logged as
+// `controller-late` with its overrun. A move waits first and drives last (the drive estimated
+// along the navigator's route at the robot's speed): the planner changes robot-in when a move
+// ends, so the robot must not be elsewhere before then. Meanwhile every human activity that ends and is
+// `observable` contributes the observation of the planner human action of the same name: its
+// ObservationRules evaluated in the planner state mapped from the world at that moment
+// (executor/state_mapping.h). When the action's time is up the controller adds the robot
+// action's own observation (in the mapped state then), forms the observation sequence exactly as
+// the planner does (the non-empty human observations in order, then the robot's, possibly empty)
+// and follows the node's edge whose Space::observations() equals it.
+//
+// Ties: the decision at the end of an action is taken in a zero-delay event after the command's
+// end, so a human activity ending at the same millisecond counts as during the action, like the
+// planner's "human first" rule.
+//
+// A terminal node ends the run (success or failure); no matching edge ends it with
+// `unexpected-observation` (where a monitor will replan); a failed command ends it with
+// `command-failed`. Log events (who = "controller"): policy-node, policy-edge, controller-late,
+// controller-command-failed, unexpected-observation, controller-end.
+//
+// The controller owns the Human's activity-end callback while it exists.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "executor/command_binding.h"
+#include "executor/state_mapping.h"
+#include "planner/policy.h"
+#include "planner/search.h"
+#include "sim/home_sim.h"
+
+namespace cohabit::executor {
+
+/// How a run ended (or that it has not).
+enum class RunOutcome { running, success, failure, unexpected_observation, command_failed };
+
+/// "running", "success", "failure", "unexpected-observation", "command-failed".
+[[nodiscard]] std::string_view to_string(RunOutcome outcome) noexcept;
+
+/// Planner minutes in simulated milliseconds.
+inline constexpr sim::SimTime kMsPerMinute = 60'000;
+
+/// How the controller reads the world and drives the robot.
+struct ControllerOptions {
+  StateMapping mapping;     ///< world -> planner state
+  CommandBinding binding;   ///< planner action -> robot command
+};
+
+/// Runs one policy on one HomeSim.
+class PolicyController {
+ public:
+  /// Binds every robot action of the search's problem (throws BindError before anything runs)
+  /// and takes over `sim`'s activity-end callback. `search`, `policy` and `sim` must outlive it.
+  PolicyController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
+                   ControllerOptions options = {});
+  PolicyController(const PolicyController&) = delete;
+  PolicyController& operator=(const PolicyController&) = delete;
+
+  /// Starts the simulation (HomeSim::start()) and enters the root node. Call once.
+  void start();
+
+  /// start() if needed, then runs the simulation in `step_ms` slices until the run has
+  /// finished or the clock reaches `limit`.
+  void run(sim::SimTime limit, sim::SimTime step_ms = 1000);
+
+  /// True once the run has ended.
+  [[nodiscard]] bool finished() const noexcept { return outcome_ != RunOutcome::running; }
+  /// How it ended.
+  [[nodiscard]] RunOutcome outcome() const noexcept { return outcome_; }
+  /// The policy node ids entered, in order (the root first).
+  [[nodiscard]] const std::vector<std::int32_t>& nodes_visited() const noexcept { return visited_; }
+  /// The observation sequence seen at the end of every action, in order.
+  [[nodiscard]] const std::vector<planner::ObservationSequence>& observed() const noexcept { return observed_; }
+
+  /// The planner state the world is in now (mapped over the current belief's first state).
+  [[nodiscard]] std::vector<planner::Value> mapped_state();
+
+  /// The observation action `a` emits in `state` at planner time `t`: its rules whose `when`
+  /// holds, as sorted distinct literals.
+  [[nodiscard]] planner::Observation observe(const planner::Action& a, const std::vector<planner::Value>& state,
+                                             planner::Time t) const;
+
+ private:
+  /// How long driving to `place` from where the robot is should take.
+  [[nodiscard]] sim::SimTime estimated_drive_ms(const std::string& place) const;
+  void enter(std::int32_t node);
+  void command_done(bool ok, const std::string& why);
+  void action_end();
+  void activity_end(const sim::Activity& activity);
+  void end(RunOutcome outcome);
+  /// Planner time now.
+  [[nodiscard]] planner::Time planner_now() const;
+  [[nodiscard]] std::string sequence_text(const planner::ObservationSequence& seq) const;
+
+  const planner::Search& search_;
+  const planner::Problem& problem_;
+  const planner::Policy& policy_;
+  sim::HomeSim& sim_;
+  ControllerOptions options_;
+  std::vector<RobotCommand> commands_;  // per robot action
+  RunOutcome outcome_ = RunOutcome::running;
+  bool started_ = false;
+  std::int32_t node_ = -1;
+  sim::SimTime node_start_ = 0;
+  planner::Time node_rt_ = 0;
+  planner::ObservationSequence human_obs_;
+  std::vector<std::int32_t> visited_;
+  std::vector<planner::ObservationSequence> observed_;
+};
+
+}  // namespace cohabit::executor

@@ -1,0 +1,161 @@
+#include "executor/state_mapping.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "executor/command_binding.h"
+#include "tests/executor/three_rooms_problem.h"
+#include "tests/planner/yaml_problem.h"
+#include "tests/sim/homes.h"
+
+namespace cohabit::executor {
+namespace {
+
+using planner::testing::problem_from_yaml;
+
+constexpr const char* kDrinkProblem = R"yaml(
+problem: drinks
+types:
+  room: {}
+  location: {includes: [room]}
+objects:
+  room: [r1, r2]
+  location: [dock]
+functions:
+  robot-in: location
+  human-in: location
+  dirt(room): int 0..3
+  human-wants-drink: bool
+  robot-has-drink: bool
+robot-actions:
+  - action: robot-wait
+    duration: 1
+initial-state:
+  robot-in: r1
+  human-in: r2
+  dirt(r1): 2
+  dirt(r2): 2
+  human-wants-drink: false
+  robot-has-drink: true
+goals:
+  - {name: g, formula: "dirt(r1) = 0", weight: 1}
+)yaml";
+
+planner::Value slot_value(const planner::Problem& p, const std::vector<planner::Value>& s, const std::string& name) {
+  for (std::size_t i = 0; i < p.slots.size(); ++i)
+    if (p.slots[i].name == name) return s[i];
+  ADD_FAILURE() << "no slot " << name;
+  return -1;
+}
+
+TEST(StateMapping, ReadsRoomsDockDirtAndDrink) {
+  auto p = problem_from_yaml(kDrinkProblem);
+  ASSERT_TRUE(p);
+  sim::HomeSimDef def;  // default world: human in r1, robot on the dock (in r2)
+  sim::HomeState st = sim::HomeState::for_plan(sim::test::three_rooms());
+  st.dirt["r1"] = 1.4;  // rounds to 1
+  st.dirt["r2"] = 7.0;  // clamps to the range's 3
+  st.dirt["r3"] = 5.0;  // r3 is no object: ignored
+  st.human_wants_drink = true;
+  def.initial_state = st;
+  sim::HomeSim sim(sim::test::three_rooms(), def);
+  const auto s = planner_state(*p, sim, StateMapping{}, p->initial_states.front().values);
+  EXPECT_EQ(p->objects[static_cast<std::size_t>(slot_value(*p, s, "robot-in"))], "dock");
+  EXPECT_EQ(p->objects[static_cast<std::size_t>(slot_value(*p, s, "human-in"))], "r1");
+  EXPECT_EQ(slot_value(*p, s, "dirt(r1)"), 1);
+  EXPECT_EQ(slot_value(*p, s, "dirt(r2)"), 3);
+  EXPECT_EQ(slot_value(*p, s, "human-wants-drink"), 1);
+  EXPECT_EQ(slot_value(*p, s, "robot-has-drink"), 0);  // the drink is still in the fridge
+}
+
+TEST(StateMapping, RobotOffTheDockIsInItsRoom) {
+  auto p = problem_from_yaml(test::kThreeRoomsVacuum);
+  ASSERT_TRUE(p);
+  sim::HomeSim sim(sim::test::three_rooms(), test::three_rooms_def({}));
+  sim.start();
+  bool done = false;
+  sim.robot().go_to("r1", [&](bool ok, const std::string&) { done = ok; });
+  sim.run_until(5 * 60'000);
+  ASSERT_TRUE(done);
+  const auto s = planner_state(*p, sim, StateMapping{}, p->initial_states.front().values);
+  EXPECT_EQ(p->objects[static_cast<std::size_t>(slot_value(*p, s, "robot-in"))], "r1");
+  EXPECT_EQ(p->objects[static_cast<std::size_t>(slot_value(*p, s, "human-in"))], "r3");
+  EXPECT_EQ(slot_value(*p, s, "dirt(r1)"), 1);
+}
+
+TEST(StateMapping, MissingVariablesAreSkippedAndDefaultsKept) {
+  auto p = problem_from_yaml(test::kThreeRoomsVacuum);
+  ASSERT_TRUE(p);
+  sim::HomeSim sim(sim::test::three_rooms(), test::three_rooms_def({}));
+  StateMapping m;
+  m.dirt = "no-such-function";  // dirt is then not read: the defaults stay
+  std::vector<planner::Value> defaults = p->initial_states.front().values;
+  const auto s = planner_state(*p, sim, m, defaults);
+  EXPECT_EQ(slot_value(*p, s, "dirt(r3)"), 0);
+  EXPECT_EQ(slot_value(*p, s, "dirt(r1)"), 1);
+  EXPECT_THROW((void)planner_state(*p, sim, m, {}), std::invalid_argument);
+}
+
+TEST(CommandBinding, DefaultRules) {
+  auto p = problem_from_yaml(test::kThreeRoomsVacuum);
+  ASSERT_TRUE(p);
+  const CommandBinding binding;
+  const auto all = binding.bind_all(*p);
+  ASSERT_EQ(all.size(), p->robot_actions.size());
+  bool saw_dock = false;
+  bool saw_clean = false;
+  for (const RobotCommand& c : all) {
+    if (c.action_name == "robot-move(dock)") {
+      saw_dock = true;
+      EXPECT_EQ(c.kind, CommandKind::go_to);
+      EXPECT_EQ(c.argument, "dock");
+      EXPECT_EQ(c.nominal, 2);
+    }
+    if (c.action_name == "robot-move(r3)") {
+      EXPECT_EQ(c.argument, "r3");
+    }
+    if (c.action_name == "robot-clean(r1)") {
+      saw_clean = true;
+      EXPECT_EQ(c.kind, CommandKind::clean);
+      EXPECT_EQ(c.argument, "r1");
+    }
+    if (c.action_name == "robot-wait") {
+      EXPECT_EQ(c.kind, CommandKind::wait);
+    }
+  }
+  EXPECT_TRUE(saw_dock);
+  EXPECT_TRUE(saw_clean);
+}
+
+TEST(CommandBinding, ParsesNames) {
+  const ActionName n = parse_action_name("robot-carry(box, r2)");
+  EXPECT_EQ(n.schema, "robot-carry");
+  ASSERT_EQ(n.args.size(), 2u);
+  EXPECT_EQ(n.args[1], "r2");
+  EXPECT_TRUE(parse_action_name("robot-stay").args.empty());
+}
+
+TEST(CommandBinding, UnknownActionIsAnErrorNamingIt) {
+  std::string yaml = test::kThreeRoomsVacuum;
+  yaml.replace(yaml.find("action: robot-wait"), 18, "action: robot-dance");
+  auto p = problem_from_yaml(yaml);
+  ASSERT_TRUE(p);
+  try {
+    (void)CommandBinding{}.bind_all(*p);
+    ADD_FAILURE() << "no BindError";
+  } catch (const BindError& e) {
+    EXPECT_NE(std::string(e.what()).find("robot-dance"), std::string::npos) << e.what();
+  }
+  // An override binds it.
+  const CommandBinding with({{"robot-dance", {CommandKind::wait, 0}}});
+  const auto all = with.bind_all(*p);
+  EXPECT_EQ(all.back().kind, CommandKind::wait);
+  // An override can also pick another parameter, and a missing one is an error.
+  const CommandBinding bad({{"robot-clean", {CommandKind::clean, 1}}});
+  EXPECT_THROW((void)bad.bind_all(*p), BindError);
+}
+
+}  // namespace
+}  // namespace cohabit::executor
