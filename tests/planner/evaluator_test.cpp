@@ -21,21 +21,8 @@ namespace {
 
 using nlohmann::json;
 
-struct Planned {
-  json policy;
-  double value = 0;
-  double cost = 0;
-};
-
-Planned plan(const Problem& p, bool use_control, bool prune = true) {
-  SearchOptions o;
-  o.use_control = use_control;
-  o.prune = prune;
-  Search s(p, o);
-  s.solve();
-  const Policy policy = extract_policy(s);
-  return {json::parse(policy_json(policy, s)), policy.root().value, policy.root().cost};
-}
+using fixtures::Planned;
+using fixtures::plan;
 
 std::string all(const PolicyCheck& c) {
   std::string out;

@@ -23,20 +23,8 @@ namespace {
 
 using nlohmann::json;
 
-struct Planned {
-  json policy;
-  double value = 0;
-  double cost = 0;
-};
-
-Planned plan(const Problem& p, bool use_control) {
-  SearchOptions o;
-  o.use_control = use_control;
-  Search s(p, o);
-  s.solve();
-  const Policy policy = extract_policy(s);
-  return {json::parse(policy_json(policy, s)), policy.root().value, policy.root().cost};
-}
+using fixtures::Planned;
+using fixtures::plan;
 
 /// `mean` agrees with `expected` within 4 standard errors, or exactly when the error is 0.
 void expect_agrees(double mean, double se, double expected, const char* what) {

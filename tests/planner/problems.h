@@ -5,6 +5,8 @@
 // loader, so problems are written here the way a loader would fill them in.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -12,7 +14,9 @@
 #include <vector>
 
 #include "planner/grounding.h"
+#include "planner/policy.h"
 #include "planner/problem.h"
+#include "planner/search.h"
 #include "planner/spec.h"
 
 namespace cohabit::planner::fixtures {
@@ -264,6 +268,24 @@ inline Builder moving_table_sticky() {
   b.agenda("nap", 0.4, {"read", "go(bedroom)", "nap"});
   b.agenda("early-tv", 0.2, {"start-tv", "watch-tv"});
   return b;
+}
+
+/// A solved problem's policy as JSON, with the root's value and cost.
+struct Planned {
+  nlohmann::json policy;
+  double value = 0;
+  double cost = 0;
+};
+
+/// Solves `p` (with or without search control, pruned or brute force) and writes its policy.
+inline Planned plan(const Problem& p, bool use_control, bool prune = true) {
+  SearchOptions o;
+  o.use_control = use_control;
+  o.prune = prune;
+  Search s(p, o);
+  s.solve();
+  const Policy policy = extract_policy(s);
+  return {nlohmann::json::parse(policy_json(policy, s)), policy.root().value, policy.root().cost};
 }
 
 }  // namespace cohabit::planner::fixtures
