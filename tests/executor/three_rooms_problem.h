@@ -11,8 +11,9 @@
 //
 // Why A3: with A1 alone the planner knows when the human will leave r2 and starts the move to the
 // dock two minutes early, so that it "arrives" as the human leaves. In the planner a move's effect
-// happens at its end; in the sim the robot is on the dock 20 s after the start, while the human is
-// still reading in r2. The uncertain reading time makes the policy wait for the observation.
+// happens at its end; the controller therefore waits first and drives last (without that the
+// robot would be on the dock 20 s after the start, while the human still reads in r2). A3's
+// uncertain reading time also makes the policy wait for the observation, a second path to test.
 #pragma once
 
 #include <string>
