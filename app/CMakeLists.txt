@@ -3,7 +3,7 @@
 file(GLOB COHABIT_LOADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
 cohabit_add_library(cohabit_loader ALIAS cohabit::loader
   SOURCES ${COHABIT_LOADER_SOURCES}
-  PUBLIC cohabit_planner cohabit_sim
+  PUBLIC cohabit_planner cohabit_sim cohabit_executor
   PRIVATE yaml-cpp)
 
 # The command-line program, placed at build/cohabit.

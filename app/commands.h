@@ -29,6 +29,9 @@ void register_generate(CLI::App& app, int& exit_code);
 /// and without search control over worker threads, write results.csv, summary.md and a box plot.
 void register_bench(CLI::App& app, int& exit_code);
 
+/// `cohabit run SCENARIO --out DIR`: plan a scenario and simulate it.
+void register_run(CLI::App& app, int& exit_code);
+
 /// The result of `cohabit check` on `path`: prints to stdout/stderr and returns an exit code.
 int run_check(const std::string& path);
 

@@ -23,6 +23,7 @@ int run(int argc, char** argv) {
   int exit_code = kExitDone;
   register_check(app, exit_code);
   register_plan(app, exit_code);
+  register_run(app, exit_code);
   register_generate(app, exit_code);
   register_bench(app, exit_code);
   try {

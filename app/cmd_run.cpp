@@ -1,0 +1,174 @@
+// `cohabit run SCENARIO --out DIR`: plan the scenario's problem, live it out in the simulated home
+// with the true agenda, and write what happened (events.jsonl) and how it went (summary.json).
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/loader/home_loader.h"
+#include "app/loader/scenario_loader.h"
+#include "app/loader/yaml_loader.h"
+#include "executor/policy_controller.h"
+#include "executor/scenario_setup.h"
+#include "executor/state_mapping.h"
+#include "planner/grounding.h"
+#include "planner/policy.h"
+#include "planner/search.h"
+
+namespace cohabit::app {
+
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> until;
+};
+
+int bad(planner::Diagnostics& diags) {
+  diags.sort();
+  std::cerr << diags.format();
+  return kExitBadInput;
+}
+
+/// Writes `text` to `path` through a temporary file.
+bool write_atomically(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out || !(out << text) || !out.flush()) return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  return !ec;
+}
+
+int run_scenario(const RunArgs& args) {
+  planner::Diagnostics diags;
+  auto scenario = load_scenario_file(args.scenario, diags);
+  if (!scenario) return bad(diags);
+  auto plan = load_home_file(scenario->home, diags);
+  auto spec = load_problem_file(scenario->problem, diags);
+  std::unique_ptr<planner::Problem> problem;
+  if (spec) problem = planner::ground(*spec, diags);
+  if (!plan || !problem) return bad(diags);
+  if (args.seed) scenario->def.seed = *args.seed;
+
+  sim::HomeSimDef def;
+  try {
+    def = executor::make_home_sim_def(*problem, *plan, scenario->def);
+  } catch (const executor::ScenarioError& e) {
+    diags.error(scenario->agenda_loc.line > 0 ? scenario->agenda_loc : scenario->loc, e.what());
+    return bad(diags);
+  }
+
+  planner::Search search(*problem, {});
+  const auto t0 = std::chrono::steady_clock::now();
+  const planner::SearchStatus status = search.solve();
+  const double planning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const planner::Policy policy = planner::extract_policy(search);
+
+  sim::HomeSim sim(*plan, std::move(def));
+  std::unique_ptr<executor::PolicyController> controller;
+  try {
+    controller = std::make_unique<executor::PolicyController>(search, policy, sim);
+  } catch (const std::exception& e) {
+    diags.error(scenario->loc, e.what());
+    return bad(diags);
+  }
+  const double until = args.until.value_or(scenario->until_minutes.value_or(problem->horizon + 30.0));
+  const auto limit = static_cast<sim::SimTime>(until * 60'000.0);
+
+  // Run second by second, measuring the interaction constraints on the ground truth.
+  controller->start();
+  planner::FormulaId ic = problem->constraint;
+  std::int64_t violation_s = 0;
+  const std::vector<planner::Value> defaults = problem->initial_states.front().values;
+  while (!controller->finished() && sim.now() < limit) {
+    sim.run_until(std::min(limit, sim.now() + 1000));
+    const auto state = executor::planner_state(*problem, sim, {}, defaults);
+    ic = problem->pool.progress(ic, state, static_cast<planner::Time>(sim.now() / 60'000), *problem);
+    if (ic == planner::FormulaPool::kFalse) {
+      ++violation_s;
+      ic = problem->constraint;
+    }
+  }
+
+  const auto final_state = executor::planner_state(*problem, sim, {}, defaults);
+  nlohmann::json goals = nlohmann::json::array();
+  double degree = 0;
+  for (const planner::Goal& g : problem->goals) {
+    const bool achieved = problem->pool.holds(g.formula, final_state, static_cast<planner::Time>(sim.now() / 60'000), *problem);
+    if (achieved) degree += g.weight;
+    goals.push_back({{"name", g.name}, {"weight", g.weight}, {"achieved", achieved}});
+  }
+  double cost = 0;
+  for (const std::int32_t n : controller->nodes_visited()) {
+    const planner::PolicyNode& node = policy.nodes[static_cast<std::size_t>(n)];
+    if (!node.terminal())
+      cost += problem->pool.eval(problem->robot_actions[static_cast<std::size_t>(node.action)].cost, defaults, 0, *problem);
+  }
+  nlohmann::json summary = {
+      {"scenario", scenario->name},
+      {"outcome", std::string(executor::to_string(controller->outcome()))},
+      {"simulated_minutes", static_cast<double>(sim.now()) / 60'000.0},
+      {"goals", goals},
+      {"success_degree", degree},
+      {"planned_value", policy.root().value},
+      {"planned_cost", policy.root().cost},
+      {"robot_cost", cost},
+      {"shared_room_minutes", sim.shared_room_minutes()},
+      {"constraint_violation_seconds", violation_s},
+      {"contacts", sim.contacts()},
+      {"battery", sim.battery()},
+      {"robot_distance_m", sim.distance_travelled(sim::Agent::robot)},
+      {"human_distance_m", sim.distance_travelled(sim::Agent::human)},
+      {"planning_seconds", planning_s},
+      {"planning_status", planner::to_string(status)},
+      {"policy_nodes_visited", controller->nodes_visited().size()},
+      {"seed", scenario->def.seed}};
+
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  const std::filesystem::path dir(args.out);
+  if (ec || !write_atomically(dir / "events.jsonl", sim.log().to_jsonl()) ||
+      !write_atomically(dir / "summary.json", summary.dump(2) + "\n")) {
+    std::cerr << args.out << ": error: cannot write the run's files\n";
+    return kExitBadInput;
+  }
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: %s after %.1f simulated minutes\nsuccess degree %.3f (planned %.3f), robot cost %.1f\n"
+                "shared-room minutes %.2f, constraint violations %lld s, contacts %zu, battery %.2f\n"
+                "planning %.3f s (%s); wrote %s/events.jsonl and %s/summary.json\n",
+                scenario->name.c_str(), std::string(executor::to_string(controller->outcome())).c_str(),
+                static_cast<double>(sim.now()) / 60'000.0, degree, policy.root().value, cost,
+                sim.shared_room_minutes(), static_cast<long long>(violation_s), sim.contacts(), sim.battery(),
+                planning_s, planner::to_string(status), args.out.c_str(), args.out.c_str());
+  std::cout << line;
+  return kExitDone;
+}
+
+}  // namespace
+
+void register_run(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand("run", "Plan a scenario and live it out in the simulated home");
+  auto args = std::make_shared<RunArgs>();
+  cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--out", args->out, "folder for events.jsonl and summary.json")->required();
+  cmd->add_option("--seed", args->seed, "override the scenario's seed");
+  cmd->add_option("--until", args->until, "stop after this many simulated minutes")->check(CLI::PositiveNumber);
+  cmd->footer("Exit status: 0 done, 2 bad input.");
+  cmd->callback([args, &exit_code] { exit_code = run_scenario(*args); });
+}
+
+}  // namespace cohabit::app

@@ -1,0 +1,90 @@
+#include "app/loader/scenario_loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/loader/yaml_reader.h"
+
+namespace cohabit::app {
+
+using planner::Diagnostics;
+using planner::SourceLoc;
+
+namespace {
+
+using yaml::Entry;
+using yaml::Fields;
+using yaml::FileReader;
+
+std::string relative_to(const std::string& file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+void read_human(FileReader& r, const Entry& e, ScenarioFile& out) {
+  if (!r.expect_map(e.value, "human", e.key.loc, false)) return;
+  Fields f(r, e.value, "in human", {"agenda", "durations", "sigma", "activities"});
+  if (auto a = f.required_text("agenda")) {
+    out.def.true_agenda = a->text;
+    out.agenda_loc = a->loc;
+  }
+  if (auto d = f.optional_text("durations")) {
+    if (d->text == "exact") {
+      out.def.durations.kind = sim::DurationModel::Kind::exact;
+    } else if (d->text == "normal") {
+      out.def.durations.kind = sim::DurationModel::Kind::normal;
+    } else {
+      r.error(d->loc, "expected 'exact' or 'normal' for 'durations', got '" + d->text + "'");
+    }
+  }
+  if (auto s = f.optional_positive("sigma")) out.def.durations.relative_sigma = s->value;
+  const Entry* acts = f.require("activities");
+  if (!acts) return;
+  for (const Entry& a : yaml::named_entries(r, acts->value, "activities", acts->key.loc)) {
+    if (!r.expect_map(a.value, "an activity", a.key.loc, false)) continue;
+    Fields af(r, a.value, "in activity '" + a.key.text + "'", {"place", "dirt"});
+    executor::ActivityPlace place;
+    if (auto p = af.required_text("place")) place.place = p->text;
+    if (const Entry* d = af.find("dirt"))
+      if (auto n = r.number(d->value, "dirt", d->key.loc)) place.dirt = n->value;
+    out.def.places[a.key.text] = place;
+  }
+}
+
+}  // namespace
+
+std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnostics& diags) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags.error({path, 0, 0}, "cannot open file '" + path + "'");
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::size_t before = diags.items().size();
+  FileReader r(path, text.str(), diags);
+  ScenarioFile out;
+  out.loc = {path, 1, 1};
+  try {
+    const YAML::Node root = YAML::Load(text.str());
+    if (!r.expect_map(root, "the scenario file", out.loc, false)) return std::nullopt;
+    Fields f(r, root, "in the scenario file", {"scenario", "home", "problem", "seed", "until", "human"});
+    if (auto n = f.optional_text("scenario")) out.name = n->text;
+    if (auto h = f.required_text("home")) out.home = relative_to(path, h->text);
+    if (auto p = f.required_text("problem")) out.problem = relative_to(path, p->text);
+    if (const Entry* s = f.find("seed"))
+      if (auto n = r.minutes(s->value, "seed", s->key.loc, false)) out.def.seed = static_cast<std::uint64_t>(n->value);
+    if (const Entry* u = f.find("until"))
+      if (auto n = r.minutes(u->value, "until", u->key.loc, true)) out.until_minutes = n->value;
+    if (const Entry* h = f.require("human")) read_human(r, *h, out);
+  } catch (const YAML::Exception& e) {
+    diags.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
+                "yaml syntax error: " + e.msg);
+  }
+  if (diags.items().size() != before) return std::nullopt;
+  return out;
+}
+
+}  // namespace cohabit::app

@@ -1,0 +1,27 @@
+// The YAML loader for scenarios: which home, which planning problem, and what the human really
+// does (docs/simulator.md, "Scenarios"). Paths are relative to the scenario file.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "executor/scenario_setup.h"
+#include "planner/spec.h"
+
+namespace cohabit::app {
+
+/// A scenario file, with every path resolved.
+struct ScenarioFile {
+  std::string name;
+  std::string home;     ///< home file path
+  std::string problem;  ///< problem file path
+  std::optional<double> until_minutes;
+  executor::ScenarioDef def;
+  planner::SourceLoc agenda_loc;  ///< for errors about the true agenda
+  planner::SourceLoc loc;         ///< the file's start
+};
+
+/// Loads a scenario file (not the files it names). nullopt after errors, all in `diags`.
+std::optional<ScenarioFile> load_scenario_file(const std::string& path, planner::Diagnostics& diags);
+
+}  // namespace cohabit::app

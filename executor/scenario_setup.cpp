@@ -1,0 +1,72 @@
+#include "executor/scenario_setup.h"
+
+#include <cmath>
+
+#include "sim/motion.h"
+
+namespace cohabit::executor {
+
+namespace {
+
+/// The value of slot `name` in `state`, if the problem has it.
+const planner::Value* slot_value(const planner::Problem& p, const std::vector<planner::Value>& state,
+                                 const std::string& name) {
+  for (std::size_t i = 0; i < p.slots.size(); ++i)
+    if (p.slots[i].name == name) return &state[i];
+  return nullptr;
+}
+
+}  // namespace
+
+sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::FloorPlan& plan,
+                                  const ScenarioDef& scenario) {
+  sim::HomeSimDef def;
+  def.seed = scenario.seed;
+  def.durations = scenario.durations;
+
+  const planner::Agenda* agenda = nullptr;
+  for (const planner::Agenda& a : problem.agendas)
+    if (a.name == scenario.true_agenda) agenda = &a;
+  if (!agenda) throw ScenarioError("the problem has no agenda '" + scenario.true_agenda + "'");
+  for (const std::int32_t i : agenda->actions) {
+    const planner::Action& h = problem.human_actions[static_cast<std::size_t>(i)];
+    const auto it = scenario.places.find(h.name);
+    if (it == scenario.places.end())
+      throw ScenarioError("no place for the human action '" + h.name + "' (add it under human: activities:)");
+    if (!sim::resolve_place(plan, it->second.place))
+      throw ScenarioError("the home has no room or item '" + it->second.place + "' (for '" + h.name + "')");
+    sim::Activity act;
+    act.name = h.name;
+    act.place = it->second.place;
+    act.duration = static_cast<sim::SimTime>(h.duration) * 60'000;
+    act.dirt = it->second.dirt;
+    act.observable = !h.observations.empty();
+    act.walk_within_duration = true;  // the planner's durations include getting there
+    def.agenda.push_back(act);
+  }
+
+  // The start of the world: the inverse of the state mapping, on the first initial state.
+  const std::vector<planner::Value>& s0 = problem.initial_states.front().values;
+  sim::WorldDef world = sim::default_world_def(plan);
+  auto place_of = [&](const std::string& var) -> std::optional<sim::Vec2> {
+    const planner::Value* v = slot_value(problem, s0, var);
+    if (!v) return std::nullopt;
+    const std::string& name = problem.objects[static_cast<std::size_t>(*v)];
+    if (name == scenario.mapping.dock_object && plan.dock) return plan.dock->position;
+    const auto spot = sim::resolve_place(plan, name);
+    if (!spot) throw ScenarioError("the home has no room '" + name + "' (the initial value of " + var + ")");
+    return spot->at;
+  };
+  if (auto p = place_of(scenario.mapping.robot_in)) world.robot.start = *p;
+  if (auto p = place_of(scenario.mapping.human_in)) world.human.start = *p;
+  def.world = world;
+
+  sim::HomeState state = sim::HomeState::for_plan(plan);
+  for (const sim::Room& r : plan.rooms)
+    if (const planner::Value* v = slot_value(problem, s0, scenario.mapping.dirt + "(" + r.name + ")"))
+      state.dirt[r.name] = static_cast<double>(*v);
+  def.initial_state = state;
+  return def;
+}
+
+}  // namespace cohabit::executor

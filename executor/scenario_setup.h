@@ -1,0 +1,48 @@
+// From a planning problem, a home and the human's true agenda to a ready-to-run HomeSimDef.
+//
+// The planner's problem says what the robot believes; the scenario says what really happens.
+// make_home_sim_def() builds the simulated human's day from the true agenda (one activity per
+// planner human action: its name, the planner's duration in milliseconds, observable when the
+// planner action observes anything, and where it happens and what it leaves behind from the
+// scenario's per-action table), and the start of the world from the problem's first initial
+// state through the inverse of executor/state_mapping.h (robot on the dock or in its room, the
+// human in hers, dirt per room).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "executor/state_mapping.h"
+#include "planner/problem.h"
+#include "sim/home_sim.h"
+
+namespace cohabit::executor {
+
+/// How one planner human action is lived out in the home.
+struct ActivityPlace {
+  std::string place;  ///< a room or item name
+  double dirt = 0;    ///< dirt units left in the room where it happens
+};
+
+/// What a scenario adds to a problem and a home.
+struct ScenarioDef {
+  std::string true_agenda;                      ///< one of the problem's agendas
+  std::map<std::string, ActivityPlace> places;  ///< per planner human action name
+  std::uint64_t seed = 1;
+  sim::DurationModel durations;
+  StateMapping mapping;
+};
+
+/// A scenario that does not fit its problem or home; `what` names the offending item.
+struct ScenarioError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The HomeSimDef of a scenario. Throws ScenarioError for an unknown agenda, a human action with
+/// no place, or a place the home does not have.
+sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::FloorPlan& plan,
+                                  const ScenarioDef& scenario);
+
+}  // namespace cohabit::executor

@@ -1,0 +1,22 @@
+# An afternoon in the three-room home: r1 is dirty; the human has tea in r3, then reads in r2 and
+# goes back to r3 for a nap (the planner's agenda A1; it also considers A2, a long nap in r3, and
+# A3, a longer read). The robot cleans r1 while watching where the human goes and returns to its
+# dock (in r2) only once the human has left r2.
+#
+#   cohabit run scenarios/three-rooms/afternoon.yaml --out /tmp/afternoon
+scenario: three-rooms-afternoon
+home: ../homes/three-rooms.yaml
+problem: problem.yaml
+seed: 7
+
+human:
+  agenda: A1            # what the human really does
+  durations: exact      # or: normal (with sigma: 0.1), drawn from the scenario seed
+  activities:           # where each planner human action happens in the home
+    tea: {place: r3}
+    go(r2): {place: r2}
+    read: {place: r2}
+    read-long: {place: r2}
+    go(r3): {place: r3}
+    nap: {place: r3}
+    long-nap: {place: r3}

@@ -1,0 +1,104 @@
+// End-to-end tests of `cohabit run` on the shipped three-room scenario.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/app/run_cohabit.h"
+
+namespace cohabit::app {
+namespace {
+
+using testing::run_cohabit;
+
+std::string dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("cohabit-run-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+/// A copy of the shipped scenario (in a temporary folder) with its true agenda replaced.
+std::string scenario_with_agenda(const std::string& agenda) {
+  std::string text = slurp(std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/afternoon.yaml");
+  text.replace(text.find("agenda: A1"), 10, "agenda: " + agenda);
+  const std::string src = std::string(COHABIT_SOURCE_DIR) + "/scenarios/";
+  text.replace(text.find("../homes/"), 9, src + "homes/");
+  text.replace(text.find("problem: problem.yaml"), 21, "problem: " + src + "three-rooms/problem.yaml");
+  const std::string d = dir("scenario-" + agenda);
+  std::filesystem::create_directories(d);
+  const std::string path = d + "/afternoon.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Run, NoiselessAfternoonAchievesEveryGoalWithoutSharingARoom) {
+  const std::string out = dir("a1");
+  const auto r = run_cohabit("run scenarios/three-rooms/afternoon.yaml --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["outcome"], "success");
+  EXPECT_DOUBLE_EQ(summary["success_degree"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(summary["shared_room_minutes"].get<double>(), 0.0);
+  EXPECT_EQ(summary["constraint_violation_seconds"], 0);
+  EXPECT_EQ(summary["contacts"], 0);
+  for (const auto& g : summary["goals"]) EXPECT_TRUE(g["achieved"].get<bool>()) << g;
+  const std::string events = slurp(out + "/events.jsonl");
+  EXPECT_NE(events.find("\"kind\":\"policy-edge\""), std::string::npos);
+  EXPECT_NE(events.find("\"kind\":\"activity-end\""), std::string::npos);
+}
+
+TEST(Run, SameSeedSameEventLogByteForByte) {
+  const std::string a = dir("same-a"), b = dir("same-b");
+  ASSERT_EQ(run_cohabit("run scenarios/three-rooms/afternoon.yaml --out " + a).code, 0);
+  ASSERT_EQ(run_cohabit("run scenarios/three-rooms/afternoon.yaml --out " + b).code, 0);
+  EXPECT_EQ(slurp(a + "/events.jsonl"), slurp(b + "/events.jsonl"));
+}
+
+TEST(Run, TheOtherAgendaTakesTheOtherBranchAndSucceeds) {
+  const std::string path = scenario_with_agenda("A2");
+  const std::string out = dir("a2");
+  const auto r = run_cohabit("run " + path + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["outcome"], "success");
+  EXPECT_DOUBLE_EQ(summary["success_degree"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(summary["shared_room_minutes"].get<double>(), 0.0);
+}
+
+TEST(Run, UnknownAgendaIsBadInputAndWritesNothing) {
+  const std::string path = scenario_with_agenda("A9");
+  const std::string out = dir("bad");
+  const auto r = run_cohabit("run " + path + " --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(":13:11: error: the problem has no agenda 'A9'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/events.jsonl"));
+}
+
+TEST(Run, ScenarioKeysAreChecked) {
+  const std::string d = dir("scenario-keys");
+  std::filesystem::create_directories(d);
+  const std::string path = d + "/keys.yaml";
+  std::ofstream(path) << "scenario: x\nhome: ../homes/three-rooms.yaml\nproblem: problem.yaml\nseeed: 3\n"
+                         "human:\n  agenda: A1\n  activities:\n    tea: {plase: r3}\n";
+  const auto r = run_cohabit("run " + path + " --out " + dir("keys"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(":4:1: error: unknown key 'seeed' in the scenario file (did you mean 'seed'?)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(":8:11: error: unknown key 'plase'"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace cohabit::app
