@@ -102,3 +102,23 @@ TEST(Run, ScenarioKeysAreChecked) {
 
 }  // namespace
 }  // namespace cohabit::app
+
+namespace cohabit::app {
+namespace {
+
+// The paper's test run: a 5-hour morning in the PEIS-Home, noiseless.
+TEST(Run, PeisMorningNoiselessAchievesEveryGoalWithZeroSharedMinutes) {
+  const std::string out = dir("peis");
+  const auto r = run_cohabit("run scenarios/peis-home/morning.yaml --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["outcome"], "success");
+  EXPECT_DOUBLE_EQ(summary["simulated_minutes"].get<double>(), 300.0);
+  EXPECT_DOUBLE_EQ(summary["success_degree"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(summary["shared_room_minutes"].get<double>(), 0.0);
+  EXPECT_EQ(summary["constraint_violation_seconds"], 0);
+  for (const auto& g : summary["goals"]) EXPECT_TRUE(g["achieved"].get<bool>()) << g;
+}
+
+}  // namespace
+}  // namespace cohabit::app
