@@ -19,6 +19,7 @@
 #include "executor/policy_controller.h"
 #include "executor/scenario_setup.h"
 #include "executor/state_mapping.h"
+#include "sim/motion.h"
 #include "planner/grounding.h"
 #include "planner/policy.h"
 #include "planner/search.h"
@@ -62,6 +63,15 @@ int run_scenario(const RunArgs& args) {
   if (spec) problem = planner::ground(*spec, diags);
   if (!plan || !problem) return bad(diags);
   if (args.seed) scenario->def.seed = *args.seed;
+  // Every activity's place and appliance must be in the home: report them where they are written.
+  for (const auto& [action, place] : scenario->def.places) {
+    const planner::SourceLoc& at = scenario->place_locs.count(action) ? scenario->place_locs.at(action) : scenario->loc;
+    if (!sim::resolve_place(*plan, place.place))
+      diags.error(at, "the home has no room or item '" + place.place + "' (the place of '" + action + "')");
+    if (!place.appliance.empty() && !sim::resolve_place(*plan, place.appliance))
+      diags.error(at, "the home has no item '" + place.appliance + "' (the appliance of '" + action + "')");
+  }
+  if (!diags.ok()) return bad(diags);
 
   sim::HomeSimDef def;
   try {

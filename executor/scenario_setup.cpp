@@ -40,6 +40,8 @@ sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::Fl
     act.place = it->second.place;
     act.duration = static_cast<sim::SimTime>(h.duration) * 60'000;
     act.dirt = it->second.dirt;
+    act.drink_request = it->second.drink_request;
+    act.appliance = it->second.appliance;
     act.observable = !h.observations.empty();
     act.walk_within_duration = true;  // the planner's durations include getting there
     def.agenda.push_back(act);

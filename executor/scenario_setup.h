@@ -24,6 +24,8 @@ namespace cohabit::executor {
 struct ActivityPlace {
   std::string place;  ///< a room or item name
   double dirt = 0;    ///< dirt units left in the room where it happens
+  bool drink_request = false;  ///< the human asks for a drink when it starts
+  std::string appliance;       ///< item switched on while it lasts ("" : none)
 };
 
 /// What a scenario adds to a problem and a home.

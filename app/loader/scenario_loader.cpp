@@ -44,11 +44,19 @@ void read_human(FileReader& r, const Entry& e, ScenarioFile& out) {
   if (!acts) return;
   for (const Entry& a : yaml::named_entries(r, acts->value, "activities", acts->key.loc)) {
     if (!r.expect_map(a.value, "an activity", a.key.loc, false)) continue;
-    Fields af(r, a.value, "in activity '" + a.key.text + "'", {"place", "dirt"});
+    Fields af(r, a.value, "in activity '" + a.key.text + "'", {"place", "dirt", "drink-request", "appliance"});
     executor::ActivityPlace place;
-    if (auto p = af.required_text("place")) place.place = p->text;
+    if (auto p = af.required_text("place")) {
+      place.place = p->text;
+      out.place_locs[a.key.text] = p->loc;
+    }
     if (const Entry* d = af.find("dirt"))
       if (auto n = r.number(d->value, "dirt", d->key.loc)) place.dirt = n->value;
+    if (auto d = af.optional_text("drink-request")) {
+      if (d->text == "true" || d->text == "false") place.drink_request = d->text == "true";
+      else r.error(d->loc, "expected true or false for 'drink-request', got '" + d->text + "'");
+    }
+    if (auto ap = af.optional_text("appliance")) place.appliance = ap->text;
     out.def.places[a.key.text] = place;
   }
 }

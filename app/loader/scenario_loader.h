@@ -2,6 +2,7 @@
 // does (docs/simulator.md, "Scenarios"). Paths are relative to the scenario file.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 
@@ -18,6 +19,7 @@ struct ScenarioFile {
   std::optional<double> until_minutes;
   executor::ScenarioDef def;
   planner::SourceLoc agenda_loc;  ///< for errors about the true agenda
+  std::map<std::string, planner::SourceLoc> place_locs;  ///< per activity: where its place is written
   planner::SourceLoc loc;         ///< the file's start
 };
 

@@ -20,7 +20,7 @@ human:
     go(bedroom): {place: bedroom}
     bathe: {place: sink, dirt: 1}
     breakfast: {place: kitchen-table, dirt: 1}
-    relax: {place: couch}
+    relax: {place: couch, appliance: tv}
     read: {place: bed}
     cook: {place: stove, dirt: 1}
     lunch: {place: kitchen-table}

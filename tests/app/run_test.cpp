@@ -122,3 +122,26 @@ TEST(Run, PeisMorningNoiselessAchievesEveryGoalWithZeroSharedMinutes) {
 
 }  // namespace
 }  // namespace cohabit::app
+
+namespace cohabit::app {
+namespace {
+
+TEST(Run, ActivityInAnUnknownPlaceIsReportedWhereItIsWritten) {
+  std::string text = slurp(std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/afternoon.yaml");
+  const std::string src = std::string(COHABIT_SOURCE_DIR) + "/scenarios/";
+  text.replace(text.find("../homes/"), 9, src + "homes/");
+  text.replace(text.find("problem: problem.yaml"), 21, "problem: " + src + "three-rooms/problem.yaml");
+  text.replace(text.find("read: {place: r2}"), 17, "read: {place: r7}");
+  const std::string d = dir("scenario-place");
+  std::filesystem::create_directories(d);
+  std::ofstream(d + "/s.yaml") << text;
+  const auto r = run_cohabit("run " + d + "/s.yaml --out " + d + "/out");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("s.yaml:18:19: error: the home has no room or item 'r7' (the place of 'read')"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(d + "/out/summary.json"));
+}
+
+}  // namespace
+}  // namespace cohabit::app
