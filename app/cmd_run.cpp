@@ -100,17 +100,30 @@ int run_scenario(const RunArgs& args) {
 
   // Run second by second, measuring the interaction constraints on the ground truth.
   controller->start();
-  planner::FormulaId ic = problem->constraint;
+  // Each constraint is progressed on its own, so every violation can be named; one that fails is
+  // counted for that second and starts afresh.
+  std::vector<planner::FormulaId> ic;
+  for (const planner::NamedFormula& c : problem->constraints) ic.push_back(c.formula);
   std::int64_t violation_s = 0;
+  nlohmann::json violations = nlohmann::json::array();
+  constexpr std::size_t kMaxListed = 1000;
   const std::vector<planner::Value> defaults = problem->initial_states.front().values;
   while (!controller->finished() && sim.now() < limit) {
     sim.run_until(std::min(limit, sim.now() + 1000));
     const auto state = executor::planner_state(*problem, sim, {}, defaults);
-    ic = problem->pool.progress(ic, state, static_cast<planner::Time>(sim.now() / 60'000), *problem);
-    if (ic == planner::FormulaPool::kFalse) {
-      ++violation_s;
-      ic = problem->constraint;
+    bool violated = false;
+    for (std::size_t i = 0; i < ic.size(); ++i) {
+      ic[i] = problem->pool.progress(ic[i], state, static_cast<planner::Time>(sim.now() / 60'000), *problem);
+      if (ic[i] != planner::FormulaPool::kFalse) continue;
+      violated = true;
+      if (violations.size() < kMaxListed)
+        violations.push_back({{"time_s", static_cast<double>(sim.now()) / 1000.0},
+                              {"constraint", problem->constraints[i].name},
+                              {"robot_room", sim::room_name_at(*plan, sim.world().position(sim::Agent::robot))},
+                              {"human_room", sim::room_name_at(*plan, sim.world().position(sim::Agent::human))}});
+      ic[i] = problem->constraints[i].formula;
     }
+    if (violated) ++violation_s;
   }
 
   const auto final_state = executor::planner_state(*problem, sim, {}, defaults);
@@ -138,6 +151,7 @@ int run_scenario(const RunArgs& args) {
       {"robot_cost", cost},
       {"shared_room_minutes", sim.shared_room_minutes()},
       {"constraint_violation_seconds", violation_s},
+      {"constraint_violations", violations},
       {"contacts", sim.contacts()},
       {"battery", sim.battery()},
       {"robot_distance_m", sim.distance_travelled(sim::Agent::robot)},
