@@ -2,6 +2,7 @@
 // with the true agenda, and write what happened (events.jsonl) and how it went (summary.json).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -137,8 +138,15 @@ int run_scenario(const RunArgs& args) {
   double cost = 0;
   for (const std::int32_t n : controller->nodes_visited()) {
     const planner::PolicyNode& node = policy.nodes[static_cast<std::size_t>(n)];
-    if (!node.terminal())
-      cost += problem->pool.eval(problem->robot_actions[static_cast<std::size_t>(node.action)].cost, defaults, 0, *problem);
+    if (node.terminal()) continue;
+    // The action's cost in the state the planner expected there (the most likely situation).
+    const auto belief = search.space().belief(node.belief);
+    const auto best = std::max_element(belief.begin(), belief.end(), [](const auto& a, const auto& b) {
+      return a.probability < b.probability;
+    });
+    const planner::Situation& sit = search.space().situation(best->situation);
+    cost += std::max(0, problem->pool.eval(problem->robot_actions[static_cast<std::size_t>(node.action)].cost,
+                                           search.space().state(sit.state), sit.rt, *problem));
   }
   nlohmann::json summary = {
       {"scenario", scenario->name},
