@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/file_io.h"
 #include "app/loader/yaml_loader.h"
 #include "planner/grounding.h"
 #include "planner/policy.h"
@@ -32,19 +33,6 @@ struct PlanArgs {
   bool brute_force = false;
 };
 
-/// Writes `text` to `path` through a temporary file, so a failed run leaves no half-written file.
-bool write_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) return false;
-    out << text;
-    if (!out.flush()) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
-}
 
 int run_plan(const PlanArgs& args) {
   planner::Diagnostics diags;
@@ -76,11 +64,11 @@ int run_plan(const PlanArgs& args) {
                 static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
                 planner::to_string(status));
   std::cout << line;
-  if (!args.json.empty() && !write_file(args.json, planner::policy_json(policy, search))) {
+  if (!args.json.empty() && !write_file_atomically(args.json, planner::policy_json(policy, search))) {
     std::cerr << args.json << ": error: cannot write the policy\n";
     return kExitBadInput;
   }
-  if (!args.dot.empty() && !write_file(args.dot, planner::policy_dot(policy, search.space()))) {
+  if (!args.dot.empty() && !write_file_atomically(args.dot, planner::policy_dot(policy, search.space()))) {
     std::cerr << args.dot << ": error: cannot write the policy\n";
     return kExitBadInput;
   }

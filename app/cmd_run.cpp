@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/file_io.h"
 #include "app/loader/home_loader.h"
 #include "app/loader/scenario_loader.h"
 #include "app/loader/yaml_loader.h"
@@ -42,17 +43,6 @@ int bad(planner::Diagnostics& diags) {
   return kExitBadInput;
 }
 
-/// Writes `text` to `path` through a temporary file.
-bool write_atomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out || !(out << text) || !out.flush()) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  return !ec;
-}
 
 int run_scenario(const RunArgs& args) {
   planner::Diagnostics diags;
@@ -172,8 +162,8 @@ int run_scenario(const RunArgs& args) {
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
   const std::filesystem::path dir(args.out);
-  if (ec || !write_atomically(dir / "events.jsonl", sim.log().to_jsonl()) ||
-      !write_atomically(dir / "summary.json", summary.dump(2) + "\n")) {
+  if (ec || !write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
+      !write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n")) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
     return kExitBadInput;
   }

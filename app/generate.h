@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <random>
 #include <string>
+
+#include "app/file_io.h"
 #include <vector>
 
 namespace cohabit::app {
@@ -72,8 +74,6 @@ struct ProblemKey {
 /// The shipped domain file of `setup`: COHABIT_SOURCE_DIR/scenarios/<domain>/domain.yaml.
 [[nodiscard]] std::string default_domain_file(const Setup& setup);
 
-/// Writes `text` to `path` through `path.tmp` and a rename, so no reader sees a half-written file.
-bool write_file_atomically(const std::string& path, const std::string& text);
 
 /// What `cohabit generate` (and `cohabit bench`) is asked to generate.
 struct GenerateOptions {

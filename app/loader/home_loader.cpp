@@ -1,7 +1,5 @@
 #include "app/loader/home_loader.h"
 
-#include <fstream>
-#include <sstream>
 
 #include "app/loader/yaml_reader.h"
 
@@ -16,13 +14,6 @@ using yaml::Entry;
 using yaml::Fields;
 using yaml::FileReader;
 
-std::optional<std::string> read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 /// Reads the sections of a home file.
 class HomeReader {
@@ -162,7 +153,7 @@ class HomeReader {
 }  // namespace
 
 std::optional<sim::FloorPlan> load_home_file(const std::string& path, Diagnostics& diags) {
-  const auto source = read_all(path);
+  const auto source = yaml::read_file(path);
   if (!source) {
     diags.error({path, 0, 0}, "cannot open file '" + path + "'");
     return std::nullopt;
@@ -185,7 +176,7 @@ std::optional<sim::FloorPlan> load_home_file(const std::string& path, Diagnostic
 }
 
 FileKind sniff_file(const std::string& path) {
-  const auto source = read_all(path);
+  const auto source = yaml::read_file(path);
   if (!source) return FileKind::Unreadable;
   try {
     const YAML::Node root = YAML::Load(*source);

@@ -1,8 +1,6 @@
 #include "app/loader/scenario_loader.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "app/loader/yaml_reader.h"
 
@@ -64,19 +62,17 @@ void read_human(FileReader& r, const Entry& e, ScenarioFile& out) {
 }  // namespace
 
 std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  const std::optional<std::string> source = yaml::read_file(path);
+  if (!source) {
     diags.error({path, 0, 0}, "cannot open file '" + path + "'");
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
   const std::size_t before = diags.items().size();
-  FileReader r(path, text.str(), diags);
+  FileReader r(path, *source, diags);
   ScenarioFile out;
   out.loc = {path, 1, 1};
   try {
-    const YAML::Node root = YAML::Load(text.str());
+    const YAML::Node root = YAML::Load(*source);
     if (!r.expect_map(root, "the scenario file", out.loc, false)) return std::nullopt;
     Fields f(r, root, "in the scenario file", {"scenario", "home", "problem", "seed", "until", "human"});
     if (auto n = f.optional_text("scenario")) out.name = n->text;

@@ -2,9 +2,7 @@
 #include "app/loader/yaml_loader.h"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "app/loader/yaml_reader.h"
@@ -24,17 +22,6 @@ using yaml::Entry;
 using yaml::Fields;
 using yaml::FileReader;
 
-/// Reads a whole file; nullopt when it cannot be opened or is not a regular file.
-std::optional<std::string> read_file(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream out;
-  out << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return out.str();
-}
 
 /// The identity of a file for cycle and diamond detection.
 std::string identity(const std::string& path) {
@@ -83,7 +70,7 @@ void Loader::load(const std::string& path, const SourceLoc* from, ProblemSpec& s
   if (done_.contains(id)) return;  // already merged through another include
   done_.insert(id);
 
-  const std::optional<std::string> source = read_file(path);
+  const std::optional<std::string> source = yaml::read_file(path);
   if (!source) {
     diags_.error(at, "cannot open file '" + path + "'");
     return;

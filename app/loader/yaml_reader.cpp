@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "planner/suggest.h"
 
@@ -13,6 +16,17 @@ namespace cohabit::app::yaml {
 using planner::Number;
 using planner::SourceLoc;
 using planner::Text;
+
+std::optional<std::string> read_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream out;
+  out << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return out.str();
+}
 
 std::string describe_node(const YAML::Node& node) {
   switch (node.Type()) {

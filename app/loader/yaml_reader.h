@@ -20,6 +20,9 @@
 
 namespace cohabit::app::yaml {
 
+/// A whole file's contents; nullopt when it cannot be opened or is not a regular file.
+[[nodiscard]] std::optional<std::string> read_file(const std::string& path);
+
 /// How a node is named in a "got ..." message: `a map`, `a sequence`, `nothing`, `'abc'`.
 [[nodiscard]] std::string describe_node(const YAML::Node& node);
 
