@@ -123,6 +123,12 @@ std::vector<Interval> parse_file(std::string_view text, const std::string& file,
       while (!n.empty() && n.front() == ' ') n.remove_prefix(1);
       int value = 0;
       if (!parse_digits(n, value)) throw DataError(file, ln, 8, "expected the row count after `Length:`");
+      // A lost or duplicated row shifts every figure measured on the data, so the trailer is
+      // held against what was read (the public copy once lost a row and said nothing).
+      if (static_cast<std::size_t>(value) != rows.size())
+        throw DataError(file, ln, 8,
+                        "expected `Length: " + std::to_string(rows.size()) + "` (the rows above), got " +
+                            std::to_string(value) + ": a row is missing or extra");
       if (declared_rows != nullptr) *declared_rows = value;
       break;
     }

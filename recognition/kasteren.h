@@ -74,8 +74,7 @@ struct Interval {
 struct HouseData {
   std::vector<Interval> sensors;     ///< sensorData.txt rows, in file order
   std::vector<Interval> activities;  ///< activitiesData.txt rows, in file order
-  /// The `Length: N` trailers. The public sensorData.txt says 1319 over 1318 rows, so the trailer
-  /// is kept for the record and not held against the rows.
+  /// The `Length: N` trailers; the loader rejects a file whose trailer is not its row count.
   int declared_sensor_rows = 0;
   int declared_activity_rows = 0;
 };

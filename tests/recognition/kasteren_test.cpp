@@ -74,6 +74,9 @@ TEST(Kasteren, ErrorsNameFileLineColumnAndWhatWasExpected) {
   EXPECT_EQ(error_of(std::string(kActivityHeader) + "25-Feb-2008 00:22:46\t25-Feb-2008 09:34:12\t11\r\nLength: 1", false),
             "a.txt:3:43: error: expected a House A activity ID (1, 4, 5, 10, 13, 15, 17), got 11");
   EXPECT_EQ(error_of(std::string(kActivityHeader) + "Length: x", false), "a.txt:3:8: error: expected the row count after `Length:`");
+  // A trailer that disagrees with the rows: a row was lost or added.
+  EXPECT_EQ(error_of(s + "25-Feb-2008 00:20:14\t25-Feb-2008 00:22:57\t24\t1\r\nLength: 2", true),
+            "s.txt:4:8: error: expected `Length: 1` (the rows above), got 2: a row is missing or extra");
 }
 
 TEST(Kasteren, MissingFolderOrFileIsNamed) {
@@ -146,8 +149,15 @@ TEST(Kasteren, DiscretisesWholeDaysWithTheDocumentedLabelRule) {
 TEST(Kasteren, RealDataHasTheDocumentedShape) {
   if (!testing::kasteren_present()) GTEST_SKIP() << testing::kasteren_missing();
   const HouseData data = load_house_a(testing::kasteren_dir());
-  EXPECT_EQ(data.sensors.size(), 1318u);
-  EXPECT_EQ(data.declared_sensor_rows, 1319);  // the public file's trailer is one off
+  EXPECT_EQ(data.sensors.size(), 1319u);  // the row the public copy lost is restored (see its README)
+  EXPECT_EQ(data.declared_sensor_rows, 1319);
+  // The restored row: the bedroom door open all day on 25 Feb.
+  const auto door = std::find_if(data.sensors.begin(), data.sensors.end(), [](const Interval& r) {
+    return r.id == 24 && r.start == *parse_time("25-Feb-2008 09:33:47");
+  });
+  ASSERT_NE(door, data.sensors.end());
+  EXPECT_EQ(door->end, *parse_time("25-Feb-2008 17:21:12"));
+  EXPECT_EQ(door->line, 5);
   EXPECT_EQ(data.activities.size(), 245u);
   EXPECT_EQ(data.declared_activity_rows, 245);
   const Slices s = discretise(data);
