@@ -1,0 +1,156 @@
+// One episode: a scenario planned, lived out in the simulated home and measured, as a library call.
+//
+// Flow, as a driver loop in the manner of Fast Downward's search() over step():
+//   Episode e(scenario, options);   // applies the options, builds the home, plans, binds the robot
+//   e.start();                      // starts the simulation and enters the first policy node
+//   while (!e.finished()) e.step(); // one simulated second: the home, the recognizer, the meter
+//   EpisodeResult r = e.result();   // the figures of summary.json
+// run_episode() is that loop with an observer called after start() and after every step (frames
+// are drawn from there, app/frames.h). Everything the episode touches is its own: two episodes on
+// two threads give what they give one after the other, and every random draw comes from the
+// scenario's seed (or EpisodeOptions::seed). The ground truth is measured beside the robot, never
+// shown to it (executor/episode_meter.h).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "executor/episode_meter.h"
+#include "executor/monitor.h"
+#include "executor/policy_controller.h"
+#include "executor/recognition_run.h"
+#include "executor/scenario.h"
+#include "planner/policy.h"
+#include "planner/search.h"
+#include "sim/home_sim.h"
+
+namespace cohabit::executor {
+
+/// What a run varies without editing the scenario: each set field overrides the scenario's.
+struct EpisodeOptions {
+  std::optional<std::uint64_t> seed;   ///< every RNG stream of the home
+  std::optional<double> noise;         ///< the sensors' noise knob (0: perfect)
+  std::string true_agenda;             ///< what the human really does ("": the scenario's)
+  std::optional<double> sigma;         ///< activity durations N(d, (sigma d)^2); 0: exact
+  std::optional<RecognizerConfig::Kind> recognizer;  ///< where activity ends come from
+  std::optional<bool> monitor;         ///< with hmm: replan when the recognized agendas change
+  std::optional<double> until_minutes; ///< stop here (default: the scenario's, else horizon + 30)
+};
+
+/// The scenario does not fit its options, problem or home; `where` says which part to blame.
+class EpisodeError : public std::runtime_error {
+ public:
+  /// agenda: the true agenda or the activities it makes; scenario: anything else.
+  enum class Where { agenda, scenario };
+  EpisodeError(Where where, const std::string& what) : std::runtime_error(what), where_(where) {}
+  [[nodiscard]] Where where() const noexcept { return where_; }
+
+ private:
+  Where where_;
+};
+
+/// One goal at the end of the run, judged on the ground truth.
+struct GoalResult {
+  std::string name;
+  double weight = 0;
+  bool achieved = false;
+};
+
+/// How an episode went: the figures of summary.json.
+struct EpisodeResult {
+  std::string scenario;
+  RunOutcome outcome = RunOutcome::running;
+  double simulated_minutes = 0;
+  std::vector<GoalResult> goals;
+  double success_degree = 0;         ///< sum of the achieved goals' weights
+  double planned_value = 0;          ///< the first policy's expected success degree
+  double planned_cost = 0;
+  double robot_cost = 0;             ///< the executed actions' costs in the states planned for them
+  double shared_room_minutes = 0;
+  std::int64_t constraint_violation_seconds = 0;
+  std::vector<Violation> violations;  ///< the first EpisodeMeter::kMaxListed
+  std::size_t contacts = 0;
+  double battery = 0;
+  double robot_distance_m = 0;
+  double human_distance_m = 0;
+  double planning_seconds = 0;       ///< the first plan's (wall clock; reported, never used)
+  planner::SearchStatus planning_status = planner::SearchStatus::InProgress;
+  std::size_t policy_nodes_visited = 0;
+  std::uint64_t seed = 0;
+  double noise = 0;
+  std::string true_agenda;
+  RecognizerConfig::Kind recognizer = RecognizerConfig::Kind::oracle;
+  bool monitor = false;                      ///< a monitor was asked at decision points
+  std::optional<RecognitionScore> recognition;  ///< when the home has sensors
+  std::vector<ReplanRecord> replans;            ///< every replan the monitor made
+};
+
+class Episode;
+
+/// Told about the episode as it runs (frames, progress); the episode may be read, not changed.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  /// After start() and after every step(). Returning false stops the run (e.g. a file could
+  /// not be written); run_episode() then returns what was measured so far.
+  virtual bool on_step(Episode& episode) = 0;
+};
+
+/// One episode; see the overview above.
+class Episode {
+ public:
+  /// Applies `options` to a copy of the scenario's truth, builds the home, plans the first
+  /// policy and binds the robot. Throws EpisodeError when the scenario cannot be run so.
+  Episode(const Scenario& scenario, const EpisodeOptions& options);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  /// Starts the home and enters the first policy node. Call once.
+  void start();
+  /// One simulated second (less at the end): the home, the recognizer, the measurement.
+  void step();
+  /// The controller is done or the clock reached the end.
+  [[nodiscard]] bool finished() const;
+  /// The figures so far (final once finished()).
+  [[nodiscard]] EpisodeResult result();
+
+  /// The scenario as run (options applied).
+  [[nodiscard]] const ScenarioDef& def() const noexcept { return def_; }
+  [[nodiscard]] const Scenario& scenario() const noexcept { return scenario_; }
+  [[nodiscard]] sim::HomeSim& sim() noexcept { return *sim_; }
+  [[nodiscard]] const PolicyController& controller() const noexcept { return *controller_; }
+  /// The recognizer (null when the home has no sensors).
+  [[nodiscard]] const RecognitionRun* recognition() const noexcept { return recognition_.get(); }
+  /// The monitor (null when none replans).
+  [[nodiscard]] const Monitor* monitor() const noexcept { return monitor_.get(); }
+  /// The first policy.
+  [[nodiscard]] const planner::Policy& policy() const noexcept { return policy_; }
+
+ private:
+  const Scenario& scenario_;
+  ScenarioDef def_;
+  std::optional<double> until_;
+  std::unique_ptr<planner::Search> search_;
+  planner::SearchStatus status_ = planner::SearchStatus::InProgress;
+  double planning_s_ = 0;
+  planner::Policy policy_;
+  std::unique_ptr<sim::HomeSim> sim_;
+  std::unique_ptr<PolicyController> controller_;
+  std::unique_ptr<RecognitionRun> recognition_;
+  std::unique_ptr<Monitor> monitor_;
+  std::unique_ptr<EpisodeMeter> meter_;
+  sim::SimTime limit_ = 0;
+  bool started_ = false;
+};
+
+/// Runs one episode to its end: Episode, start(), step() until finished() (or the observer says
+/// stop), result().
+[[nodiscard]] EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
+                                        EpisodeObserver* observer = nullptr);
+
+}  // namespace cohabit::executor

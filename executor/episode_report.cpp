@@ -1,0 +1,97 @@
+#include "executor/episode_report.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace cohabit::executor {
+
+namespace {
+
+/// summary.json's "recognizer" block: which one, and how it did (null figures when unknown).
+nlohmann::json recognition_summary(const EpisodeResult& r) {
+  nlohmann::json j = {{"kind", std::string(to_string(r.recognizer))}};
+  if (!r.recognition) return j;
+  const RecognitionScore& s = *r.recognition;
+  const auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  j["activity_accuracy"] = s.activity_accuracy();
+  j["hmm_activity_accuracy"] = s.hmm_activity_accuracy();
+  j["scored_minutes"] = s.slices;
+  j["divergence_minute"] = opt(s.divergence_minute);
+  j["true_agenda_most_probable_from_minute"] = opt(s.identified_minute);
+  j["agenda_delay_minutes"] = opt(s.delay_minutes());
+  j["completions_detected"] = s.completions;
+  j["training_days"] = s.training.days;
+  j["training_minutes"] = s.training.slices;
+  nlohmann::json replans = nlohmann::json::array();
+  for (const ReplanRecord& rec : r.replans) {
+    nlohmann::json agendas = nlohmann::json::object();
+    for (const recognition::AgendaProbability& a : rec.agendas) agendas[a.name] = a.probability;
+    replans.push_back({{"minute", rec.minute},
+                       {"reason", std::string(to_string(rec.reason))},
+                       {"agendas", agendas},
+                       {"value", rec.value},
+                       {"cost", rec.cost},
+                       {"adopted", rec.adopted},
+                       {"expected_place", rec.expected_place},
+                       {"seconds", rec.seconds}});
+  }
+  j["monitor"] = r.monitor;
+  j["replans"] = replans;
+  return j;
+}
+
+}  // namespace
+
+std::string summary_json(const EpisodeResult& r) {
+  nlohmann::json goals = nlohmann::json::array();
+  for (const GoalResult& g : r.goals) goals.push_back({{"name", g.name}, {"weight", g.weight}, {"achieved", g.achieved}});
+  nlohmann::json violations = nlohmann::json::array();
+  for (const Violation& v : r.violations)
+    violations.push_back(
+        {{"time_s", v.time_s}, {"constraint", v.constraint}, {"robot_room", v.robot_room}, {"human_room", v.human_room}});
+  nlohmann::json summary = {{"scenario", r.scenario},
+                            {"outcome", std::string(to_string(r.outcome))},
+                            {"simulated_minutes", r.simulated_minutes},
+                            {"goals", goals},
+                            {"success_degree", r.success_degree},
+                            {"planned_value", r.planned_value},
+                            {"planned_cost", r.planned_cost},
+                            {"robot_cost", r.robot_cost},
+                            {"shared_room_minutes", r.shared_room_minutes},
+                            {"constraint_violation_seconds", r.constraint_violation_seconds},
+                            {"constraint_violations", violations},
+                            {"contacts", r.contacts},
+                            {"battery", r.battery},
+                            {"robot_distance_m", r.robot_distance_m},
+                            {"human_distance_m", r.human_distance_m},
+                            {"planning_seconds", r.planning_seconds},
+                            {"planning_status", planner::to_string(r.planning_status)},
+                            {"policy_nodes_visited", r.policy_nodes_visited},
+                            {"seed", r.seed},
+                            {"noise", r.noise}};
+  summary["recognizer"] = recognition_summary(r);
+  return summary.dump(2) + "\n";
+}
+
+std::string recognition_line(const EpisodeResult& r) {
+  if (!r.recognition) return "";
+  const RecognitionScore& s = *r.recognition;
+  char line[320];
+  std::snprintf(line, sizeof line, "recognizer %s (noise %.2f): activity accuracy %.3f (HMM alone %.3f)",
+                std::string(to_string(r.recognizer)).c_str(), r.noise, s.activity_accuracy(), s.hmm_activity_accuracy());
+  std::string out = line;
+  if (s.identified_minute) {
+    std::snprintf(line, sizeof line, ", %s most probable from minute %.0f", r.true_agenda.c_str(), *s.identified_minute);
+    out += line;
+    if (const auto d = s.delay_minutes()) {
+      std::snprintf(line, sizeof line, " (%+.0f min after the agendas part)", *d);
+      out += line;
+    }
+  } else {
+    out += ", " + r.true_agenda + " never the most probable at the end";
+  }
+  if (r.monitor) out += ", " + std::to_string(r.replans.size()) + " replans";
+  return out;
+}
+
+}  // namespace cohabit::executor
