@@ -43,6 +43,7 @@ struct RunArgs {
   std::optional<double> sigma;        ///< --sigma: normal activity durations with this relative spread
   std::string recognizer;             ///< --recognizer: "" (the scenario's), oracle or hmm
   bool no_monitor = false;            ///< --no-monitor
+  std::string controller = "human-aware";  ///< --controller
   FrameOptions frames;
 };
 
@@ -68,6 +69,9 @@ int run_scenario(const RunArgs& args) {
   if (spec) problem = planner::ground(*spec, diags);
   if (!plan || !problem) return bad(diags);
   executor::EpisodeOptions options;
+  options.controller = *executor::controller_from_string(args.controller);  // checked by the parser
+  if (args.no_monitor && options.controller == executor::ControllerKind::human_aware)
+    options.controller = executor::ControllerKind::no_monitor;
   options.seed = args.seed;
   options.noise = args.noise;
   options.true_agenda = args.agenda;
@@ -154,15 +158,20 @@ int run_scenario(const RunArgs& args) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
     return kExitBadInput;
   }
+  char planned_text[32];
+  std::snprintf(planned_text, sizeof planned_text, "%.3f", result.planned_value);
+  const std::string planned = result.planning_status ? planned_text : "nothing";
   char line[512];
   std::snprintf(line, sizeof line,
-                "%s: %s after %.1f simulated minutes\nsuccess degree %.3f (planned %.3f), robot cost %.1f\n"
+                "%s (%s): %s after %.1f simulated minutes\nsuccess degree %.3f (planned %s), robot cost %.1f\n"
                 "shared-room minutes %.2f, constraint violations %lld s, contacts %zu, battery %.2f\n"
                 "planning %.3f s (%s); wrote %s/events.jsonl and %s/summary.json\n",
-                run.name.c_str(), std::string(executor::to_string(result.outcome)).c_str(), result.simulated_minutes,
-                result.success_degree, result.planned_value, result.robot_cost, result.shared_room_minutes,
+                run.name.c_str(), std::string(executor::to_string(result.controller)).c_str(),
+                std::string(executor::to_string(result.outcome)).c_str(), result.simulated_minutes,
+                result.success_degree, planned.c_str(), result.robot_cost, result.shared_room_minutes,
                 static_cast<long long>(result.constraint_violation_seconds), result.contacts, result.battery,
-                result.planning_seconds, planner::to_string(result.planning_status), args.out.c_str(), args.out.c_str());
+                result.planning_seconds, result.planning_status ? planner::to_string(*result.planning_status) : "no planner",
+                args.out.c_str(), args.out.c_str());
   std::cout << line;
   if (frames && !frames->frames().empty()) {
     const auto& list = frames->frames();
@@ -207,7 +216,13 @@ void register_run(CLI::App& app, int& exit_code) {
                   "where activity ends come from: hmm (the layered recognizer on the sensors) or oracle (the "
                   "simulated human itself); default: the scenario's")
       ->check(CLI::IsMember({"hmm", "oracle"}));
-  cmd->add_flag("--no-monitor", args->no_monitor, "with hmm: never replan (the first policy to the end)");
+  std::vector<std::string> controllers;
+  for (const executor::ControllerKind k : executor::all_controllers()) controllers.emplace_back(executor::to_string(k));
+  cmd->add_option("--controller", args->controller,
+                  "the robot's brain: human-aware (default), no-monitor, conformant, human-unaware, reactive, oracle "
+                  "(docs/executor.md)")
+      ->check(CLI::IsMember(controllers));
+  cmd->add_flag("--no-monitor", args->no_monitor, "with hmm: never replan (the first policy to the end; --controller no-monitor)");
   // Frame options are checked by the parser, so bad ones exit 2 before anything runs.
   cmd->add_option_function<std::string>(
          "--frames-every",

@@ -60,7 +60,7 @@ std::optional<std::pair<int, int>> parse_size(std::string_view text, std::string
   return std::pair{w, h};
 }
 
-render::Scene scene_of(sim::HomeSim& sim, const executor::PolicyController& controller, const SceneSource& source) {
+render::Scene scene_of(sim::HomeSim& sim, const executor::RobotController& controller, const SceneSource& source) {
   render::Scene scene;
   const sim::FloorPlan& plan = sim.plan();
   scene.plan = &plan;
@@ -71,21 +71,9 @@ render::Scene scene_of(sim::HomeSim& sim, const executor::PolicyController& cont
   if (plan.dock) scene.dock = plan.dock->position;
   sim::World& world = sim.world();
 
-  std::string node_text, action;
-  if (!controller.visits().empty()) {
-    // The node of whichever policy is followed now (a replan switches policies).
-    const executor::Visit& visit = controller.visits().back();
-    const planner::PolicyNode& node = visit.policy->nodes[static_cast<std::size_t>(visit.node)];
-    action = planner::action_name(node, visit.search->space());
-    node_text = "node " + std::to_string(visit.node) + ": " + action;
-    if (controller.replans() > 0) node_text += " (plan " + std::to_string(controller.replans() + 1) + ")";
-    if (node.edges.size() > 1) node_text += " (branches on what it observes)";
-  }
-  // The planner's action and, when it differs, the robot command carrying it out right now
-  // (a move waits before it drives).
-  const std::string& command = sim.robot().command();
-  if (controller.finished()) action = std::string(executor::to_string(controller.outcome()));
-  else if (!command.empty() && action.find(command) == std::string::npos) action += " [" + command + "]";
+  const executor::ControllerView view = controller.view();
+  const std::string& node_text = view.node;
+  const std::string& action = view.action;
   scene.robot = {world.position(sim::Agent::robot), world.heading(sim::Agent::robot), world.radius(sim::Agent::robot),
                  action, sim.battery()};
 
@@ -119,7 +107,8 @@ render::Scene scene_of(sim::HomeSim& sim, const executor::PolicyController& cont
   }
   scene.panel.policy_node = node_text;
   scene.panel.extra_lines.push_back("run: " + std::string(executor::to_string(controller.outcome())));
-  scene.panel.extra_lines.push_back("policy nodes visited: " + std::to_string(controller.nodes_visited().size()));
+  scene.panel.extra_lines.push_back((node_text.empty() ? "commands: " : "policy nodes visited: ") +
+                                    std::to_string(view.decisions));
   // The last time the policy branched on what the robot observed, from the event log.
   const auto& events = sim.log().events();
   for (auto it = events.rbegin(); it != events.rend(); ++it) {
@@ -150,7 +139,7 @@ FrameRecorder::FrameRecorder(const FrameOptions& options, const std::string& out
     if (std::regex_match(entry.path().filename().string(), kFrame)) std::filesystem::remove(entry.path(), ec);
 }
 
-bool FrameRecorder::capture_due(sim::HomeSim& sim, const executor::PolicyController& controller) {
+bool FrameRecorder::capture_due(sim::HomeSim& sim, const executor::RobotController& controller) {
   if (failed_) return false;
   if (sim.now() < next_ms_) return true;
   const auto t0 = std::chrono::steady_clock::now();

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "executor/policy_controller.h"
+#include "executor/robot_controller.h"
 #include "executor/recognition_run.h"
 #include "planner/policy.h"
 #include "planner/search.h"
@@ -52,8 +52,8 @@ struct SceneSource {
   const executor::RecognitionRun* recognition = nullptr;  ///< null: the run has no recognizer
 };
 
-/// The Scene of `sim` now, with the controller's current policy node in the panel.
-[[nodiscard]] render::Scene scene_of(sim::HomeSim& sim, const executor::PolicyController& controller,
+/// The Scene of `sim` now, with what the controller does (its policy node, if any) in the panel.
+[[nodiscard]] render::Scene scene_of(sim::HomeSim& sim, const executor::RobotController& controller,
                                      const SceneSource& source);
 
 /// One frame written.
@@ -88,7 +88,7 @@ class FrameRecorder {
 
   /// Draws and writes a frame if the clock has reached the next frame time. Returns false
   /// (and stops recording) if a file cannot be written.
-  bool capture_due(sim::HomeSim& sim, const executor::PolicyController& controller);
+  bool capture_due(sim::HomeSim& sim, const executor::RobotController& controller);
 
   /// Writes index.html (if any frame was taken) and the video (if asked). False if index.html
   /// cannot be written; a missing ffmpeg is reported in video(), not here.

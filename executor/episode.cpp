@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "executor/reactive_controller.h"
+
 namespace cohabit::executor {
 
 namespace {
@@ -22,32 +24,69 @@ ScenarioDef apply(const ScenarioDef& scenario, const EpisodeOptions& options) {
   return def;
 }
 
-/// The executed actions' costs, each in the state the planner expected at its node (the most
-/// likely situation of the node's belief).
-double robot_cost(const PolicyController& controller) {
-  double cost = 0;
-  for (const Visit& visit : controller.visits()) {
-    const planner::PolicyNode& node = visit.policy->nodes[static_cast<std::size_t>(visit.node)];
-    if (node.terminal()) continue;
-    const planner::Space& space = visit.search->space();
-    const planner::Problem& p = space.problem();
-    const auto belief = space.belief(node.belief);
-    const auto best = std::max_element(belief.begin(), belief.end(),
-                                       [](const auto& a, const auto& b) { return a.probability < b.probability; });
-    const planner::Situation& sit = space.situation(best->situation);
-    cost += std::max(0, p.pool.eval(p.robot_actions[static_cast<std::size_t>(node.action)].cost,
-                                    space.state(sit.state), sit.rt, p));
+/// What a planner that ignores the human plans for: the same robot, goals and home, no human
+/// actions, no interaction constraints (the classical planner a robot has without this paper).
+std::unique_ptr<planner::Problem> human_unaware_problem(const planner::Problem& original) {
+  auto p = std::make_unique<planner::Problem>(original);
+  p->constraints.clear();
+  p->constraint = planner::FormulaPool::kTrue;
+  p->agendas = {{"nobody", 1.0, {}, std::nullopt}};
+  return p;
+}
+
+/// The problem of a planner told the truth: the true agenda alone, each of its activities with
+/// the duration it will really take (rounded to whole minutes, at least one).
+std::unique_ptr<planner::Problem> oracle_problem(const planner::Problem& original, const std::string& true_agenda,
+                                                 const std::vector<sim::SimTime>& durations_ms) {
+  const auto truth = std::find_if(original.agendas.begin(), original.agendas.end(),
+                                  [&](const planner::Agenda& a) { return a.name == true_agenda; });
+  if (truth == original.agendas.end())
+    throw EpisodeError(EpisodeError::Where::agenda, "the problem has no agenda '" + true_agenda + "'");
+  if (truth->actions.size() != durations_ms.size())
+    throw EpisodeError(EpisodeError::Where::agenda, "the human's activities do not match agenda '" + true_agenda + "'");
+  auto p = std::make_unique<planner::Problem>(original);
+  planner::Agenda agenda = *truth;
+  agenda.probability = 1.0;
+  for (std::size_t i = 0; i < agenda.actions.size(); ++i) {
+    const planner::Action& nominal = p->human_actions[static_cast<std::size_t>(agenda.actions[i])];
+    const auto minutes = std::max<planner::Time>(1, static_cast<planner::Time>((durations_ms[i] + 30'000) / 60'000));
+    if (minutes == nominal.duration) continue;
+    // Same name and observations, the true duration: a step of its own.
+    planner::Action step = nominal;
+    step.duration = minutes;
+    agenda.actions[i] = static_cast<std::int32_t>(p->human_actions.size());
+    p->human_actions.push_back(std::move(step));
   }
-  return cost;
+  p->agendas = {std::move(agenda)};
+  p->horizon = std::max(p->horizon, p->longest_agenda_end());
+  return p;
 }
 
 }  // namespace
 
+void Episode::plan(const planner::SearchOptions& options) {
+  search_ = std::make_unique<planner::Search>(*planned_, options);
+  const auto t0 = std::chrono::steady_clock::now();
+  status_ = search_->solve();
+  planning_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  policy_ = planner::extract_policy(*search_);
+}
+
 Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
-    : scenario_(scenario), def_(apply(scenario.def, options)), until_(options.until_minutes) {
+    : scenario_(scenario),
+      kind_(options.controller),
+      def_(apply(scenario.def, options)),
+      until_(options.until_minutes),
+      planned_(&scenario.problem) {
   if (!until_) until_ = scenario.until_minutes;
   const planner::Problem& problem = scenario.problem;
-  const bool use_hmm = def_.recognizer.kind == RecognizerConfig::Kind::hmm;
+  RecognizerConfig& recognizer = def_.recognizer;
+  // Which recognizer steers the robot: the policy controllers that watch the human use the
+  // scenario's (or the option's); the others are told the truth (oracle) or listen to nothing.
+  if (kind_ == ControllerKind::no_monitor) recognizer.monitor = false;
+  if (kind_ == ControllerKind::oracle || kind_ == ControllerKind::human_unaware || kind_ == ControllerKind::reactive)
+    recognizer.kind = RecognizerConfig::Kind::oracle;
+  const bool use_hmm = recognizer.kind == RecognizerConfig::Kind::hmm;
   if (use_hmm && def_.sensors.empty())
     throw EpisodeError(EpisodeError::Where::scenario,
                        "--recognizer hmm needs sensors, and the scenario has none (add a 'sensors' section)");
@@ -58,32 +97,60 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     throw EpisodeError(EpisodeError::Where::agenda, e.what());
   }
 
-  search_ = std::make_unique<planner::Search>(problem, planner::SearchOptions{});
-  const auto t0 = std::chrono::steady_clock::now();
-  status_ = search_->solve();
-  planning_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  policy_ = planner::extract_policy(*search_);
-
   try {
     sim_ = std::make_unique<sim::HomeSim>(scenario.plan, std::move(home));
     ControllerOptions controller_options;
     controller_options.recognized_activity_ends = use_hmm;
-    controller_ = std::make_unique<PolicyController>(*search_, policy_, *sim_, controller_options);
-    // The recognizer runs whenever there are sensors: it steers the policy with hmm, and is only
-    // scored alongside with the oracle.
-    if (!def_.sensors.empty())
-      recognition_ = std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, controller_.get());
-    if (use_hmm && def_.recognizer.monitor) {
-      monitor_ = std::make_unique<Monitor>(problem, *controller_, *recognition_);
-      controller_->set_replanner([m = monitor_.get()](ReplanReason why) { return (*m)(why); });
+    planner::SearchOptions search_options;
+    switch (kind_) {
+      case ControllerKind::human_aware:
+      case ControllerKind::no_monitor: break;
+      case ControllerKind::conformant:
+        search_options.conformant = true;
+        controller_options.observe = false;
+        break;
+      case ControllerKind::human_unaware:
+        derived_ = human_unaware_problem(problem);
+        controller_options.observe = false;
+        break;
+      case ControllerKind::oracle:
+        derived_ = oracle_problem(problem, def_.true_agenda, sim_->human().true_durations());
+        break;
+      case ControllerKind::reactive: break;
     }
+    if (derived_) planned_ = derived_.get();
+    if (kind_ == ControllerKind::reactive) {
+      controller_ = std::make_unique<ReactiveController>(problem, *sim_, controller_options.mapping,
+                                                         controller_options.binding);
+    } else {
+      plan(search_options);
+      auto policy_controller = std::make_unique<PolicyController>(*search_, policy_, *sim_, controller_options);
+      policy_controller_ = policy_controller.get();
+      controller_ = std::move(policy_controller);
+    }
+    // The recognizer runs whenever there are sensors: it steers the policy with hmm, and is only
+    // scored alongside otherwise.
+    if (!def_.sensors.empty())
+      recognition_ = std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, policy_controller_);
+    const bool watches = kind_ == ControllerKind::human_aware || kind_ == ControllerKind::conformant;
+    if (watches && use_hmm && recognizer.monitor) {
+      MonitorOptions monitor_options;
+      monitor_options.conformant = search_options.conformant;
+      monitor_ = std::make_unique<Monitor>(problem, *policy_controller_, *recognition_, monitor_options);
+      policy_controller_->set_replanner([m = monitor_.get()](ReplanReason why) { return (*m)(why); });
+    } else if (kind_ == ControllerKind::oracle) {
+      // Told the truth, it never replans; where the home's timing still differs from the
+      // planner's whole minutes, it goes on along the most probable edge instead of stopping.
+      policy_controller_->set_replanner([](ReplanReason) { return std::optional<PlanToFollow>(); });
+    }
+  } catch (const EpisodeError&) {
+    throw;
   } catch (const std::exception& e) {
     throw EpisodeError(EpisodeError::Where::scenario, e.what());
   }
   meter_ = std::make_unique<EpisodeMeter>(problem, scenario.plan);
   limit_ = static_cast<sim::SimTime>(until_.value_or(problem.horizon + 30.0) * 60'000.0);
 }
-
 Episode::~Episode() = default;
 
 void Episode::start() {
@@ -92,14 +159,19 @@ void Episode::start() {
   controller_->start();
 }
 
-bool Episode::finished() const { return started_ && (controller_->finished() || sim_->now() >= limit_); }
+bool Episode::finished() const {
+  // The human's morning is measured to its end even when the robot is done sooner: a robot that
+  // parks in her room at minute 14 shares the rest of it with her.
+  return started_ && (sim_->now() >= limit_ || (controller_->finished() && sim_->human().done()));
+}
 
 void Episode::step() {
   if (!started_) start();
   if (finished()) return;
   // Without an explicit end, a replan that moved the horizon (a human running late) moves the
   // end of the run with it.
-  if (!until_) limit_ = std::max(limit_, (controller_->search().space().problem().horizon + 30) * kMsPerMinute);
+  if (!until_ && policy_controller_ != nullptr)
+    limit_ = std::max(limit_, (policy_controller_->search().space().problem().horizon + 30) * kMsPerMinute);
   const sim::SimTime before = sim_->now();
   sim_->run_until(std::min(limit_, sim_->now() + 1000));
   if (recognition_) recognition_->after_step(sim_->now() - before);
@@ -110,6 +182,7 @@ EpisodeResult Episode::result() {
   EpisodeResult r;
   const planner::Problem& problem = scenario_.problem;
   r.scenario = scenario_.name;
+  r.controller = kind_;
   r.outcome = controller_->outcome();
   r.simulated_minutes = static_cast<double>(sim_->now()) / 60'000.0;
   const std::vector<bool> achieved = meter_->goals(*sim_);
@@ -118,9 +191,11 @@ EpisodeResult Episode::result() {
     if (achieved[i]) r.success_degree += g.weight;
     r.goals.push_back({g.name, g.weight, achieved[i]});
   }
-  r.planned_value = policy_.root().value;
-  r.planned_cost = policy_.root().cost;
-  r.robot_cost = robot_cost(*controller_);
+  if (!policy_.nodes.empty()) {
+    r.planned_value = policy_.root().value;
+    r.planned_cost = policy_.root().cost;
+  }
+  r.robot_cost = controller_->robot_cost();
   r.shared_room_minutes = sim_->shared_room_minutes();
   r.constraint_violation_seconds = meter_->violation_seconds();
   r.violations = meter_->violations();
@@ -130,7 +205,8 @@ EpisodeResult Episode::result() {
   r.human_distance_m = sim_->distance_travelled(sim::Agent::human);
   r.planning_seconds = planning_s_;
   r.planning_status = status_;
-  r.policy_nodes_visited = controller_->nodes_visited().size();
+  r.policy_nodes_visited = controller_->decisions();
+  r.replan_count = policy_controller_ != nullptr ? policy_controller_->replans() : 0;
   r.seed = def_.seed;
   r.noise = def_.noise;
   r.true_agenda = def_.true_agenda;

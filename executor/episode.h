@@ -23,6 +23,7 @@
 #include "executor/monitor.h"
 #include "executor/policy_controller.h"
 #include "executor/recognition_run.h"
+#include "executor/robot_controller.h"
 #include "executor/scenario.h"
 #include "planner/policy.h"
 #include "planner/search.h"
@@ -32,12 +33,14 @@ namespace cohabit::executor {
 
 /// What a run varies without editing the scenario: each set field overrides the scenario's.
 struct EpisodeOptions {
+  ControllerKind controller = ControllerKind::human_aware;  ///< the robot's brain
   std::optional<std::uint64_t> seed;   ///< every RNG stream of the home
   std::optional<double> noise;         ///< the sensors' noise knob (0: perfect)
   std::string true_agenda;             ///< what the human really does ("": the scenario's)
   std::optional<double> sigma;         ///< activity durations N(d, (sigma d)^2); 0: exact
   std::optional<RecognizerConfig::Kind> recognizer;  ///< where activity ends come from
   std::optional<bool> monitor;         ///< with hmm: replan when the recognized agendas change
+                                       ///< (false turns human-aware into no-monitor)
   std::optional<double> until_minutes; ///< stop here (default: the scenario's, else horizon + 30)
 };
 
@@ -63,6 +66,7 @@ struct GoalResult {
 /// How an episode went: the figures of summary.json.
 struct EpisodeResult {
   std::string scenario;
+  ControllerKind controller = ControllerKind::human_aware;
   RunOutcome outcome = RunOutcome::running;
   double simulated_minutes = 0;
   std::vector<GoalResult> goals;
@@ -78,8 +82,9 @@ struct EpisodeResult {
   double robot_distance_m = 0;
   double human_distance_m = 0;
   double planning_seconds = 0;       ///< the first plan's (wall clock; reported, never used)
-  planner::SearchStatus planning_status = planner::SearchStatus::InProgress;
-  std::size_t policy_nodes_visited = 0;
+  std::optional<planner::SearchStatus> planning_status;  ///< nullopt: the controller plans nothing
+  std::size_t policy_nodes_visited = 0;  ///< policy nodes entered (reactive: commands chosen)
+  std::size_t replan_count = 0;          ///< plans switched to after the first
   std::uint64_t seed = 0;
   double noise = 0;
   std::string true_agenda;
@@ -123,24 +128,35 @@ class Episode {
   [[nodiscard]] const ScenarioDef& def() const noexcept { return def_; }
   [[nodiscard]] const Scenario& scenario() const noexcept { return scenario_; }
   [[nodiscard]] sim::HomeSim& sim() noexcept { return *sim_; }
-  [[nodiscard]] const PolicyController& controller() const noexcept { return *controller_; }
+  [[nodiscard]] const RobotController& controller() const noexcept { return *controller_; }
+  /// The policy controller (null for the reactive one).
+  [[nodiscard]] const PolicyController* policy_controller() const noexcept { return policy_controller_; }
   /// The recognizer (null when the home has no sensors).
   [[nodiscard]] const RecognitionRun* recognition() const noexcept { return recognition_.get(); }
   /// The monitor (null when none replans).
   [[nodiscard]] const Monitor* monitor() const noexcept { return monitor_.get(); }
-  /// The first policy.
+  /// The first policy (empty for the reactive controller).
   [[nodiscard]] const planner::Policy& policy() const noexcept { return policy_; }
+  /// The problem the first policy was planned for (the scenario's, or the oracle's or the
+  /// human-unaware one derived from it).
+  [[nodiscard]] const planner::Problem& planned_problem() const noexcept { return *planned_; }
 
  private:
+  void plan(const planner::SearchOptions& options);
+
   const Scenario& scenario_;
+  ControllerKind kind_;
   ScenarioDef def_;
   std::optional<double> until_;
+  std::unique_ptr<planner::Problem> derived_;  // the oracle's or human-unaware problem
+  const planner::Problem* planned_ = nullptr;
   std::unique_ptr<planner::Search> search_;
-  planner::SearchStatus status_ = planner::SearchStatus::InProgress;
+  std::optional<planner::SearchStatus> status_;
   double planning_s_ = 0;
   planner::Policy policy_;
   std::unique_ptr<sim::HomeSim> sim_;
-  std::unique_ptr<PolicyController> controller_;
+  std::unique_ptr<RobotController> controller_;
+  PolicyController* policy_controller_ = nullptr;  // controller_, when it follows policies
   std::unique_ptr<RecognitionRun> recognition_;
   std::unique_ptr<Monitor> monitor_;
   std::unique_ptr<EpisodeMeter> meter_;

@@ -65,7 +65,11 @@ std::string summary_json(const EpisodeResult& r) {
                             {"robot_distance_m", r.robot_distance_m},
                             {"human_distance_m", r.human_distance_m},
                             {"planning_seconds", r.planning_seconds},
-                            {"planning_status", planner::to_string(r.planning_status)},
+                            {"planning_status", r.planning_status ? nlohmann::json(planner::to_string(*r.planning_status))
+                                                                  : nlohmann::json(nullptr)},
+                            {"controller", std::string(to_string(r.controller))},
+                            {"replans", r.replan_count},
+                            {"true_agenda", r.true_agenda},
                             {"policy_nodes_visited", r.policy_nodes_visited},
                             {"seed", r.seed},
                             {"noise", r.noise}};

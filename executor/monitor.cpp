@@ -103,6 +103,7 @@ std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
   }
   planner::SearchOptions options;
   options.max_expansions = options_.max_expansions;
+  options.conformant = options_.conformant;
   const auto t0 = std::chrono::steady_clock::now();
   auto search = std::make_unique<planner::Search>(*problem, options);
   search->solve();

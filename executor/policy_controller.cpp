@@ -12,17 +12,6 @@ namespace {
 constexpr const char* kWho = "controller";
 }  // namespace
 
-std::string_view to_string(RunOutcome outcome) noexcept {
-  switch (outcome) {
-    case RunOutcome::running: return "running";
-    case RunOutcome::success: return "success";
-    case RunOutcome::failure: return "failure";
-    case RunOutcome::unexpected_observation: return "unexpected-observation";
-    case RunOutcome::command_failed: return "command-failed";
-  }
-  return "?";
-}
-
 std::string_view to_string(ReplanReason reason) noexcept {
   switch (reason) {
     case ReplanReason::decision: return "decision";
@@ -275,6 +264,21 @@ void PolicyController::action_end() {
     if (!human_obs_late_[i]) on_time.push_back(human_obs_[i]);
   on_time.push_back(own);
   const planner::Space& space = search_->space();
+  if (!options_.observe && !node.edges.empty()) {
+    // Blind: the policy does not branch on what is seen (there is one edge, or it is followed
+    // as the most probable outcome).
+    const auto best = std::max_element(node.edges.begin(), node.edges.end(),
+                                       [](const auto& a, const auto& b) { return a.probability < b.probability; });
+    observed_.push_back(seq);
+    sim_.log()
+        .record(sim_.now(), "policy-edge", kWho)
+        .with("node", node_)
+        .with("observations", sequence_text(space.observations(best->obs)))
+        .with("target", best->target)
+        .with("branch", node.edges.size() > 1);
+    enter(best->target);
+    return;
+  }
   for (const planner::ObservationSequence* candidate : {&seq, &on_time}) {
     if (candidate == &on_time && on_time.size() == seq.size()) break;
     for (const planner::PolicyEdge& edge : node.edges) {
@@ -329,6 +333,43 @@ void PolicyController::end(RunOutcome outcome) {
   outcome_ = outcome;
   sim_.log().record(sim_.now(), "controller-end", kWho).with("outcome", std::string(to_string(outcome))).with(
       "node", node_);
+}
+
+ControllerView PolicyController::view() const {
+  ControllerView v;
+  v.decisions = visited_.size();
+  if (!visits_.empty()) {
+    // The node of whichever policy is followed now (a replan switches policies).
+    const Visit& visit = visits_.back();
+    const planner::PolicyNode& node = visit.policy->nodes[static_cast<std::size_t>(visit.node)];
+    v.action = planner::action_name(node, visit.search->space());
+    v.node = "node " + std::to_string(visit.node) + ": " + v.action;
+    if (replans_ > 0) v.node += " (plan " + std::to_string(replans_ + 1) + ")";
+    if (node.edges.size() > 1) v.node += " (branches on what it observes)";
+  }
+  // The planner's action and, when it differs, the robot command carrying it out right now
+  // (a move waits before it drives).
+  const std::string& command = sim_.robot().command();
+  if (finished()) v.action = std::string(to_string(outcome_));
+  else if (!command.empty() && v.action.find(command) == std::string::npos) v.action += " [" + command + "]";
+  return v;
+}
+
+double PolicyController::robot_cost() const {
+  double cost = 0;
+  for (const Visit& visit : visits_) {
+    const planner::PolicyNode& node = visit.policy->nodes[static_cast<std::size_t>(visit.node)];
+    if (node.terminal()) continue;
+    const planner::Space& space = visit.search->space();
+    const planner::Problem& p = space.problem();
+    const auto belief = space.belief(node.belief);
+    const auto best = std::max_element(belief.begin(), belief.end(),
+                                       [](const auto& a, const auto& b) { return a.probability < b.probability; });
+    const planner::Situation& sit = space.situation(best->situation);
+    cost += std::max(0, p.pool.eval(p.robot_actions[static_cast<std::size_t>(node.action)].cost,
+                                    space.state(sit.state), sit.rt, p));
+  }
+  return cost;
 }
 
 std::string PolicyController::sequence_text(const planner::ObservationSequence& seq) const {

@@ -38,18 +38,13 @@
 #include <vector>
 
 #include "executor/command_binding.h"
+#include "executor/robot_controller.h"
 #include "executor/state_mapping.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "sim/home_sim.h"
 
 namespace cohabit::executor {
-
-/// How a run ended (or that it has not).
-enum class RunOutcome { running, success, failure, unexpected_observation, command_failed };
-
-/// "running", "success", "failure", "unexpected-observation", "command-failed".
-[[nodiscard]] std::string_view to_string(RunOutcome outcome) noexcept;
 
 /// Planner minutes in simulated milliseconds.
 inline constexpr sim::SimTime kMsPerMinute = 60'000;
@@ -62,6 +57,9 @@ struct ControllerOptions {
   /// events, exact and on time. true: only what report_activity_end() is told (the recognizer's
   /// completion detections), so they can be late, missing or wrong.
   bool recognized_activity_ends = false;
+  /// false: blind to observations (a conformant or human-unaware policy): at the end of an action
+  /// the node's most probable edge is followed, whatever was seen, and nothing is unexpected.
+  bool observe = true;
 };
 
 /// Why the controller asks its replanner.
@@ -93,7 +91,7 @@ struct Visit {
 };
 
 /// Runs one policy on one HomeSim.
-class PolicyController {
+class PolicyController : public RobotController {
  public:
   /// Binds every robot action of the search's problem (throws BindError before anything runs)
   /// and takes over `sim`'s activity-end callback. `search`, `policy` and `sim` must outlive it.
@@ -103,16 +101,23 @@ class PolicyController {
   PolicyController& operator=(const PolicyController&) = delete;
 
   /// Starts the simulation (HomeSim::start()) and enters the root node. Call once.
-  void start();
+  void start() override;
 
   /// start() if needed, then runs the simulation in `step_ms` slices until the run has
   /// finished or the clock reaches `limit`.
   void run(sim::SimTime limit, sim::SimTime step_ms = 1000);
 
   /// True once the run has ended.
-  [[nodiscard]] bool finished() const noexcept { return outcome_ != RunOutcome::running; }
+  [[nodiscard]] bool finished() const noexcept override { return outcome_ != RunOutcome::running; }
   /// How it ended.
-  [[nodiscard]] RunOutcome outcome() const noexcept { return outcome_; }
+  [[nodiscard]] RunOutcome outcome() const noexcept override { return outcome_; }
+  /// The node being followed and the command carrying it out.
+  [[nodiscard]] ControllerView view() const override;
+  /// The executed actions' costs, each in the state the planner expected at its node (the most
+  /// likely situation of the node's belief).
+  [[nodiscard]] double robot_cost() const override;
+  /// Policy nodes entered.
+  [[nodiscard]] std::size_t decisions() const override { return visited_.size(); }
   /// The policy node ids entered, in order (the root first), of whichever policy was followed
   /// then (see visits()).
   [[nodiscard]] const std::vector<std::int32_t>& nodes_visited() const noexcept { return visited_; }

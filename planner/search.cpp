@@ -15,7 +15,7 @@ const char* to_string(SearchStatus s) {
 }
 
 Search::Search(const Problem& problem, SearchOptions options)
-    : problem_(problem), options_(options), space_(problem, SpaceOptions{options.use_control}) {}
+    : problem_(problem), options_(options), space_(problem, SpaceOptions{options.use_control, !options.conformant}) {}
 
 NodeInfo& Search::info(BeliefId b) {
   // Every belief the space has interned may become a node: size the table to the space.

@@ -39,6 +39,8 @@ struct SearchOptions {
   std::optional<double> success_threshold;
   /// Prune with bounds that cannot change the result (off = the paper's brute force).
   bool prune = true;
+  /// Plan as if every observation were empty: the policy may not branch on what it sees.
+  bool conformant = false;
   /// Budgets: belief situations expanded, bytes of search memory, wall-clock seconds.
   std::uint64_t max_expansions = UINT64_MAX;
   std::size_t max_bytes = std::size_t{4} << 30;

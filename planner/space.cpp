@@ -276,6 +276,10 @@ void Space::apply(const Outcome& outcome, std::span<const Value> before, Time t,
 }
 
 void Space::observe(const Action& a, std::span<const Value> state, Time t, std::vector<std::int32_t>& out) {
+  if (!options_.observe) {
+    out.push_back(0);
+    return;
+  }
   const FormulaPool& pool = problem_.pool;
   literals_.clear();
   for (const ObservationRule& rule : a.observations) {

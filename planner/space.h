@@ -84,6 +84,9 @@ struct Expansion {
 /// Options that change the semantics of expansion.
 struct SpaceOptions {
   bool use_control = true;  ///< progress and apply the search-control formulas
+  /// false: every observation is empty (a conformant planner: its policies never branch on what
+  /// the robot sees, so each action has one successor belief).
+  bool observe = true;
 };
 
 class Space {

@@ -15,7 +15,11 @@ constexpr SimTime kMinDurationMs = 1000;
 
 Human::Human(SimContext ctx, RngStreams& rng, std::vector<Activity> agenda,
              DurationModel durations)
-    : ctx_(ctx), rng_(rng.stream("human")), agenda_(std::move(agenda)), durations_(durations) {}
+    : ctx_(ctx), rng_(rng.stream("human")), agenda_(std::move(agenda)), durations_(durations) {
+  // Drawn up front, in agenda order, from a stream nothing else reads: the same values the
+  // activities would draw as they start, and known in advance to whoever is told the truth.
+  for (const Activity& a : agenda_) drawn_.push_back(draw_duration(a));
+}
 
 void Human::start() {
   if (started_) throw std::logic_error("Human::start: already started");
@@ -80,7 +84,7 @@ void Human::perform(bool reached) {
       .with("place", a.place)
       .with("room", room_)
       .with("reached", reached);
-  SimTime actual = draw_duration(a);
+  SimTime actual = drawn_[index_];
   if (a.walk_within_duration) actual = std::max<SimTime>(0, actual - (now - walk_start_));
   performing_ = true;
   ctx_.state.human_activity = a.name;

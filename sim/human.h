@@ -19,8 +19,8 @@
 //
 // Durations follow a DurationModel: exact (as written), or normal around the
 // written duration with a relative sigma, drawn from the "human" RNG stream
-// and clamped to at least one second. Draws happen when an activity starts,
-// in agenda order, so they do not depend on walking times.
+// and clamped to at least one second. Every draw is made when the human is
+// built, in agenda order, so they do not depend on walking times.
 //
 // If the robot blocks the way (the World reports reached == false) the human
 // waits a second and re-plans, up to three times, then performs the activity
@@ -82,6 +82,10 @@ class Human {
   /// The agenda.
   [[nodiscard]] const std::vector<Activity>& agenda() const noexcept { return agenda_; }
 
+  /// Per activity of the agenda, how long it will really last (ms, the walk to it included when
+  /// Activity::walk_within_duration): the truth an oracle is told, never a recognizer.
+  [[nodiscard]] const std::vector<SimTime>& true_durations() const noexcept { return drawn_; }
+
   /// Index of the current activity (walking to it or doing it);
   /// agenda().size() once done.
   [[nodiscard]] std::size_t current() const noexcept { return index_; }
@@ -110,6 +114,7 @@ class Human {
 
   /// The actual duration of `a` under the duration model.
   SimTime draw_duration(const Activity& a);
+  std::vector<SimTime> drawn_;  // per activity: its duration, drawn at construction
 
   SimContext ctx_;
   std::mt19937_64& rng_;

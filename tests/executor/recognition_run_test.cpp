@@ -2,6 +2,7 @@
 // only the sensors, scored against the truth, and steering the policy with its completions.
 #include "executor/recognition_run.h"
 
+#include "executor/episode.h"
 #include "executor/monitor.h"
 #include "executor/state_mapping.h"
 
@@ -41,48 +42,39 @@ struct Outcome {
   std::size_t retries = 0;  ///< drives retried after being blocked
 };
 
+/// The executor's scenario of the loaded morning (the problem copied: episodes read it).
+Scenario scenario_of(const Morning& m) {
+  return {m.scenario.name, *m.problem, m.plan, m.scenario.def, std::nullopt};
+}
+
 Outcome live(Morning& m, RecognizerConfig::Kind kind, double noise, std::uint64_t seed, const std::string& agenda,
              bool monitor = false, bool normal_durations = false) {
-  ScenarioDef def = m.scenario.def;
-  if (normal_durations) {
-    def.durations.kind = sim::DurationModel::Kind::normal;
-    def.durations.relative_sigma = 0.2;
-  }
-  def.recognizer.kind = kind;
-  def.noise = noise;
-  def.seed = seed;
-  def.true_agenda = agenda;
-  planner::Search search(*m.problem, {});
-  EXPECT_EQ(search.solve(), planner::SearchStatus::Optimal);
-  const planner::Policy policy = planner::extract_policy(search);
-  sim::HomeSim sim(m.plan, make_home_sim_def(*m.problem, m.plan, def));
-  ControllerOptions options;
-  options.recognized_activity_ends = kind == RecognizerConfig::Kind::hmm;
-  PolicyController controller(search, policy, sim, options);
-  RecognitionRun recognition(*m.problem, m.plan, def, sim, &controller);
-  Monitor replanner(*m.problem, controller, recognition);
-  if (monitor) controller.set_replanner([&](ReplanReason why) { return replanner(why); });
-  controller.start();
-  const sim::SimTime limit = (m.problem->horizon + 60) * kMsPerMinute;
-  while (!controller.finished() && sim.now() < limit) {
-    sim.run_until(sim.now() + 1000);
-    recognition.after_step(1000);
-  }
-  Outcome out{controller.outcome(), recognition.score(), recognition.csv(), controller.replans(), 0.0};
+  const Scenario scenario = scenario_of(m);
+  EpisodeOptions options;
+  if (normal_durations) options.sigma = 0.2;
+  options.recognizer = kind;
+  options.noise = noise;
+  options.seed = seed;
+  options.true_agenda = agenda;
+  options.monitor = monitor;
+  options.until_minutes = static_cast<double>(m.problem->horizon + 60);
+  Episode episode(scenario, options);
+  episode.start();
+  while (!episode.finished()) episode.step();
+  const EpisodeResult r = episode.result();
+  EXPECT_EQ(r.planning_status, planner::SearchStatus::Optimal);
+  Outcome out{r.outcome, *r.recognition, episode.recognition()->csv(), r.replan_count, r.success_degree};
   if (const char* dump = std::getenv("COHABIT_DUMP_LOG")) {
     FILE* f = std::fopen((std::string(dump) + "-" + agenda + "-" + std::to_string(seed) + (monitor ? "-m" : "") + ".jsonl").c_str(), "w");
-    std::fputs(sim.log().to_jsonl().c_str(), f);
-    for (const ReplanRecord& r : replanner.history()) {
-      std::fprintf(f, "REPLAN t=%.0f %s value %.2f adopted %d:", r.minute, std::string(to_string(r.reason)).c_str(), r.value, r.adopted);
-      for (const auto& a : r.agendas) std::fprintf(f, " %s=%.3f", a.name.c_str(), a.probability);
+    std::fputs(episode.sim().log().to_jsonl().c_str(), f);
+    for (const ReplanRecord& rec : r.replans) {
+      std::fprintf(f, "REPLAN t=%.0f %s value %.2f adopted %d:", rec.minute, std::string(to_string(rec.reason)).c_str(), rec.value, rec.adopted);
+      for (const auto& a : rec.agendas) std::fprintf(f, " %s=%.3f", a.name.c_str(), a.probability);
       std::fprintf(f, "\n");
     }
     std::fclose(f);
   }
-  for (const sim::Event& e : sim.log().events()) out.retries += e.kind == "controller-retry";
-  const auto state = planner_state(*m.problem, sim, {}, m.problem->initial_states.front().values);
-  for (const planner::Goal& g : m.problem->goals)
-    if (m.problem->pool.holds(g.formula, state, controller.planner_now(), *m.problem)) out.degree += g.weight;
+  for (const sim::Event& e : episode.sim().log().events()) out.retries += e.kind == "controller-retry";
   return out;
 }
 
