@@ -69,11 +69,11 @@ int run_plan(const PlanArgs& args) {
   std::cout << line;
   if (!args.json.empty() && !write_file_atomically(args.json, planner::policy_json(policy, search))) {
     std::cerr << args.json << ": error: cannot write the policy\n";
-    return kExitBadInput;
+    return kExitOutputError;
   }
   if (!args.dot.empty() && !write_file_atomically(args.dot, planner::policy_dot(policy, search.space()))) {
     std::cerr << args.dot << ": error: cannot write the policy\n";
-    return kExitBadInput;
+    return kExitOutputError;
   }
   for (const auto& [path, format] : {std::pair{args.svg, "svg"}, std::pair{args.png, "png"}}) {
     if (path.empty()) continue;

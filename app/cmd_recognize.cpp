@@ -281,7 +281,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     doc["seconds"] = seconds;
     if (!write_file_atomically(args.json, doc.dump(2) + "\n")) {
       std::cerr << args.json << ": error: cannot write the results\n";
-      return kExitBadInput;
+      return kExitOutputError;
     }
   }
   return kExitDone;

@@ -135,10 +135,10 @@ int run_scenario(const RunArgs& args) {
     return true;
   };
   episode->start();
-  if (!capture()) return kExitBadInput;
+  if (!capture()) return kExitOutputError;
   while (!episode->finished()) {
     episode->step();
-    if (!capture()) return kExitBadInput;
+    if (!capture()) return kExitOutputError;
   }
   const executor::EpisodeResult result = episode->result();
   sim::HomeSim& sim = episode->sim();
@@ -156,7 +156,7 @@ int run_scenario(const RunArgs& args) {
       !write_file_atomically((dir / "timeline.png").string(), render::encode_png(renderer->draw_timeline(timeline))) ||
       (frames && !frames->finish())) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
-    return kExitBadInput;
+    return kExitOutputError;
   }
   char planned_text[32];
   std::snprintf(planned_text, sizeof planned_text, "%.3f", result.planned_value);
@@ -255,7 +255,8 @@ void register_run(CLI::App& app, int& exit_code) {
   cmd->footer("Writes DIR/events.jsonl, DIR/summary.json, DIR/timeline.png, DIR/recognition.csv (with sensors)\nand, unless --no-frames,"
               " "
               "DIR/frames/NNNNNN.png and DIR/frames/index.html. Without ffmpeg, --video only warns.\n"
-              "Exit status: 0 done (also when ffmpeg is missing), 1 no off-screen GL, 2 bad input.");
+              "Exit status: 0 done (also when ffmpeg is missing), 1 no off-screen GL, 2 bad input, 3 the planning budget ran out,\n"
+              "4 the files could not be written.");
   cmd->callback([args, &exit_code] {
     if (!args->frames.enabled && !args->frames.video.empty()) {
       std::cerr << "cohabit run: error: --video needs frames; drop --no-frames\n";

@@ -2,7 +2,9 @@
 //
 // Scripts and tests rely on these: 0 when the command did its job, 1 for a bug in cohabit itself
 // (an exception reached main), 2 when the input was wrong (bad flags, unreadable or invalid problem
-// file; the errors are on stderr), 3 when a search ran out of its time or node budget.
+// file; the errors are on stderr), 3 when a search ran out of its time or node budget, 4 when the
+// command could not write its output (a full disk, a folder without write permission: the
+// environment's fault, not the input's).
 #pragma once
 
 namespace cohabit::app {
@@ -15,5 +17,7 @@ inline constexpr int kExitInternalError = 1;
 inline constexpr int kExitBadInput = 2;
 /// A budget (time, nodes) ran out before the command finished.
 inline constexpr int kExitBudgetExhausted = 3;
+/// The output could not be written (`PATH: error: cannot write ...` on stderr).
+inline constexpr int kExitOutputError = 4;
 
 }  // namespace cohabit::app

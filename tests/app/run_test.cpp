@@ -176,3 +176,31 @@ TEST(Run, ActivityInAnUnknownPlaceIsReportedWhereItIsWritten) {
 
 }  // namespace
 }  // namespace cohabit::app
+
+namespace cohabit::app {
+namespace {
+
+TEST(Run, EveryControllerRunsAndIsNamedInTheSummary) {
+  for (const std::string c : {"human-aware", "no-monitor", "conformant", "human-unaware", "reactive", "oracle"}) {
+    const std::string out = testing::fresh_dir("run", "controller-" + c);
+    const auto r = testing::run_cohabit("run scenarios/three-rooms/afternoon.yaml --no-frames --controller " + c +
+                                        " --out " + out);
+    ASSERT_EQ(r.code, 0) << c << "\n" << r.output;
+    EXPECT_NE(r.output.find("(" + c + ")"), std::string::npos) << r.output;
+    const auto summary = nlohmann::json::parse(testing::slurp(out + "/summary.json"));
+    EXPECT_EQ(summary["controller"], c);
+    EXPECT_EQ(summary["planning_status"].is_null(), c == "reactive") << c;
+  }
+  const auto bad = testing::run_cohabit("run scenarios/three-rooms/afternoon.yaml --controller smart --out /tmp/x");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("human-aware"), std::string::npos) << bad.output;
+}
+
+TEST(Run, AFolderThatCannotBeWrittenIsNotBadInput) {
+  const auto r = testing::run_cohabit("run scenarios/three-rooms/afternoon.yaml --no-frames --out /proc/cohabit/out");
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("/proc/cohabit/out: error: cannot write"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace cohabit::app
