@@ -10,7 +10,5 @@ cohabit_add_library(cohabit_loader ALIAS cohabit::loader
 file(GLOB COHABIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(cohabit ${COHABIT_APP_SOURCES})
 target_link_libraries(cohabit PRIVATE
-  cohabit_warnings cohabit_loader cohabit_executor cohabit_render CLI11::CLI11 TBB::tbb)
-# Where `cohabit generate` finds the shipped domains (scenarios/<domain>/domain.yaml).
-target_compile_definitions(cohabit PRIVATE COHABIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  cohabit_warnings cohabit_loader cohabit_executor cohabit_experiments cohabit_render CLI11::CLI11 TBB::tbb)
 set_target_properties(cohabit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,4 +1,4 @@
-// `cohabit bench --setup NAME --out DIR`: run one of the paper's experiments (app/bench.h) and
+// `cohabit bench --setup NAME --out DIR`: run one of the paper's experiments (experiments/bench.h) and
 // write DIR/results.csv, DIR/summary.md and the box plot DIR/<setup>.png.
 #include <CLI/CLI.hpp>
 
@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "app/bench.h"
 #include "app/commands.h"
+#include "app/experiment_hooks.h"
 #include "app/exit_codes.h"
+#include "app/loader/yaml_loader.h"
+#include "experiments/bench.h"
 
 namespace cohabit::app {
 
@@ -31,10 +33,11 @@ struct BenchArgs {
 };
 
 int bench_command(const BenchArgs& args) {
-  BenchOptions o;
-  o.setup = find_setup(args.setup);
+  experiments::BenchOptions o;
+  o.setup = experiments::find_setup(args.setup);
   if (o.setup == nullptr) {
-    std::cerr << "cohabit bench: error: unknown setup '" << args.setup << "' (expected one of: " << setup_names() << ")\n";
+    std::cerr << "cohabit bench: error: unknown setup '" << args.setup
+              << "' (expected one of: " << experiments::setup_names() << ")\n";
     return kExitBadInput;
   }
   o.controls.clear();
@@ -49,7 +52,9 @@ int bench_command(const BenchArgs& args) {
   o.seed = args.seed;
   o.count_per_cell = args.count_per_cell;
   o.domain_file = args.domain;
-  return run_bench(o);
+  o.load_problem = load_grounded_problem;
+  o.run_tool = run_tool;
+  return exit_code(experiments::run_bench(o));
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // `cohabit generate --setup NAME --seed S --out DIR`: write the problems of one of the paper's
-// experimental setups as YAML problem files, plus DIR/index.csv (app/generate.h).
+// experimental setups as YAML problem files, plus DIR/index.csv (experiments/generate.h).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -8,8 +8,10 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/experiment_hooks.h"
 #include "app/exit_codes.h"
-#include "app/generate.h"
+#include "app/loader/yaml_loader.h"
+#include "experiments/generate.h"
 
 namespace cohabit::app {
 
@@ -30,11 +32,11 @@ struct GenerateArgs {
 };
 
 int run_generate(const GenerateArgs& args) {
-  GenerateOptions o;
-  o.setup = find_setup(args.setup);
+  experiments::GenerateOptions o;
+  o.setup = experiments::find_setup(args.setup);
   if (o.setup == nullptr) {
-    std::cerr << "cohabit generate: error: unknown setup '" << args.setup << "' (expected one of: " << setup_names()
-              << ")\n";
+    std::cerr << "cohabit generate: error: unknown setup '" << args.setup
+              << "' (expected one of: " << experiments::setup_names() << ")\n";
     return kExitBadInput;
   }
   o.seed = args.seed;
@@ -47,13 +49,14 @@ int run_generate(const GenerateArgs& args) {
   o.max_nodes = args.max_nodes;
   o.max_attempts = args.max_attempts;
   o.progress = !args.quiet;
-  const GenerateResult r = generate_problems(o);
-  if (r.exit_code != kExitDone) {
+  o.load_problem = load_grounded_problem;
+  const experiments::GenerateResult r = experiments::generate_problems(o);
+  if (r.outcome != experiments::Outcome::Done) {
     std::cerr << "cohabit generate: error: " << r.error << '\n';
-    return r.exit_code;
+    return exit_code(r.outcome);
   }
   int attempts = 0;
-  for (const GeneratedProblem& p : r.problems) attempts += p.attempts;
+  for (const experiments::GeneratedProblem& p : r.problems) attempts += p.attempts;
   std::printf("generated %zu problems in %s in %.1f s: %d candidates, %d rejected on their optimum, %d on the "
               "search budget; slowest candidate search %.3f s\n",
               r.problems.size(), args.out.c_str(), r.seconds, attempts, r.value_rejections, r.budget_rejections,

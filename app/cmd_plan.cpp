@@ -11,7 +11,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 #include "app/policy_picture.h"
 #include "app/loader/yaml_loader.h"
 #include "planner/grounding.h"
@@ -67,11 +67,11 @@ int run_plan(const PlanArgs& args) {
                 static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
                 planner::to_string(status));
   std::cout << line;
-  if (!args.json.empty() && !write_file_atomically(args.json, planner::policy_json(policy, search))) {
+  if (!args.json.empty() && !experiments::write_file_atomically(args.json, planner::policy_json(policy, search))) {
     std::cerr << args.json << ": error: cannot write the policy\n";
     return kExitBadInput;
   }
-  if (!args.dot.empty() && !write_file_atomically(args.dot, planner::policy_dot(policy, search.space()))) {
+  if (!args.dot.empty() && !experiments::write_file_atomically(args.dot, planner::policy_dot(policy, search.space()))) {
     std::cerr << args.dot << ": error: cannot write the policy\n";
     return kExitBadInput;
   }

@@ -25,7 +25,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 #include "recognition/kasteren.h"
 #include "recognition/kasteren_selection.h"
 
@@ -279,7 +279,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     doc["selection"] = args.select;
     doc["results"] = results;
     doc["seconds"] = seconds;
-    if (!write_file_atomically(args.json, doc.dump(2) + "\n")) {
+    if (!experiments::write_file_atomically(args.json, doc.dump(2) + "\n")) {
       std::cerr << args.json << ": error: cannot write the results\n";
       return kExitBadInput;
     }

@@ -17,7 +17,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 #include "app/frames.h"
 #include "app/loader/home_loader.h"
 #include "app/loader/scenario_loader.h"
@@ -309,10 +309,11 @@ int run_scenario(const RunArgs& args) {
       run_timeline(sim.log(), scenario->name + ": " + std::string(executor::to_string(controller->outcome())) +
                                           " after " + std::to_string(sim.now() / 60'000) + " simulated minutes",
                    agenda, sim.now());
-  if (ec || !write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
-      !write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n") ||
-      (recognition && !write_file_atomically((dir / "recognition.csv").string(), recognition->csv())) ||
-      !write_file_atomically((dir / "timeline.png").string(), render::encode_png(renderer->draw_timeline(timeline))) ||
+  if (ec || !experiments::write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
+      !experiments::write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n") ||
+      (recognition && !experiments::write_file_atomically((dir / "recognition.csv").string(), recognition->csv())) ||
+      !experiments::write_file_atomically((dir / "timeline.png").string(),
+                                          render::encode_png(renderer->draw_timeline(timeline))) ||
       (frames && !frames->finish())) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
     return kExitBadInput;

@@ -22,7 +22,7 @@ void register_check(CLI::App& app, int& exit_code);
 void register_plan(CLI::App& app, int& exit_code);
 
 /// `cohabit generate --setup NAME --out DIR`: write the problems of one of the paper's experimental
-/// setups (app/generate.h) as YAML problem files plus DIR/index.csv.
+/// setups (experiments/generate.h) as YAML problem files plus DIR/index.csv.
 void register_generate(CLI::App& app, int& exit_code);
 
 /// `cohabit bench --setup NAME --out DIR`: generate (or take) a setup's problems, solve each with

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <regex>
 
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 #include "app/process.h"
 #include "app/run_timeline.h"
 #include "render/frame_layout.h"
@@ -158,7 +158,7 @@ bool FrameRecorder::capture_due(sim::HomeSim& sim, const executor::PolicyControl
   const auto t1 = std::chrono::steady_clock::now();
   char name[32];
   std::snprintf(name, sizeof name, "%06zu.png", frames_.size());
-  if (!write_file_atomically((std::filesystem::path(dir_) / name).string(), render::encode_png(image_))) {
+  if (!experiments::write_file_atomically((std::filesystem::path(dir_) / name).string(), render::encode_png(image_))) {
     failed_ = true;
     return false;
   }
@@ -174,7 +174,7 @@ bool FrameRecorder::capture_due(sim::HomeSim& sim, const executor::PolicyControl
 bool FrameRecorder::finish() {
   if (failed_) return false;
   if (!frames_.empty() &&
-      !write_file_atomically((std::filesystem::path(dir_) / "index.html").string(),
+      !experiments::write_file_atomically((std::filesystem::path(dir_) / "index.html").string(),
                              frames_index_html(source_.title, frames_, options_)))
     return false;
   if (!options_.video.empty()) video_ = encode_video(dir_, options_.fps, options_.video);

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 #include "app/process.h"
 
 namespace cohabit::app {
@@ -13,7 +13,7 @@ PictureResult write_policy_picture(const std::string& dot_text, const std::strin
   if (!dot) {
     r.fallback = true;
     r.written = std::filesystem::path(path).replace_extension(".dot").string();
-    r.ok = write_file_atomically(r.written, dot_text);
+    r.ok = experiments::write_file_atomically(r.written, dot_text);
     r.message = r.ok ? "Graphviz `dot` is not installed (Debian package graphviz), so no " + format +
                            " was made; wrote the DOT file " + r.written + " instead"
                      : r.written + ": error: cannot write the policy";

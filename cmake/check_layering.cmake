@@ -4,12 +4,14 @@
 # `#include "X/..."` (or <X/...>) and fails, naming file:line and the include,
 # when a folder includes a layer it must not see:
 #
-#   planner/      -> none of recognition, sim, executor, render, app
-#   recognition/  -> none of planner, sim, executor, render, app
-#   sim/          -> none of planner, recognition, executor, render, app
-#   render/       -> none of planner, recognition, executor, app (sim/ is allowed:
-#                    render sees a read-only view of the world)
-#   executor/     -> neither render nor app
+#   planner/      -> none of recognition, sim, executor, experiments, render, app
+#   recognition/  -> none of planner, sim, executor, experiments, render, app
+#   sim/          -> none of planner, recognition, executor, experiments, render, app
+#   render/       -> none of planner, recognition, executor, experiments, app (sim/ is
+#                    allowed: render sees a read-only view of the world)
+#   executor/     -> none of experiments, render, app
+#   experiments/  -> neither render nor app (the YAML loader and the process runner
+#                    are passed in as callbacks: experiments/hooks.h)
 #   app/          -> anything
 #
 # Usage:
@@ -18,13 +20,14 @@
 #                                                             ROOT = project root)
 # tests/layering (fixtures for the self-test) is never part of the real scan.
 
-set(COHABIT_LAYER_FORBIDDEN_planner     recognition sim executor render app)
-set(COHABIT_LAYER_FORBIDDEN_recognition planner sim executor render app)
-set(COHABIT_LAYER_FORBIDDEN_sim         planner recognition executor render app)
-set(COHABIT_LAYER_FORBIDDEN_render      planner recognition executor app)
-set(COHABIT_LAYER_FORBIDDEN_executor    render app)
+set(COHABIT_LAYER_FORBIDDEN_planner     recognition sim executor experiments render app)
+set(COHABIT_LAYER_FORBIDDEN_recognition planner sim executor experiments render app)
+set(COHABIT_LAYER_FORBIDDEN_sim         planner recognition executor experiments render app)
+set(COHABIT_LAYER_FORBIDDEN_render      planner recognition executor experiments app)
+set(COHABIT_LAYER_FORBIDDEN_executor    experiments render app)
+set(COHABIT_LAYER_FORBIDDEN_experiments render app)
 set(COHABIT_LAYER_FORBIDDEN_app)
-set(COHABIT_LAYERS planner recognition sim render executor app)
+set(COHABIT_LAYERS planner recognition sim render executor experiments app)
 
 function(cohabit_check_layering root)
   get_filename_component(root "${root}" ABSOLUTE)

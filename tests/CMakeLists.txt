@@ -8,7 +8,8 @@ set(COHABIT_TEST_SUITES
   sim:cohabit_sim
   recognition:cohabit_recognition
   render:cohabit_render
-  executor:cohabit_executor+cohabit_loader)  # executor tests load YAML problems too
+  executor:cohabit_executor+cohabit_loader   # executor tests load YAML problems too
+  experiments:cohabit_experiments+cohabit_loader)  # the tests inject the YAML loader
 
 foreach(suite IN LISTS COHABIT_TEST_SUITES)
   string(REPLACE ":" ";" suite "${suite}")
@@ -47,3 +48,10 @@ add_test(NAME layering_reports_location
           -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering_reports_location PROPERTIES
   PASS_REGULAR_EXPRESSION "planner/bad\\.h:[0-9]+: .*sim/world\\.h")
+# ... and the experiments/ rules: it may not include app/, executor/ may not include it (and
+# experiments/ including executor/ is no violation: exactly these two are reported).
+add_test(NAME layering_experiments_rules
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layering/fixture_experiments
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering_experiments_rules PROPERTIES
+  PASS_REGULAR_EXPRESSION "2 layering violation.*executor/bad\\.h:[0-9]+: executor/ must not include experiments/.*experiments/bad\\.cpp:[0-9]+: experiments/ must not include app/")

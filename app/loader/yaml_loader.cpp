@@ -7,6 +7,7 @@
 
 #include "app/loader/yaml_reader.h"
 #include "app/loader/yaml_sections.h"
+#include "planner/grounding.h"
 
 namespace cohabit::app {
 
@@ -185,6 +186,11 @@ std::optional<ProblemSpec> load_problem_file(const std::string& path, Diagnostic
   }
   if (diags.items().size() != before) return std::nullopt;
   return spec;
+}
+
+std::unique_ptr<planner::Problem> load_grounded_problem(const std::string& path, Diagnostics& diags) {
+  const std::optional<ProblemSpec> spec = load_problem_file(path, diags);
+  return spec ? planner::ground(*spec, diags) : nullptr;
 }
 
 }  // namespace cohabit::app

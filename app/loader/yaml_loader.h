@@ -14,9 +14,11 @@
 // docs/domain-language.md ("Key reference").
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "planner/problem.h"
 #include "planner/spec.h"
 
 namespace cohabit::app {
@@ -25,5 +27,9 @@ namespace cohabit::app {
 /// nullopt, with every error recorded in `diags` (locations use the file paths as given, included
 /// files relative to their includer). Never throws on bad input.
 std::optional<planner::ProblemSpec> load_problem_file(const std::string& path, planner::Diagnostics& diags);
+
+/// load_problem_file() then planner::ground(): the grounded problem, or nullptr with the errors in
+/// `diags`. The experiments' ProblemLoader (experiments/hooks.h).
+std::unique_ptr<planner::Problem> load_grounded_problem(const std::string& path, planner::Diagnostics& diags);
 
 }  // namespace cohabit::app

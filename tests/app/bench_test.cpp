@@ -1,8 +1,8 @@
-// Scenario tests of `cohabit generate` and `cohabit bench`: a few problems of each of the paper's
-// setups are generated and solved in both search-control modes, and results.csv is checked
-// (optimal, value in [0, 1], domain knowledge never above brute force, every policy verified by the
-// independent evaluator); generation is deterministic and independent of --jobs and of the cell
-// sizes; --resume does not run anything twice; bad arguments exit 2.
+// Scenario tests of `cohabit generate` and `cohabit bench` (the command line end to end): a few
+// problems of each of the paper's setups are generated and solved in both search-control modes, and
+// results.csv is checked (optimal, value in [0, 1], domain knowledge never above brute force, every
+// policy verified by the independent evaluator); bad arguments exit 2. The library's own behaviour
+// (determinism, --resume, the CSV rows, the summary, the plot) is tested in tests/experiments/.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -115,42 +115,6 @@ INSTANTIATE_TEST_SUITE_P(Paper, BenchSetup, ::testing::Values("vacuum-1", "vacuu
                              if (c == '-') c = '_';
                            return name;
                          });
-
-TEST(Generate, DeterministicAndIndependentOfJobsAndCellSize) {
-  TempDir dir("generate");
-  const std::string a = dir.str() + "/a", b = dir.str() + "/b";
-  ASSERT_EQ(run_cohabit("generate --setup vacuum-1 --seed 7 --count-per-cell 2 --limit 4 --quiet --out " + a).code, 0);
-  ASSERT_EQ(run_cohabit("generate --setup vacuum-1 --seed 7 --count-per-cell 3 --limit 5 --jobs 2 --quiet --out " + b).code, 0);
-  // Problem k of a cell is the same whatever the other cells hold and however many threads drew it.
-  for (const char* f : {"vacuum-1-a1-e1-0.yaml", "vacuum-1-a1-e1-1.yaml"}) {
-    ASSERT_TRUE(fs::exists(a + "/" + f)) << f;
-    EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
-  }
-  const std::string text = slurp(a + "/vacuum-1-a1-e1-0.yaml");
-  EXPECT_NE(text.find("include: "), std::string::npos);
-  EXPECT_NE(text.find("require-agendas: completed"), std::string::npos);
-  // The include is relative to the output folder and resolves: the file checks.
-  EXPECT_EQ(run_cohabit("check " + a + "/vacuum-1-a1-e1-0.yaml").code, 0);
-  const std::string c = dir.str() + "/c";
-  ASSERT_EQ(run_cohabit("generate --setup vacuum-1 --seed 8 --count-per-cell 2 --limit 1 --quiet --out " + c).code, 0);
-  EXPECT_NE(slurp(c + "/vacuum-1-a1-e1-0.yaml"), text) << "another seed, another problem";
-}
-
-TEST(Bench, ResumeRunsNothingTwice) {
-  TempDir dir("resume");
-  const std::string args = "bench --setup vacuum-1 --limit 2 --count-per-cell 1 --control none --out " + dir.str();
-  ASSERT_EQ(run_cohabit(args).code, 0);
-  ASSERT_EQ(read_csv(dir.str() + "/results.csv").size(), 2u);
-  // A killed bench leaves a partial last line: resume drops it and keeps the complete rows.
-  { std::ofstream(dir.str() + "/results.csv", std::ios::app) << "vacuum-1-a1-e3-0.yaml,1,3,dom"; }
-  const CliResult r = run_cohabit(args + " --control none,domain --resume");
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto rows = read_csv(dir.str() + "/results.csv");
-  EXPECT_EQ(rows.size(), 4u) << slurp(dir.str() + "/results.csv");
-  std::map<std::string, int> runs;
-  for (const auto& row : rows) ++runs[row.at("file") + " " + row.at("control")];
-  for (const auto& [k, n] : runs) EXPECT_EQ(n, 1) << k;
-}
 
 TEST(Bench, BadArgumentsExitTwo) {
   EXPECT_EQ(run_cohabit("bench --setup vacuum-9 --out /tmp/cohabit-bench-never").code, 2);

@@ -1,18 +1,23 @@
 // `cohabit bench`: the paper's "Performance" experiments, end to end.
 //
-// run_bench() generates a setup's problems (app/generate.h) into DIR/problems, or takes an existing
-// folder of them, then solves every problem once per search-control mode (`none`: no search
-// control, the paper's brute force; `domain`: the domain's search-control rules, the paper's
-// domain knowledge), always exhaustively (SearchOptions::prune only skips options that cannot
-// change the result). Runs are spread over worker threads; each run loads and grounds its own
-// copy of the problem and is timed on its own thread (CLOCK_THREAD_CPUTIME_ID, the search only).
-// Every finished run is appended to DIR/results.csv and flushed, so a killed bench loses nothing
-// and `--resume` carries on. At the end bench_report.cpp writes DIR/summary.md (per-cell
-// quartiles, the value and cost comparison in the paper's terms, totals) and a box plot like the
-// paper's Figures 3-6 through gnuplot.
+// run_bench() generates a setup's problems (experiments/generate.h) into DIR/problems, or takes
+// an existing folder of them, then solves every problem once per search-control mode (`none`: no
+// search control, the paper's brute force; `domain`: the domain's search-control rules, the
+// paper's domain knowledge), always exhaustively (SearchOptions::prune only skips options that
+// cannot change the result). Runs are spread over worker threads; each run loads and grounds its
+// own copy of the problem (BenchOptions::load_problem, the caller's loader) and is timed on its
+// own thread (CLOCK_THREAD_CPUTIME_ID, the search only). Every finished run is appended to
+// DIR/results.csv and flushed, so a killed bench loses nothing and `--resume` carries on. At the
+// end bench_report.cpp writes DIR/summary.md (per-cell quartiles, the value and cost comparison in
+// the paper's terms, totals) and a box plot like the paper's Figures 3-6 through gnuplot
+// (BenchOptions::run_tool, the caller's process runner).
+//
+// Data flow: BenchOptions -> problems (generate_problems() or DIR/index.csv) -> tasks (problem x
+// control, minus the rows of results.csv on --resume) -> run over threads -> RunRecord ->
+// ResultsFile (one flushed row each) -> summary_markdown() and write_plot() on all the rows.
 //
 // Files: bench.cpp (the run loop), bench_results.cpp (CSV rows, resume, progress bar),
-// bench_report.cpp (summary and plot), cmd_bench.cpp (the command line).
+// bench_report.cpp (summary and plot); the command line is app/cmd_bench.cpp.
 #pragma once
 
 #include <cstdint>
@@ -20,9 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "app/generate.h"
+#include "experiments/generate.h"
+#include "experiments/hooks.h"
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 /// What `cohabit bench` is asked to do.
 struct BenchOptions {
@@ -38,6 +44,9 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   int count_per_cell = 0;
   std::string domain_file;
+  // From the caller (experiments/hooks.h).
+  ProblemLoader load_problem;  ///< loads and grounds a problem file (required)
+  ToolRunner run_tool;         ///< runs gnuplot for the plot (empty: no plot)
 };
 
 /// One run: a problem solved with one control mode, a row of results.csv.
@@ -56,8 +65,8 @@ struct RunRecord {
   std::string verified;      ///< `yes` / `no`: planner::check_policy() on the policy
 };
 
-/// Runs the bench and returns an app/exit_codes.h code (3 when any run hit a budget).
-[[nodiscard]] int run_bench(const BenchOptions& options);
+/// Runs the bench; errors and progress go to stderr. BudgetExhausted when any run hit a budget.
+[[nodiscard]] Outcome run_bench(const BenchOptions& options);
 
 // ---- bench_results.cpp ----------------------------------------------------------------------
 
@@ -125,8 +134,10 @@ struct BenchTotals {
 [[nodiscard]] std::string summary_markdown(const Setup& setup, const std::vector<RunRecord>& rows,
                                            const BenchTotals& totals);
 
-/// Writes DIR/<setup>-plot.gp, DIR/<setup>-<control>.dat and runs gnuplot to make DIR/<setup>.png.
-/// Returns false with `message` when it could not (gnuplot missing or failing).
-bool write_plot(const std::string& dir, const Setup& setup, const std::vector<RunRecord>& rows, std::string& message);
+/// Writes DIR/<setup>-plot.gp, DIR/<setup>-<control>.dat and runs gnuplot through `run_tool` to
+/// make DIR/<setup>.png (its stderr kept in DIR/<setup>-plot.log). Returns false with `message`
+/// when it could not (no runner, gnuplot missing or failing).
+bool write_plot(const std::string& dir, const Setup& setup, const std::vector<RunRecord>& rows,
+                const ToolRunner& run_tool, std::string& message);
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments

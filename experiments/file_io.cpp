@@ -1,9 +1,9 @@
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 
 #include <filesystem>
 #include <fstream>
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 bool write_file_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
@@ -20,4 +20,4 @@ bool write_file_atomically(const std::string& path, const std::string& text) {
   return false;
 }
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments

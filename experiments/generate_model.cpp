@@ -1,20 +1,21 @@
 // The setups of the paper's "Performance" section and the drawing of one candidate problem as a
-// YAML problem file (app/generate.h). The random draws use only std::mt19937_64's raw output, with
-// the conversions written out here (not std::uniform_int_distribution, whose algorithm differs
-// between standard libraries), so a seed gives the same problems on every platform.
+// YAML problem file (experiments/generate.h). The random draws use only std::mt19937_64's raw
+// output, with the conversions written out here (not std::uniform_int_distribution, whose
+// algorithm differs between standard libraries), so a seed gives the same problems on every
+// platform.
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "app/generate.h"
+#include "experiments/generate.h"
 
 #ifndef COHABIT_SOURCE_DIR
 #define COHABIT_SOURCE_DIR "."
 #endif
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 namespace {
 
@@ -243,4 +244,4 @@ std::string default_domain_file(const Setup& setup) {
 }
 
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments

@@ -1,8 +1,9 @@
-// The acceptance loop of the problem generators (app/generate.h): every problem is drawn from its
-// own generator, written as a candidate file next to its final place (so its `include:` resolves),
-// loaded, grounded and solved exhaustively; the first candidate whose optimum reaches the setup's
-// minimum is renamed into place. Problems are independent, so they are spread over worker threads
-// without changing the output. The index is written last, atomically.
+// The acceptance loop of the problem generators (experiments/generate.h): every problem is drawn
+// from its own generator, written as a candidate file next to its final place (so its `include:`
+// resolves), loaded and grounded (GenerateOptions::load_problem, the caller's loader) and solved
+// exhaustively; the first candidate whose optimum reaches the setup's minimum is renamed into
+// place. Problems are independent, so they are spread over worker threads without changing the
+// output. The index is written last, atomically.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -14,13 +15,11 @@
 #include <sstream>
 #include <thread>
 
-#include "app/exit_codes.h"
-#include "app/generate.h"
-#include "app/loader/yaml_loader.h"
-#include "planner/grounding.h"
+#include "experiments/file_io.h"
+#include "experiments/generate.h"
 #include "planner/search.h"
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 namespace fs = std::filesystem;
 
@@ -30,7 +29,7 @@ constexpr const char* kIndexHeader = "file,setup,agendas,events,index,seed,attem
 
 /// Why one problem could not be generated (empty: it was).
 struct Failure {
-  int code = kExitDone;
+  Outcome outcome = Outcome::Done;
   std::string message;
 };
 
@@ -87,15 +86,13 @@ Failure generate_one(Shared& shared, std::size_t i) {
            << " events (problem seed " << seed << ", candidate " << attempt << ").";
     const std::string yaml = draw_problem(shared.setup, key, shared.include, header.str(), rng);
     if (!write_file_atomically(candidate.string(), yaml))
-      return {kExitBadInput, candidate.string() + ": error: cannot write the problem file"};
+      return {Outcome::BadInput, candidate.string() + ": error: cannot write the problem file"};
 
     planner::Diagnostics diags;
-    auto spec = load_problem_file(candidate.string(), diags);
-    std::unique_ptr<planner::Problem> problem;
-    if (spec) problem = planner::ground(*spec, diags);
+    const std::unique_ptr<planner::Problem> problem = o.load_problem(candidate.string(), diags);
     if (!problem || !diags.ok()) {
       diags.sort();
-      return {kExitBadInput, "generated problem does not load (is --domain the right domain?):\n" + diags.format()};
+      return {Outcome::BadInput, "generated problem does not load (is --domain the right domain?):\n" + diags.format()};
     }
     planner::Search search(*problem, search_options);
     const planner::SearchStatus status = search.solve();
@@ -114,13 +111,13 @@ Failure generate_one(Shared& shared, std::size_t i) {
 
     std::error_code ec;
     fs::rename(candidate, final_path, ec);
-    if (ec) return {kExitBadInput, final_path.string() + ": error: cannot write the problem file: " + ec.message()};
+    if (ec) return {Outcome::BadInput, final_path.string() + ": error: cannot write the problem file: " + ec.message()};
     shared.out[i] = GeneratedProblem{final_path.filename().string(), shared.setup.name, key, seed, attempt, value};
     return {};
   }
   std::error_code ec;
   fs::remove(candidate, ec);
-  return {kExitBudgetExhausted, name + ": no acceptable problem in " + std::to_string(o.max_attempts) +
+  return {Outcome::BudgetExhausted, name + ": no acceptable problem in " + std::to_string(o.max_attempts) +
                                     " candidates (raise --max-attempts or the search budget)"};
 }
 
@@ -133,7 +130,7 @@ void worker(Shared& shared) {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::size_t done = ++shared.done;
     std::lock_guard<std::mutex> lock(shared.mutex);
-    if (f.code != kExitDone) {
+    if (f.outcome != Outcome::Done) {
       if (!shared.failed.exchange(true)) shared.failure = std::move(f);
       return;
     }
@@ -162,19 +159,20 @@ std::string index_csv(const std::vector<GeneratedProblem>& problems) {
 GenerateResult generate_problems(const GenerateOptions& o) {
   GenerateResult result;
   const auto start = std::chrono::steady_clock::now();
-  auto fail = [&result](int code, std::string message) {
-    result.exit_code = code;
+  auto fail = [&result](Outcome outcome, std::string message) {
+    result.outcome = outcome;
     result.error = std::move(message);
     return result;
   };
-  if (o.setup == nullptr) return fail(kExitBadInput, "unknown setup (expected one of: " + setup_names() + ")");
-  if (o.out_dir.empty()) return fail(kExitBadInput, "--out: an output folder is required");
-  if (o.jobs < 1) return fail(kExitBadInput, "--jobs: must be at least 1");
+  if (o.setup == nullptr) return fail(Outcome::BadInput, "unknown setup (expected one of: " + setup_names() + ")");
+  if (o.out_dir.empty()) return fail(Outcome::BadInput, "--out: an output folder is required");
+  if (o.jobs < 1) return fail(Outcome::BadInput, "--jobs: must be at least 1");
+  if (!o.load_problem) return fail(Outcome::BadInput, "no problem loader given");
   const std::string domain = o.domain_file.empty() ? default_domain_file(*o.setup) : o.domain_file;
   std::error_code ec;
-  if (!fs::is_regular_file(domain, ec)) return fail(kExitBadInput, domain + ": error: domain file not found");
+  if (!fs::is_regular_file(domain, ec)) return fail(Outcome::BadInput, domain + ": error: domain file not found");
   fs::create_directories(o.out_dir, ec);
-  if (!fs::is_directory(o.out_dir, ec)) return fail(kExitBadInput, o.out_dir + ": error: cannot create the folder");
+  if (!fs::is_directory(o.out_dir, ec)) return fail(Outcome::BadInput, o.out_dir + ": error: cannot create the folder");
   // The include path, relative to the folder the problem files are in.
   const fs::path rel = fs::relative(fs::canonical(domain), fs::canonical(o.out_dir), ec);
   const std::string include = (ec || rel.empty() ? fs::absolute(domain) : rel).generic_string();
@@ -194,11 +192,11 @@ GenerateResult generate_problems(const GenerateOptions& o) {
   result.value_rejections = shared.value_rejections;
   result.max_search_seconds = static_cast<double>(shared.max_search_micros) * 1e-6;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (shared.failed) return fail(shared.failure.code, shared.failure.message);
+  if (shared.failed) return fail(shared.failure.outcome, shared.failure.message);
 
   const std::string index = (fs::path(o.out_dir) / "index.csv").string();
   if (!write_file_atomically(index, index_csv(result.problems)))
-    return fail(kExitBadInput, index + ": error: cannot write the index");
+    return fail(Outcome::BadInput, index + ": error: cannot write the index");
   return result;
 }
 
@@ -239,4 +237,4 @@ bool read_index(const std::string& path, std::vector<GeneratedProblem>& problems
   return true;
 }
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments

@@ -11,6 +11,10 @@
 // are rejected and the next one is drawn from the same stream. Every choice the paper leaves open
 // is documented in docs/experiments.md ("Generators").
 //
+// Data flow: GenerateOptions -> problem_keys() -> per key: problem_seed() -> draw_problem() (YAML
+// text, written here) -> GenerateOptions::load_problem (the caller's YAML loader, experiments/hooks.h)
+// -> planner::Search -> accepted: renamed into place -> GenerateResult and DIR/index.csv.
+//
 // generate_model.cpp draws candidates and writes their YAML; generate.cpp runs the acceptance
 // loop over worker threads and writes the problem files and DIR/index.csv.
 #pragma once
@@ -18,11 +22,11 @@
 #include <cstdint>
 #include <random>
 #include <string>
-
-#include "app/file_io.h"
 #include <vector>
 
-namespace cohabit::app {
+#include "experiments/hooks.h"
+
+namespace cohabit::experiments {
 
 /// One experimental setup of the paper.
 struct Setup {
@@ -89,6 +93,7 @@ struct GenerateOptions {
   double max_memory_mb = 2048;  ///< per candidate search
   int max_attempts = 10'000;    ///< per problem; more is an error
   bool progress = true;         ///< one line per finished problem on stderr
+  ProblemLoader load_problem;   ///< loads and grounds a candidate file (required)
 };
 
 /// One generated problem, a row of index.csv.
@@ -104,8 +109,8 @@ struct GeneratedProblem {
 /// The outcome of generate_problems().
 struct GenerateResult {
   std::vector<GeneratedProblem> problems;  ///< in problem_keys() order
-  int exit_code = 0;                       ///< an app/exit_codes.h code
-  std::string error;                       ///< when exit_code != 0
+  Outcome outcome = Outcome::Done;         ///< BudgetExhausted: a problem found no acceptable candidate
+  std::string error;                       ///< when outcome != Done
   double seconds = 0;                      ///< wall clock
   int value_rejections = 0;                ///< candidates whose optimum was too low
   int budget_rejections = 0;               ///< candidates whose search ran out of a budget
@@ -119,4 +124,4 @@ struct GenerateResult {
 /// Reads an index.csv written by generate_problems(); returns false (with `error`) when it cannot.
 bool read_index(const std::string& path, std::vector<GeneratedProblem>& problems, std::string& error);
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments

@@ -1,6 +1,7 @@
-// The run loop of `cohabit bench` (app/bench.h): collect the problems, skip the runs results.csv
-// already holds (--resume), solve the rest over worker threads (hardest cells first, so the longest
-// runs do not all start last), append each finished run, then write the summary and the plot.
+// The run loop of `cohabit bench` (experiments/bench.h): collect the problems, skip the runs
+// results.csv already holds (--resume), solve the rest over worker threads (hardest cells first, so
+// the longest runs do not all start last), append each finished run, then write the summary and
+// the plot.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -14,15 +15,13 @@
 #include <set>
 #include <thread>
 
-#include "app/bench.h"
-#include "app/exit_codes.h"
-#include "app/loader/yaml_loader.h"
+#include "experiments/bench.h"
+#include "experiments/file_io.h"
 #include "planner/evaluator.h"
-#include "planner/grounding.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 namespace fs = std::filesystem;
 
@@ -41,12 +40,10 @@ struct Task {
 };
 
 /// Loads, grounds and solves `path` with `control`, and checks the policy independently.
-bool run_one(const std::string& path, const GeneratedProblem& p, const std::string& control, double max_seconds,
-             RunRecord& r, std::string& error) {
+bool run_one(const ProblemLoader& load_problem, const std::string& path, const GeneratedProblem& p,
+             const std::string& control, double max_seconds, RunRecord& r, std::string& error) {
   planner::Diagnostics diags;
-  auto spec = load_problem_file(path, diags);
-  std::unique_ptr<planner::Problem> problem;
-  if (spec) problem = planner::ground(*spec, diags);
+  const std::unique_ptr<planner::Problem> problem = load_problem(path, diags);
   if (!problem || !diags.ok()) {
     diags.sort();
     error = diags.format();
@@ -85,24 +82,24 @@ bool run_one(const std::string& path, const GeneratedProblem& p, const std::stri
 }
 
 /// Fills `problems` (and `dir`, the folder they are in): the index of --problems, or a generated
-/// (or, with --resume, previously generated) set. Returns an exit code.
-int collect_problems(const BenchOptions& o, std::string& dir, std::vector<GeneratedProblem>& problems,
+/// (or, with --resume, previously generated) set.
+Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<GeneratedProblem>& problems,
                      double& generate_seconds) {
   std::string error;
   if (!o.problems_dir.empty()) {
     dir = o.problems_dir;
     if (!read_index((fs::path(dir) / "index.csv").string(), problems, error)) {
       std::cerr << "cohabit bench: error: " << error << " (--problems takes a folder written by `cohabit generate`)\n";
-      return kExitBadInput;
+      return Outcome::BadInput;
     }
     for (const GeneratedProblem& p : problems)
       if (p.setup != o.setup->name) {
         std::cerr << "cohabit bench: error: " << dir << ": " << p.file << " is a problem of the setup '" << p.setup
                   << "', not of --setup " << o.setup->name << '\n';
-        return kExitBadInput;
+        return Outcome::BadInput;
       }
     if (o.limit > 0 && problems.size() > o.limit) problems.resize(o.limit);
-    return kExitDone;
+    return Outcome::Done;
   }
   dir = (fs::path(o.out_dir) / "problems").string();
   GenerateOptions g;
@@ -114,6 +111,7 @@ int collect_problems(const BenchOptions& o, std::string& dir, std::vector<Genera
   g.limit = o.limit;
   g.jobs = o.jobs;
   g.progress = false;
+  g.load_problem = o.load_problem;
   if (o.resume) {  // reuse the problems of the interrupted bench when they are the same set
     std::vector<ProblemKey> keys = problem_keys(*o.setup, o.count_per_cell > 0 ? o.count_per_cell : o.setup->count_per_cell);
     if (o.limit > 0 && keys.size() > o.limit) keys.resize(o.limit);
@@ -123,39 +121,44 @@ int collect_problems(const BenchOptions& o, std::string& dir, std::vector<Genera
           return p.file == problem_name(*o.setup, k) + ".yaml" && p.seed == problem_seed(o.seed, *o.setup, k);
         })) {
       problems = std::move(old);
-      return kExitDone;
+      return Outcome::Done;
     }
   }
   std::cerr << "bench: generating the " << o.setup->name << " problems into " << dir << " ...\n";
   GenerateResult gen = generate_problems(g);
-  if (gen.exit_code != kExitDone) {
+  if (gen.outcome != Outcome::Done) {
     std::cerr << "cohabit bench: error: " << gen.error << '\n';
-    return gen.exit_code;
+    return gen.outcome;
   }
   generate_seconds = gen.seconds;
   std::cerr << "bench: generated " << gen.problems.size() << " problems in " << gen.seconds << " s\n";
   problems = std::move(gen.problems);
-  return kExitDone;
+  return Outcome::Done;
 }
 
 }  // namespace
 
-int run_bench(const BenchOptions& o) {
+Outcome run_bench(const BenchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty()) {
     std::cerr << "cohabit bench: error: a setup, --out, --jobs >= 1 and at least one --control are required\n";
-    return kExitBadInput;
+    return Outcome::BadInput;
+  }
+  if (!o.load_problem) {
+    std::cerr << "cohabit bench: error: no problem loader given\n";
+    return Outcome::BadInput;
   }
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (!fs::is_directory(o.out_dir, ec)) {
     std::cerr << "cohabit bench: error: " << o.out_dir << ": cannot create the folder\n";
-    return kExitBadInput;
+    return Outcome::BadInput;
   }
   std::string dir;
   std::vector<GeneratedProblem> problems;
   BenchTotals totals;
-  if (const int code = collect_problems(o, dir, problems, totals.generate_seconds); code != kExitDone) return code;
+  if (const Outcome code = collect_problems(o, dir, problems, totals.generate_seconds); code != Outcome::Done)
+    return code;
   totals.problems = problems.size();
 
   const std::string results_path = (fs::path(o.out_dir) / "results.csv").string();
@@ -172,7 +175,7 @@ int run_bench(const BenchOptions& o) {
   ResultsFile results(results_path, previous, o.resume);
   if (!results.ok()) {
     std::cerr << "cohabit bench: error: " << results_path << ": cannot write\n";
-    return kExitBadInput;
+    return Outcome::BadInput;
   }
   if (!previous.empty())
     std::cerr << "bench: resuming: " << previous.size() << " runs already in " << results_path << ", "
@@ -189,7 +192,8 @@ int run_bench(const BenchOptions& o) {
       const Task& t = tasks[i];
       RunRecord r;
       std::string error;
-      const bool ok = run_one((fs::path(dir) / t.problem->file).string(), *t.problem, t.control, o.max_seconds, r, error);
+      const bool ok = run_one(o.load_problem, (fs::path(dir) / t.problem->file).string(), *t.problem, t.control,
+                              o.max_seconds, r, error);
       std::lock_guard<std::mutex> lock(mutex);
       if (!ok) {
         if (!failed.exchange(true)) failure = (fs::path(dir) / t.problem->file).string() + ":\n" + error;
@@ -209,7 +213,7 @@ int run_bench(const BenchOptions& o) {
   progress.finish();
   if (failed) {
     std::cerr << "cohabit bench: error: " << failure << '\n';
-    return kExitBadInput;
+    return Outcome::BadInput;
   }
 
   // The summary covers this bench's problems and modes, resumed runs included.
@@ -226,13 +230,13 @@ int run_bench(const BenchOptions& o) {
   const std::string summary_path = (fs::path(o.out_dir) / "summary.md").string();
   if (!write_file_atomically(summary_path, summary_markdown(*o.setup, mine, totals))) {
     std::cerr << "cohabit bench: error: " << summary_path << ": cannot write\n";
-    return kExitBadInput;
+    return Outcome::BadInput;
   }
   std::string message;
-  if (!write_plot(o.out_dir, *o.setup, mine, message)) std::cerr << "bench: " << message << '\n';
+  if (!write_plot(o.out_dir, *o.setup, mine, o.run_tool, message)) std::cerr << "bench: " << message << '\n';
   std::cerr << "bench: " << mine.size() << " runs; wrote " << results_path << ", " << summary_path << "\n";
   const bool budget = std::any_of(mine.begin(), mine.end(), [](const RunRecord& r) { return r.status == "budget"; });
-  return budget ? kExitBudgetExhausted : kExitDone;
+  return budget ? Outcome::BudgetExhausted : Outcome::Done;
 }
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments

@@ -1,18 +1,18 @@
-// summary.md and the box plot of `cohabit bench` (app/bench.h): per-cell quartiles of CPU time and
-// expansions for each search-control mode, the value and cost of domain knowledge against brute
-// force in the paper's own terms, statuses, verification and totals; the plot is drawn by gnuplot
-// from a script and data files written next to it, like the paper's Figures 3-6.
+// summary.md and the box plot of `cohabit bench` (experiments/bench.h): per-cell quartiles of CPU
+// time and expansions for each search-control mode, the value and cost of domain knowledge against
+// brute force in the paper's own terms, statuses, verification and totals; the plot is drawn by
+// gnuplot (through the caller's ToolRunner) from a script and data files written next to it, like
+// the paper's Figures 3-6.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
-#include "app/bench.h"
-#include "app/file_io.h"
-#include "app/process.h"
+#include "experiments/bench.h"
+#include "experiments/file_io.h"
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 namespace fs = std::filesystem;
 
@@ -191,7 +191,8 @@ std::string summary_markdown(const Setup& setup, const std::vector<RunRecord>& r
   return md.str();
 }
 
-bool write_plot(const std::string& dir, const Setup& setup, const std::vector<RunRecord>& rows, std::string& message) {
+bool write_plot(const std::string& dir, const Setup& setup, const std::vector<RunRecord>& rows,
+                const ToolRunner& run_tool, std::string& message) {
   const std::vector<Cell> all = cells(setup);
   std::ostringstream gp;
   gp << "# Box plots of the CPU time per problem, like Figures 3-6 of the paper. Written by cohabit bench.\n"
@@ -243,20 +244,24 @@ bool write_plot(const std::string& dir, const Setup& setup, const std::vector<Ru
     message = "cannot write " + (fs::path(dir) / script).string();
     return false;
   }
-  if (!find_on_path("gnuplot")) {
+  if (!run_tool) {
+    message = "no tool runner: skipped the plot; the script is " + (fs::path(dir) / script).string();
+    return false;
+  }
+  const ToolRun run = run_tool({"gnuplot", script}, dir);
+  if (!run.found) {
     message = "gnuplot not found (apt-get install gnuplot-nox): skipped the plot; the script is " +
               (fs::path(dir) / script).string();
     return false;
   }
   const std::string log = setup.name + "-plot.log";
-  const ProcessResult run = run_process({"gnuplot", script}, "", dir);
   // gnuplot's messages (it writes them on stderr) are kept next to the plot.
   write_file_atomically((fs::path(dir) / log).string(), run.error_text);
-  if (!run.ok()) {
+  if (run.exit_code != 0) {
     message = "gnuplot failed on " + (fs::path(dir) / script).string() + " (see " + (fs::path(dir) / log).string() + ")";
     return false;
   }
   return true;
 }
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments

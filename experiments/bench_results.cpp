@@ -1,4 +1,5 @@
-// results.csv rows (format, parse, resume) and the progress bar of `cohabit bench` (app/bench.h).
+// results.csv rows (format, parse, resume) and the progress bar of `cohabit bench`
+// (experiments/bench.h).
 #include <unistd.h>
 
 #include <cinttypes>
@@ -6,9 +7,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/bench.h"
+#include "experiments/bench.h"
+#include "experiments/file_io.h"
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 namespace {
 
@@ -121,4 +123,4 @@ void Progress::finish() {
   if (tty_ && done_ > 0) std::cerr << '\n';
 }
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments
