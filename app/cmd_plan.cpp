@@ -14,7 +14,6 @@
 #include "experiments/file_io.h"
 #include "app/policy_picture.h"
 #include "app/loader/yaml_loader.h"
-#include "planner/grounding.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 
@@ -39,9 +38,7 @@ struct PlanArgs {
 
 int run_plan(const PlanArgs& args) {
   planner::Diagnostics diags;
-  auto spec = load_problem_file(args.file, diags);
-  std::unique_ptr<planner::Problem> problem;
-  if (spec) problem = planner::ground(*spec, diags);
+  const std::unique_ptr<planner::Problem> problem = load_grounded_problem(args.file, diags);
   if (!problem || !diags.ok()) {
     diags.sort();
     std::cerr << diags.format();

@@ -29,7 +29,6 @@
 #include "executor/scenario_setup.h"
 #include "executor/state_mapping.h"
 #include "sim/motion.h"
-#include "planner/grounding.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "render/png.h"
@@ -122,9 +121,7 @@ int run_scenario(const RunArgs& args) {
   auto scenario = load_scenario_file(args.scenario, diags);
   if (!scenario) return bad(diags);
   auto plan = load_home_file(scenario->home, diags);
-  auto spec = load_problem_file(scenario->problem, diags);
-  std::unique_ptr<planner::Problem> problem;
-  if (spec) problem = planner::ground(*spec, diags);
+  std::unique_ptr<planner::Problem> problem = load_grounded_problem(scenario->problem, diags);
   if (!plan || !problem) return bad(diags);
   if (args.seed) scenario->def.seed = *args.seed;
   if (args.noise) scenario->def.noise = *args.noise;

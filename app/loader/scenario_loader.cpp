@@ -7,7 +7,6 @@
 #include "app/loader/scenario_sensors.h"
 #include "app/loader/yaml_loader.h"
 #include "app/loader/yaml_reader.h"
-#include "planner/grounding.h"
 
 namespace cohabit::app {
 
@@ -102,8 +101,7 @@ std::optional<ScenarioBundle> load_scenario_bundle(const std::string& path, plan
   auto scenario = load_scenario_file(path, diags);
   if (!scenario) return std::nullopt;
   auto plan = load_home_file(scenario->home, diags);
-  auto spec = load_problem_file(scenario->problem, diags);
-  std::unique_ptr<planner::Problem> problem = spec ? planner::ground(*spec, diags) : nullptr;
+  std::unique_ptr<planner::Problem> problem = load_grounded_problem(scenario->problem, diags);
   if (!plan || !problem || !diags.ok()) return std::nullopt;
   return ScenarioBundle{std::move(*scenario), std::move(*plan), std::move(problem)};
 }
