@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CliResult;
 using testing::run_cohabit;
+using testing::slurp;
 
 /// A fresh folder under the temporary directory, removed at the end of the test.
 class TempDir {
@@ -54,13 +55,6 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
     rows.push_back(std::move(row));
   }
   return rows;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 class BenchSetup : public ::testing::TestWithParam<const char*> {};
