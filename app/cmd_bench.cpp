@@ -54,7 +54,9 @@ int bench_command(const BenchArgs& args) {
   o.domain_file = args.domain;
   o.load_problem = load_grounded_problem;
   o.run_tool = run_tool;
-  return exit_code(experiments::run_bench(o));
+  const experiments::BenchResult r = experiments::run_bench(o);
+  if (!r.error.empty()) std::cerr << "cohabit bench: error: " << r.error << '\n';
+  return exit_code(r.outcome);
 }
 
 }  // namespace

@@ -82,20 +82,18 @@ bool run_one(const ProblemLoader& load_problem, const std::string& path, const G
 }
 
 /// Fills `problems` (and `dir`, the folder they are in): the index of --problems, or a generated
-/// (or, with --resume, previously generated) set.
+/// (or, with --resume, previously generated) set. Sets `error` unless it returns Done.
 Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<GeneratedProblem>& problems,
-                     double& generate_seconds) {
-  std::string error;
+                         double& generate_seconds, std::string& error) {
   if (!o.problems_dir.empty()) {
     dir = o.problems_dir;
     if (!read_index((fs::path(dir) / "index.csv").string(), problems, error)) {
-      std::cerr << "cohabit bench: error: " << error << " (--problems takes a folder written by `cohabit generate`)\n";
+      error += " (--problems takes a folder written by `cohabit generate`)";
       return Outcome::BadInput;
     }
     for (const GeneratedProblem& p : problems)
       if (p.setup != o.setup->name) {
-        std::cerr << "cohabit bench: error: " << dir << ": " << p.file << " is a problem of the setup '" << p.setup
-                  << "', not of --setup " << o.setup->name << '\n';
+        error = dir + ": " + p.file + " is a problem of the setup '" + p.setup + "', not of --setup " + o.setup->name;
         return Outcome::BadInput;
       }
     if (o.limit > 0 && problems.size() > o.limit) problems.resize(o.limit);
@@ -116,7 +114,8 @@ Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<Ge
     std::vector<ProblemKey> keys = problem_keys(*o.setup, o.count_per_cell > 0 ? o.count_per_cell : o.setup->count_per_cell);
     if (o.limit > 0 && keys.size() > o.limit) keys.resize(o.limit);
     std::vector<GeneratedProblem> old;
-    if (read_index((fs::path(dir) / "index.csv").string(), old, error) && old.size() == keys.size() &&
+    std::string unread;  // no index to reuse: generate afresh
+    if (read_index((fs::path(dir) / "index.csv").string(), old, unread) && old.size() == keys.size() &&
         std::equal(old.begin(), old.end(), keys.begin(), [&](const GeneratedProblem& p, const ProblemKey& k) {
           return p.file == problem_name(*o.setup, k) + ".yaml" && p.seed == problem_seed(o.seed, *o.setup, k);
         })) {
@@ -127,7 +126,7 @@ Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<Ge
   std::cerr << "bench: generating the " << o.setup->name << " problems into " << dir << " ...\n";
   GenerateResult gen = generate_problems(g);
   if (gen.outcome != Outcome::Done) {
-    std::cerr << "cohabit bench: error: " << gen.error << '\n';
+    error = gen.error;
     return gen.outcome;
   }
   generate_seconds = gen.seconds;
@@ -138,27 +137,21 @@ Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<Ge
 
 }  // namespace
 
-Outcome run_bench(const BenchOptions& o) {
+BenchResult run_bench(const BenchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty()) {
-    std::cerr << "cohabit bench: error: a setup, --out, --jobs >= 1 and at least one --control are required\n";
-    return Outcome::BadInput;
-  }
-  if (!o.load_problem) {
-    std::cerr << "cohabit bench: error: no problem loader given\n";
-    return Outcome::BadInput;
-  }
+  auto fail = [](std::string error) { return BenchResult{Outcome::BadInput, std::move(error)}; };
+  if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty())
+    return fail("a setup, --out, --jobs >= 1 and at least one --control are required");
+  if (!o.load_problem) return fail("no problem loader given");
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
-  if (!fs::is_directory(o.out_dir, ec)) {
-    std::cerr << "cohabit bench: error: " << o.out_dir << ": cannot create the folder\n";
-    return Outcome::BadInput;
-  }
+  if (!fs::is_directory(o.out_dir, ec)) return fail(o.out_dir + ": cannot create the folder");
   std::string dir;
   std::vector<GeneratedProblem> problems;
   BenchTotals totals;
-  if (const Outcome code = collect_problems(o, dir, problems, totals.generate_seconds); code != Outcome::Done)
-    return code;
+  std::string why;
+  if (const Outcome code = collect_problems(o, dir, problems, totals.generate_seconds, why); code != Outcome::Done)
+    return {code, why};
   totals.problems = problems.size();
 
   const std::string results_path = (fs::path(o.out_dir) / "results.csv").string();
@@ -173,10 +166,7 @@ Outcome run_bench(const BenchOptions& o) {
     return a.problem->key.agendas * a.problem->key.events > b.problem->key.agendas * b.problem->key.events;
   });
   ResultsFile results(results_path, previous, o.resume);
-  if (!results.ok()) {
-    std::cerr << "cohabit bench: error: " << results_path << ": cannot write\n";
-    return Outcome::BadInput;
-  }
+  if (!results.ok()) return fail(results_path + ": cannot write");
   if (!previous.empty())
     std::cerr << "bench: resuming: " << previous.size() << " runs already in " << results_path << ", "
               << tasks.size() << " to go\n";
@@ -211,10 +201,7 @@ Outcome run_bench(const BenchOptions& o) {
   worker();
   for (std::thread& t : pool) t.join();
   progress.finish();
-  if (failed) {
-    std::cerr << "cohabit bench: error: " << failure << '\n';
-    return Outcome::BadInput;
-  }
+  if (failed) return fail(failure);
 
   // The summary covers this bench's problems and modes, resumed runs included.
   std::set<std::string> files;
@@ -228,15 +215,13 @@ Outcome run_bench(const BenchOptions& o) {
   totals.max_rss_kib = usage.ru_maxrss;
   totals.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string summary_path = (fs::path(o.out_dir) / "summary.md").string();
-  if (!write_file_atomically(summary_path, summary_markdown(*o.setup, mine, totals))) {
-    std::cerr << "cohabit bench: error: " << summary_path << ": cannot write\n";
-    return Outcome::BadInput;
-  }
+  if (!write_file_atomically(summary_path, summary_markdown(*o.setup, mine, totals)))
+    return fail(summary_path + ": cannot write");
   std::string message;
   if (!write_plot(o.out_dir, *o.setup, mine, o.run_tool, message)) std::cerr << "bench: " << message << '\n';
   std::cerr << "bench: " << mine.size() << " runs; wrote " << results_path << ", " << summary_path << "\n";
   const bool budget = std::any_of(mine.begin(), mine.end(), [](const RunRecord& r) { return r.status == "budget"; });
-  return budget ? Outcome::BudgetExhausted : Outcome::Done;
+  return {budget ? Outcome::BudgetExhausted : Outcome::Done, ""};
 }
 
 }  // namespace cohabit::experiments

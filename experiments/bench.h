@@ -65,8 +65,14 @@ struct RunRecord {
   std::string verified;      ///< `yes` / `no`: planner::check_policy() on the policy
 };
 
-/// Runs the bench; errors and progress go to stderr. BudgetExhausted when any run hit a budget.
-[[nodiscard]] Outcome run_bench(const BenchOptions& options);
+/// The outcome of run_bench().
+struct BenchResult {
+  Outcome outcome = Outcome::Done;  ///< BudgetExhausted when any run hit a budget
+  std::string error;                ///< why it stopped early (empty when it ran to the end)
+};
+
+/// Runs the bench; progress and warnings go to stderr, an error comes back in the result.
+[[nodiscard]] BenchResult run_bench(const BenchOptions& options);
 
 // ---- bench_results.cpp ----------------------------------------------------------------------
 

@@ -125,14 +125,14 @@ TEST(Bench, ResumeRunsNothingTwice) {
   o.count_per_cell = 1;
   o.controls = {"none"};
   o.load_problem = app::load_grounded_problem;  // no run_tool: the plot is skipped
-  ASSERT_EQ(run_bench(o), Outcome::Done);
+  ASSERT_EQ(run_bench(o).outcome, Outcome::Done);
   const std::string results = o.out_dir + "/results.csv";
   ASSERT_EQ(read_results(results).size(), 2u);
   // A killed bench leaves a partial last line: resume drops it and keeps the complete rows.
   { std::ofstream(results, std::ios::app) << "vacuum-1-a1-e3-0.yaml,1,3,dom"; }
   o.controls = {"none", "domain"};
   o.resume = true;
-  ASSERT_EQ(run_bench(o), Outcome::Done);
+  ASSERT_EQ(run_bench(o).outcome, Outcome::Done);
   const std::vector<RunRecord> rows = read_results(results);
   EXPECT_EQ(rows.size(), 4u) << slurp(results);
   std::map<std::string, int> runs;
@@ -145,7 +145,9 @@ TEST(Bench, TheLoaderIsRequired) {
   BenchOptions o;
   o.setup = find_setup("vacuum-1");
   o.out_dir = fresh_dir("experiments", "no-loader");
-  EXPECT_EQ(run_bench(o), Outcome::BadInput);
+  const BenchResult r = run_bench(o);
+  EXPECT_EQ(r.outcome, Outcome::BadInput);
+  EXPECT_EQ(r.error, "no problem loader given");
 }
 
 }  // namespace
