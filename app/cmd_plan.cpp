@@ -11,10 +11,9 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 #include "app/policy_picture.h"
 #include "app/loader/yaml_loader.h"
-#include "planner/grounding.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 
@@ -39,9 +38,7 @@ struct PlanArgs {
 
 int run_plan(const PlanArgs& args) {
   planner::Diagnostics diags;
-  auto spec = load_problem_file(args.file, diags);
-  std::unique_ptr<planner::Problem> problem;
-  if (spec) problem = planner::ground(*spec, diags);
+  const std::unique_ptr<planner::Problem> problem = load_grounded_problem(args.file, diags);
   if (!problem || !diags.ok()) {
     diags.sort();
     std::cerr << diags.format();
@@ -67,11 +64,11 @@ int run_plan(const PlanArgs& args) {
                 static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
                 planner::to_string(status));
   std::cout << line;
-  if (!args.json.empty() && !write_file_atomically(args.json, planner::policy_json(policy, search))) {
+  if (!args.json.empty() && !experiments::write_file_atomically(args.json, planner::policy_json(policy, search))) {
     std::cerr << args.json << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
-  if (!args.dot.empty() && !write_file_atomically(args.dot, planner::policy_dot(policy, search.space()))) {
+  if (!args.dot.empty() && !experiments::write_file_atomically(args.dot, planner::policy_dot(policy, search.space()))) {
     std::cerr << args.dot << ": error: cannot write the policy\n";
     return kExitOutputError;
   }

@@ -16,7 +16,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/file_io.h"
+#include "experiments/file_io.h"
 #include "app/frames.h"
 #include "app/loader/home_loader.h"
 #include "app/loader/scenario_loader.h"
@@ -64,9 +64,7 @@ int run_scenario(const RunArgs& args) {
   auto scenario = load_scenario_file(args.scenario, diags);
   if (!scenario) return bad(diags);
   auto plan = load_home_file(scenario->home, diags);
-  auto spec = load_problem_file(scenario->problem, diags);
-  std::unique_ptr<planner::Problem> problem;
-  if (spec) problem = planner::ground(*spec, diags);
+  std::unique_ptr<planner::Problem> problem = load_grounded_problem(scenario->problem, diags);
   if (!plan || !problem) return bad(diags);
   executor::EpisodeOptions options;
   options.controller = *executor::controller_from_string(args.controller);  // checked by the parser
@@ -150,10 +148,10 @@ int run_scenario(const RunArgs& args) {
                                   std::to_string(sim.now() / 60'000) + " simulated minutes",
                    agenda, sim.now());
   const executor::RecognitionRun* recognition = episode->recognition();
-  if (ec || !write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
-      !write_file_atomically((dir / "summary.json").string(), executor::summary_json(result)) ||
-      (recognition && !write_file_atomically((dir / "recognition.csv").string(), recognition->csv())) ||
-      !write_file_atomically((dir / "timeline.png").string(), render::encode_png(renderer->draw_timeline(timeline))) ||
+  if (ec || !experiments::write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
+      !experiments::write_file_atomically((dir / "summary.json").string(), executor::summary_json(result)) ||
+      (recognition && !experiments::write_file_atomically((dir / "recognition.csv").string(), recognition->csv())) ||
+      !experiments::write_file_atomically((dir / "timeline.png").string(), render::encode_png(renderer->draw_timeline(timeline))) ||
       (frames && !frames->finish())) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
     return kExitOutputError;

@@ -1,6 +1,7 @@
-// The run loop of `cohabit bench` (app/bench.h): collect the problems, skip the runs results.csv
-// already holds (--resume), solve the rest over worker threads (hardest cells first, so the longest
-// runs do not all start last), append each finished run, then write the summary and the plot.
+// The run loop of `cohabit bench` (experiments/bench.h): collect the problems, skip the runs
+// results.csv already holds (--resume), solve the rest over worker threads (hardest cells first, so
+// the longest runs do not all start last), append each finished run, then write the summary and
+// the plot.
 #include <sys/resource.h>
 #include <time.h>
 
@@ -14,15 +15,13 @@
 #include <set>
 #include <thread>
 
-#include "app/bench.h"
-#include "app/exit_codes.h"
-#include "app/loader/yaml_loader.h"
+#include "experiments/bench.h"
+#include "experiments/file_io.h"
 #include "planner/evaluator.h"
-#include "planner/grounding.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 
-namespace cohabit::app {
+namespace cohabit::experiments {
 
 namespace fs = std::filesystem;
 
@@ -41,12 +40,10 @@ struct Task {
 };
 
 /// Loads, grounds and solves `path` with `control`, and checks the policy independently.
-bool run_one(const std::string& path, const GeneratedProblem& p, const std::string& control, double max_seconds,
-             RunRecord& r, std::string& error) {
+bool run_one(const ProblemLoader& load_problem, const std::string& path, const GeneratedProblem& p,
+             const std::string& control, double max_seconds, RunRecord& r, std::string& error) {
   planner::Diagnostics diags;
-  auto spec = load_problem_file(path, diags);
-  std::unique_ptr<planner::Problem> problem;
-  if (spec) problem = planner::ground(*spec, diags);
+  const std::unique_ptr<planner::Problem> problem = load_problem(path, diags);
   if (!problem || !diags.ok()) {
     diags.sort();
     error = diags.format();
@@ -85,24 +82,22 @@ bool run_one(const std::string& path, const GeneratedProblem& p, const std::stri
 }
 
 /// Fills `problems` (and `dir`, the folder they are in): the index of --problems, or a generated
-/// (or, with --resume, previously generated) set. Returns an exit code.
-int collect_problems(const BenchOptions& o, std::string& dir, std::vector<GeneratedProblem>& problems,
-                     double& generate_seconds) {
-  std::string error;
+/// (or, with --resume, previously generated) set. Sets `error` unless it returns Done.
+Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<GeneratedProblem>& problems,
+                         double& generate_seconds, std::string& error) {
   if (!o.problems_dir.empty()) {
     dir = o.problems_dir;
     if (!read_index((fs::path(dir) / "index.csv").string(), problems, error)) {
-      std::cerr << "cohabit bench: error: " << error << " (--problems takes a folder written by `cohabit generate`)\n";
-      return kExitBadInput;
+      error += " (--problems takes a folder written by `cohabit generate`)";
+      return Outcome::BadInput;
     }
     for (const GeneratedProblem& p : problems)
       if (p.setup != o.setup->name) {
-        std::cerr << "cohabit bench: error: " << dir << ": " << p.file << " is a problem of the setup '" << p.setup
-                  << "', not of --setup " << o.setup->name << '\n';
-        return kExitBadInput;
+        error = dir + ": " + p.file + " is a problem of the setup '" + p.setup + "', not of --setup " + o.setup->name;
+        return Outcome::BadInput;
       }
     if (o.limit > 0 && problems.size() > o.limit) problems.resize(o.limit);
-    return kExitDone;
+    return Outcome::Done;
   }
   dir = (fs::path(o.out_dir) / "problems").string();
   GenerateOptions g;
@@ -114,48 +109,49 @@ int collect_problems(const BenchOptions& o, std::string& dir, std::vector<Genera
   g.limit = o.limit;
   g.jobs = o.jobs;
   g.progress = false;
+  g.load_problem = o.load_problem;
   if (o.resume) {  // reuse the problems of the interrupted bench when they are the same set
     std::vector<ProblemKey> keys = problem_keys(*o.setup, o.count_per_cell > 0 ? o.count_per_cell : o.setup->count_per_cell);
     if (o.limit > 0 && keys.size() > o.limit) keys.resize(o.limit);
     std::vector<GeneratedProblem> old;
-    if (read_index((fs::path(dir) / "index.csv").string(), old, error) && old.size() == keys.size() &&
+    std::string unread;  // no index to reuse: generate afresh
+    if (read_index((fs::path(dir) / "index.csv").string(), old, unread) && old.size() == keys.size() &&
         std::equal(old.begin(), old.end(), keys.begin(), [&](const GeneratedProblem& p, const ProblemKey& k) {
           return p.file == problem_name(*o.setup, k) + ".yaml" && p.seed == problem_seed(o.seed, *o.setup, k);
         })) {
       problems = std::move(old);
-      return kExitDone;
+      return Outcome::Done;
     }
   }
   std::cerr << "bench: generating the " << o.setup->name << " problems into " << dir << " ...\n";
   GenerateResult gen = generate_problems(g);
-  if (gen.exit_code != kExitDone) {
-    std::cerr << "cohabit bench: error: " << gen.error << '\n';
-    return gen.exit_code;
+  if (gen.outcome != Outcome::Done) {
+    error = gen.error;
+    return gen.outcome;
   }
   generate_seconds = gen.seconds;
   std::cerr << "bench: generated " << gen.problems.size() << " problems in " << gen.seconds << " s\n";
   problems = std::move(gen.problems);
-  return kExitDone;
+  return Outcome::Done;
 }
 
 }  // namespace
 
-int run_bench(const BenchOptions& o) {
+BenchResult run_bench(const BenchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty()) {
-    std::cerr << "cohabit bench: error: a setup, --out, --jobs >= 1 and at least one --control are required\n";
-    return kExitBadInput;
-  }
+  auto fail = [](std::string error) { return BenchResult{Outcome::BadInput, std::move(error)}; };
+  if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty())
+    return fail("a setup, --out, --jobs >= 1 and at least one --control are required");
+  if (!o.load_problem) return fail("no problem loader given");
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
-  if (!fs::is_directory(o.out_dir, ec)) {
-    std::cerr << "cohabit bench: error: " << o.out_dir << ": cannot create the folder\n";
-    return kExitBadInput;
-  }
+  if (!fs::is_directory(o.out_dir, ec)) return fail(o.out_dir + ": cannot create the folder");
   std::string dir;
   std::vector<GeneratedProblem> problems;
   BenchTotals totals;
-  if (const int code = collect_problems(o, dir, problems, totals.generate_seconds); code != kExitDone) return code;
+  std::string why;
+  if (const Outcome code = collect_problems(o, dir, problems, totals.generate_seconds, why); code != Outcome::Done)
+    return {code, why};
   totals.problems = problems.size();
 
   const std::string results_path = (fs::path(o.out_dir) / "results.csv").string();
@@ -170,10 +166,7 @@ int run_bench(const BenchOptions& o) {
     return a.problem->key.agendas * a.problem->key.events > b.problem->key.agendas * b.problem->key.events;
   });
   ResultsFile results(results_path, previous, o.resume);
-  if (!results.ok()) {
-    std::cerr << "cohabit bench: error: " << results_path << ": cannot write\n";
-    return kExitBadInput;
-  }
+  if (!results.ok()) return fail(results_path + ": cannot write");
   if (!previous.empty())
     std::cerr << "bench: resuming: " << previous.size() << " runs already in " << results_path << ", "
               << tasks.size() << " to go\n";
@@ -189,7 +182,8 @@ int run_bench(const BenchOptions& o) {
       const Task& t = tasks[i];
       RunRecord r;
       std::string error;
-      const bool ok = run_one((fs::path(dir) / t.problem->file).string(), *t.problem, t.control, o.max_seconds, r, error);
+      const bool ok = run_one(o.load_problem, (fs::path(dir) / t.problem->file).string(), *t.problem, t.control,
+                              o.max_seconds, r, error);
       std::lock_guard<std::mutex> lock(mutex);
       if (!ok) {
         if (!failed.exchange(true)) failure = (fs::path(dir) / t.problem->file).string() + ":\n" + error;
@@ -207,10 +201,7 @@ int run_bench(const BenchOptions& o) {
   worker();
   for (std::thread& t : pool) t.join();
   progress.finish();
-  if (failed) {
-    std::cerr << "cohabit bench: error: " << failure << '\n';
-    return kExitBadInput;
-  }
+  if (failed) return fail(failure);
 
   // The summary covers this bench's problems and modes, resumed runs included.
   std::set<std::string> files;
@@ -224,15 +215,13 @@ int run_bench(const BenchOptions& o) {
   totals.max_rss_kib = usage.ru_maxrss;
   totals.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string summary_path = (fs::path(o.out_dir) / "summary.md").string();
-  if (!write_file_atomically(summary_path, summary_markdown(*o.setup, mine, totals))) {
-    std::cerr << "cohabit bench: error: " << summary_path << ": cannot write\n";
-    return kExitBadInput;
-  }
+  if (!write_file_atomically(summary_path, summary_markdown(*o.setup, mine, totals)))
+    return fail(summary_path + ": cannot write");
   std::string message;
-  if (!write_plot(o.out_dir, *o.setup, mine, message)) std::cerr << "bench: " << message << '\n';
+  if (!write_plot(o.out_dir, *o.setup, mine, o.run_tool, message)) std::cerr << "bench: " << message << '\n';
   std::cerr << "bench: " << mine.size() << " runs; wrote " << results_path << ", " << summary_path << "\n";
   const bool budget = std::any_of(mine.begin(), mine.end(), [](const RunRecord& r) { return r.status == "budget"; });
-  return budget ? kExitBudgetExhausted : kExitDone;
+  return {budget ? Outcome::BudgetExhausted : Outcome::Done, ""};
 }
 
-}  // namespace cohabit::app
+}  // namespace cohabit::experiments
