@@ -23,6 +23,8 @@ int exit_code(experiments::Outcome outcome) {
       return kExitBadInput;
     case experiments::Outcome::BudgetExhausted:
       return kExitBudgetExhausted;
+    case experiments::Outcome::OutputError:
+      return kExitOutputError;
   }
   return kExitInternalError;
 }

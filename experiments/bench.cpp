@@ -140,6 +140,8 @@ Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<Ge
 BenchResult run_bench(const BenchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto fail = [](std::string error) { return BenchResult{Outcome::BadInput, std::move(error)}; };
+  auto unwritable = [](std::string path) { return BenchResult{Outcome::OutputError, std::move(path) + ": cannot write"}; };
+  bool write_failed = false;
   if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty())
     return fail("a setup, --out, --jobs >= 1 and at least one --control are required");
   if (!o.load_problem) return fail("no problem loader given");
@@ -166,7 +168,7 @@ BenchResult run_bench(const BenchOptions& o) {
     return a.problem->key.agendas * a.problem->key.events > b.problem->key.agendas * b.problem->key.events;
   });
   ResultsFile results(results_path, previous, o.resume);
-  if (!results.ok()) return fail(results_path + ": cannot write");
+  if (!results.ok()) return unwritable(results_path);
   if (!previous.empty())
     std::cerr << "bench: resuming: " << previous.size() << " runs already in " << results_path << ", "
               << tasks.size() << " to go\n";
@@ -190,7 +192,10 @@ BenchResult run_bench(const BenchOptions& o) {
         return;
       }
       if (!error.empty()) std::cerr << (progress.tty() ? "\n" : "") << "bench: warning: " << error << '\n';
-      if (!results.append(r) && !failed.exchange(true)) failure = results_path + ": cannot write";
+      if (!results.append(r) && !failed.exchange(true)) {
+        failure = results_path + ": cannot write";
+        write_failed = true;
+      }
       rows.push_back(r);
       progress.step(t.problem->file.substr(0, t.problem->file.rfind('.')), t.control, r.cpu_seconds);
     }
@@ -201,7 +206,7 @@ BenchResult run_bench(const BenchOptions& o) {
   worker();
   for (std::thread& t : pool) t.join();
   progress.finish();
-  if (failed) return fail(failure);
+  if (failed) return write_failed ? BenchResult{Outcome::OutputError, failure} : fail(failure);
 
   // The summary covers this bench's problems and modes, resumed runs included.
   std::set<std::string> files;
@@ -216,7 +221,7 @@ BenchResult run_bench(const BenchOptions& o) {
   totals.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string summary_path = (fs::path(o.out_dir) / "summary.md").string();
   if (!write_file_atomically(summary_path, summary_markdown(*o.setup, mine, totals)))
-    return fail(summary_path + ": cannot write");
+    return unwritable(summary_path);
   std::string message;
   if (!write_plot(o.out_dir, *o.setup, mine, o.run_tool, message)) std::cerr << "bench: " << message << '\n';
   std::cerr << "bench: " << mine.size() << " runs; wrote " << results_path << ", " << summary_path << "\n";

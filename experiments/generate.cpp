@@ -86,7 +86,7 @@ Failure generate_one(Shared& shared, std::size_t i) {
            << " events (problem seed " << seed << ", candidate " << attempt << ").";
     const std::string yaml = draw_problem(shared.setup, key, shared.include, header.str(), rng);
     if (!write_file_atomically(candidate.string(), yaml))
-      return {Outcome::BadInput, candidate.string() + ": error: cannot write the problem file"};
+      return {Outcome::OutputError, candidate.string() + ": error: cannot write the problem file"};
 
     planner::Diagnostics diags;
     const std::unique_ptr<planner::Problem> problem = o.load_problem(candidate.string(), diags);
@@ -111,7 +111,7 @@ Failure generate_one(Shared& shared, std::size_t i) {
 
     std::error_code ec;
     fs::rename(candidate, final_path, ec);
-    if (ec) return {Outcome::BadInput, final_path.string() + ": error: cannot write the problem file: " + ec.message()};
+    if (ec) return {Outcome::OutputError, final_path.string() + ": error: cannot write the problem file: " + ec.message()};
     shared.out[i] = GeneratedProblem{final_path.filename().string(), shared.setup.name, key, seed, attempt, value};
     return {};
   }
@@ -196,7 +196,7 @@ GenerateResult generate_problems(const GenerateOptions& o) {
 
   const std::string index = (fs::path(o.out_dir) / "index.csv").string();
   if (!write_file_atomically(index, index_csv(result.problems)))
-    return fail(Outcome::BadInput, index + ": error: cannot write the index");
+    return fail(Outcome::OutputError, index + ": error: cannot write the index");
   return result;
 }
 

@@ -24,8 +24,9 @@ namespace cohabit::experiments {
 /// How an experiment ended.
 enum class Outcome {
   Done,             ///< it did its job
-  BadInput,         ///< bad options or input (unreadable or invalid problems, unwritable folder)
+  BadInput,         ///< bad options or input (unreadable or invalid problems)
   BudgetExhausted,  ///< a search ran out of its budget (a bench run, or no acceptable candidate)
+  OutputError,      ///< a file could not be written (the environment's fault, not the input's)
 };
 
 /// Loads and grounds the problem file at `path`; nullptr (or errors in `diags`) when it cannot.
