@@ -144,7 +144,7 @@ int run_scenario(const RunArgs& args) {
   const std::string& true_agenda = episode->def().true_agenda;
   const std::string agenda = true_agenda.empty() ? "human" : "human (" + true_agenda + ")";
   const render::Timeline timeline =
-      run_timeline(sim.log(), run.name + ": " + std::string(executor::to_string(result.outcome)) + " after " +
+      run_timeline(sim.log(), run.name + ": " + executor::verdict(result) + ", after " +
                                   std::to_string(sim.now() / 60'000) + " simulated minutes",
                    agenda, sim.now());
   const executor::RecognitionRun* recognition = episode->recognition();
@@ -161,11 +161,11 @@ int run_scenario(const RunArgs& args) {
   const std::string planned = result.planning_status ? planned_text : "nothing";
   char line[512];
   std::snprintf(line, sizeof line,
-                "%s (%s): %s after %.1f simulated minutes\nsuccess degree %.3f (planned %s), robot cost %.1f\n"
+                "%s (%s): %s, after %.1f simulated minutes\nsuccess degree %.3f (planned %s), robot cost %.1f\n"
                 "shared-room minutes %.2f, constraint violations %lld s, contacts %zu, battery %.2f\n"
                 "planning %.3f s (%s); wrote %s/events.jsonl and %s/summary.json\n",
                 run.name.c_str(), std::string(executor::to_string(result.controller)).c_str(),
-                std::string(executor::to_string(result.outcome)).c_str(), result.simulated_minutes,
+                executor::verdict(result).c_str(), result.simulated_minutes,
                 result.success_degree, planned.c_str(), result.robot_cost, result.shared_room_minutes,
                 static_cast<long long>(result.constraint_violation_seconds), result.contacts, result.battery,
                 result.planning_seconds, result.planning_status ? planner::to_string(*result.planning_status) : "no planner",

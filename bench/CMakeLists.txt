@@ -4,6 +4,6 @@ foreach(src IN LISTS COHABIT_BENCH_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE
-    cohabit_warnings benchmark::benchmark cohabit_loader cohabit_planner cohabit_executor cohabit_render)
+    cohabit_warnings benchmark::benchmark cohabit_loader cohabit_planner cohabit_executor cohabit_render TBB::tbb)
   target_compile_definitions(bench_${name} PRIVATE COHABIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

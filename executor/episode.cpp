@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "executor/reactive_controller.h"
+#include "sim/motion.h"
 
 namespace cohabit::executor {
 
@@ -101,6 +102,10 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     sim_ = std::make_unique<sim::HomeSim>(scenario.plan, std::move(home));
     ControllerOptions controller_options;
     controller_options.recognized_activity_ends = use_hmm;
+    // The controllers that watch the human keep the constraints when her timing drifts; the
+    // no-monitor one is the first policy alone, as planned.
+    controller_options.guard = kind_ == ControllerKind::human_aware || kind_ == ControllerKind::conformant ||
+                               kind_ == ControllerKind::oracle;
     planner::SearchOptions search_options;
     switch (kind_) {
       case ControllerKind::human_aware:
@@ -132,6 +137,14 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     // scored alongside otherwise.
     if (!def_.sensors.empty())
       recognition_ = std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, policy_controller_);
+    if (policy_controller_ != nullptr && kind_ == ControllerKind::oracle) {
+      sim::HomeSim* home = sim_.get();
+      policy_controller_->set_human_place(
+          [home] { return sim::room_name_at(home->plan(), home->world().position(sim::Agent::human)); });
+    } else if (policy_controller_ != nullptr && recognition_) {
+      const RecognitionRun* r = recognition_.get();
+      policy_controller_->set_human_place([r] { return r->place(); });
+    }
     const bool watches = kind_ == ControllerKind::human_aware || kind_ == ControllerKind::conformant;
     if (watches && use_hmm && recognizer.monitor) {
       MonitorOptions monitor_options;

@@ -1,5 +1,6 @@
 #include "executor/episode_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,7 @@ nlohmann::json recognition_summary(const EpisodeResult& r) {
                        {"cost", rec.cost},
                        {"adopted", rec.adopted},
                        {"expected_place", rec.expected_place},
+                       {"latest_only", rec.latest_only},
                        {"seconds", rec.seconds}});
   }
   j["monitor"] = r.monitor;
@@ -51,6 +53,7 @@ std::string summary_json(const EpisodeResult& r) {
         {{"time_s", v.time_s}, {"constraint", v.constraint}, {"robot_room", v.robot_room}, {"human_room", v.human_room}});
   nlohmann::json summary = {{"scenario", r.scenario},
                             {"outcome", std::string(to_string(r.outcome))},
+                            {"verdict", verdict(r)},
                             {"simulated_minutes", r.simulated_minutes},
                             {"goals", goals},
                             {"success_degree", r.success_degree},
@@ -75,6 +78,30 @@ std::string summary_json(const EpisodeResult& r) {
                             {"noise", r.noise}};
   summary["recognizer"] = recognition_summary(r);
   return summary.dump(2) + "\n";
+}
+
+std::string verdict(const EpisodeResult& r) {
+  std::string out;
+  if (r.outcome != RunOutcome::success) out = std::string(to_string(r.outcome)) + ": ";
+  const auto achieved = static_cast<std::size_t>(
+      std::count_if(r.goals.begin(), r.goals.end(), [](const GoalResult& g) { return g.achieved; }));
+  char text[160];
+  if (achieved == r.goals.size()) {
+    out += "goals achieved";
+  } else if (achieved == 0) {
+    out += "no goal achieved";
+  } else {
+    std::snprintf(text, sizeof text, "%zu of %zu goals achieved (degree %.2f)", achieved, r.goals.size(), r.success_degree);
+    out += text;
+  }
+  if (r.constraint_violation_seconds == 0 && r.shared_room_minutes <= 0) {
+    out += ", nothing shared with the human";
+  } else {
+    std::snprintf(text, sizeof text, ", %.1f minutes shared with the human, constraints violated for %lld s",
+                  r.shared_room_minutes, static_cast<long long>(r.constraint_violation_seconds));
+    out += text;
+  }
+  return out;
 }
 
 std::string recognition_line(const EpisodeResult& r) {

@@ -13,6 +13,12 @@ namespace cohabit::executor {
 /// summary.json (2-space indented, ending with a newline; docs/simulator.md lists its fields).
 [[nodiscard]] std::string summary_json(const EpisodeResult& result);
 
+/// How it went, in words, never a bare "success": the goals ("goals achieved", "3 of 5 goals
+/// achieved (degree 0.60)"), then the human ("nothing shared with the human", "34.0 minutes
+/// shared with the human, constraints violated for 2040 s"); led by the outcome when the
+/// controller did not end in success ("unexpected-observation: ...").
+[[nodiscard]] std::string verdict(const EpisodeResult& result);
+
 /// The line about the recognizer ("recognizer hmm (noise 0.00): activity accuracy ..."); "" when
 /// the episode had none.
 [[nodiscard]] std::string recognition_line(const EpisodeResult& result);

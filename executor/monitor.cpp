@@ -14,7 +14,7 @@ Monitor::Monitor(const planner::Problem& original, PolicyController& controller,
   for (const planner::Agenda& a : original.agendas) planned_with_.push_back(a.probability);
 }
 
-std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place) const {
+std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variants which) const {
   const planner::Time now = controller_.planner_now();
   if (now >= original_.horizon) return nullptr;
   auto p = std::make_unique<planner::Problem>(original_);
@@ -65,6 +65,10 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place) const {
       const auto same = std::find_if(starts.begin(), starts.end(), [&](const auto& s) { return s.first == start; });
       if (same != starts.end()) same->second += v.weight;
       else starts.emplace_back(start, v.weight);
+    }
+    if (which == Variants::latest && starts.size() > 1) {
+      const auto latest = std::max_element(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      starts = {*latest};
     }
     double total = 0;
     for (const auto& s : starts) total += s.second;
@@ -119,6 +123,20 @@ std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
       problem = std::move(expected);
       search = std::move(retry);
       policy = std::move(retry_policy);
+    }
+  }
+  if (policy->nodes.size() <= 1 && (policy->nodes.empty() || policy->root().value <= planner::kValueEps)) {
+    if (auto lingering = problem_now(HumanPlace::recognized, Variants::latest)) {
+      auto retry = std::make_unique<planner::Search>(*lingering, options);
+      retry->solve();
+      auto retry_policy = std::make_unique<planner::Policy>(planner::extract_policy(*retry));
+      if (!retry_policy->nodes.empty() && retry_policy->root().value > planner::kValueEps) {
+        record.latest_only = true;
+        record.expected_place = false;
+        problem = std::move(lingering);
+        search = std::move(retry);
+        policy = std::move(retry_policy);
+      }
     }
   }
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

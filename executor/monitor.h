@@ -17,6 +17,9 @@
 //     way ends early, as expected, late) so that the policy branches on when it ends; an agenda
 //     the recognizer thinks over is empty; the horizon moves out to the forecast end of the
 //     agendas when the human runs late.
+//   - when no variant mix is solvable (the planner admits an action only if it is safe in every
+//     situation, and a human about to come out of her room leaves a robot at her door none), the
+//     plan assumes the latest variant: the robot gets out of her way rather than stand in it.
 // The search gets a node budget, not a time budget, so that runs stay deterministic.
 #pragma once
 
@@ -54,6 +57,9 @@ struct ReplanRecord {
   double cost = 0;
   bool adopted = false;   ///< false: the new plan was no better than failing, the old one was kept
   bool expected_place = false;  ///< the recognized room made the problem unsolvable: the plan's expectation was used
+  /// Every variant together made the problem unsolvable (one in which the human comes out now
+  /// leaves the robot no safe move): the plan assumes she lingers (the latest variant only).
+  bool latest_only = false;
   double seconds = 0;     ///< planning time (wall clock; reported, never used to decide)
 };
 
@@ -75,8 +81,13 @@ class Monitor {
   /// Where a new plan puts the human: the recognizer's room, or the current plan's expectation.
   enum class HumanPlace { recognized, expected };
 
+  /// Which variants of the activity under way a new plan allows for: all three (early, as
+  /// expected, late), or only the latest (the human lingers).
+  enum class Variants { all, latest };
+
   /// The problem of the present moment (exposed for tests); nullptr past the horizon.
-  [[nodiscard]] std::unique_ptr<planner::Problem> problem_now(HumanPlace place = HumanPlace::recognized) const;
+  [[nodiscard]] std::unique_ptr<planner::Problem> problem_now(HumanPlace place = HumanPlace::recognized,
+                                                              Variants variants = Variants::all) const;
 
  private:
   const planner::Problem& original_;

@@ -17,6 +17,8 @@ std::string_view to_string(ReplanReason reason) noexcept {
     case ReplanReason::decision: return "decision";
     case ReplanReason::unexpected_observation: return "unexpected-observation";
     case ReplanReason::command_failed: return "command-failed";
+    case ReplanReason::human_in_the_way: return "human-in-the-way";
+    case ReplanReason::human_elsewhere: return "human-elsewhere";
   }
   return "?";
 }
@@ -111,6 +113,9 @@ void PolicyController::enter(std::int32_t id) {
     return;
   }
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(node.action)];
+  // Staying where the human is believed to be breaks a constraint already: a plan from here
+  // (leaving), if the monitor has one; a move is guarded when it is about to drive instead.
+  if (options_.guard && cmd.kind != CommandKind::go_to && unsafe_here(nullptr) && replan_for_human(id)) return;
   auto done = [this](bool ok, std::string why) { command_done(ok, why); };
   sim::Robot& robot = sim_.robot();
   switch (cmd.kind) {
@@ -120,15 +125,15 @@ void PolicyController::enter(std::int32_t id) {
       // navigator's route), and arrive when the planner's move ends.
       const sim::SimTime wait_first = std::max<sim::SimTime>(0, cmd.nominal * kMsPerMinute - estimated_drive_ms(cmd.argument));
       if (wait_first > 0) {
-        robot.wait(wait_first, [this, argument = cmd.argument, done](bool ok, std::string why) {
+        robot.wait(wait_first, [this, id, done](bool ok, std::string why) {
           if (!ok) {
             done(false, why);
             return;
           }
-          sim_.robot().go_to(argument, done);
+          drive_when_safe(id);
         });
       } else {
-        robot.go_to(cmd.argument, done);
+        drive_when_safe(id);
       }
       break;
     }
@@ -137,6 +142,61 @@ void PolicyController::enter(std::int32_t id) {
     case CommandKind::get_drink: robot.get_drink(done); break;
     case CommandKind::deliver: robot.deliver(done); break;
   }
+}
+
+void PolicyController::drive_when_safe(std::int32_t id) {
+  if (finished() || node_ != id) return;
+  const RobotCommand& cmd = commands_[static_cast<std::size_t>(policy_->nodes[static_cast<std::size_t>(id)].action)];
+  auto done = [this](bool ok, std::string why) { command_done(ok, why); };
+  if (options_.guard && unsafe_here(&cmd)) {
+    // The recognizer believes the human is where this move would take the robot (her activity
+    // ran long, or she came early): hold, and ask for a plan from here; drive once it is safe.
+    sim_.log()
+        .record(sim_.now(), "controller-hold", kWho)
+        .with("node", id)
+        .with("action", cmd.action_name)
+        .with("human_room", human_place_ ? human_place_() : std::string());
+    if (replan_for_human(id)) return;
+    sim_.robot().wait(kHoldMs, [this, id, done](bool ok, std::string why) {
+      if (!ok) {
+        done(false, why);
+        return;
+      }
+      drive_when_safe(id);
+    });
+    return;
+  }
+  sim_.robot().go_to(cmd.argument, done);
+}
+
+bool PolicyController::unsafe_here(const RobotCommand* move) {
+  if (!human_place_) return false;
+  const std::string place = human_place_();
+  if (place.empty()) return false;
+  std::vector<planner::Value> state = mapped_state();
+  const StateMapping& m = options_.mapping;
+  if (!set_object(*problem_, find_function(*problem_, m.human_in, 0), place, state)) return false;
+  if (move != nullptr) {
+    const std::string target = move->argument == "dock" ? m.dock_object : move->argument;
+    set_object(*problem_, find_function(*problem_, m.robot_in, 0), target, state);
+  }
+  const planner::Time t = planner_now();
+  for (const planner::NamedFormula& c : problem_->constraints)
+    if (problem_->pool.progress(c.formula, state, t, *problem_) == planner::FormulaPool::kFalse) return true;
+  return false;
+}
+
+bool PolicyController::replan_for_human(std::int32_t id) {
+  // Once per moment: a new plan whose first step is unsafe as well holds instead of replanning
+  // again at the same millisecond.
+  if (!replanner_ || holding_replan_ || last_human_replan_ms_ == sim_.now()) return false;
+  last_human_replan_ms_ = sim_.now();
+  holding_replan_ = true;
+  const auto plan = replanner_(ReplanReason::human_in_the_way);
+  holding_replan_ = false;
+  if (!plan || finished() || node_ != id) return false;
+  adopt(*plan, ReplanReason::human_in_the_way);
+  return true;
 }
 
 sim::SimTime PolicyController::estimated_drive_ms(const std::string& place) const {
@@ -248,11 +308,13 @@ void PolicyController::adopt(const PlanToFollow& plan, ReplanReason why) {
 
 void PolicyController::action_end() {
   if (finished()) return;
-  if (replanner_)
-    if (const auto plan = replanner_(ReplanReason::decision)) {
-      adopt(*plan, ReplanReason::decision);
+  if (replanner_) {
+    const ReplanReason why = options_.guard && human_elsewhere() ? ReplanReason::human_elsewhere : ReplanReason::decision;
+    if (const auto plan = replanner_(why)) {
+      adopt(*plan, why);
       return;
     }
+  }
   const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
   const planner::Action& action = problem_->robot_actions[static_cast<std::size_t>(node.action)];
   const planner::Observation own = observe(action, mapped_state(), planner_now());
@@ -333,6 +395,26 @@ void PolicyController::end(RunOutcome outcome) {
   outcome_ = outcome;
   sim_.log().record(sim_.now(), "controller-end", kWho).with("outcome", std::string(to_string(outcome))).with(
       "node", node_);
+}
+
+bool PolicyController::human_elsewhere() {
+  if (!human_place_) return false;
+  const std::string place = human_place_();
+  const planner::ObjectId seen = place.empty() ? -1 : find_object(*problem_, place);
+  const int fn = find_function(*problem_, options_.mapping.human_in, 0);
+  if (seen < 0 || fn < 0) return false;
+  const auto slot = static_cast<std::size_t>(problem_->functions[static_cast<std::size_t>(fn)].first_slot);
+  // Where the plan has the human now or after this action, in any situation it allows for.
+  const planner::Space& space = search_->space();
+  const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
+  std::vector<planner::BeliefId> beliefs{node.belief};
+  for (const planner::PolicyEdge& e : node.edges)
+    beliefs.push_back(policy_->nodes[static_cast<std::size_t>(e.target)].belief);
+  for (const planner::BeliefId b : beliefs)
+    for (const planner::Weighted& w : space.belief(b))
+      if (space.state(space.situation(w.situation).state)[slot] == seen) return false;
+  sim_.log().record(sim_.now(), "human-elsewhere", kWho).with("node", node_).with("human_room", place);
+  return true;
 }
 
 ControllerView PolicyController::view() const {

@@ -24,7 +24,8 @@
 // replanner, and ends the run with `command-failed` when there is none or it has no plan. Log events (who = "controller"): policy-node (with `terminal` and `plan`, the
 // number of replans before it), policy-edge (with `branch`: the node had several edges),
 // controller-late, controller-retry, controller-command-failed, unexpected-observation,
-// late-observation, replan,
+// late-observation, replan, controller-hold (a guarded move waits: the human is believed where it
+// goes), human-elsewhere (the human is believed where the plan does not allow for),
 // controller-end. The log says enough to draw the run without the policies themselves.
 //
 // The controller owns the Human's activity-end callback while it exists.
@@ -60,16 +61,23 @@ struct ControllerOptions {
   /// false: blind to observations (a conformant or human-unaware policy): at the end of an action
   /// the node's most probable edge is followed, whatever was seen, and nothing is unexpected.
   bool observe = true;
+  /// Keep the constraints when the human's timing drifts from the plan's (needs a human place,
+  /// set_human_place()): never drive into a room where the human is believed to be (hold, ask
+  /// the replanner, drive once it is safe), and ask the replanner when the human is believed
+  /// somewhere the current belief does not allow for.
+  bool guard = false;
 };
 
 /// Why the controller asks its replanner.
 enum class ReplanReason {
   decision,                ///< an action ended; the next node is about to be chosen
   unexpected_observation,  ///< the observations match no edge of the node
-  command_failed           ///< the robot could not carry out the node's action (e.g. blocked)
+  command_failed,          ///< the robot could not carry out the node's action (e.g. blocked)
+  human_in_the_way,        ///< the next step would take the robot where the human is believed to be
+  human_elsewhere          ///< the human is believed in a room the current belief does not allow for
 };
 
-/// "decision", "unexpected-observation" or "command-failed".
+/// "decision", "unexpected-observation", "command-failed", "human-in-the-way", "human-elsewhere".
 [[nodiscard]] std::string_view to_string(ReplanReason reason) noexcept;
 
 /// A policy to follow from now on; its search (and so its problem) must outlive the controller.
@@ -124,6 +132,9 @@ class PolicyController : public RobotController {
   /// The nodes entered with the policy each belongs to (they differ after a replan).
   [[nodiscard]] const std::vector<Visit>& visits() const noexcept { return visits_; }
 
+  /// Where the robot believes the human is (a room name, "" when unknown): the recognizer's
+  /// place tracking, or the truth for an oracle. Read by ControllerOptions::guard.
+  void set_human_place(std::function<std::string()> place) { human_place_ = std::move(place); }
   /// Sets the monitor asked at decision points (executor/monitor.h). Without one an unexpected
   /// observation ends the run.
   void set_replanner(Replanner replanner) { replanner_ = std::move(replanner); }
@@ -161,6 +172,15 @@ class PolicyController : public RobotController {
   [[nodiscard]] sim::SimTime estimated_drive_ms(const std::string& place) const;
   void enter(std::int32_t node);
   void command_done(bool ok, const std::string& why);
+  /// Drives to node `id`'s destination, holding while it is unsafe (ControllerOptions::guard).
+  void drive_when_safe(std::int32_t id);
+  /// Would the robot break a constraint with the human where she is believed to be, standing
+  /// here (move == nullptr) or at the end of `move`?
+  [[nodiscard]] bool unsafe_here(const RobotCommand* move);
+  /// Asks the replanner for a plan around the human and adopts it; false if none was taken.
+  bool replan_for_human(std::int32_t id);
+  /// Is the human believed in a room that no situation of the current node or its successors has?
+  [[nodiscard]] bool human_elsewhere();
   void action_end();
   void activity_end(const sim::Activity& activity);
   /// Adds the observation of human action `name` ending now to the current action's.
@@ -185,6 +205,10 @@ class PolicyController : public RobotController {
   std::vector<bool> human_obs_late_;  // per human_obs_ entry: it ended before this action began
   int retries_ = 0;                   // drives retried in this node after being blocked
   static constexpr int kMaxDriveRetries = 3;
+  static constexpr sim::SimTime kHoldMs = 60'000;  // a hold before looking again
+  std::function<std::string()> human_place_;
+  bool holding_replan_ = false;
+  sim::SimTime last_human_replan_ms_ = -1;
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
   std::vector<std::int32_t> visited_;
   std::vector<Visit> visits_;

@@ -105,7 +105,9 @@ TEST(Run, PeisMorningNoiselessAchievesEveryGoalWithZeroSharedMinutes) {
   ASSERT_EQ(r.code, 0) << r.output;
   const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
   EXPECT_EQ(summary["outcome"], "success");
-  EXPECT_DOUBLE_EQ(summary["simulated_minutes"].get<double>(), 300.0);
+  // The policy ends at minute 300; the run goes on until the human's lunch is over too.
+  EXPECT_GE(summary["simulated_minutes"].get<double>(), 300.0);
+  EXPECT_LE(summary["simulated_minutes"].get<double>(), 302.0);
   EXPECT_DOUBLE_EQ(summary["success_degree"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(summary["shared_room_minutes"].get<double>(), 0.0);
   EXPECT_EQ(summary["constraint_violation_seconds"], 0);

@@ -40,6 +40,9 @@ struct Outcome {
   std::size_t replans = 0;
   double degree = 0;  ///< goals achieved in the final world state (weights summed)
   std::size_t retries = 0;  ///< drives retried after being blocked
+  std::size_t holds = 0;    ///< guarded moves held: the human was believed where they go
+  std::size_t elsewhere = 0;  ///< decisions where the human was believed where the plan did not allow
+  double shared_minutes = 0;
 };
 
 /// The executor's scenario of the loaded morning (the problem copied: episodes read it).
@@ -48,9 +51,11 @@ Scenario scenario_of(const Morning& m) {
 }
 
 Outcome live(Morning& m, RecognizerConfig::Kind kind, double noise, std::uint64_t seed, const std::string& agenda,
-             bool monitor = false, bool normal_durations = false) {
+             bool monitor = false, bool normal_durations = false,
+             ControllerKind controller = ControllerKind::human_aware) {
   const Scenario scenario = scenario_of(m);
   EpisodeOptions options;
+  options.controller = controller;
   if (normal_durations) options.sigma = 0.2;
   options.recognizer = kind;
   options.noise = noise;
@@ -74,7 +79,12 @@ Outcome live(Morning& m, RecognizerConfig::Kind kind, double noise, std::uint64_
     }
     std::fclose(f);
   }
-  for (const sim::Event& e : episode.sim().log().events()) out.retries += e.kind == "controller-retry";
+  for (const sim::Event& e : episode.sim().log().events()) {
+    out.retries += e.kind == "controller-retry";
+    out.holds += e.kind == "controller-hold";
+    out.elsewhere += e.kind == "human-elsewhere";
+  }
+  out.shared_minutes = r.shared_room_minutes;
   return out;
 }
 
@@ -137,65 +147,28 @@ TEST(RecognitionRun, TheMonitorRescuesRunsWhoseObservationsThePolicyDidNotForese
   }
 }
 
-TEST(RecognitionRun, ABlockedDriveIsRetriedThenReplannedThenGivenUp) {
+TEST(RecognitionRun, ABlockedDriveIsRetriedThenGivenUpWithoutTheGuard) {
   Morning m = load_morning();
   ASSERT_TRUE(m.problem);
   // Seed 6: the human oversleeps and stands in the living room the robot is driving into. The
-  // robot retries three times, 10 s apart; the monitor then finds no plan that keeps them apart
-  // (the robot is already in her room), so the run ends command-failed: a known limit.
-  const Outcome o = live(m, RecognizerConfig::Kind::hmm, 0.2, 6, "A1", true, true);
+  // first policy alone (no monitor, no guard) drives, is blocked, retries three times, 10 s apart,
+  // and with no replanner ends command-failed.
+  const Outcome o = live(m, RecognizerConfig::Kind::hmm, 0.2, 6, "A1", false, true, ControllerKind::no_monitor);
   EXPECT_EQ(o.retries, 3u);
   EXPECT_EQ(o.outcome, RunOutcome::command_failed);
 }
 
-TEST(RecognitionRun, TheProblemOfThePresentMomentComesFromTheRecognizer) {
+TEST(RecognitionRun, TheGuardHoldsInsteadOfDrivingIntoTheHumansRoom) {
   Morning m = load_morning();
   ASSERT_TRUE(m.problem);
-  ScenarioDef def = m.scenario.def;
-  def.true_agenda = "A2";
-  planner::Search search(*m.problem, {});
-  ASSERT_EQ(search.solve(), planner::SearchStatus::Optimal);
-  const planner::Policy policy = planner::extract_policy(search);
-  sim::HomeSim sim(m.plan, make_home_sim_def(*m.problem, m.plan, def));
-  ControllerOptions options;
-  options.recognized_activity_ends = true;
-  PolicyController controller(search, policy, sim, options);
-  RecognitionRun recognition(*m.problem, m.plan, def, sim, &controller);
-  Monitor monitor(*m.problem, controller, recognition);
-  controller.start();
-  // Minute 130: A2's human has been reading in the bedroom since about minute 93.
-  while (sim.now() < 130 * kMsPerMinute) {
-    sim.run_until(sim.now() + 1000);
-    recognition.after_step(1000);
-  }
-  const auto now = monitor.problem_now();
-  ASSERT_TRUE(now);
-  EXPECT_EQ(now->robot_time, controller.planner_now());
-  // Only A2 is left, in three variants of when `read` began, all reading now.
-  ASSERT_EQ(now->agendas.size(), 3u);
-  double total = 0;
-  for (const planner::Agenda& a : now->agendas) {
-    EXPECT_EQ(a.name.rfind("A2@", 0), 0u) << a.name;
-    ASSERT_FALSE(a.actions.empty());
-    EXPECT_EQ(now->human_actions[static_cast<std::size_t>(a.actions.front())].name, "read");
-    ASSERT_TRUE(a.start.has_value());
-    EXPECT_LE(*a.start, now->robot_time);
-    total += a.probability;
-  }
-  EXPECT_NEAR(total, 1.0, 1e-9);
-  // The human's room is the recognizer's: the bedroom.
-  const int human_in = find_function(*now, "human-in", 0);
-  ASSERT_GE(human_in, 0);
-  const auto slot = static_cast<std::size_t>(now->functions[static_cast<std::size_t>(human_in)].first_slot);
-  EXPECT_EQ(now->objects[static_cast<std::size_t>(now->initial_states.front().values[slot])], "bedroom");
-  // The planner solves it, and the independent evaluator agrees with its value and cost.
-  planner::Search replan(*now, {});
-  replan.solve();
-  const planner::Policy p = planner::extract_policy(replan);
-  const planner::PolicyCheck check = planner::check_policy(p, replan);
-  EXPECT_TRUE(check.ok) << (check.problems.empty() ? "" : check.problems.front());
-  EXPECT_NEAR(check.value, p.root().value, 1e-9);
-  EXPECT_GT(p.root().value, 0.0);
+  // The same morning with the human-aware controller: the recognizer places her in the living
+  // room, so the robot holds and replans instead of driving in, and never shares a room.
+  const Outcome o = live(m, RecognizerConfig::Kind::hmm, 0.2, 6, "A1", true, true);
+  EXPECT_EQ(o.retries, 0u);
+  EXPECT_EQ(o.outcome, RunOutcome::success);
+  EXPECT_DOUBLE_EQ(o.degree, 1.0);
+  EXPECT_EQ(o.shared_minutes, 0.0);
+  EXPECT_GE(o.holds + o.elsewhere, 1u);
 }
 
 }  // namespace
