@@ -56,12 +56,13 @@ bool run_one(const std::string& path, const GeneratedProblem& p, const std::stri
   opt.use_control = control == "domain";
   opt.prune = true;  // exact: only options that cannot change the result are skipped
   opt.success_threshold.reset();
-  if (max_seconds > 0) opt.max_seconds = max_seconds;
+  planner::Termination budget;
+  if (max_seconds > 0) budget.max_seconds = max_seconds;
 
   planner::Search search(*problem, opt);
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_seconds();
-  const planner::SearchStatus status = search.solve();
+  const planner::SearchStatus status = search.solve(budget);
   const double cpu1 = thread_cpu_seconds();
   const auto wall1 = std::chrono::steady_clock::now();
   const planner::Policy policy = planner::extract_policy(search);

@@ -52,12 +52,13 @@ int run_plan(const PlanArgs& args) {
   opt.prune = !args.brute_force;
   if (args.succ >= 0) opt.success_threshold = args.succ;
   else opt.success_threshold = problem->success_threshold;
-  if (args.max_nodes > 0) opt.max_expansions = args.max_nodes;
-  if (args.max_seconds > 0) opt.max_seconds = args.max_seconds;
-  if (args.max_memory_mb > 0) opt.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
+  planner::Termination budget;
+  if (args.max_nodes > 0) budget.max_nodes = args.max_nodes;
+  if (args.max_seconds > 0) budget.max_seconds = args.max_seconds;
+  if (args.max_memory_mb > 0) budget.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
 
   planner::Search search(*problem, opt);
-  const planner::SearchStatus status = search.solve();
+  const planner::SearchStatus status = search.solve(budget);
   const planner::Policy policy = planner::extract_policy(search);
 
   std::cout << planner::format_plan(policy, search.space());

@@ -75,9 +75,10 @@ Failure generate_one(Shared& shared, std::size_t i) {
   planner::SearchOptions search_options;
   search_options.use_control = false;
   search_options.prune = true;  // exact: the same optimum as brute force
-  search_options.max_seconds = o.max_seconds > 0 ? o.max_seconds : 1e18;
-  if (o.max_nodes > 0) search_options.max_expansions = o.max_nodes;
-  if (o.max_memory_mb > 0) search_options.max_bytes = static_cast<std::size_t>(o.max_memory_mb * 1024 * 1024);
+  planner::Termination budget;
+  if (o.max_seconds > 0) budget.max_seconds = o.max_seconds;
+  if (o.max_nodes > 0) budget.max_nodes = o.max_nodes;
+  if (o.max_memory_mb > 0) budget.max_bytes = static_cast<std::size_t>(o.max_memory_mb * 1024 * 1024);
 
   for (int attempt = 1; attempt <= o.max_attempts; ++attempt) {
     if (shared.failed) return {};
@@ -98,12 +99,11 @@ Failure generate_one(Shared& shared, std::size_t i) {
       return {kExitBadInput, "generated problem does not load (is --domain the right domain?):\n" + diags.format()};
     }
     planner::Search search(*problem, search_options);
-    const planner::SearchStatus status = search.solve();
+    const planner::SearchStatus status = search.solve(budget);
     raise_to(shared.max_search_micros, static_cast<std::uint64_t>(search.stats().seconds * 1e6));
     if (status == planner::SearchStatus::Budget) {
-      const auto& st = search.stats();
       ++shared.budget_rejections;
-      if (st.expanded < search_options.max_expansions && st.peak_bytes < search_options.max_bytes) ++shared.time_rejections;
+      if (search.stats().stop_reason == planner::StopReason::seconds) ++shared.time_rejections;
       continue;
     }
     const double value = search.node(search.root()).value;

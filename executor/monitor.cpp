@@ -101,18 +101,17 @@ std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
                                          [&](const planner::Agenda& o) { return o.name == a.name.substr(0, a.name.find('@')); });
     record.agendas.push_back({a.name, static_cast<std::size_t>(in_library - original_.agendas.begin()), a.probability});
   }
-  planner::SearchOptions options;
-  options.max_expansions = options_.max_expansions;
+  const planner::SearchOptions options;
   const auto t0 = std::chrono::steady_clock::now();
   auto search = std::make_unique<planner::Search>(*problem, options);
-  search->solve();
+  search->solve(options_.budget);
   auto policy = std::make_unique<planner::Policy>(planner::extract_policy(*search));
   // A recognized room that puts the human where the constraints forbid (next to the robot) is
   // more likely a false alarm than a fact: then the plan's own expectation of the room is used.
   if (policy->nodes.size() <= 1 && (policy->nodes.empty() || policy->root().value <= planner::kValueEps)) {
     if (auto expected = problem_now(HumanPlace::expected)) {
       auto retry = std::make_unique<planner::Search>(*expected, options);
-      retry->solve();
+      retry->solve(options_.budget);
       auto retry_policy = std::make_unique<planner::Policy>(planner::extract_policy(*retry));
       record.expected_place = true;
       problem = std::move(expected);

@@ -38,7 +38,8 @@ namespace cohabit::executor {
 struct MonitorOptions {
   double change = 0.25;     ///< replan when P(agenda) moved this far (total variation) since the last plan
   double possible = 0.05;   ///< agendas less probable than this are left out of a new plan
-  std::uint64_t max_expansions = 2'000'000;  ///< search budget per replan (belief situations)
+  /// Search budget per replan: belief situations, so that replanning stays deterministic.
+  planner::Termination budget = planner::Termination::nodes(2'000'000);
   /// Spread of the activity under way's remaining duration, as a fraction of its nominal one
   /// (the recognizer's default relative sigma): each agenda is planned for in three variants.
   double duration_spread = 0.2;

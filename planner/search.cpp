@@ -1,6 +1,7 @@
 #include "planner/search.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace cohabit::planner {
 
@@ -60,23 +61,30 @@ void Search::finish_top(bool exact) {
   stack_.pop_back();
 }
 
-bool Search::over_budget() {
-  if (stats_.expanded >= options_.max_expansions) return true;
-  if ((stats_.generated & 63) == 0) {
-    const std::size_t bytes = space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) + edges_.capacity() * sizeof(Edge);
-    stats_.peak_bytes = std::max(stats_.peak_bytes, bytes);
-    if (bytes >= options_.max_bytes) return true;
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (secs >= options_.max_seconds) return true;
-  }
-  return false;
+std::size_t Search::bytes() const {
+  return space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) + edges_.capacity() * sizeof(Edge);
 }
 
-void Search::stop_on_budget() {
+double Search::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+StopReason Search::over_budget() {
+  if (termination_.nodes_reached(stats_.expanded)) return StopReason::nodes;
+  if ((stats_.generated & 63) == 0) {
+    const std::size_t now = bytes();
+    stats_.peak_bytes = std::max(stats_.peak_bytes, now);
+    return termination_.costly_reached(now, elapsed());
+  }
+  return StopReason::none;
+}
+
+void Search::stop_on_budget(StopReason why) {
   // Every frame keeps the best option it has fully evaluated; the action under evaluation is
   // dropped (its children are not all known).
   while (!stack_.empty()) finish_top(false);
   status_ = SearchStatus::Budget;
+  stats_.stop_reason = why;
 }
 
 SearchStatus Search::step() {
@@ -92,14 +100,13 @@ SearchStatus Search::step() {
       return status_;
     }
     status_ = r.exact ? SearchStatus::Optimal : SearchStatus::Threshold;
-    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    stats_.peak_bytes = std::max(stats_.peak_bytes, space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) +
-                                                        edges_.capacity() * sizeof(Edge));
+    stats_.seconds = elapsed();
+    stats_.peak_bytes = std::max(stats_.peak_bytes, bytes());
     return status_;
   }
-  if (over_budget()) {
-    stop_on_budget();
-    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (const StopReason why = over_budget(); why != StopReason::none) {
+    stop_on_budget(why);
+    stats_.seconds = elapsed();
     return status_;
   }
   Frame& f = stack_.back();
@@ -182,7 +189,10 @@ SearchStatus Search::step() {
   return status_;
 }
 
-SearchStatus Search::solve() {
+SearchStatus Search::solve(const Termination& termination) {
+  if (solved_once_) throw std::logic_error("Search::solve() called twice: make a new Search for another run");
+  solved_once_ = true;
+  termination_ = termination;
   initialize();
   while (step() == SearchStatus::InProgress) {
   }

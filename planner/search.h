@@ -4,9 +4,12 @@
 // time) graph of belief situations. Each node may stop (worth its success degree) or take an
 // admissible robot action (worth the expectation over its observation branches). Values are
 // compared first, costs second (within kValueEps of the best value, the cheaper option wins).
-// Written as an initialize()/step() loop, Fast Downward style: step() does one unit of work and
-// says whether the search is still running, so budgets (nodes, bytes, seconds) are checked between
-// steps and a stopped search still yields the best policy found so far.
+//
+// Data flow: Search(problem, options) fixes what is searched; solve(termination) runs it once.
+// Inside, solve() is a private initialize()/step() loop, Fast Downward style: step() does one unit
+// of work and says whether the search is still running, so the Termination's budgets (nodes,
+// bytes, seconds, a cancel flag) are checked between steps; a stopped search still yields the best
+// policy found so far, and SearchStats::stop_reason says which budget stopped it.
 #pragma once
 
 #include <chrono>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "planner/space.h"
+#include "planner/termination.h"
 
 namespace cohabit::planner {
 
@@ -39,10 +43,6 @@ struct SearchOptions {
   std::optional<double> success_threshold;
   /// Prune with bounds that cannot change the result (off = the paper's brute force).
   bool prune = true;
-  /// Budgets: belief situations expanded, bytes of search memory, wall-clock seconds.
-  std::uint64_t max_expansions = UINT64_MAX;
-  std::size_t max_bytes = std::size_t{4} << 30;
-  double max_seconds = 1e18;
 };
 
 /// What the search knows about one belief situation.
@@ -62,18 +62,17 @@ struct SearchStats {
   std::uint64_t pruned_bound = 0; ///< actions abandoned by the value/cost bounds
   double seconds = 0;
   std::size_t peak_bytes = 0;
+  StopReason stop_reason = StopReason::none;  ///< the budget that ended the search (status Budget)
 };
 
 class Search {
  public:
   Search(const Problem& problem, SearchOptions options);
 
-  /// Sets up the root; must be called once before step().
-  void initialize();
-  /// One unit of work; returns InProgress until the search ends.
-  SearchStatus step();
-  /// Runs step() to the end.
-  SearchStatus solve();
+  /// Runs the search until it ends or `termination` stops it (then: Budget, with the best policy
+  /// found so far, and stats().stop_reason naming the budget). A Search solves once: a second
+  /// call throws std::logic_error, since the node table and the stats would mix two runs.
+  SearchStatus solve(const Termination& termination = {});
 
   [[nodiscard]] BeliefId root() const { return root_; }
   [[nodiscard]] const NodeInfo& node(BeliefId b) const { return nodes_[static_cast<std::size_t>(b)]; }
@@ -87,6 +86,8 @@ class Search {
   [[nodiscard]] const SearchStats& stats() const { return stats_; }
   [[nodiscard]] SearchStatus status() const { return status_; }
   [[nodiscard]] const SearchOptions& options() const { return options_; }
+  /// The budgets solve() was given.
+  [[nodiscard]] const Termination& termination() const { return termination_; }
 
  private:
   struct Frame {
@@ -107,15 +108,22 @@ class Search {
     bool exact = true;  ///< no child used so far was cut short
   };
 
+  /// Sets up the root.
+  void initialize();
+  /// One unit of work; returns InProgress until the search ends.
+  SearchStatus step();
   NodeInfo& info(BeliefId b);
   void push(BeliefId b);
   void finish_top(bool exact);
   bool better(double v, double c, const Frame& f) const;
-  bool over_budget();
-  void stop_on_budget();
+  [[nodiscard]] std::size_t bytes() const;
+  [[nodiscard]] double elapsed() const;
+  StopReason over_budget();
+  void stop_on_budget(StopReason why);
 
   const Problem& problem_;
   SearchOptions options_;
+  Termination termination_;
   Space space_;
   std::vector<NodeInfo> nodes_;
   std::vector<Edge> edges_;  // every solved node's chosen edges, back to back
@@ -125,6 +133,7 @@ class Search {
   SearchStats stats_;
   std::chrono::steady_clock::time_point start_;
   bool threshold_pass_ = false;
+  bool solved_once_ = false;
 };
 
 }  // namespace cohabit::planner

@@ -90,10 +90,8 @@ TEST_P(ExampleTest, StoppedAndThresholdPoliciesPassTheCheck) {
   // A search cut short (budget) or satisfied early (threshold) still writes a consistent policy.
   const auto p = fixtures::ground_or_throw(GetParam().build().spec);
   for (const std::uint64_t budget : {1u, 5u, 40u, 300u}) {
-    SearchOptions o;
-    o.max_expansions = budget;
-    Search s(*p, o);
-    EXPECT_EQ(s.solve(), SearchStatus::Budget) << budget;
+    Search s(*p, SearchOptions{});
+    EXPECT_EQ(s.solve(Termination::nodes(budget)), SearchStatus::Budget) << budget;
     const PolicyCheck c = check_policy(extract_policy(s), s);
     EXPECT_TRUE(c.ok) << "budget " << budget << "\n" << all(c);
   }

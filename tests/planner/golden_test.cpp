@@ -352,10 +352,8 @@ TEST(Golden, Horizon) {
 TEST(Golden, BudgetReturnsBestSoFar) {
   auto p = problem_from_yaml(kTwoAgendas);
   ASSERT_TRUE(p);
-  SearchOptions opt;
-  opt.max_expansions = 5;
-  Search search(*p, opt);
-  EXPECT_EQ(search.solve(), SearchStatus::Budget);
+  Search search(*p, SearchOptions{});
+  EXPECT_EQ(search.solve(Termination::nodes(5)), SearchStatus::Budget);
   expect_verified(search);
   const Policy policy = extract_policy(search);
   EXPECT_LE(policy.root().value, 0.46 + 1e-12);
@@ -364,15 +362,13 @@ TEST(Golden, BudgetReturnsBestSoFar) {
     for (const PolicyEdge& e : n.edges) EXPECT_LT(static_cast<std::size_t>(e.target), policy.nodes.size());
   }
   // Memory and time budgets end the same way.
-  SearchOptions tiny;
+  Termination tiny;
   tiny.max_bytes = 1;
-  Search small(*p, tiny);
-  EXPECT_EQ(small.solve(), SearchStatus::Budget);
+  Search small(*p, SearchOptions{});
+  EXPECT_EQ(small.solve(tiny), SearchStatus::Budget);
   expect_verified(small);
-  SearchOptions instant;
-  instant.max_seconds = 0;
-  Search quick(*p, instant);
-  EXPECT_EQ(quick.solve(), SearchStatus::Budget);
+  Search quick(*p, SearchOptions{});
+  EXPECT_EQ(quick.solve(Termination::seconds(0)), SearchStatus::Budget);
   expect_verified(quick);
 }
 

@@ -54,9 +54,9 @@ class PolicySchemaTest : public ::testing::Test {
     return out.empty() ? "invalid\n" : out;
   }
 
-  static json plan(const Problem& p, SearchOptions o) {
+  static json plan(const Problem& p, SearchOptions o, const Termination& budget = {}) {
     Search s(p, o);
-    s.solve();
+    s.solve(budget);
     return json::parse(policy_json(extract_policy(s), s));
   }
 
@@ -82,8 +82,7 @@ TEST_F(PolicySchemaTest, EveryPlannedPolicyConforms) {
       o.success_threshold = 0.5;
       EXPECT_EQ(errors(plan(*p, o)), "");
       o.success_threshold.reset();
-      o.max_expansions = 5;
-      const json stopped = plan(*p, o);
+      const json stopped = plan(*p, o, Termination::nodes(5));
       EXPECT_EQ(errors(stopped), "");
       EXPECT_EQ(stopped["status"], "budget");
       checked += 3;
