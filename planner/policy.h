@@ -11,14 +11,14 @@
 namespace cohabit::planner {
 
 struct PolicyEdge {
-  ObsSeqId obs;
+  ObservationId obs;
   double probability;
   std::int32_t target;  ///< policy node id
 };
 
 struct PolicyNode {
   std::int32_t id = 0;
-  BeliefId belief = 0;
+  BeliefId belief{0};
   std::int32_t action = -1;  ///< robot action index; -1 = terminal
   double value = 0;
   double cost = 0;

@@ -20,8 +20,8 @@ Search::Search(const Problem& problem, SearchOptions options)
 
 NodeInfo& Search::info(BeliefId b) {
   // Every belief the space has interned may become a node: size the table to the space.
-  if (static_cast<std::size_t>(b) >= nodes_.size()) nodes_.resize(std::max(space_.belief_count(), static_cast<std::size_t>(b) + 1));
-  return nodes_[static_cast<std::size_t>(b)];
+  if (b.index() >= nodes_.size()) nodes_.resize(std::max(space_.belief_count(), b.index() + 1));
+  return nodes_[b.index()];
 }
 
 void Search::initialize() {

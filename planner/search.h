@@ -75,7 +75,7 @@ class Search {
   SearchStatus solve(const Termination& termination = {});
 
   [[nodiscard]] BeliefId root() const { return root_; }
-  [[nodiscard]] const NodeInfo& node(BeliefId b) const { return nodes_[static_cast<std::size_t>(b)]; }
+  [[nodiscard]] const NodeInfo& node(BeliefId b) const { return nodes_[b.index()]; }
   /// The successors of a solved node's chosen action.
   [[nodiscard]] std::span<const Edge> edges(BeliefId b) const {
     const NodeInfo& n = node(b);
@@ -128,7 +128,7 @@ class Search {
   std::vector<NodeInfo> nodes_;
   std::vector<Edge> edges_;  // every solved node's chosen edges, back to back
   std::vector<Frame> stack_;
-  BeliefId root_ = -1;
+  BeliefId root_ = BeliefId::none();
   SearchStatus status_ = SearchStatus::InProgress;
   SearchStats stats_;
   std::chrono::steady_clock::time_point start_;

@@ -109,7 +109,7 @@ void Space::analyse_goals() {
 }
 
 std::pair<double, double> Space::situation_bounds(const Situation& s) {
-  const auto state = states_.get(s.state);
+  const auto state = states_.get(s.state.value());
   double lost = 0, sum = 0, most = 0;
   std::vector<std::int32_t> rest;
   bool rest_known = false;
@@ -136,9 +136,9 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
 // --- Interning ---------------------------------------------------------------------------------
 
 SituationId Space::intern_situation(const Situation& s) {
-  const std::int32_t row[7] = {s.state, s.rt, s.ht, s.rest, s.ic, s.sc, s.since};
+  const std::int32_t row[7] = {s.state.value(), s.rt, s.ht, s.rest, s.ic, s.sc, s.since};
   const std::size_t before = situation_rows_.size();
-  const SituationId id = situation_rows_.intern(row);
+  const SituationId id{situation_rows_.intern(row)};
   if (situation_rows_.size() != before) situations_.push_back(s);
   return id;
 }
@@ -158,11 +158,11 @@ BeliefId Space::intern_belief(std::vector<Weighted>& entries) {
   entries.resize(w);
   belief_row_.clear();
   for (const Weighted& e : entries) {
-    belief_row_.push_back(e.situation);
+    belief_row_.push_back(e.situation.value());
     belief_row_.push_back(std::llround(e.probability * kQuantum));
   }
   const std::size_t before = belief_rows_.size();
-  const BeliefId id = belief_rows_.intern(belief_row_);
+  const BeliefId id{belief_rows_.intern(belief_row_)};
   if (belief_rows_.size() != before) {
     belief_entries_.insert(belief_entries_.end(), entries.begin(), entries.end());
     belief_offsets_.push_back(static_cast<std::uint32_t>(belief_entries_.size()));
@@ -171,9 +171,9 @@ BeliefId Space::intern_belief(std::vector<Weighted>& entries) {
   return id;
 }
 
-ObservationSequence Space::observations(ObsSeqId o) const {
+ObservationSequence Space::observations(ObservationId o) const {
   ObservationSequence seq;
-  auto row = obs_rows_.get(o);
+  auto row = obs_rows_.get(o.value());
   for (std::size_t i = 0; i < row.size();) {
     const auto n = static_cast<std::size_t>(row[i++]);
     Observation obs;
@@ -183,7 +183,7 @@ ObservationSequence Space::observations(ObsSeqId o) const {
   return seq;
 }
 
-std::string Space::observation_text(ObsSeqId o) const {
+std::string Space::observation_text(ObservationId o) const {
   std::string out;
   for (const Observation& obs : observations(o)) {
     if (!out.empty()) out += ' ';
@@ -222,7 +222,7 @@ std::vector<std::int32_t> Space::remaining(SuffixId s) const {
 }
 
 std::span<const Weighted> Space::belief(BeliefId b) const {
-  const auto i = static_cast<std::size_t>(b);
+  const std::size_t i = b.index();
   return {belief_entries_.data() + belief_offsets_[i], belief_offsets_[i + 1] - belief_offsets_[i]};
 }
 
@@ -244,7 +244,7 @@ FormulaId Space::progress(FormulaId f, StateId state, Time t) {
   const ProgressKey key{f, state, problem_.pool.node(f).mentions_time ? t : 0};
   auto it = progress_memo_.find(key);
   if (it != progress_memo_.end()) return it->second;
-  const FormulaId r = problem_.pool.progress(f, states_.get(state), t, problem_);
+  const FormulaId r = problem_.pool.progress(f, states_.get(state.value()), t, problem_);
   progress_memo_.emplace(key, r);
   return r;
 }
@@ -297,7 +297,7 @@ BeliefId Space::initial_belief(std::string* why) {
   std::vector<Weighted> entries;
   const FormulaPool& pool = problem_.pool;
   for (const InitialState& is : problem_.initial_states) {
-    const StateId s = states_.intern(is.values);
+    const StateId s{states_.intern(is.values)};
     for (const Agenda& ag : problem_.agendas) {
       const double p = is.probability * ag.probability;
       if (p <= 0) continue;
@@ -322,7 +322,7 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
   out.clear();
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   const FormulaPool& pool = problem_.pool;
-  if (!pool.holds(a.precondition, states_.get(from.state), from.rt, problem_)) return ExpandStatus::Inapplicable;
+  if (!pool.holds(a.precondition, state(from.state), from.rt, problem_)) return ExpandStatus::Inapplicable;
   const Time end = from.rt + a.duration;
 
   cur_.clear();
@@ -343,14 +343,14 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
       if (after == FormulaPool::kFalse) return false;
       for (const Outcome& o : act.outcomes) {
         if (o.probability <= 0) continue;
-        apply(o, states_.get(pt.state), t, scratch_state_);
-        const StateId ns = states_.intern(scratch_state_);
+        apply(o, state(pt.state), t, scratch_state_);
+        const StateId ns{states_.intern(scratch_state_)};
         if (progress(after, ns, t) == FormulaPool::kFalse) return false;
         // This timeline's observations so far, then the new one (a human's only when non-empty).
         const auto begin = static_cast<std::uint32_t>(obs_arena_.size());
         for (std::uint32_t k = pt.obs_begin; k < pt.obs_end; ++k) obs_arena_.push_back(obs_arena_[k]);
         const std::size_t mark = obs_arena_.size();
-        observe(act, states_.get(ns), t, obs_arena_);
+        observe(act, state(ns), t, obs_arena_);
         if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
         next_.push_back({pt.p * o.probability, ns, after, timed ? t : 0, begin,
                          static_cast<std::uint32_t>(obs_arena_.size())});
@@ -382,7 +382,7 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
     s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
     if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
     const std::span<const std::int32_t> row(obs_arena_.data() + pt.obs_begin, pt.obs_end - pt.obs_begin);
-    out.push_back({pt.p, s, obs_rows_.intern(row)});
+    out.push_back({pt.p, s, ObservationId{obs_rows_.intern(row)}});
   }
   return ExpandStatus::Ok;
 }
@@ -396,8 +396,8 @@ Expansion Space::expand(BeliefId b, std::int32_t action) {
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   pending_.clear();
   groups_.clear();
-  const std::uint32_t begin = belief_offsets_[static_cast<std::size_t>(b)];
-  const std::uint32_t end = belief_offsets_[static_cast<std::size_t>(b) + 1];
+  const std::uint32_t begin = belief_offsets_[b.index()];
+  const std::uint32_t end = belief_offsets_[b.index() + 1];
   for (std::uint32_t i = begin; i < end; ++i) {
     // By index: interning below may grow belief_entries_.
     const Weighted w = belief_entries_[i];
@@ -407,7 +407,7 @@ Expansion Space::expand(BeliefId b, std::int32_t action) {
       ex.status = st;
       return ex;
     }
-    ex.cost += w.probability * std::max<Value>(0, problem_.pool.eval(a.cost, states_.get(from.state), from.rt, problem_));
+    ex.cost += w.probability * std::max<Value>(0, problem_.pool.eval(a.cost, state(from.state), from.rt, problem_));
     for (const Branch& br : branches_) {
       const double p = w.probability * br.probability;
       if (p <= 0) continue;
@@ -435,7 +435,7 @@ Expansion Space::expand(BeliefId b, std::int32_t action) {
 }
 
 double Space::stop_value(BeliefId b) {
-  double& cached = stop_cache_[static_cast<std::size_t>(b)];
+  double& cached = stop_cache_[b.index()];
   if (cached >= 0) return cached;
   const auto entries = belief(b);
   const FormulaPool& pool = problem_.pool;
@@ -450,7 +450,7 @@ double Space::stop_value(BeliefId b) {
     if (!admissible) break;
     double g = 0;
     for (const Goal& goal : problem_.goals)
-      if (pool.holds(goal.formula, states_.get(s.state), s.rt, problem_)) g += goal.weight;
+      if (pool.holds(goal.formula, state(s.state), s.rt, problem_)) g += goal.weight;
     value += w.probability * g;
   }
   cached = admissible ? value : 0.0;
@@ -462,7 +462,7 @@ double Space::value_bound(BeliefId b) {
     value_bound_cache_.resize(belief_count(), -1.0);
     cost_bound_cache_.resize(belief_count(), -1.0);
   }
-  double& cached = value_bound_cache_[static_cast<std::size_t>(b)];
+  double& cached = value_bound_cache_[b.index()];
   if (cached >= 0) return cached;
   double total = 0;
   for (const Goal& g : problem_.goals) total += g.weight;
@@ -480,13 +480,13 @@ double Space::value_bound(BeliefId b) {
     cost += w.probability * lower;
   }
   cached = std::max(0.0, value);
-  cost_bound_cache_[static_cast<std::size_t>(b)] = cost;
+  cost_bound_cache_[b.index()] = cost;
   return cached;
 }
 
 double Space::cost_bound(BeliefId b) {
   value_bound(b);
-  return cost_bound_cache_[static_cast<std::size_t>(b)];
+  return cost_bound_cache_[b.index()];
 }
 
 }  // namespace cohabit::planner

@@ -15,15 +15,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planner/id.h"
 #include "planner/interner.h"
 #include "planner/problem.h"
 
 namespace cohabit::planner {
 
-using StateId = std::int32_t;
-using SituationId = std::int32_t;
-using BeliefId = std::int32_t;
-using ObsSeqId = std::int32_t;
 /// A remaining human agenda, interned as a suffix: 0 is the empty agenda.
 using SuffixId = std::int32_t;
 
@@ -32,7 +29,7 @@ using SuffixId = std::int32_t;
 /// only when a constraint mentions time, 0 otherwise). `sc` is search control already progressed
 /// through the current state.
 struct Situation {
-  StateId state = 0;
+  StateId state{0};
   Time rt = 0;
   Time ht = 0;
   SuffixId rest = 0;
@@ -70,7 +67,7 @@ enum class ExpandStatus : std::uint8_t {
 
 /// One successor of (b, a): the observation sequence, its probability P(w|b,a) and the belief.
 struct Edge {
-  ObsSeqId obs;
+  ObservationId obs;
   double probability;
   BeliefId target;
 };
@@ -94,7 +91,7 @@ class Space {
 
   [[nodiscard]] const Problem& problem() const { return problem_; }
 
-  /// b0, or -1 when every initial situation already violates a constraint (then `why` says which).
+  /// b0; when an initial state already violates an interaction constraint, `why` (if given) says which.
   BeliefId initial_belief(std::string* why = nullptr);
   /// Applies robot action `action` (index into Problem::robot_actions) in `b`.
   Expansion expand(BeliefId b, std::int32_t action);
@@ -111,9 +108,9 @@ class Space {
 
   // --- Access --------------------------------------------------------------------------------
   [[nodiscard]] std::span<const Weighted> belief(BeliefId b) const;
-  [[nodiscard]] const Situation& situation(SituationId s) const { return situations_[static_cast<std::size_t>(s)]; }
-  [[nodiscard]] std::span<const Value> state(StateId s) const { return states_.get(s); }
-  [[nodiscard]] ObservationSequence observations(ObsSeqId o) const;
+  [[nodiscard]] const Situation& situation(SituationId s) const { return situations_[s.index()]; }
+  [[nodiscard]] std::span<const Value> state(StateId s) const { return states_.get(s.value()); }
+  [[nodiscard]] ObservationSequence observations(ObservationId o) const;
   /// The remaining agenda's actions (indices into Problem::human_actions), in order.
   [[nodiscard]] std::vector<std::int32_t> remaining(SuffixId s) const;
   /// The robot's time in `b` (the same in every situation of a belief).
@@ -123,13 +120,13 @@ class Space {
   /// Approximate bytes held by the registries.
   [[nodiscard]] std::size_t bytes() const;
   /// `[human-in = r1] [] ` style text for an observation sequence.
-  [[nodiscard]] std::string observation_text(ObsSeqId o) const;
+  [[nodiscard]] std::string observation_text(ObservationId o) const;
 
   /// One outcome of applying a robot action to one situation.
   struct Branch {
     double probability;
     Situation next;
-    ObsSeqId observations;
+    ObservationId observations;
   };
   /// The paper's Res_a and Obs_a for one situation: every (probability, successor, observation
   /// sequence), or a status saying why the action is not admissible there.
@@ -169,7 +166,7 @@ class Space {
   };
   struct ProgressHash {
     std::size_t operator()(const ProgressKey& k) const {
-      return (static_cast<std::size_t>(k.f) * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::size_t>(k.s) << 20) ^
+      return (static_cast<std::size_t>(k.f) * 0x9E3779B97F4A7C15ull) ^ (k.s.index() << 20) ^
              static_cast<std::size_t>(k.t);
     }
   };
@@ -210,7 +207,7 @@ class Space {
     Weighted entry;
   };
   std::vector<Pending> pending_;
-  std::vector<std::pair<ObsSeqId, double>> groups_;
+  std::vector<std::pair<ObservationId, double>> groups_;
   std::vector<Weighted> entries_;
   std::vector<std::int64_t> belief_row_;
   std::vector<std::uint32_t> order_;
