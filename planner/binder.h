@@ -1,6 +1,7 @@
 // Turns syntax trees into grounded terms and formulas of a Problem's FormulaPool.
 //
-// Used by planner/grounding.cpp once types, objects and functions are known. A Binder resolves
+// Used by the grounding phases (planner/grounding_phases.h) once the SymbolTable is complete;
+// planner/binder.cpp binds formulas, planner/binder_terms.cpp terms and quantifier domains. A Binder resolves
 // names (bound variables and action parameters first, then objects, state variables, definitions
 // and the built-ins `time`, `true`, `false`), checks types, expands quantifiers over their finite
 // domains and inlines definitions. Every error is reported through Diagnostics at the position of
@@ -16,6 +17,7 @@
 
 #include "planner/problem.h"
 #include "planner/spec.h"
+#include "planner/symbols.h"
 #include "planner/syntax.h"
 
 namespace cohabit::planner {
@@ -40,15 +42,6 @@ struct TypedTerm {
   TermType type;
 };
 
-/// A named term or formula, expanded where used.
-struct Definition {
-  std::string name;
-  std::vector<std::string> params;
-  std::vector<TypeId> param_types;
-  Text body;
-  std::unique_ptr<Syntax> tree;  ///< null when the body did not parse
-};
-
 /// A variable binding: a quantified variable, an action parameter or a definition parameter.
 struct Binding {
   std::string name;
@@ -61,9 +54,8 @@ enum class FormulaRole { Precondition, Goal, Constraint, Control, Condition };
 
 class Binder {
  public:
-  Binder(Problem& problem, Diagnostics& diags, const std::map<std::string, TypeId>& types,
-         const std::map<std::string, ObjectId>& objects, const std::map<std::string, std::int32_t>& functions,
-         const std::map<std::string, Definition>& definitions);
+  /// Resolves names through `symbols`, which must be complete (grounding phase 1) and outlive it.
+  Binder(Problem& problem, Diagnostics& diags, const SymbolTable& symbols);
 
   /// Parses and grounds a formula; std::nullopt after reporting an error.
   std::optional<FormulaId> formula(const Text& text, std::vector<Binding> env, FormulaRole role);
@@ -112,15 +104,20 @@ class Binder {
   void free_names(const Syntax& s, std::vector<std::string>& bound, std::vector<std::pair<std::string, std::size_t>>& out,
                   const Ctx& c);
 
+  /// `true`, `false`, `t`, `f`: boolean literals wherever a value is expected.
+  static bool is_bool_word(const std::string& s) { return s == "true" || s == "false" || s == "t" || s == "f"; }
+  static bool bool_word_value(const std::string& s) { return s == "true" || s == "t"; }
+  static bool is_cmp(Syntax::Kind k) {
+    using K = Syntax::Kind;
+    return k == K::Eq || k == K::Ne || k == K::Lt || k == K::Le || k == K::Gt || k == K::Ge;
+  }
+
   [[noreturn]] void fail(const Ctx& c, std::size_t offset, const std::string& message);
   std::string type_text(const TermType& t) const;
 
   Problem& p_;
   Diagnostics& diags_;
-  const std::map<std::string, TypeId>& types_;
-  const std::map<std::string, ObjectId>& objects_;
-  const std::map<std::string, std::int32_t>& functions_;
-  const std::map<std::string, Definition>& definitions_;
+  const SymbolTable& symbols_;
 };
 
 }  // namespace cohabit::planner
