@@ -1,5 +1,9 @@
 // ProblemSpec -> Problem: resolves every name, grounds every schema and formula, checks the
 // numbers (probabilities, weights, durations) and collects every error with its location.
+//
+// Data flow: ground() runs the phases of planner/grounding_phases.h in order (declare symbols
+// into a SymbolTable, instantiate schemas, compile formulas, assemble settings); each reads the
+// spec and the SymbolTable and appends to the Problem and to Diagnostics.
 #pragma once
 
 #include <memory>

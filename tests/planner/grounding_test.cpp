@@ -449,6 +449,29 @@ TEST(GroundingErrors, TypeIncludeCycleIsReportedOnce) {
   EXPECT_EQ(errors_of(b), (Errors{"8:15: type include cycle: a -> b -> a", "9:15: type include cycle: c -> c"}));
 }
 
+// Includes and parameter tuples are enumerated with explicit state, not recursion: a chain of
+// includes as long as a file may make it is followed to its end, and tuples come first parameter
+// slowest.
+TEST(Grounding, LongIncludeChainAndManyParameters) {
+  SpecBuilder b = household();
+  constexpr int kChain = 3000;
+  for (int i = 0; i < kChain; ++i) b.type("t" + std::to_string(i), {i + 1 < kChain ? "t" + std::to_string(i + 1) : "room"});
+  b.function("near(room, room, t0)", "bool");
+  auto p = ground_ok(b);
+  ASSERT_TRUE(p);
+  const auto t0 = std::find_if(p->types.begin(), p->types.end(), [](const Type& t) { return t.name == "t0"; });
+  ASSERT_NE(t0, p->types.end());
+  EXPECT_EQ(t0->objects.size(), 3u);  // r1, r2, r3 through 3000 includes
+  std::vector<std::string> near;
+  for (const Slot& slot : p->slots)
+    if (slot.name.rfind("near(", 0) == 0) near.push_back(slot.name);
+  ASSERT_EQ(near.size(), 27u);
+  EXPECT_EQ(near[0], "near(r1,r1,r1)");
+  EXPECT_EQ(near[1], "near(r1,r1,r2)");
+  EXPECT_EQ(near[3], "near(r1,r2,r1)");
+  EXPECT_EQ(near[26], "near(r3,r3,r3)");
+}
+
 TEST(GroundingErrors, UnknownIncludeIsReportedOnce) {
   SpecBuilder b = household();
   b.type("area", {T("zone", 7, 5)});
