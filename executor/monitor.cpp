@@ -106,39 +106,42 @@ std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
     record.agendas.push_back({a.name, static_cast<std::size_t>(in_library - original_.agendas.begin()), a.probability});
   }
   planner::SearchOptions options;
-  options.max_expansions = options_.max_expansions;
   options.conformant = options_.conformant;
   const auto t0 = std::chrono::steady_clock::now();
-  auto search = std::make_unique<planner::Search>(*problem, options);
-  search->solve();
-  auto policy = std::make_unique<planner::Policy>(planner::extract_policy(*search));
+  struct Attempt {
+    std::unique_ptr<planner::Search> search;
+    std::unique_ptr<planner::Policy> policy;
+    [[nodiscard]] bool useless() const {
+      return policy->nodes.size() <= 1 && (policy->nodes.empty() || policy->root().value <= planner::kValueEps);
+    }
+  };
+  const auto attempt = [&](const planner::Problem& p) {
+    Attempt a{std::make_unique<planner::Search>(p, options), nullptr};
+    a.search->solve(options_.budget);
+    a.policy = std::make_unique<planner::Policy>(planner::extract_policy(*a.search));
+    return a;
+  };
+  Attempt best = attempt(*problem);
   // A recognized room that puts the human where the constraints forbid (next to the robot) is
   // more likely a false alarm than a fact: then the plan's own expectation of the room is used.
-  if (policy->nodes.size() <= 1 && (policy->nodes.empty() || policy->root().value <= planner::kValueEps)) {
+  if (best.useless())
     if (auto expected = problem_now(HumanPlace::expected)) {
-      auto retry = std::make_unique<planner::Search>(*expected, options);
-      retry->solve();
-      auto retry_policy = std::make_unique<planner::Policy>(planner::extract_policy(*retry));
+      best = attempt(*expected);
       record.expected_place = true;
       problem = std::move(expected);
-      search = std::move(retry);
-      policy = std::move(retry_policy);
     }
-  }
-  if (policy->nodes.size() <= 1 && (policy->nodes.empty() || policy->root().value <= planner::kValueEps)) {
+  if (best.useless())
     if (auto lingering = problem_now(HumanPlace::recognized, Variants::latest)) {
-      auto retry = std::make_unique<planner::Search>(*lingering, options);
-      retry->solve();
-      auto retry_policy = std::make_unique<planner::Policy>(planner::extract_policy(*retry));
-      if (!retry_policy->nodes.empty() && retry_policy->root().value > planner::kValueEps) {
+      Attempt retry = attempt(*lingering);
+      if (!retry.useless()) {
         record.latest_only = true;
         record.expected_place = false;
         problem = std::move(lingering);
-        search = std::move(retry);
-        policy = std::move(retry_policy);
+        best = std::move(retry);
       }
     }
-  }
+  auto search = std::move(best.search);
+  auto policy = std::move(best.policy);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   record.value = policy->nodes.empty() ? 0.0 : policy->root().value;
   record.cost = policy->nodes.empty() ? 0.0 : policy->root().cost;
