@@ -82,7 +82,10 @@ int run_plan(const PlanArgs& args) {
     }
     if (pic.fallback) std::cerr << "warning: " << pic.message << "\n";
   }
-  return status == planner::SearchStatus::Budget ? kExitBudgetExhausted : kExitDone;
+  if (status != planner::SearchStatus::Budget) return kExitDone;
+  std::cerr << "cohabit plan: " << planner::describe(search.stats().stop_reason, budget)
+            << " ran out: the policy above is the best found so far\n";
+  return kExitBudgetExhausted;
 }
 
 }  // namespace

@@ -44,6 +44,9 @@ struct RunArgs {
   std::string recognizer;             ///< --recognizer: "" (the scenario's), oracle or hmm
   bool no_monitor = false;            ///< --no-monitor
   std::string controller = "human-aware";  ///< --controller
+  std::uint64_t max_nodes = 0;        ///< --max-nodes (0: none)
+  double max_seconds = 0;             ///< --max-seconds (0: none)
+  double max_memory_mb = 0;           ///< --max-memory (0: the default ceiling)
   FrameOptions frames;
 };
 
@@ -78,6 +81,9 @@ int run_scenario(const RunArgs& args) {
   if (args.recognizer == "oracle") options.recognizer = executor::RecognizerConfig::Kind::oracle;
   if (args.no_monitor) options.monitor = false;
   options.until_minutes = args.until;
+  if (args.max_nodes > 0) options.budget.max_nodes = args.max_nodes;
+  if (args.max_seconds > 0) options.budget.max_seconds = args.max_seconds;
+  if (args.max_memory_mb > 0) options.budget.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
   check_scenario_sensors(*scenario, *plan, diags);
   // Every activity's place and appliance must be in the home: report them where they are written.
   for (const auto& [action, place] : scenario->def.places) {
@@ -192,6 +198,11 @@ int run_scenario(const RunArgs& args) {
     else
       std::cerr << "cohabit run: warning: " << frames->video().message << '\n';
   }
+  if (!result.planning_budget.empty()) {
+    std::cerr << "cohabit run: " << result.planning_budget
+              << " ran out while planning: the run followed the best policy found so far\n";
+    return kExitBudgetExhausted;
+  }
   return kExitDone;
 }
 
@@ -220,6 +231,12 @@ void register_run(CLI::App& app, int& exit_code) {
                   "the robot's brain: human-aware (default), no-monitor, conformant, human-unaware, reactive, oracle "
                   "(docs/executor.md)")
       ->check(CLI::IsMember(controllers));
+  cmd->add_option("--max-nodes", args->max_nodes, "planning budget: belief situations expanded (exit 3 when it runs out)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-seconds", args->max_seconds, "planning budget: wall-clock seconds (exit 3 when it runs out)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-memory", args->max_memory_mb, "planning budget: search memory in MiB (exit 3 when it runs out)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-monitor", args->no_monitor, "with hmm: never replan (the first policy to the end; --controller no-monitor)");
   // Frame options are checked by the parser, so bad ones exit 2 before anything runs.
   cmd->add_option_function<std::string>(

@@ -65,10 +65,11 @@ std::unique_ptr<planner::Problem> oracle_problem(const planner::Problem& origina
 
 }  // namespace
 
-void Episode::plan(const planner::SearchOptions& options) {
+void Episode::plan(const planner::SearchOptions& options, const planner::Termination& budget) {
   search_ = std::make_unique<planner::Search>(*planned_, options);
   const auto t0 = std::chrono::steady_clock::now();
-  status_ = search_->solve();
+  status_ = search_->solve(budget);
+  if (status_ == planner::SearchStatus::Budget) budget_text_ = planner::describe(search_->stats().stop_reason, budget);
   planning_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   policy_ = planner::extract_policy(*search_);
 }
@@ -128,7 +129,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
       controller_ = std::make_unique<ReactiveController>(problem, *sim_, controller_options.mapping,
                                                          controller_options.binding);
     } else {
-      plan(search_options);
+      plan(search_options, options.budget);
       auto policy_controller = std::make_unique<PolicyController>(*search_, policy_, *sim_, controller_options);
       policy_controller_ = policy_controller.get();
       controller_ = std::move(policy_controller);
@@ -218,6 +219,7 @@ EpisodeResult Episode::result() {
   r.human_distance_m = sim_->distance_travelled(sim::Agent::human);
   r.planning_seconds = planning_s_;
   r.planning_status = status_;
+  r.planning_budget = budget_text_;
   r.policy_nodes_visited = controller_->decisions();
   r.replan_count = policy_controller_ != nullptr ? policy_controller_->replans() : 0;
   r.seed = def_.seed;

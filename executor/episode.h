@@ -42,6 +42,9 @@ struct EpisodeOptions {
   std::optional<bool> monitor;         ///< with hmm: replan when the recognized agendas change
                                        ///< (false turns human-aware into no-monitor)
   std::optional<double> until_minutes; ///< stop here (default: the scenario's, else horizon + 30)
+  /// The first plan's budgets (the monitor's replans keep their own node budget). A plan cut
+  /// short is followed all the same, as the best found; the result says which budget ended it.
+  planner::Termination budget;
 };
 
 /// The scenario does not fit its options, problem or home; `where` says which part to blame.
@@ -83,6 +86,9 @@ struct EpisodeResult {
   double human_distance_m = 0;
   double planning_seconds = 0;       ///< the first plan's (wall clock; reported, never used)
   std::optional<planner::SearchStatus> planning_status;  ///< nullopt: the controller plans nothing
+  /// Which budget cut the first plan short, in words ("the node budget (500 belief
+  /// situations)"); "" when none did.
+  std::string planning_budget;
   std::size_t policy_nodes_visited = 0;  ///< policy nodes entered (reactive: commands chosen)
   std::size_t replan_count = 0;          ///< plans switched to after the first
   std::uint64_t seed = 0;
@@ -142,7 +148,7 @@ class Episode {
   [[nodiscard]] const planner::Problem& planned_problem() const noexcept { return *planned_; }
 
  private:
-  void plan(const planner::SearchOptions& options);
+  void plan(const planner::SearchOptions& options, const planner::Termination& budget);
 
   const Scenario& scenario_;
   ControllerKind kind_;
@@ -153,6 +159,7 @@ class Episode {
   std::unique_ptr<planner::Search> search_;
   std::optional<planner::SearchStatus> status_;
   double planning_s_ = 0;
+  std::string budget_text_;  // which budget cut the first plan short ("" : none)
   planner::Policy policy_;
   std::unique_ptr<sim::HomeSim> sim_;
   std::unique_ptr<RobotController> controller_;

@@ -70,6 +70,8 @@ std::string summary_json(const EpisodeResult& r) {
                             {"planning_seconds", r.planning_seconds},
                             {"planning_status", r.planning_status ? nlohmann::json(planner::to_string(*r.planning_status))
                                                                   : nlohmann::json(nullptr)},
+                            {"planning_budget", r.planning_budget.empty() ? nlohmann::json(nullptr)
+                                                                          : nlohmann::json(r.planning_budget)},
                             {"controller", std::string(to_string(r.controller))},
                             {"replans", r.replan_count},
                             {"true_agenda", r.true_agenda},

@@ -206,3 +206,20 @@ TEST(Run, AFolderThatCannotBeWrittenIsNotBadInput) {
 
 }  // namespace
 }  // namespace cohabit::app
+
+namespace cohabit::app {
+namespace {
+
+TEST(Run, APlanningBudgetThatRunsOutExitsThreeNamingItAfterTheRun) {
+  const std::string out = testing::fresh_dir("run", "budget");
+  const auto r = testing::run_cohabit("run scenarios/three-rooms/afternoon.yaml --no-frames --max-nodes 3 --out " + out);
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("the node budget (3 belief situations) ran out while planning"), std::string::npos) << r.output;
+  // The run still happened, with the best policy found, and says so.
+  const auto summary = nlohmann::json::parse(testing::slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["planning_status"], "budget");
+  EXPECT_EQ(summary["planning_budget"], "the node budget (3 belief situations)");
+}
+
+}  // namespace
+}  // namespace cohabit::app
