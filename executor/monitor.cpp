@@ -88,12 +88,17 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
 
 std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
   const std::vector<recognition::AgendaProbability> now = recognition_.recognizer().agendas().posterior_agendas();
-  if (why == ReplanReason::decision) {
-    double distance = 0;
-    for (std::size_t i = 0; i < now.size() && i < planned_with_.size(); ++i)
-      distance += std::abs(now[i].probability - planned_with_[i]);
-    if (distance / 2 < options_.change) return std::nullopt;
-  }
+  double distance = 0;
+  for (std::size_t i = 0; i < now.size() && i < planned_with_.size(); ++i)
+    distance += std::abs(now[i].probability - planned_with_[i]);
+  distance /= 2;
+  if (why == ReplanReason::decision && distance < options_.change) return std::nullopt;
+  // Waiting for a plan: asked every minute, it plans again only when the recognizer's belief
+  // has moved a little, or every ten minutes (a plan may become possible as time passes).
+  const double minute = static_cast<double>(controller_.planner_now());
+  if (why == ReplanReason::no_plan && distance < options_.change / 5 && !history_.empty() &&
+      minute - history_.back().minute < 10)
+    return std::nullopt;
   auto problem = problem_now(HumanPlace::recognized);
   if (!problem) return std::nullopt;
 

@@ -19,6 +19,7 @@ std::string_view to_string(ReplanReason reason) noexcept {
     case ReplanReason::command_failed: return "command-failed";
     case ReplanReason::human_in_the_way: return "human-in-the-way";
     case ReplanReason::human_elsewhere: return "human-elsewhere";
+    case ReplanReason::no_plan: return "no-plan";
   }
   return "?";
 }
@@ -99,6 +100,7 @@ void PolicyController::enter(std::int32_t id) {
   human_obs_.clear();
   human_obs_late_.clear();
   retries_ = 0;
+  stuck_waits_ = 0;
   visited_.push_back(id);
   visits_.push_back({search_, policy_, id});
   sim_.log()
@@ -109,6 +111,13 @@ void PolicyController::enter(std::int32_t id) {
       .with("terminal", node.terminal())
       .with("plan", static_cast<std::int64_t>(replans_));
   if (node.terminal()) {
+    // A policy that can only fail (no admissible action: e.g. six agendas, one of which leaves
+    // the robot no safe room) is not the end while a replanner may find a better one once the
+    // recognizer narrows the agendas: the robot stays where it is and asks again every minute.
+    if (!node.success() && replanner_ && options_.guard && planner_now() < problem_->horizon) {
+      wait_for_plan(id);
+      return;
+    }
     end(node.success() ? RunOutcome::success : RunOutcome::failure);
     return;
   }
@@ -141,6 +150,35 @@ void PolicyController::enter(std::int32_t id) {
     case CommandKind::wait: robot.wait(cmd.nominal * kMsPerMinute, done); break;
     case CommandKind::get_drink: robot.get_drink(done); break;
     case CommandKind::deliver: robot.deliver(done); break;
+  }
+}
+
+void PolicyController::wait_for_plan(std::int32_t id) {
+  sim_.log().record(sim_.now(), "controller-wait-for-plan", kWho).with("node", id);
+  sim_.robot().wait(kHoldMs, [this, id](bool ok, std::string) {
+    if (finished() || node_ != id) return;
+    if (ok && planner_now() < problem_->horizon)
+      if (const auto plan = replanner_(ReplanReason::no_plan)) {
+        adopt(*plan, ReplanReason::no_plan);
+        return;
+      }
+    if (!ok || planner_now() >= problem_->horizon) {
+      end(RunOutcome::failure);
+      return;
+    }
+    wait_for_plan(id);
+  });
+}
+
+void PolicyController::retry_command(std::int32_t id) {
+  const RobotCommand& cmd = commands_[static_cast<std::size_t>(policy_->nodes[static_cast<std::size_t>(id)].action)];
+  auto done = [this](bool ok, std::string why) { command_done(ok, why); };
+  switch (cmd.kind) {
+    case CommandKind::go_to: drive_when_safe(id); break;
+    case CommandKind::clean: sim_.robot().clean(cmd.argument, done); break;
+    case CommandKind::wait: sim_.robot().wait(kHoldMs, done); break;
+    case CommandKind::get_drink: sim_.robot().get_drink(done); break;
+    case CommandKind::deliver: sim_.robot().deliver(done); break;
   }
 }
 
@@ -239,6 +277,22 @@ void PolicyController::command_done(bool ok, const std::string& why) {
         adopt(*plan, ReplanReason::command_failed);
         return;
       }
+    // The human usually moves on: with the guard, wait a minute and try the command afresh
+    // (asking for a plan again on the next failure) a few times before giving up.
+    if (replanner_ && options_.guard && stuck_waits_ < kMaxStuckWaits && why != "battery empty") {
+      ++stuck_waits_;
+      const std::int32_t id = node_;
+      sim_.robot().wait(kHoldMs, [this, id](bool wait_ok, std::string) {
+        if (finished() || node_ != id) return;
+        if (!wait_ok) {
+          end(RunOutcome::command_failed);
+          return;
+        }
+        retries_ = 0;
+        retry_command(id);
+      });
+      return;
+    }
     end(RunOutcome::command_failed);
     return;
   }

@@ -26,6 +26,7 @@
 // controller-late, controller-retry, controller-command-failed, unexpected-observation,
 // late-observation, replan, controller-hold (a guarded move waits: the human is believed where it
 // goes), human-elsewhere (the human is believed where the plan does not allow for),
+// controller-wait-for-plan (the policy can only fail: waiting for the recognizer to narrow),
 // controller-end. The log says enough to draw the run without the policies themselves.
 //
 // The controller owns the Human's activity-end callback while it exists.
@@ -74,10 +75,12 @@ enum class ReplanReason {
   unexpected_observation,  ///< the observations match no edge of the node
   command_failed,          ///< the robot could not carry out the node's action (e.g. blocked)
   human_in_the_way,        ///< the next step would take the robot where the human is believed to be
-  human_elsewhere          ///< the human is believed in a room the current belief does not allow for
+  human_elsewhere,         ///< the human is believed in a room the current belief does not allow for
+  no_plan                  ///< the policy can only fail; the robot waits for a better one
 };
 
-/// "decision", "unexpected-observation", "command-failed", "human-in-the-way", "human-elsewhere".
+/// "decision", "unexpected-observation", "command-failed", "human-in-the-way", "human-elsewhere",
+/// "no-plan".
 [[nodiscard]] std::string_view to_string(ReplanReason reason) noexcept;
 
 /// A policy to follow from now on; its search (and so its problem) must outlive the controller.
@@ -172,6 +175,10 @@ class PolicyController : public RobotController {
   [[nodiscard]] sim::SimTime estimated_drive_ms(const std::string& place) const;
   void enter(std::int32_t node);
   void command_done(bool ok, const std::string& why);
+  /// At a failing terminal node: wait a minute where it is safe, ask for a plan, again.
+  void wait_for_plan(std::int32_t id);
+  /// Issues node `id`'s command again (after a failed one and a wait).
+  void retry_command(std::int32_t id);
   /// Drives to node `id`'s destination, holding while it is unsafe (ControllerOptions::guard).
   void drive_when_safe(std::int32_t id);
   /// Would the robot break a constraint with the human where she is believed to be, standing
@@ -206,6 +213,8 @@ class PolicyController : public RobotController {
   int retries_ = 0;                   // drives retried in this node after being blocked
   static constexpr int kMaxDriveRetries = 3;
   static constexpr sim::SimTime kHoldMs = 60'000;  // a hold before looking again
+  static constexpr int kMaxStuckWaits = 5;          // waits after a failed command before giving up
+  int stuck_waits_ = 0;
   std::function<std::string()> human_place_;
   bool holding_replan_ = false;
   sim::SimTime last_human_replan_ms_ = -1;
