@@ -9,7 +9,8 @@ set(COHABIT_TEST_SUITES
   recognition:cohabit_recognition
   render:cohabit_render
   executor:cohabit_executor+cohabit_loader   # executor tests load YAML problems too
-  experiments:cohabit_experiments+cohabit_loader)  # the tests inject the YAML loader
+  experiments:cohabit_experiments+cohabit_loader  # the tests inject the YAML loader
+  scenarios:nlohmann_json::nlohmann_json)  # whole `cohabit run`s of shipped scenarios, read from their files
 
 foreach(suite IN LISTS COHABIT_TEST_SUITES)
   string(REPLACE ":" ";" suite "${suite}")

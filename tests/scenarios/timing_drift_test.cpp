@@ -1,0 +1,50 @@
+// Scenario tests: whole `cohabit run`s of shipped scenarios, checked on what they write.
+//
+// The timing-drift case the executor's guard was made for (docs/executor.md, "Timing drift"):
+// the PEIS morning with activity durations drawn with sigma 0.3, seed 14, sensor noise 2. The
+// human's sleep runs long; without the guard the first policy sent the robot into the bedroom at
+// minute 38 while she still slept, and the run shared 30 minutes with her while saying
+// `success`. With it the robot holds, replans around her, and shares nothing.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/app/run_cohabit.h"
+
+namespace cohabit::scenarios {
+namespace {
+
+using app::testing::fresh_dir;
+using app::testing::run_cohabit;
+using app::testing::slurp;
+
+TEST(TimingDrift, Seed14SharesNothingAndSaysSo) {
+  const std::string out = fresh_dir("scenarios", "seed14");
+  const auto r = run_cohabit("run scenarios/peis-home/morning.yaml --sigma 0.3 --seed 14 --noise 2 --no-frames --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["shared_room_minutes"].get<double>(), 0.0);
+  EXPECT_EQ(summary["constraint_violation_seconds"], 0);
+  EXPECT_EQ(summary["success_degree"].get<double>(), 1.0);
+  EXPECT_EQ(summary["verdict"], "goals achieved, nothing shared with the human");
+  EXPECT_NE(r.output.find("goals achieved, nothing shared with the human"), std::string::npos) << r.output;
+  // The guard acted: the human was found where the plan did not expect her, and it replanned.
+  const std::string log = slurp(out + "/events.jsonl");
+  EXPECT_NE(log.find("\"kind\":\"human-elsewhere\""), std::string::npos);
+}
+
+TEST(TimingDrift, WithoutTheGuardTheFirstPolicySharesTheBedroomAndTheVerdictSaysIt) {
+  const std::string out = fresh_dir("scenarios", "seed14-no-monitor");
+  const auto r = run_cohabit("run scenarios/peis-home/morning.yaml --sigma 0.3 --seed 14 --noise 2 --no-frames "
+                             "--controller no-monitor --out " + out);
+  ASSERT_NE(r.code, 2) << r.output;
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_GT(summary["shared_room_minutes"].get<double>(), 1.0);
+  const std::string verdict = summary["verdict"];
+  EXPECT_NE(verdict.find("minutes shared with the human"), std::string::npos) << verdict;
+  EXPECT_EQ(verdict.find("success"), std::string::npos) << verdict;
+}
+
+}  // namespace
+}  // namespace cohabit::scenarios
