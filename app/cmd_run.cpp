@@ -188,6 +188,7 @@ int run_scenario(const RunArgs& args) {
               << timing << ")\n"
               << "index: " << (std::filesystem::path(frames->frames_dir()) / "index.html").string() << '\n';
   }
+  for (const std::string& step : executor::story(result, sim.log())) std::cout << "  " << step << '\n';
   std::cout << "timeline: " << (dir / "timeline.png").string() << '\n';
   if (recognition) std::cout << executor::recognition_line(result) << '\n'
                              << "recognition: " << (dir / "recognition.csv").string() << '\n';

@@ -106,6 +106,69 @@ std::string verdict(const EpisodeResult& r) {
   return out;
 }
 
+namespace {
+
+std::string elapsed(sim::SimTime ms) {
+  const long long minutes = std::max<long long>(0, ms / 60'000);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%lld:%02lld", minutes / 60, minutes % 60);
+  return buf;
+}
+
+/// "[human-in = livingroom][]" as "observed human-in = livingroom"; "nothing observed".
+std::string observation_words(const std::string& logged) {
+  std::string seen;
+  for (std::size_t open = logged.find('['); open != std::string::npos; open = logged.find('[', open + 1)) {
+    const std::size_t close = logged.find(']', open);
+    if (close == std::string::npos) break;
+    if (close > open + 1) seen += (seen.empty() ? "" : "; ") + logged.substr(open + 1, close - open - 1);
+  }
+  return seen.empty() ? "nothing observed" : "observed " + seen;
+}
+
+}  // namespace
+
+std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log) {
+  std::vector<std::string> lines;
+  std::vector<const ReplanRecord*> adopted;
+  for (const ReplanRecord& rec : r.replans)
+    if (rec.adopted) adopted.push_back(&rec);
+  std::size_t replans = 0;
+  char text[96];
+  for (const sim::Event& e : log.events()) {
+    if (e.kind == "replan") {
+      std::string line = elapsed(e.time) + " replan (" + e.detail("reason") + ")";
+      if (replans < adopted.size()) {
+        const ReplanRecord& rec = *adopted[replans];
+        // The variants of one agenda (A1@58, A1@63: when its activity under way began) as one.
+        std::vector<std::pair<std::string, double>> merged;
+        for (const recognition::AgendaProbability& a : rec.agendas) {
+          const std::string name = a.name.substr(0, a.name.find('@'));
+          const auto same = std::find_if(merged.begin(), merged.end(), [&](const auto& m) { return m.first == name; });
+          if (same == merged.end()) merged.emplace_back(name, a.probability);
+          else same->second += a.probability;
+        }
+        std::string agendas;
+        for (const auto& [name, p] : merged) {
+          std::snprintf(text, sizeof text, "%s%s %.2f", agendas.empty() ? "" : ", ", name.c_str(), p);
+          agendas += text;
+        }
+        line += ": " + agendas;
+        if (rec.latest_only) line += " (assuming she lingers)";
+        if (rec.expected_place) line += " (her room as the plan expected)";
+      }
+      ++replans;
+      std::snprintf(text, sizeof text, " -> plan %zu, value %.2f", replans + 1, std::stod("0" + e.detail("value")));
+      lines.push_back(line + text);
+    } else if (e.kind == "policy-edge" && e.detail("branch") == "true") {
+      const std::string observed = e.detail("observed");
+      lines.push_back(elapsed(e.time) + " branch " + e.detail("edge") + ": " +
+                      (observed.empty() ? observation_words(e.detail("observations")) : observed));
+    }
+  }
+  return lines;
+}
+
 std::string recognition_line(const EpisodeResult& r) {
   if (!r.recognition) return "";
   const RecognitionScore& s = *r.recognition;

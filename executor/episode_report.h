@@ -5,6 +5,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "sim/event_log.h"
 
 #include "executor/episode.h"
 
@@ -18,6 +21,12 @@ namespace cohabit::executor {
 /// shared with the human, constraints violated for 2040 s"); led by the outcome when the
 /// controller did not end in success ("unexpected-observation: ...").
 [[nodiscard]] std::string verdict(const EpisodeResult& result);
+
+/// What the robot decided along the way, a line each, in time order: every replan with its
+/// reason and what it assumed ("1:36 replan (decision): A1 0.97, A2 0.03 -> plan 2, value
+/// 1.00"), and every branch taken ("2:10 branch b: human-in = livingroom"), from the run's log
+/// (elapsed simulated time, H:MM).
+[[nodiscard]] std::vector<std::string> story(const EpisodeResult& result, const sim::EventLog& log);
 
 /// The line about the recognizer ("recognizer hmm (noise 0.00): activity accuracy ..."); "" when
 /// the episode had none.

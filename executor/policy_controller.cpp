@@ -386,12 +386,7 @@ void PolicyController::action_end() {
     const auto best = std::max_element(node.edges.begin(), node.edges.end(),
                                        [](const auto& a, const auto& b) { return a.probability < b.probability; });
     observed_.push_back(seq);
-    sim_.log()
-        .record(sim_.now(), "policy-edge", kWho)
-        .with("node", node_)
-        .with("observations", sequence_text(space.observations(best->obs)))
-        .with("target", best->target)
-        .with("branch", node.edges.size() > 1);
+    log_edge(node, static_cast<std::size_t>(best - node.edges.begin()), space.observations(best->obs));
     enter(best->target);
     return;
   }
@@ -402,12 +397,7 @@ void PolicyController::action_end() {
       if (candidate == &on_time)
         sim_.log().record(sim_.now(), "late-observation", kWho).with("node", node_).with("dropped", sequence_text(seq));
       observed_.push_back(*candidate);
-      sim_.log()
-          .record(sim_.now(), "policy-edge", kWho)
-          .with("node", node_)
-          .with("observations", sequence_text(*candidate))
-          .with("target", edge.target)
-          .with("branch", node.edges.size() > 1);
+      log_edge(node, static_cast<std::size_t>(&edge - node.edges.data()), *candidate);
       enter(edge.target);
       return;
     }
@@ -443,6 +433,20 @@ void PolicyController::action_end() {
   }
   log_unexpected();
   end(RunOutcome::unexpected_observation);
+}
+
+void PolicyController::log_edge(const planner::PolicyNode& node, std::size_t index,
+                                const planner::ObservationSequence& seen) {
+  const planner::PolicyEdge& edge = node.edges[index];
+  sim::Event& e = sim_.log()
+                      .record(sim_.now(), "policy-edge", kWho)
+                      .with("node", node_)
+                      .with("observations", sequence_text(seen))
+                      .with("target", edge.target)
+                      .with("branch", node.edges.size() > 1);
+  // The branches of a node are named a, b, c, ... in the policy's edge order, as the paper names
+  // the two of Figure 8 (a: RELAX not observed complete, b: observed).
+  if (node.edges.size() > 1) e.with("edge", std::string(1, static_cast<char>('a' + std::min<std::size_t>(index, 25))));
 }
 
 void PolicyController::end(RunOutcome outcome) {

@@ -193,6 +193,8 @@ class PolicyController : public RobotController {
   /// Adds the observation of human action `name` ending now to the current action's.
   void human_action_ended(const std::string& name, bool late);
   void end(RunOutcome outcome);
+  /// Logs `policy-edge` for edge `index` of `node`, taken after `seen`.
+  void log_edge(const planner::PolicyNode& node, std::size_t index, const planner::ObservationSequence& seen);
   /// Switches to `plan` and enters its root.
   void adopt(const PlanToFollow& plan, ReplanReason why);
   [[nodiscard]] std::string sequence_text(const planner::ObservationSequence& seq) const;

@@ -256,7 +256,38 @@ TEST(Episode, PinnedDeterminismHash) {
   const std::uint64_t hash = e.sim().log().hash();
   std::printf("event log: %zu events, hash 0x%016llx\n", e.sim().log().events().size(),
               static_cast<unsigned long long>(hash));
-  EXPECT_EQ(hash, 0x13f9b5334cf26c49ull) << "the log changed: if on purpose (or on another toolchain), pin the new hash";
+  EXPECT_EQ(hash, 0xf3d65750a8061169ull) << "the log changed: if on purpose (or on another toolchain), pin the new hash";
+}
+
+}  // namespace
+}  // namespace cohabit::executor
+
+namespace cohabit::executor {
+namespace {
+
+TEST(Episode, TheVerdictNamesWhatWasSharedNeverABareSuccess) {
+  const EpisodeResult aware = run(ControllerKind::human_aware);
+  EXPECT_EQ(verdict(aware), "goals achieved, nothing shared with the human");
+  const EpisodeResult unaware = run(ControllerKind::human_unaware);
+  const std::string v = verdict(unaware);
+  EXPECT_EQ(v.rfind("goals achieved, ", 0), 0u) << v;
+  EXPECT_NE(v.find(" minutes shared with the human, constraints violated for "), std::string::npos) << v;
+  EpisodeResult partial = aware;
+  partial.goals[0].achieved = false;
+  partial.success_degree = 0.5;
+  partial.outcome = RunOutcome::command_failed;
+  EXPECT_EQ(verdict(partial), "command-failed: 1 of 2 goals achieved (degree 0.50), nothing shared with the human");
+}
+
+TEST(Episode, TheStoryNamesReplansAndBranches) {
+  Episode e(afternoon(), with(ControllerKind::human_aware));
+  e.start();
+  while (!e.finished()) e.step();
+  const std::vector<std::string> lines = story(e.result(), e.sim().log());
+  // The afternoon's policy branches once, on seeing the human walk to r2 or not.
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.front().find(" branch "), std::string::npos) << lines.front();
+  EXPECT_NE(lines.front().find("observed human-in = r2"), std::string::npos) << lines.front();
 }
 
 }  // namespace
