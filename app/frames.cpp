@@ -114,8 +114,13 @@ render::Scene scene_of(sim::HomeSim& sim, const executor::RobotController& contr
   for (auto it = events.rbegin(); it != events.rend(); ++it) {
     if (it->kind != "policy-edge" || it->detail("branch") != "true") continue;
     const std::string node = it->detail("node");
-    scene.panel.extra_lines.push_back("branched at " + render::clock_text(it->time) + " (node " + node +
-                                      "): observed " + observation_text(it->detail("observations")));
+    // The branch's letter (a, b, ... as the paper names them) and, when the planner knows it,
+    // which of the human's activities was observed complete.
+    const std::string observed = it->detail("observed");
+    scene.panel.extra_lines.push_back("branch " + it->detail("edge") + " at " + render::clock_text(it->time) + " (node " +
+                                      node + "): " +
+                                      (observed.empty() ? "observed " + observation_text(it->detail("observations"))
+                                                        : observed));
     break;
   }
   return scene;
