@@ -81,6 +81,10 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
       until_(options.until_minutes),
       planned_(&scenario.problem) {
   if (!until_) until_ = scenario.until_minutes;
+  if (options.sigma && !(*options.sigma >= 0 && *options.sigma <= 10))
+    throw EpisodeError(EpisodeError::Where::scenario, "the duration spread (sigma) must be a number from 0 to 10");
+  if (until_ && !(*until_ > 0 && *until_ <= 7 * 24 * 60))
+    throw EpisodeError(EpisodeError::Where::scenario, "the run's end must be after 0 and within a week (minutes)");
   const planner::Problem& problem = scenario.problem;
   RecognizerConfig& recognizer = def_.recognizer;
   // Which recognizer steers the robot: the policy controllers that watch the human use the

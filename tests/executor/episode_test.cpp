@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -225,6 +226,19 @@ TEST(Episode, OptionsOverrideTheScenarioAndBadOnesAreNamed) {
   } catch (const EpisodeError& e) {
     EXPECT_EQ(e.where(), EpisodeError::Where::agenda);
     EXPECT_NE(std::string(e.what()).find("A9"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Episode, NonsenseOptionsAreRefusedBeforeAnythingRuns) {
+  for (const double sigma : {-0.1, std::nan(""), 1e300}) {
+    EpisodeOptions o;
+    o.sigma = sigma;
+    EXPECT_THROW(Episode(afternoon(), o), EpisodeError) << sigma;
+  }
+  for (const double until : {0.0, -5.0, std::nan(""), 1e12}) {
+    EpisodeOptions o;
+    o.until_minutes = until;
+    EXPECT_THROW(Episode(afternoon(), o), EpisodeError) << until;
   }
 }
 
