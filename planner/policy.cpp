@@ -34,7 +34,8 @@ Policy extract_policy(const Search& search) {
     const NodeInfo& info = search.node(b);
     const std::int32_t id = ids.at(b);
     std::vector<PolicyEdge> edges;
-    for (const Edge& e : search.edges(b)) edges.push_back({e.obs, e.probability, id_of(e.target)});
+    for (const Edge& e : search.edges(b))
+      edges.push_back({e.obs, e.probability, id_of(e.target), search.space().observed_actions(e.obs)});
     PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
     n.action = info.action;
     n.value = info.value;
@@ -66,7 +67,9 @@ void print_branches(const Policy& p, const Space& space, const PolicyNode& n, in
                     std::string& out) {
   const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
   for (const PolicyEdge& e : n.edges) {
-    out += pad + "  if " + space.observation_text(e.obs) + "  (p=" + fixed(e.probability) + "):\n";
+    std::string seen;
+    for (const std::string& who : e.observed) seen += (seen.empty() ? "; " : ", ") + who + " ended";
+    out += pad + "  if " + space.observation_text(e.obs) + "  (p=" + fixed(e.probability) + seen + "):\n";
     print_from(p, space, e.target, indent + 2, printed, out);
   }
 }
@@ -180,6 +183,7 @@ std::string policy_json(const Policy& policy, const Search& search) {
         seq.push_back(lits);
       }
       je["observations"] = seq;
+      je["observed"] = e.observed;
       je["probability"] = e.probability;
       je["target"] = e.target;
       edges.push_back(je);

@@ -10,10 +10,15 @@
 
 namespace cohabit::planner {
 
+/// One successor of a policy node's action.
 struct PolicyEdge {
   ObservationId obs;
   double probability;
   std::int32_t target;  ///< policy node id
+  /// The human actions observed complete on this edge, one per human observation of `obs`, in
+  /// order (Space::observed_actions: `nap or relax` where different actions emit the same).
+  /// Read off the space for people; branching never depends on it.
+  std::vector<std::string> observed = {};
 };
 
 struct PolicyNode {
@@ -37,7 +42,8 @@ struct Policy {
 Policy extract_policy(const Search& search);
 
 /// The conditional plan, indented like the paper's Figure 8: one action per line, a branch per
-/// observation sequence where the plan branches, `goto n` where branches join again.
+/// observation sequence where the plan branches (naming the human actions seen to end, `relax
+/// ended`), `goto n` where branches join again.
 std::string format_plan(const Policy& policy, const Space& space);
 
 /// The JSON document described in docs/planner.md.

@@ -171,32 +171,6 @@ BeliefId Space::intern_belief(std::vector<Weighted>& entries) {
   return id;
 }
 
-ObservationSequence Space::observations(ObservationId o) const {
-  ObservationSequence seq;
-  auto row = obs_rows_.get(o.value());
-  for (std::size_t i = 0; i < row.size();) {
-    const auto n = static_cast<std::size_t>(row[i++]);
-    Observation obs;
-    for (std::size_t k = 0; k < n; ++k, i += 2) obs.push_back({row[i], row[i + 1]});
-    seq.push_back(std::move(obs));
-  }
-  return seq;
-}
-
-std::string Space::observation_text(ObservationId o) const {
-  std::string out;
-  for (const Observation& obs : observations(o)) {
-    if (!out.empty()) out += ' ';
-    out += '[';
-    for (std::size_t i = 0; i < obs.size(); ++i) {
-      if (i) out += ", ";
-      out += problem_.slots[obs[i].slot].name + " = " + problem_.slot_value_name(obs[i].slot, obs[i].value);
-    }
-    out += ']';
-  }
-  return out;
-}
-
 SuffixId Space::suffix(std::span<const std::int32_t> actions) {
   SuffixId id = 0;
   for (std::size_t i = actions.size(); i-- > 0;) {
@@ -230,6 +204,7 @@ Time Space::robot_time(BeliefId b) const { return situation(belief(b).front().si
 
 std::size_t Space::bytes() const {
   std::size_t n = states_.bytes() + situation_rows_.bytes() + belief_rows_.bytes() + obs_rows_.bytes();
+  for (const std::vector<Source>& s : obs_sources_) n += sizeof(s) + s.capacity() * sizeof(Source);
   n += situations_.capacity() * sizeof(Situation);
   n += belief_entries_.capacity() * sizeof(Weighted) + belief_offsets_.capacity() * 4;
   n += progress_memo_.size() * 32 + progress_memo_.bucket_count() * 8;
@@ -331,14 +306,17 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
 
   cur_.clear();
   obs_arena_.clear();
-  cur_.push_back({1.0, from.state, from.ic, from.since, 0, 0});
+  src_arena_.clear();
+  cur_.push_back({1.0, from.state, from.ic, from.since, 0, 0, 0, 0});
   Time ht = from.ht;
   SuffixId rest = from.rest;
   const bool timed = ic_timed_;
 
   // Moves every partial timeline to the states `act`'s outcomes produce at time t; false when a
   // constraint fails on the way.
-  auto step = [&](const Action& act, Time t, bool robot) -> bool {
+  auto step = [&](std::int32_t index, Time t, bool robot) -> bool {
+    const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
+                              : problem_.human_actions[static_cast<std::size_t>(index)];
     next_.clear();
     for (const Partial& pt : cur_) {
       // The current state held until t: check its end when a constraint reads the clock.
@@ -355,9 +333,13 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
         for (std::uint32_t k = pt.obs_begin; k < pt.obs_end; ++k) obs_arena_.push_back(obs_arena_[k]);
         const std::size_t mark = obs_arena_.size();
         observe(act, state(ns), t, obs_arena_);
+        const auto src_begin = static_cast<std::uint32_t>(src_arena_.size());
+        for (std::uint32_t k = pt.src_begin; k < pt.src_end; ++k) src_arena_.push_back(src_arena_[k]);
         if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
+        else src_arena_.push_back(index);
         next_.push_back({pt.p * o.probability, ns, after, timed ? t : 0, begin,
-                         static_cast<std::uint32_t>(obs_arena_.size())});
+                         static_cast<std::uint32_t>(obs_arena_.size()), src_begin,
+                         static_cast<std::uint32_t>(src_arena_.size())});
       }
     }
     cur_.swap(next_);
@@ -370,10 +352,10 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
     const Action& h = problem_.human_actions[static_cast<std::size_t>(first)];
     if (ht + h.duration > end) break;
     ht += h.duration;
-    if (!step(h, ht, false)) return ExpandStatus::Violates;
+    if (!step(first, ht, false)) return ExpandStatus::Violates;
     rest = tail;
   }
-  if (!step(a, end, true)) return ExpandStatus::Violates;
+  if (!step(action, end, true)) return ExpandStatus::Violates;
 
   for (const Partial& pt : cur_) {
     Situation s;
@@ -386,7 +368,9 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
     s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
     if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
     const std::span<const std::int32_t> row(obs_arena_.data() + pt.obs_begin, pt.obs_end - pt.obs_begin);
-    out.push_back({pt.p, s, ObservationId{obs_rows_.intern(row)}});
+    const ObservationId obs{obs_rows_.intern(row)};
+    note_sources(obs, std::span<const std::int32_t>(src_arena_.data() + pt.src_begin, pt.src_end - pt.src_begin));
+    out.push_back({pt.p, s, obs});
   }
   return ExpandStatus::Ok;
 }

@@ -7,6 +7,11 @@
 // constraints on every state of the way and progressing search control), groups the resulting
 // situations by observation sequence and returns one successor belief per sequence with its
 // probability. Stop values (success degrees) come from Space::stop_value(b).
+//
+// Beside each interned observation sequence the space keeps which actions emitted its
+// observations (observation_sources), so that a policy can say "relax ended" where the sequence
+// only says `[human-in = livingroom]`. This is metadata: successors are still grouped by what is
+// observed, never by who emitted it.
 #pragma once
 
 #include <cstdint>
@@ -124,6 +129,19 @@ class Space {
   [[nodiscard]] std::size_t bytes() const;
   /// `[human-in = r1] [] ` style text for an observation sequence.
   [[nodiscard]] std::string observation_text(ObservationId o) const;
+  /// Who emitted each observation of `o`, over every situation in which `o` arose so far: per
+  /// observation, the sorted distinct names of the human actions whose end it reports, and for
+  /// the last one (the robot action's own) the robot actions'. One entry per observation.
+  [[nodiscard]] std::vector<std::vector<std::string>> observation_sources(ObservationId o) const;
+  /// The human actions `o` reports ended, one entry per human observation, in order; an
+  /// observation that different actions emit in different situations names them all:
+  /// `nap or relax`.
+  [[nodiscard]] std::vector<std::string> observed_actions(ObservationId o) const;
+  /// `o` in the human's terms: `relax ended (human-in = livingroom)`, the robot's own observation
+  /// as `robot-look(kitchen) saw human-in = kitchen`, parts joined by "; ", or `nothing observed`.
+  /// `robot_action` (index into Problem::robot_actions), when given, names the robot action of the
+  /// edge instead of every robot action that ever saw the same.
+  [[nodiscard]] std::string observation_meaning(ObservationId o, std::int32_t robot_action = -1) const;
 
   /// One outcome of applying a robot action to one situation.
   struct Branch {
@@ -144,6 +162,9 @@ class Space {
   BeliefId intern_belief(std::vector<Weighted>& entries);
   SuffixId suffix(std::span<const std::int32_t> actions);
   void apply(const Outcome& outcome, std::span<const Value> before, Time t, std::vector<Value>& after) const;
+  /// Records that the observations of `o` came from `actions` (one action index per observation).
+  void note_sources(ObservationId o, std::span<const std::int32_t> actions);
+  [[nodiscard]] std::string literals_text(const Observation& obs) const;
   /// Appends `a`'s observation in `state` to `out` as [count, slot, value, ...].
   void observe(const Action& a, std::span<const Value> state, Time t, std::vector<std::int32_t>& out);
   SlotId resolve_slot(TermId target, std::span<const Value> state, Time t) const;
@@ -158,6 +179,14 @@ class Space {
   std::vector<Weighted> belief_entries_;       // every belief's entries, back to back
   std::vector<std::uint32_t> belief_offsets_;  // belief b is [offsets[b], offsets[b+1])
   RowInterner<std::int32_t> obs_rows_;
+  // Per observation sequence: (observation index, emitting action index) pairs, sorted, distinct.
+  // Action indices, not names, so that recording costs a few integers per new pair.
+  struct Source {
+    std::int32_t entry;
+    std::int32_t action;
+    friend auto operator<=>(const Source&, const Source&) = default;
+  };
+  std::vector<std::vector<Source>> obs_sources_;
   // Suffix trie: (first action, rest) -> id.
   std::unordered_map<std::int64_t, SuffixId> suffix_index_;
   std::vector<std::pair<std::int32_t, SuffixId>> suffixes_;
@@ -199,9 +228,12 @@ class Space {
     Time since;
     std::uint32_t obs_begin;  // this timeline's observations: obs_arena_[obs_begin, obs_end)
     std::uint32_t obs_end;
+    std::uint32_t src_begin;  // the action that emitted each: src_arena_[src_begin, src_end)
+    std::uint32_t src_end;
   };
   std::vector<Partial> cur_, next_;
   std::vector<std::int32_t> obs_arena_;
+  std::vector<std::int32_t> src_arena_;
   std::vector<Literal> literals_;
   std::vector<Value> scratch_state_;
   std::vector<Branch> branches_;
@@ -215,5 +247,9 @@ class Space {
   std::vector<std::int64_t> belief_row_;
   std::vector<std::uint32_t> order_;
 };
+
+/// The human actions `o` reports ended, joined by ", " (`relax, cook`; empty when none): for a
+/// log line that says what the robot learnt on a branch.
+[[nodiscard]] std::string observed_actions_text(const Space& space, ObservationId o);
 
 }  // namespace cohabit::planner

@@ -114,6 +114,8 @@ TEST_F(PolicySchemaTest, RejectsWhatThePlannerNeverWrites) {
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["observations"][0].push_back({{"variable", "x"}}); }));
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["observations"][0].push_back({{"variable", "x"}, {"value", 1}}); }));
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["target"] = -1; }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0].erase("observed"); }));
+  EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["observed"].push_back(""); }));
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["value"] = -0.5; }));
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0].erase("cost"); }));
 }
