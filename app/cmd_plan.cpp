@@ -69,13 +69,13 @@ int run_plan(const PlanArgs& args) {
     std::cerr << args.json << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
-  if (!args.dot.empty() && !experiments::write_file_atomically(args.dot, planner::policy_dot(policy, search.space()))) {
+  if (!args.dot.empty() && !experiments::write_file_atomically(args.dot, policy_dot(policy, search))) {
     std::cerr << args.dot << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
   for (const auto& [path, format] : {std::pair{args.svg, "svg"}, std::pair{args.png, "png"}}) {
     if (path.empty()) continue;
-    const PictureResult pic = write_policy_picture(planner::policy_dot(policy, search.space()), path, format);
+    const PictureResult pic = write_policy_picture(policy_dot(policy, search), path, format);
     if (!pic.ok) {
       std::cerr << pic.message << "\n";
       return kExitBadInput;

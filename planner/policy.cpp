@@ -1,13 +1,10 @@
 #include "planner/policy.h"
 
-#include <algorithm>
-#include <iterator>
-
 #include <deque>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
+#include <utility>
 
 namespace cohabit::planner {
 
@@ -193,82 +190,6 @@ std::string policy_json(const Policy& policy, const Search& search) {
   }
   doc["nodes"] = nodes;
   return doc.dump(2) + "\n";
-}
-
-std::string policy_dot(const Policy& policy, const Space& space) {
-  auto esc = [](const std::string& s) {
-    std::string out;
-    for (char c : s) {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-    return out;
-  };
-  // An action's kind is its schema name (`robot-clean(r1)` -> `robot-clean`); each kind gets the
-  // next colour of a fixed palette in the order kinds first appear, so a picture is reproducible.
-  static constexpr const char* kPalette[] = {"#dbe9f6", "#fff2b3", "#e3dcf5", "#fde0c5", "#d7f0ee",
-                                             "#f3d9e8", "#e8eccf", "#e0e0e0"};
-  std::vector<std::string> kinds;
-  auto kind_colour = [&](const std::string& name) {
-    const std::string kind = name.substr(0, name.find('('));
-    auto it = std::find(kinds.begin(), kinds.end(), kind);
-    if (it == kinds.end()) it = kinds.insert(kinds.end(), kind);
-    return kPalette[static_cast<std::size_t>(it - kinds.begin()) % std::size(kPalette)];
-  };
-  std::string out =
-      "digraph policy {\n  rankdir=TB;\n  node [shape=box, style=\"rounded,filled\", fontname=\"DejaVu Sans\"];\n"
-      "  edge [fontname=\"DejaVu Sans\", fontsize=10];\n";
-  // Runs of the same action joined by unobserved edges are drawn as one node (`robot-wait x12`),
-  // as format_plan() prints them, so long waits do not stretch the picture.
-  const std::size_t count = policy.nodes.size();
-  std::vector<int> in_degree(count, 0);
-  for (const PolicyNode& n : policy.nodes)
-    for (const PolicyEdge& e : n.edges) ++in_degree[static_cast<std::size_t>(e.target)];
-  auto next_in_run = [&](const PolicyNode& n) -> const PolicyNode* {
-    if (n.terminal() || n.edges.size() != 1 || space.observation_text(n.edges[0].obs) != "[]") return nullptr;
-    const PolicyNode& m = policy.nodes[static_cast<std::size_t>(n.edges[0].target)];
-    if (m.terminal() || m.action != n.action || in_degree[static_cast<std::size_t>(m.id)] != 1) return nullptr;
-    return &m;
-  };
-  std::vector<bool> absorbed(count, false);
-  for (const PolicyNode& n : policy.nodes)
-    if (const PolicyNode* m = next_in_run(n)) absorbed[static_cast<std::size_t>(m->id)] = true;
-  for (const PolicyNode& n : policy.nodes) {
-    if (absorbed[static_cast<std::size_t>(n.id)]) continue;
-    const PolicyNode* tail = &n;
-    int repeats = 1;
-    while (const PolicyNode* m = next_in_run(*tail)) {
-      tail = m;
-      ++repeats;
-    }
-    const std::string name = action_name(n, space);
-    std::string label = esc(name) + (repeats > 1 ? " x" + std::to_string(repeats) : "") +
-                        "\\nt=" + std::to_string(space.robot_time(n.belief));
-    if (repeats > 1) label += ".." + std::to_string(space.robot_time(tail->belief));
-    label += " v=" + fixed(n.value, 3);
-    out += "  n" + std::to_string(n.id) + " [label=\"" + label + "\", ";
-    if (n.terminal())
-      out += n.success() ? "shape=doublecircle, fillcolor=\"#9fdf9f\"" : "shape=octagon, fillcolor=\"#f4a3a3\"";
-    else
-      out += std::string("fillcolor=\"") + kind_colour(name) + "\"";
-    out += "];\n";
-    for (const PolicyEdge& e : tail->edges) {
-      std::string edge_label = space.observation_text(e.obs);
-      const bool branch = tail->edges.size() > 1;
-      if (!branch && edge_label == "[]") edge_label.clear();  // nothing observed, nothing to say
-      out += "  n" + std::to_string(n.id) + " -> n" + std::to_string(e.target) + " [label=\"" + esc(edge_label) +
-             (branch ? "\\np=" + fixed(e.probability, 3) : "") + "\"" +
-             (branch ? ", color=\"#3060a0\", fontcolor=\"#3060a0\", penwidth=1.5" : "") + "];\n";
-    }
-  }
-  // A legend: one swatch per action kind, then the two terminal shapes.
-  out += "  subgraph cluster_legend {\n    label=\"action kinds\"; fontname=\"DejaVu Sans\"; style=dashed;\n";
-  for (std::size_t i = 0; i < kinds.size(); ++i)
-    out += "    k" + std::to_string(i) + " [label=\"" + esc(kinds[i]) + "\", fillcolor=\"" +
-           kPalette[i % std::size(kPalette)] + "\"];\n";
-  out += "    ksuccess [label=\"success\", shape=doublecircle, fillcolor=\"#9fdf9f\"];\n"
-         "    kfailure [label=\"failure\", shape=octagon, fillcolor=\"#f4a3a3\"];\n  }\n}\n";
-  return out;
 }
 
 }  // namespace cohabit::planner

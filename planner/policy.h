@@ -1,5 +1,6 @@
 // A policy: the graph of belief situations a solved search reaches by following its best actions,
-// renumbered 0..n-1 from the root, with writers for the readable plan, JSON and Graphviz DOT.
+// renumbered 0..n-1 from the root, with writers for the readable plan and JSON (pictures of it are
+// drawn in app/policy_picture.h).
 #pragma once
 
 #include <cstdint>
@@ -48,9 +49,6 @@ std::string format_plan(const Policy& policy, const Space& space);
 
 /// The JSON document described in docs/planner.md.
 std::string policy_json(const Policy& policy, const Search& search);
-
-/// The policy graph for Graphviz.
-std::string policy_dot(const Policy& policy, const Space& space);
 
 /// The name of a policy node's action: the robot action, `success` or `failure`.
 std::string action_name(const PolicyNode& node, const Space& space);

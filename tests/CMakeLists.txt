@@ -31,6 +31,10 @@ foreach(suite IN LISTS COHABIT_TEST_SUITES)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# app/ is no library, but its policy pictures are tested as functions: compile them into test_app.
+target_sources(test_app PRIVATE ${PROJECT_SOURCE_DIR}/app/policy_picture.cpp ${PROJECT_SOURCE_DIR}/app/process.cpp)
+target_link_libraries(test_app PRIVATE cohabit_experiments)
+
 # Include-layering rules (cmake/check_layering.cmake).
 add_test(NAME layering
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
