@@ -1,5 +1,6 @@
 // A policy: the graph of belief situations a solved search reaches by following its best actions,
-// renumbered 0..n-1 from the root, with writers for the readable plan, JSON and Graphviz DOT.
+// renumbered 0..n-1 from the root, with writers for the readable plan and JSON (pictures of it are
+// drawn in app/policy_picture.h).
 #pragma once
 
 #include <cstdint>
@@ -10,10 +11,15 @@
 
 namespace cohabit::planner {
 
+/// One successor of a policy node's action.
 struct PolicyEdge {
   ObservationId obs;
   double probability;
   std::int32_t target;  ///< policy node id
+  /// The human actions observed complete on this edge, one per human observation of `obs`, in
+  /// order (Space::observed_actions: `nap or relax` where different actions emit the same).
+  /// Read off the space for people; branching never depends on it.
+  std::vector<std::string> observed = {};
 };
 
 struct PolicyNode {
@@ -37,14 +43,12 @@ struct Policy {
 Policy extract_policy(const Search& search);
 
 /// The conditional plan, indented like the paper's Figure 8: one action per line, a branch per
-/// observation sequence where the plan branches, `goto n` where branches join again.
+/// observation sequence where the plan branches (naming the human actions seen to end, `relax
+/// ended`), `goto n` where branches join again.
 std::string format_plan(const Policy& policy, const Space& space);
 
 /// The JSON document described in docs/planner.md.
 std::string policy_json(const Policy& policy, const Search& search);
-
-/// The policy graph for Graphviz.
-std::string policy_dot(const Policy& policy, const Space& space);
 
 /// The name of a policy node's action: the robot action, `success` or `failure`.
 std::string action_name(const PolicyNode& node, const Space& space);
