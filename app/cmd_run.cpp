@@ -21,6 +21,7 @@
 #include "app/loader/home_loader.h"
 #include "app/loader/scenario_loader.h"
 #include "app/loader/yaml_loader.h"
+#include "app/policy_picture.h"
 #include "app/run_timeline.h"
 #include "executor/episode.h"
 #include "executor/episode_report.h"
@@ -60,6 +61,30 @@ int bad(planner::Diagnostics& diags) {
 /// The executor's scenario of a loaded bundle: the problem, the home and the truth.
 executor::Scenario to_scenario(ScenarioFile& file, sim::FloorPlan& plan, planner::Problem& problem) {
   return {file.name, std::move(problem), std::move(plan), std::move(file.def), file.until_minutes};
+}
+
+/// DIR/policy.svg: the policy followed at the end, its executed path drawn darker as the paper's
+/// Figure 8 draws it; after replans also DIR/policy-first.svg, the first policy and its path.
+/// Without Graphviz the DOT text is written instead, with a warning (the run is fine).
+void write_run_policies(const executor::Episode& episode, const std::filesystem::path& dir) {
+  const executor::PolicyController* controller = episode.policy_controller();
+  if (controller == nullptr || controller->visits().empty()) return;
+  const auto draw = [&](const planner::Policy* policy, const std::string& name) {
+    PictureOptions options;
+    const planner::Search* search = nullptr;
+    for (const executor::Visit& v : controller->visits())
+      if (v.policy == policy) {
+        options.executed.push_back(v.node);
+        search = v.search;
+      }
+    if (search == nullptr) return;
+    const PictureResult pic = write_policy_svg(*policy, *search, options, (dir / name).string());
+    if (!pic.ok || pic.fallback) std::cerr << "cohabit run: warning: " << pic.message << '\n';
+    else std::cout << "policy: " << pic.written << '\n';
+  };
+  const planner::Policy* last = controller->visits().back().policy;
+  draw(last, "policy.svg");
+  if (controller->visits().front().policy != last) draw(controller->visits().front().policy, "policy-first.svg");
 }
 
 int run_scenario(const RunArgs& args) {
@@ -189,6 +214,7 @@ int run_scenario(const RunArgs& args) {
               << "index: " << (std::filesystem::path(frames->frames_dir()) / "index.html").string() << '\n';
   }
   for (const std::string& step : executor::story(result, sim.log())) std::cout << "  " << step << '\n';
+  write_run_policies(*episode, dir);
   std::cout << "timeline: " << (dir / "timeline.png").string() << '\n';
   if (recognition) std::cout << executor::recognition_line(result) << '\n'
                              << "recognition: " << (dir / "recognition.csv").string() << '\n';

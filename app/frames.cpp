@@ -120,7 +120,7 @@ render::Scene scene_of(sim::HomeSim& sim, const executor::RobotController& contr
     scene.panel.extra_lines.push_back("branch " + it->detail("edge") + " at " + render::clock_text(it->time) + " (node " +
                                       node + "): " +
                                       (observed.empty() ? "observed " + observation_text(it->detail("observations"))
-                                                        : observed));
+                                                        : observed + " observed complete"));
     break;
   }
   return scene;

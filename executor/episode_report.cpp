@@ -163,7 +163,8 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
     } else if (e.kind == "policy-edge" && e.detail("branch") == "true") {
       const std::string observed = e.detail("observed");
       lines.push_back(elapsed(e.time) + " branch " + e.detail("edge") + ": " +
-                      (observed.empty() ? observation_words(e.detail("observations")) : observed));
+                      (observed.empty() ? observation_words(e.detail("observations"))
+                                        : observed + " observed complete (" + e.detail("observations") + ")"));
     }
   }
   return lines;

@@ -24,7 +24,8 @@ namespace cohabit::executor {
 
 /// What the robot decided along the way, a line each, in time order: every replan with its
 /// reason and what it assumed ("1:36 replan (decision): A1 0.97, A2 0.03 -> plan 2, value
-/// 1.00"), and every branch taken ("2:10 branch b: human-in = livingroom"), from the run's log
+/// 1.00"), and every branch taken ("2:10 branch b: relax observed complete ([human-in =
+/// livingroom][])", or "nothing observed"), from the run's log
 /// (elapsed simulated time, H:MM).
 [[nodiscard]] std::vector<std::string> story(const EpisodeResult& result, const sim::EventLog& log);
 

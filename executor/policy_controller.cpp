@@ -447,6 +447,9 @@ void PolicyController::log_edge(const planner::PolicyNode& node, std::size_t ind
   // The branches of a node are named a, b, c, ... in the policy's edge order, as the paper names
   // the two of Figure 8 (a: RELAX not observed complete, b: observed).
   if (node.edges.size() > 1) e.with("edge", std::string(1, static_cast<char>('a' + std::min<std::size_t>(index, 25))));
+  // Which of the human's activities the planner knows this edge's observations come from.
+  const std::string observed = planner::observed_actions_text(search_->space(), edge.obs);
+  if (!observed.empty()) e.with("observed", observed);
 }
 
 void PolicyController::end(RunOutcome outcome) {

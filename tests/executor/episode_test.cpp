@@ -270,7 +270,7 @@ TEST(Episode, PinnedDeterminismHash) {
   const std::uint64_t hash = e.sim().log().hash();
   std::printf("event log: %zu events, hash 0x%016llx\n", e.sim().log().events().size(),
               static_cast<unsigned long long>(hash));
-  EXPECT_EQ(hash, 0xf3d65750a8061169ull) << "the log changed: if on purpose (or on another toolchain), pin the new hash";
+  EXPECT_EQ(hash, 0x8c10860f67863dcaull) << "the log changed: if on purpose (or on another toolchain), pin the new hash";
 }
 
 }  // namespace
@@ -301,7 +301,7 @@ TEST(Episode, TheStoryNamesReplansAndBranches) {
   // The afternoon's policy branches once, on seeing the human walk to r2 or not.
   ASSERT_FALSE(lines.empty());
   EXPECT_NE(lines.front().find(" branch "), std::string::npos) << lines.front();
-  EXPECT_NE(lines.front().find("observed human-in = r2"), std::string::npos) << lines.front();
+  EXPECT_NE(lines.front().find("go(r2) observed complete ([human-in = r2][])"), std::string::npos) << lines.front();
 }
 
 }  // namespace
