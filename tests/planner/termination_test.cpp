@@ -86,25 +86,27 @@ TEST(Termination, NodeBudgetIsDeterministic) {
   EXPECT_EQ(a.node(a.root()).cost, b.node(b.root()).cost);
 }
 
-TEST(Termination, CancelFromAnotherThreadStopsARunningSearch) {
+TEST(Termination, ACancelFlagSetByAnotherThreadStopsTheSearch) {
+  // Deterministic on any machine: the flag is stored by another thread before the search starts
+  // (a timed cancel races with a search that may finish first on a fast or idle machine), and
+  // the search reads it at its first check.
   const auto p = large_problem();
   SearchOptions brute;
   brute.prune = false;
   std::atomic<bool> cancel{false};
-  Termination t = Termination::seconds(60);  // safety nets, not the expected stop
-  t.max_bytes = std::size_t{1} << 30;
+  std::thread canceller([&] { cancel.store(true); });
+  canceller.join();
+  Termination t = Termination::seconds(60);  // a safety net, not the expected stop
   t.cancel = &cancel;
   Search s(*p, brute);
-  std::thread canceller([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    cancel.store(true);
-  });
   const SearchStatus status = s.solve(t);
-  canceller.join();
   EXPECT_EQ(status, SearchStatus::Budget);
   EXPECT_EQ(s.stats().stop_reason, StopReason::cancelled);
-  EXPECT_GT(s.stats().expanded, 0u);
   EXPECT_TRUE(check_policy(extract_policy(s), s).ok);
+  // Without the flag the same search runs to its end.
+  Search full(*p, brute);
+  EXPECT_NE(full.solve(Termination::seconds(60)), SearchStatus::Budget);
+  EXPECT_GT(full.stats().expanded, s.stats().expanded);
 }
 
 TEST(Termination, SolveTwiceIsRejected) {
