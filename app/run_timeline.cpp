@@ -1,5 +1,7 @@
 #include "app/run_timeline.h"
 
+#include "executor/episode_report.h"
+
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -27,16 +29,8 @@ std::string robot_action_kind(const std::string& action) {
 }
 
 std::string observation_text(const std::string& logged) {
-  std::string out;
-  std::size_t i = 0;
-  while ((i = logged.find('[', i)) != std::string::npos) {
-    const std::size_t j = logged.find(']', i);
-    if (j == std::string::npos) break;
-    const std::string part = logged.substr(i + 1, j - i - 1);
-    if (!part.empty()) out += (out.empty() ? "" : "; ") + part;
-    i = j + 1;
-  }
-  return out.empty() ? "nothing" : out;
+  const std::string seen = executor::observed_literals(logged);
+  return seen.empty() ? "nothing" : seen;
 }
 
 render::Timeline run_timeline(const sim::EventLog& log, const std::string& title, const std::string& human_lane,

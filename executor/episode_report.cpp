@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 namespace cohabit::executor {
@@ -117,16 +118,21 @@ std::string elapsed(sim::SimTime ms) {
 
 /// "[human-in = livingroom][]" as "observed human-in = livingroom"; "nothing observed".
 std::string observation_words(const std::string& logged) {
+  const std::string seen = observed_literals(logged);
+  return seen.empty() ? "nothing observed" : "observed " + seen;
+}
+
+}  // namespace
+
+std::string observed_literals(const std::string& logged) {
   std::string seen;
   for (std::size_t open = logged.find('['); open != std::string::npos; open = logged.find('[', open + 1)) {
     const std::size_t close = logged.find(']', open);
     if (close == std::string::npos) break;
     if (close > open + 1) seen += (seen.empty() ? "" : "; ") + logged.substr(open + 1, close - open - 1);
   }
-  return seen.empty() ? "nothing observed" : "observed " + seen;
+  return seen;
 }
-
-}  // namespace
 
 std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log) {
   std::vector<std::string> lines;
@@ -158,7 +164,7 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
         if (rec.expected_place) line += " (her room as the plan expected)";
       }
       ++replans;
-      std::snprintf(text, sizeof text, " -> plan %zu, value %.2f", replans + 1, std::stod("0" + e.detail("value")));
+      std::snprintf(text, sizeof text, " -> plan %zu, value %.2f", replans + 1, std::strtod(e.detail("value").c_str(), nullptr));
       lines.push_back(line + text);
     } else if (e.kind == "policy-edge" && e.detail("branch") == "true") {
       const std::string observed = e.detail("observed");

@@ -29,6 +29,10 @@ namespace cohabit::executor {
 /// (elapsed simulated time, H:MM).
 [[nodiscard]] std::vector<std::string> story(const EpisodeResult& result, const sim::EventLog& log);
 
+/// The non-empty observations of a sequence as the log writes it ("[human-in = livingroom][]"),
+/// joined by "; " ("human-in = livingroom"); "" when every one is empty.
+[[nodiscard]] std::string observed_literals(const std::string& logged);
+
 /// The line about the recognizer ("recognizer hmm (noise 0.00): activity accuracy ..."); "" when
 /// the episode had none.
 [[nodiscard]] std::string recognition_line(const EpisodeResult& result);
