@@ -8,7 +8,10 @@
 
 namespace cohabit::planner {
 
-Policy extract_policy(const Search& search) {
+Policy extract_policy(Search& search) {
+  // Naming an edge's emitters re-applies its action (Space::edge_observed_actions), which only
+  // touches the space's memo tables: the search's results are not changed by it.
+  Space& space = search.space();
   Policy p;
   std::map<BeliefId, std::int32_t> ids;
   std::deque<BeliefId> queue;
@@ -32,7 +35,7 @@ Policy extract_policy(const Search& search) {
     const std::int32_t id = ids.at(b);
     std::vector<PolicyEdge> edges;
     for (const Edge& e : search.edges(b))
-      edges.push_back({e.obs, e.probability, id_of(e.target), search.space().observed_actions(e.obs)});
+      edges.push_back({e.obs, e.probability, id_of(e.target), space.edge_observed_actions(b, info.action, e.obs)});
     PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
     n.action = info.action;
     n.value = info.value;

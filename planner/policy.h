@@ -17,7 +17,8 @@ struct PolicyEdge {
   double probability;
   std::int32_t target;  ///< policy node id
   /// The human actions observed complete on this edge, one per human observation of `obs`, in
-  /// order (Space::observed_actions: `nap or relax` where different actions emit the same).
+  /// order (Space::edge_observed_actions: of the situations on this edge only, `nap or relax`
+  /// where different actions emit the same literals in them).
   /// Read off the space for people; branching never depends on it.
   std::vector<std::string> observed = {};
 };
@@ -39,8 +40,9 @@ struct Policy {
   [[nodiscard]] const PolicyNode& root() const { return nodes.front(); }
 };
 
-/// The policy a finished (or stopped) search implies.
-Policy extract_policy(const Search& search);
+/// The policy a finished (or stopped) search implies. Not const: naming the observed actions of
+/// an edge re-applies its action in the search's space (memo tables only).
+Policy extract_policy(Search& search);
 
 /// The conditional plan, indented like the paper's Figure 8: one action per line, a branch per
 /// observation sequence where the plan branches (naming the human actions seen to end, `relax

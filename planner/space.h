@@ -137,6 +137,11 @@ class Space {
   /// observation that different actions emit in different situations names them all:
   /// `nap or relax`.
   [[nodiscard]] std::vector<std::string> observed_actions(ObservationId o) const;
+  /// The same for one edge of a policy: the human actions whose ends `o` reports when robot
+  /// action `action` is applied to belief `b`, over just the situations of `b` that produce `o`
+  /// (observed_actions(o) names every action that ever emitted the same literals anywhere). It
+  /// re-applies the action, so it interns nothing new for an edge the search already built.
+  [[nodiscard]] std::vector<std::string> edge_observed_actions(BeliefId b, std::int32_t action, ObservationId o);
   /// `o` in the human's terms: `relax ended (human-in = livingroom)`, the robot's own observation
   /// as `robot-look(kitchen) saw human-in = kitchen`, parts joined by "; ", or `nothing observed`.
   /// `robot_action` (index into Problem::robot_actions), when given, names the robot action of the

@@ -83,6 +83,36 @@ std::vector<std::string> Space::observed_actions(ObservationId o) const {
   return out;
 }
 
+std::vector<std::string> Space::edge_observed_actions(BeliefId b, std::int32_t action, ObservationId o) {
+  const std::size_t count = observations(o).size();
+  std::vector<std::vector<std::int32_t>> found(count);
+  std::vector<Branch> out;
+  const std::uint32_t begin = belief_offsets_[b.index()];
+  const std::uint32_t end = belief_offsets_[b.index() + 1];
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const Situation from = situation(belief_entries_[i].situation);
+    if (transition(from, action, out) != ExpandStatus::Ok) continue;
+    // transition() leaves one partial timeline per branch, in order, with its emitters in
+    // src_arena_: one per observation of the sequence (the last is the robot action's).
+    for (std::size_t k = 0; k < out.size() && k < cur_.size(); ++k) {
+      if (out[k].observations != o) continue;
+      for (std::uint32_t j = cur_[k].src_begin; j < cur_[k].src_end; ++j) {
+        const std::size_t entry = j - cur_[k].src_begin;
+        if (entry < count) found[entry].push_back(src_arena_[j]);
+      }
+    }
+  }
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k + 1 < count; ++k) {
+    std::vector<std::string> parts;
+    for (const std::int32_t a : found[k]) parts.push_back(problem_.human_actions[static_cast<std::size_t>(a)].name);
+    std::sort(parts.begin(), parts.end());
+    parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+    names.push_back(parts.empty() ? "a human action" : joined(parts, " or "));
+  }
+  return names;
+}
+
 std::string Space::observation_meaning(ObservationId o, std::int32_t robot_action) const {
   const ObservationSequence seq = observations(o);
   const std::vector<std::string> humans = observed_actions(o);

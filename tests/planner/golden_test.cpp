@@ -14,7 +14,7 @@ namespace {
 using testing::problem_from_yaml;
 
 /// Solves `p` and checks the policy with the independent evaluator.
-void expect_verified(const Search& search) {
+void expect_verified(Search& search) {
   const PolicyCheck check = check_policy(extract_policy(search), search);
   std::string all;
   for (const std::string& s : check.problems) all += s + "\n";

@@ -1,7 +1,8 @@
 // Which actions emitted an observation sequence (planner/space.h, observation_sources and its
 // readings): two human actions that emit the same literal are both named without splitting the
 // edge, the robot's own observation names the robot action, an edge with nothing observed says
-// so, and the policy carries the human actions on its edges into the plan text and JSON.
+// so, and the policy carries the human actions on its edges into the plan text and JSON, each
+// edge naming only the actions that emit on it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -112,6 +113,47 @@ TEST(ObservationSourcesInPolicies, EdgesCarryTheObservedHumanActions) {
   EXPECT_NE(std::find(branches.begin(), branches.end(), std::vector<std::string>{"go(livingroom)"}), branches.end());
   EXPECT_NE(format_plan(policy, s.space()).find("go(livingroom) ended):"), std::string::npos)
       << format_plan(policy, s.space());
+}
+
+/// The same literal from different actions on different edges: A relaxes for 5 minutes, B naps
+/// for 10, both seen ending in the living room, then both cook for 5. After the robot's first 6
+/// minutes only A's relax can have ended; after its next 6 only B's nap: the one sequence
+/// `[human-in = livingroom] []` arises on both edges, from a different action on each.
+std::unique_ptr<Problem> relax_then_nap() {
+  Builder b("edge-sources");
+  b.type("room").objects("room", {"kitchen", "livingroom"});
+  b.function("human-in", "room").function("half", "bool").function("done", "bool");
+  b.robot("robot-wait", "6", "", "0", {"half := true"});
+  b.robot("robot-finish", "6", "half", "0", {"done := true"});
+  b.human("relax", "5", {"human-in := livingroom"}, {"human-in = livingroom"});
+  b.human("nap", "10", {"human-in := livingroom"}, {"human-in = livingroom"});
+  b.human("cook", "5", {"human-in := kitchen"}, {"human-in = kitchen"});
+  b.agenda("A", 0.5, {"relax", "cook"});
+  b.agenda("B", 0.5, {"nap", "cook"});
+  b.init("human-in", "kitchen").init("half", "false").init("done", "false");
+  b.goal("done", "done", 1.0);
+  return fixtures::ground_or_throw(b.spec);
+}
+
+TEST(ObservationSourcesInPolicies, AnEdgeNamesOnlyTheActionsThatEmitOnIt) {
+  const auto p = relax_then_nap();
+  Search s(*p, SearchOptions{});
+  s.solve();
+  const Policy policy = extract_policy(s);
+  std::vector<std::string> seen;  // per edge whose sequence is [human-in = livingroom] []
+  ObservationId shared = ObservationId::none();
+  for (const PolicyNode& n : policy.nodes)
+    for (const PolicyEdge& e : n.edges)
+      if (s.space().observation_text(e.obs) == "[human-in = livingroom] []") {
+        shared = e.obs;
+        ASSERT_EQ(e.observed.size(), 1u);
+        seen.push_back(e.observed.front());
+      }
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<std::string>{"nap", "relax"}));
+  // The sequence itself, over the whole space, was emitted by either.
+  ASSERT_TRUE(shared.valid());
+  EXPECT_EQ(s.space().observed_actions(shared), (std::vector<std::string>{"nap or relax"}));
 }
 
 }  // namespace
