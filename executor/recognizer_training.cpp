@@ -1,7 +1,9 @@
 #include "executor/recognizer_training.h"
 
 #include <algorithm>
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "sim/home_sim.h"
@@ -26,6 +28,21 @@ std::string SliceTruth::take() {
     }
   time_.clear();
   return best;
+}
+
+std::vector<std::vector<std::size_t>> sensed_alike(const RecognizerLayout& layout, const ScenarioDef& scenario) {
+  std::map<std::tuple<std::string, std::string, bool>, std::vector<std::size_t>> by_signature;
+  for (std::size_t i = 0; i < layout.activities.size(); ++i) {
+    const auto it = scenario.places.find(layout.activities[i]);
+    if (it == scenario.places.end()) continue;
+    const ActivityPlace& p = it->second;
+    by_signature[{p.place, p.appliance, p.drink_request}].push_back(i);
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  for (auto& [signature, members] : by_signature)
+    if (members.size() > 1) groups.push_back(std::move(members));
+  std::sort(groups.begin(), groups.end());
+  return groups;
 }
 
 recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, const sim::FloorPlan& plan,
@@ -72,11 +89,30 @@ recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, co
       features.push_back(std::move(m));
     }
   }
-  std::vector<recognition::LabelledSequence> sequences;
+  const std::size_t n = layout.activities.size();
+  const auto d = static_cast<std::size_t>(features.empty() ? 0 : features.front().cols());
+  recognition::BernoulliCounts counts(n, d);
   for (std::size_t i = 0; i < labels.size(); ++i)
-    sequences.push_back({&labels[i], 0, labels[i].size(), &features[i]});
+    counts += recognition::count_sequence({&labels[i], 0, labels[i].size(), &features[i]}, n);
+  // Parameter tying: activities the home senses alike share one emission model, pooled from all
+  // their slices. Learned apart, the sampling noise of a few training days makes their
+  // likelihoods differ by a few per cent a slice, which compounds over an hour into a confident
+  // and wrong choice between agendas that differ only in such an activity (the test run's relax
+  // and watch-film); tied, only durations and order tell them apart, as they should.
+  for (const std::vector<std::size_t>& group : sensed_alike(layout, scenario)) {
+    Eigen::RowVectorXd ones = Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(d));
+    double steps = 0;
+    for (const std::size_t i : group) {
+      ones += counts.ones.row(static_cast<Eigen::Index>(i));
+      steps += counts.steps(static_cast<Eigen::Index>(i));
+    }
+    for (const std::size_t i : group) {
+      counts.ones.row(static_cast<Eigen::Index>(i)) = ones;
+      counts.steps(static_cast<Eigen::Index>(i)) = steps;
+    }
+  }
   if (report) *report = {labels.size(), slices};
-  return recognition::estimate_by_counting(sequences, layout.activities.size());
+  return recognition::estimate_from_counts(counts);
 }
 
 }  // namespace cohabit::executor

@@ -45,8 +45,14 @@ struct TrainingReport {
   std::size_t slices = 0;  ///< labelled minutes
 };
 
+/// The activities of `layout` the home cannot tell apart: groups (of layout indices, each of two
+/// or more, in order) of human actions with the same place, appliance and drink request, whose
+/// sensor readings the simulator draws from the same distribution. Training ties their emissions.
+std::vector<std::vector<std::size_t>> sensed_alike(const RecognizerLayout& layout, const ScenarioDef& scenario);
+
 /// Learns the activity HMM of `layout` for `scenario` in `plan` from config.training_days
-/// simulated mornings per agenda of `problem`. Deterministic: seeds derive from scenario.seed.
+/// simulated mornings per agenda of `problem`, the emissions of activities sensed_alike() tied.
+/// Deterministic: seeds derive from scenario.seed.
 recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, const sim::FloorPlan& plan,
                                              const ScenarioDef& scenario, const RecognizerLayout& layout,
                                              TrainingReport* report = nullptr);
