@@ -148,7 +148,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
           [home] { return sim::room_name_at(home->plan(), home->world().position(sim::Agent::human)); });
     } else if (policy_controller_ != nullptr && recognition_) {
       const RecognitionRun* r = recognition_.get();
-      policy_controller_->set_human_place([r] { return r->place(); });
+      policy_controller_->set_human_place([r] { return r->live_place(); });
     }
     const bool watches = kind_ == ControllerKind::human_aware || kind_ == ControllerKind::conformant;
     if (watches && use_hmm && recognizer.monitor) {
@@ -203,6 +203,7 @@ EpisodeResult Episode::result() {
   r.controller = kind_;
   r.outcome = controller_->outcome();
   r.simulated_minutes = static_cast<double>(sim_->now()) / 60'000.0;
+  r.clock_minutes = scenario_.clock_minutes;
   const std::vector<bool> achieved = meter_->goals(*sim_);
   for (std::size_t i = 0; i < problem.goals.size(); ++i) {
     const planner::Goal& g = problem.goals[i];

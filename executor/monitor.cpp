@@ -14,6 +14,46 @@ Monitor::Monitor(const planner::Problem& original, PolicyController& controller,
   for (const planner::Agenda& a : original.agendas) planned_with_.push_back(a.probability);
 }
 
+std::vector<double> believed_agendas(const planner::Search& search, const planner::Policy& policy, std::int32_t node,
+                                     const planner::Problem& library) {
+  std::vector<double> out(library.agendas.size(), 0.0);
+  if (node < 0 || static_cast<std::size_t>(node) >= policy.nodes.size()) return out;
+  const planner::Space& space = search.space();
+  const planner::Problem& planned = space.problem();
+  // A planned agenda's library index: its name up to the monitor's '@' variant suffix.
+  std::vector<std::size_t> index_of;
+  for (const planner::Agenda& a : planned.agendas) {
+    const std::string base = a.name.substr(0, a.name.find('@'));
+    const auto it = std::find_if(library.agendas.begin(), library.agendas.end(),
+                                 [&](const planner::Agenda& l) { return l.name == base; });
+    index_of.push_back(static_cast<std::size_t>(it - library.agendas.begin()));
+  }
+  for (const planner::Weighted& w : space.belief(policy.nodes[static_cast<std::size_t>(node)].belief)) {
+    const planner::Situation sit = space.situation(w.situation);
+    const std::vector<std::int32_t> rest = space.remaining(sit.rest);
+    double prior = 0;
+    std::vector<std::size_t> fits;
+    for (std::size_t a = 0; a < planned.agendas.size(); ++a) {
+      // Agenda a is at this situation if it ends with the remaining actions and, durations
+      // being fixed, its done ones end exactly when the first remaining one began (sit.ht):
+      // two agendas that end alike (cook, lunch) are told apart by when they get there.
+      const planner::Agenda& agenda = planned.agendas[a];
+      const std::vector<std::int32_t>& acts = agenda.actions;
+      if (acts.size() < rest.size()) continue;
+      const std::size_t done = acts.size() - rest.size();
+      if (!std::equal(rest.begin(), rest.end(), acts.begin() + static_cast<std::ptrdiff_t>(done))) continue;
+      planner::Time t = agenda.start_or(planned.human_time);
+      for (std::size_t k = 0; k < done; ++k) t += planned.human_actions[static_cast<std::size_t>(acts[k])].duration;
+      if (t != sit.ht) continue;
+      fits.push_back(a);
+      prior += agenda.probability;
+    }
+    for (const std::size_t a : fits)
+      if (prior > 0 && index_of[a] < out.size()) out[index_of[a]] += w.probability * planned.agendas[a].probability / prior;
+  }
+  return out;
+}
+
 std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variants which) const {
   const planner::Time now = controller_.planner_now();
   if (now >= original_.horizon) return nullptr;
@@ -31,7 +71,7 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
     const planner::PolicyNode& node = controller_.policy().nodes[static_cast<std::size_t>(std::max(0, controller_.node()))];
     const auto belief = space.belief(node.belief);
     if (!belief.empty()) state[slot] = space.state(space.situation(belief.front().situation).state)[slot];
-    if (place == HumanPlace::recognized) set_object(original_, human_in, recognition_.place(), state);
+    if (place == HumanPlace::recognized) set_object(original_, human_in, recognition_.live_place(), state);
   }
   p->initial_states = {{1.0, std::move(state)}};
 
@@ -88,10 +128,19 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
 
 std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
   const std::vector<recognition::AgendaProbability> now = recognition_.recognizer().agendas().posterior_agendas();
-  double distance = 0;
-  for (std::size_t i = 0; i < now.size() && i < planned_with_.size(); ++i)
-    distance += std::abs(now[i].probability - planned_with_[i]);
-  distance /= 2;
+  // How far the recognizer has moved from what the plan was made with, and from what the policy
+  // itself has come to believe by branching on what it observed since (the paper's robot
+  // branches on RELAX instead of replanning on the belief the same observation moved): a
+  // replan is needed only when the recognizer is far from both.
+  const std::vector<double> believed =
+      believed_agendas(controller_.search(), controller_.policy(), controller_.deciding_node(), original_);
+  double from_plan = 0;
+  double from_policy = 0;
+  for (std::size_t i = 0; i < now.size() && i < planned_with_.size(); ++i) {
+    from_plan += std::abs(now[i].probability - planned_with_[i]);
+    from_policy += std::abs(now[i].probability - believed[i]);
+  }
+  const double distance = std::min(from_plan, from_policy) / 2;
   if (why == ReplanReason::decision && distance < options_.change) return std::nullopt;
   // Waiting for a plan: asked every minute, it plans again only when the recognizer's belief
   // has moved a little, or every ten minutes (a plan may become possible as time passes).

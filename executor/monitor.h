@@ -4,7 +4,9 @@
 //
 // It is the PolicyController's Replanner (executor/policy_controller.h), asked at the end of
 // every robot action. It compares the recognizer's agenda posterior now with the one the current
-// policy was planned with (total-variation distance); past MonitorOptions::change, or at an
+// policy was planned with and with the one the policy believes at the node it is about to enter
+// (believed_agendas(): branching on an observation moves it too); past MonitorOptions::change
+// from both (total-variation distance), or at an
 // unexpected observation, it builds the planning problem of the present moment and solves it:
 //   - the robot's time is now; the state is the one the controller maps from the world (the
 //     robot's own place, battery, what it carries, the dirt it perceives), except that the
@@ -63,6 +65,13 @@ struct ReplanRecord {
   bool latest_only = false;
   double seconds = 0;     ///< planning time (wall clock; reported, never used to decide)
 };
+
+/// P(agenda), per agenda of `library`, as node `node` of `policy` (planned by `search`) believes
+/// it: each situation's probability is shared among the planned agendas (their `@` variants
+/// counted as the agenda) whose actions end with its remaining ones, in proportion to their
+/// priors. All zero for a node out of range.
+std::vector<double> believed_agendas(const planner::Search& search, const planner::Policy& policy, std::int32_t node,
+                                     const planner::Problem& library);
 
 /// The PolicyController's replanner.
 class Monitor {

@@ -303,7 +303,7 @@ void PolicyController::command_done(bool ok, const std::string& why) {
         command_done(false, wait_why);
         return;
       }
-      sim_.queue().schedule(0, [this] { action_end(); });
+      decide();
     });
     return;
   }
@@ -314,6 +314,20 @@ void PolicyController::command_done(bool ok, const std::string& why) {
         .with("action", cmd.action_name)
         .with("overrun-ms", static_cast<std::int64_t>(-remaining));
   }
+  decide();
+}
+
+void PolicyController::decide() {
+  if (options_.recognized_activity_ends && sim_.now() % kMsPerMinute == 0) {
+    decision_waits_ = true;  // recognizer_minute_done() comes at this same instant
+    return;
+  }
+  sim_.queue().schedule(0, [this] { action_end(); });
+}
+
+void PolicyController::recognizer_minute_done() {
+  if (!decision_waits_) return;
+  decision_waits_ = false;
   sim_.queue().schedule(0, [this] { action_end(); });
 }
 
@@ -362,13 +376,6 @@ void PolicyController::adopt(const PlanToFollow& plan, ReplanReason why) {
 
 void PolicyController::action_end() {
   if (finished()) return;
-  if (replanner_) {
-    const ReplanReason why = options_.guard && human_elsewhere() ? ReplanReason::human_elsewhere : ReplanReason::decision;
-    if (const auto plan = replanner_(why)) {
-      adopt(*plan, why);
-      return;
-    }
-  }
   const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
   const planner::Action& action = problem_->robot_actions[static_cast<std::size_t>(node.action)];
   const planner::Observation own = observe(action, mapped_state(), planner_now());
@@ -380,6 +387,24 @@ void PolicyController::action_end() {
     if (!human_obs_late_[i]) on_time.push_back(human_obs_[i]);
   on_time.push_back(own);
   const planner::Space& space = search_->space();
+  if (replanner_) {
+    // Where the human is believed to be is judged against the node the observations lead to,
+    // when they match an edge: they already say how far her agenda has got (a human a minute
+    // ahead of the forecast has been seen finishing the activity that put her there).
+    std::int32_t at = node_;
+    if (options_.observe)
+      for (const planner::ObservationSequence* candidate : {&seq, &on_time})
+        for (const planner::PolicyEdge& edge : node.edges)
+          if (at == node_ && space.observations(edge.obs) == *candidate) at = edge.target;
+    const ReplanReason why = options_.guard && human_elsewhere(at) ? ReplanReason::human_elsewhere : ReplanReason::decision;
+    deciding_ = at;
+    const auto plan = replanner_(why);
+    deciding_ = -1;
+    if (plan) {
+      adopt(*plan, why);
+      return;
+    }
+  }
   if (!options_.observe && !node.edges.empty()) {
     // Blind: the policy does not branch on what is seen (there is one edge, or it is followed
     // as the most probable outcome).
@@ -448,7 +473,8 @@ void PolicyController::log_edge(const planner::PolicyNode& node, std::size_t ind
   // the two of Figure 8 (a: RELAX not observed complete, b: observed).
   if (node.edges.size() > 1) e.with("edge", std::string(1, static_cast<char>('a' + std::min<std::size_t>(index, 25))));
   // Which of the human's activities the planner knows this edge's observations come from.
-  const std::string observed = planner::observed_actions_text(search_->space(), edge.obs);
+  std::string observed;
+  for (const std::string& name : edge.observed) observed += (observed.empty() ? "" : ", ") + name;
   if (!observed.empty()) e.with("observed", observed);
 }
 
@@ -458,7 +484,7 @@ void PolicyController::end(RunOutcome outcome) {
       "node", node_);
 }
 
-bool PolicyController::human_elsewhere() {
+bool PolicyController::human_elsewhere(std::int32_t at) {
   if (!human_place_) return false;
   const std::string place = human_place_();
   const planner::ObjectId seen = place.empty() ? -1 : find_object(*problem_, place);
@@ -467,14 +493,14 @@ bool PolicyController::human_elsewhere() {
   const auto slot = static_cast<std::size_t>(problem_->functions[static_cast<std::size_t>(fn)].first_slot);
   // Where the plan has the human now or after this action, in any situation it allows for.
   const planner::Space& space = search_->space();
-  const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
+  const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(at)];
   std::vector<planner::BeliefId> beliefs{node.belief};
   for (const planner::PolicyEdge& e : node.edges)
     beliefs.push_back(policy_->nodes[static_cast<std::size_t>(e.target)].belief);
   for (const planner::BeliefId b : beliefs)
     for (const planner::Weighted& w : space.belief(b))
       if (space.state(space.situation(w.situation).state)[slot] == seen) return false;
-  sim_.log().record(sim_.now(), "human-elsewhere", kWho).with("node", node_).with("human_room", place);
+  sim_.log().record(sim_.now(), "human-elsewhere", kWho).with("node", at).with("human_room", place);
   return true;
 }
 

@@ -150,6 +150,9 @@ class PolicyController : public RobotController {
   [[nodiscard]] const ControllerOptions& options() const noexcept { return options_; }
   /// The current node (-1 before start()).
   [[nodiscard]] std::int32_t node() const noexcept { return node_; }
+  /// The node a decision now leads to: the target of the edge the last observations match while
+  /// the replanner is asked at the end of an action, else the current node.
+  [[nodiscard]] std::int32_t deciding_node() const noexcept { return deciding_ >= 0 ? deciding_ : node_; }
   /// Planner time now.
   [[nodiscard]] planner::Time planner_now() const;
   /// The observation sequence seen at the end of every action, in order.
@@ -161,6 +164,13 @@ class PolicyController : public RobotController {
   /// end of an action matches no edge, the controller retries without the detections that came
   /// from earlier actions' time (logged as `late-observation`) before giving up.
   void report_activity_end(const std::string& action, double end_minute);
+
+  /// The recognizer has taken in the planner minute that ends now (after its completions were
+  /// reported). A decision due at this same instant waits for it: the slice ending at minute m
+  /// is computed once everything that happened up to m has, after the robot's action that also
+  /// ends at m, so deciding first would branch without the last minute of evidence (the end of
+  /// an activity at m - 1 is then seen one action late, as an unexpected observation).
+  void recognizer_minute_done();
 
   /// The planner state the world is in now (mapped over the current belief's first state).
   [[nodiscard]] std::vector<planner::Value> mapped_state();
@@ -186,9 +196,12 @@ class PolicyController : public RobotController {
   [[nodiscard]] bool unsafe_here(const RobotCommand* move);
   /// Asks the replanner for a plan around the human and adopts it; false if none was taken.
   bool replan_for_human(std::int32_t id);
-  /// Is the human believed in a room that no situation of the current node or its successors has?
-  [[nodiscard]] bool human_elsewhere();
+  /// Is the human believed in a room that no situation of node `at` (of the current policy) or
+  /// of its successors has?
+  [[nodiscard]] bool human_elsewhere(std::int32_t at);
   void action_end();
+  /// Schedules action_end(), after the recognizer's slice when one ends at this instant.
+  void decide();
   void activity_end(const sim::Activity& activity);
   /// Adds the observation of human action `name` ending now to the current action's.
   void human_action_ended(const std::string& name, bool late);
@@ -209,6 +222,8 @@ class PolicyController : public RobotController {
   bool started_ = false;
   std::int32_t node_ = -1;
   sim::SimTime node_start_ = 0;
+  std::int32_t deciding_ = -1;   // see deciding_node()
+  bool decision_waits_ = false;  // an action ended at a minute's end: decide after its slice
   planner::Time node_rt_ = 0;
   planner::ObservationSequence human_obs_;
   std::vector<bool> human_obs_late_;  // per human_obs_ entry: it ended before this action began

@@ -118,6 +118,24 @@ void RecognitionRun::at_minute() {
   for (Eigen::Index i = 0; i < last_.activity.size(); ++i) csv_ += "," + number(last_.activity(i));
   for (const recognition::AgendaProbability& a : last_.agendas) csv_ += "," + number(a.probability);
   csv_ += "," + completions + "\n";
+  if (controller_ != nullptr && scenario_.recognizer.kind == RecognizerConfig::Kind::hmm)
+    controller_->recognizer_minute_done();
+}
+
+const std::string& RecognitionRun::live_place() const {
+  if (!live_) {
+    live_ = std::make_unique<recognition::PlaceTracker>(layout_.sensors, layout_.motion);
+    live_on_.assign(layout_.sensors.size(), false);
+  }
+  // Reading by reading, exactly as SliceFeatures::next follows the room.
+  const std::vector<sim::SensorReading>& readings = sim_.sensors().readings();
+  for (; live_cursor_ < readings.size() && readings[live_cursor_].time_ms <= sim_.now(); ++live_cursor_) {
+    const auto i = static_cast<std::size_t>(readings[live_cursor_].sensor);
+    if (i >= live_on_.size()) continue;
+    live_on_[i] = readings[live_cursor_].on;
+    live_->update(live_on_);
+  }
+  return live_->place();
 }
 
 std::string RecognitionRun::csv() const { return csv_; }

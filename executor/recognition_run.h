@@ -79,6 +79,11 @@ class RecognitionRun {
   [[nodiscard]] const HomeRecognizer& recognizer() const { return *recognizer_; }
   /// The room layer 1 places the human in ("" until a motion sensor fired).
   [[nodiscard]] const std::string& place() const { return last_.place; }
+  /// The same room followed reading by reading up to this very moment, not to the last slice's
+  /// end: the guard that keeps the robot out of her room must not act on a place up to a
+  /// minute old (she may have stepped into the hall the robot is about to drive into). Equal
+  /// to place() at every minute's end.
+  [[nodiscard]] const std::string& live_place() const;
   /// The last slice's most probable activity by layer 3 ("" before the first slice or when
   /// every agenda is over).
   [[nodiscard]] std::string activity() const;
@@ -102,6 +107,11 @@ class RecognitionRun {
   SliceTruth truth_;
   std::vector<bool> true_is_map_;  // per slice: the true agenda strictly most probable
   std::optional<std::size_t> diverging_step_;  // agenda step at which the truth parts from the rest
+  // live_place(): its own tracker over the same readings, advanced on demand (a cache of a
+  // deterministic function of the readings so far, hence mutable).
+  mutable std::unique_ptr<recognition::PlaceTracker> live_;
+  mutable std::vector<bool> live_on_;
+  mutable std::size_t live_cursor_ = 0;
 };
 
 }  // namespace cohabit::executor

@@ -47,7 +47,7 @@ struct Outcome {
 
 /// The executor's scenario of the loaded morning (the problem copied: episodes read it).
 Scenario scenario_of(const Morning& m) {
-  return {m.scenario.name, *m.problem, m.plan, m.scenario.def, std::nullopt};
+  return {m.scenario.name, *m.problem, m.plan, m.scenario.def, std::nullopt, std::nullopt};
 }
 
 Outcome live(Morning& m, RecognizerConfig::Kind kind, double noise, std::uint64_t seed, const std::string& agenda,
@@ -131,10 +131,10 @@ TEST(RecognitionRun, NoiseDegradesActivityAccuracyGracefully) {
 TEST(RecognitionRun, TheMonitorRescuesRunsWhoseObservationsThePolicyDidNotForesee) {
   Morning m = load_morning();
   ASSERT_TRUE(m.problem);
-  // Activities last N(d, (0.2 d)^2). On these two seeds (found by sweeping seeds 1..14, see
+  // Activities last N(d, (0.2 d)^2). On these two seeds (found by sweeping seeds 1..30: 16 of 30, see
   // docs/recognition.md) the policy alone meets an observation it has no branch for and stops;
   // with the monitor the robot replans from the recognizer's forecast and achieves every goal.
-  for (const std::uint64_t seed : {8u, 10u}) {
+  for (const std::uint64_t seed : {1u, 8u}) {
     const Outcome plain = live(m, RecognizerConfig::Kind::hmm, 0.2, seed, "A1", false, true);
     const Outcome monitored = live(m, RecognizerConfig::Kind::hmm, 0.2, seed, "A1", true, true);
     std::printf("seed %llu: without monitor %s (degree %.1f), with monitor %s (degree %.1f, %zu replans)\n",
