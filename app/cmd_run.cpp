@@ -60,7 +60,7 @@ int bad(planner::Diagnostics& diags) {
 
 /// The executor's scenario of a loaded bundle: the problem, the home and the truth.
 executor::Scenario to_scenario(ScenarioFile& file, sim::FloorPlan& plan, planner::Problem& problem) {
-  return {file.name, std::move(problem), std::move(plan), std::move(file.def), file.until_minutes};
+  return {file.name, std::move(problem), std::move(plan), std::move(file.def), file.until_minutes, file.clock_minutes};
 }
 
 /// DIR/policy.svg: the policy followed at the end, its executed path drawn darker as the paper's

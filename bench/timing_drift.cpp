@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const cohabit::executor::Scenario scenario{bundle->scenario.name, *bundle->problem, bundle->plan,
-                                             bundle->scenario.def, bundle->scenario.until_minutes};
+                                             bundle->scenario.def, bundle->scenario.until_minutes,
+                                             bundle->scenario.clock_minutes};
   std::vector<Cell> cells;
   for (const double sigma : sigmas)
     for (const double noise : noises)

@@ -72,6 +72,7 @@ struct EpisodeResult {
   ControllerKind controller = ControllerKind::human_aware;
   RunOutcome outcome = RunOutcome::running;
   double simulated_minutes = 0;
+  std::optional<int> clock_minutes;  ///< the scenario's time of day at minute 0 (Scenario::clock_minutes)
   std::vector<GoalResult> goals;
   double success_degree = 0;         ///< sum of the achieved goals' weights
   double planned_value = 0;          ///< the first policy's expected success degree

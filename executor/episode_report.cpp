@@ -109,10 +109,17 @@ std::string verdict(const EpisodeResult& r) {
 
 namespace {
 
-std::string elapsed(sim::SimTime ms) {
-  const long long minutes = std::max<long long>(0, ms / 60'000);
+/// Simulated time as the time of day ("12:34") when the scenario sets its clock, else as
+/// elapsed hours and minutes ("4:34").
+std::string when(sim::SimTime ms, std::optional<int> clock) {
+  long long minutes = std::max<long long>(0, ms / 60'000);
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%lld:%02lld", minutes / 60, minutes % 60);
+  if (clock) {
+    minutes = (minutes + *clock) % (24 * 60);
+    std::snprintf(buf, sizeof buf, "%02lld:%02lld", minutes / 60, minutes % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lld:%02lld", minutes / 60, minutes % 60);
+  }
   return buf;
 }
 
@@ -140,10 +147,11 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
   for (const ReplanRecord& rec : r.replans)
     if (rec.adopted) adopted.push_back(&rec);
   std::size_t replans = 0;
+  bool after_branch = false;  // a branch line waits for the action it led to
   char text[96];
   for (const sim::Event& e : log.events()) {
     if (e.kind == "replan") {
-      std::string line = elapsed(e.time) + " replan (" + e.detail("reason") + ")";
+      std::string line = when(e.time, r.clock_minutes) + " replan (" + e.detail("reason") + ")";
       if (replans < adopted.size()) {
         const ReplanRecord& rec = *adopted[replans];
         // The variants of one agenda (A1@58, A1@63: when its activity under way began) as one.
@@ -168,9 +176,16 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
       lines.push_back(line + text);
     } else if (e.kind == "policy-edge" && e.detail("branch") == "true") {
       const std::string observed = e.detail("observed");
-      lines.push_back(elapsed(e.time) + " branch " + e.detail("edge") + ": " +
+      lines.push_back(when(e.time, r.clock_minutes) + " branch " + e.detail("edge") + ": " +
                       (observed.empty() ? observation_words(e.detail("observations"))
                                         : observed + " observed complete (" + e.detail("observations") + ")"));
+      after_branch = true;
+    } else if (e.kind == "policy-node" && after_branch) {
+      // What the branch made the robot do next: the difference the observation made.
+      lines.back() += " -> " + e.detail("action");
+      after_branch = false;
+    } else if (e.kind == "replan") {
+      after_branch = false;
     }
   }
   return lines;

@@ -23,10 +23,10 @@ namespace cohabit::executor {
 [[nodiscard]] std::string verdict(const EpisodeResult& result);
 
 /// What the robot decided along the way, a line each, in time order: every replan with its
-/// reason and what it assumed ("1:36 replan (decision): A1 0.97, A2 0.03 -> plan 2, value
-/// 1.00"), and every branch taken ("2:10 branch b: relax observed complete ([human-in =
-/// livingroom][])", or "nothing observed"), from the run's log
-/// (elapsed simulated time, H:MM).
+/// reason and what it assumed ("09:36 replan (decision): A1 0.97, A2 0.03 -> plan 2, value
+/// 1.00"), and every branch taken with the action it led to ("10:34 branch b: relax observed
+/// complete ([tv-on = false][]) -> robot-move(livingroom)", or "nothing observed"), from the
+/// run's log. Times of day when the scenario sets its clock (HH:MM), else elapsed (H:MM).
 [[nodiscard]] std::vector<std::string> story(const EpisodeResult& result, const sim::EventLog& log);
 
 /// The non-empty observations of a sequence as the log writes it ("[human-in = livingroom][]"),

@@ -21,6 +21,9 @@ struct Scenario {
   sim::FloorPlan plan;                  ///< the home
   ScenarioDef def;                      ///< the truth: agenda, durations, sensors, recognizer, seed
   std::optional<double> until_minutes;  ///< where the run stops (default: the horizon + 30)
+  /// The time of day at minute 0, in minutes after midnight (the scenario's `clock`): the
+  /// story of a run is then told in times of day ("12:34 branch b ...") instead of elapsed time.
+  std::optional<int> clock_minutes;
 };
 
 }  // namespace cohabit::executor

@@ -78,7 +78,7 @@ std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnost
   try {
     const YAML::Node root = YAML::Load(*source);
     if (!r.expect_map(root, "the scenario file", out.loc, false)) return std::nullopt;
-    Fields f(r, root, "in the scenario file", {"scenario", "home", "problem", "seed", "until", "human", "sensors", "recognizer"});
+    Fields f(r, root, "in the scenario file", {"scenario", "home", "problem", "seed", "until", "clock", "human", "sensors", "recognizer"});
     if (auto n = f.optional_text("scenario")) out.name = n->text;
     if (auto h = f.required_text("home")) out.home = relative_to(path, h->text);
     if (auto p = f.required_text("problem")) out.problem = relative_to(path, p->text);
@@ -86,6 +86,18 @@ std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnost
       if (auto n = r.minutes(s->value, "seed", s->key.loc, false)) out.def.seed = static_cast<std::uint64_t>(n->value);
     if (const Entry* u = f.find("until"))
       if (auto n = r.minutes(u->value, "until", u->key.loc, true)) out.until_minutes = n->value;
+    if (auto c = f.optional_text("clock")) {
+      // HH:MM on a 24-hour clock, e.g. "08:00".
+      const std::string& t = c->text;
+      const auto digit = [&](std::size_t i) { return i < t.size() && t[i] >= '0' && t[i] <= '9'; };
+      const bool shape = t.size() == 5 && digit(0) && digit(1) && t[2] == ':' && digit(3) && digit(4);
+      const int hours = shape ? (t[0] - '0') * 10 + (t[1] - '0') : 99;
+      const int minutes = shape ? (t[3] - '0') * 10 + (t[4] - '0') : 99;
+      if (!shape || hours > 23 || minutes > 59)
+        r.error(c->loc, "expected 'clock' as HH:MM on a 24-hour clock (the time of day at minute 0, e.g. \"08:00\"), got '" + t + "'");
+      else
+        out.clock_minutes = hours * 60 + minutes;
+    }
     if (const Entry* h = f.require("human")) read_human(r, *h, out);
     if (const Entry* s = f.find("sensors")) read_scenario_sensors(r, *s, out.def);
     if (const Entry* rec = f.find("recognizer")) read_scenario_recognizer(r, *rec, out.def);

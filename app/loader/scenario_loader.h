@@ -21,6 +21,7 @@ struct ScenarioFile {
   std::string home;     ///< home file path
   std::string problem;  ///< problem file path
   std::optional<double> until_minutes;
+  std::optional<int> clock_minutes;  ///< `clock: "08:00"`: the time of day at minute 0, in minutes
   executor::ScenarioDef def;
   planner::SourceLoc agenda_loc;  ///< for errors about the true agenda
   std::map<std::string, planner::SourceLoc> place_locs;  ///< per activity: where its place is written

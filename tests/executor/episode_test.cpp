@@ -35,7 +35,8 @@ Scenario load(const std::string& relative) {
   auto bundle = app::load_scenario_bundle(std::string(COHABIT_SOURCE_DIR) + "/" + relative, diags);
   EXPECT_TRUE(bundle.has_value()) << diags.format();
   if (!bundle) return {};
-  return {bundle->scenario.name, *bundle->problem, bundle->plan, bundle->scenario.def, bundle->scenario.until_minutes};
+  return {bundle->scenario.name, *bundle->problem, bundle->plan, bundle->scenario.def, bundle->scenario.until_minutes,
+          bundle->scenario.clock_minutes};
 }
 
 const Scenario& afternoon() {
