@@ -3,8 +3,9 @@
 # predefined morning agendas the recognizer chooses among (uniform prior). Minutes from 8:00.
 # scenarios/peis-home/problem.yaml (the two agendas of Figure 8 alone) is kept as it was.
 #
-#   A1  Figure 8: sleep, bathe, breakfast, RELAX in the living room (TV), cook, lunch
-#   A2  Figure 8: as A1 until breakfast, then reads in the bedroom instead of relaxing
+#   A1  Figure 8: sleep, bathe, breakfast, RELAX in the living room (the news, 60 min), cook, lunch
+#   A2  Figure 8: the same morning, but RELAX is a film (watch-film, 100 min): A1 and A2 look
+#       alike to every sensor (the couch, the TV) until A1's RELAX ends at minute 152
 #   A3  no breakfast: sleep, bathe, straight to RELAX, cook, lunch        (parts at minute 60)
 #   A4  sleeps in (two sleeps), then A1's morning without lunch           (parts at minute 31)
 #   A5  reads in bed after sleeping, then bathes and cooks a brunch       (parts at minute 31)
@@ -12,33 +13,33 @@
 #
 # Why the agendas part where they do. What the robot sees is what the recognizer delivers: its
 # place tracking reports every room change (go observes human-in = to) and the TV's power meter the
-# end of RELAX (relax observes tv-on = false; tv-on itself is never set: the planner does not model
-# the TV, the literal only names the reading). The robot starts on the dock in the hall, and the
-# hall joins every room, so no agenda may walk the human through the hall before the robot has got
-# out of it (a shower at minute 2 would leave no safe move: that agenda alone is unsolvable), and no
-# two agendas may part in the hall into the two rooms the robot could hide in (breakfast before
-# the bath, kitchen vs bathroom at minute 33, made the six-agenda problem worth 0.33: a robot
-# hiding in the kitchen is caught either way). The four others therefore part EARLIER than A1/A2
-# (minute 93) by staying put (A4, A5), by a walk seen early (A6 at 11) or by a different room
-# after the bath (A3 at 60), each where a safe room is left (the kitchen before 33, the bedroom at
-# 59-60). Measured (build/cohabit plan, 2 shared cores): six agendas value 1.000 cost 21.67, 210k
-# belief situations, 1.3 s; A1+A2 only 1.000 (cost 22, 0.6 s); each agenda alone 1.000.
+# end of RELAX (relax and watch-film observe tv-on = false; tv-on itself is never set: the planner
+# does not model the TV, the literal only names the reading). The robot starts on the dock in the
+# hall, and the hall joins every room, so no agenda may walk the human through the hall before the
+# robot has got out of it (a shower at minute 2 would leave no safe move: that agenda alone is
+# unsolvable), and no two agendas may part in the hall into the two rooms the robot could hide in
+# (breakfast before the bath, kitchen vs bathroom at minute 33, made the six-agenda problem worth
+# 0.33: a robot hiding in the kitchen is caught either way). The four others therefore part
+# EARLIER than A1/A2 by staying put (A4, A5), by a walk seen early (A6 at 11) or by a different
+# room after the bath (A3 at 60), each where a safe room is left (the kitchen before 33, the
+# bedroom at 59-60). Measured (build/cohabit plan, 2 shared cores): six agendas value 1.000 cost
+# 21.67, 251k belief situations, 1.5 s; A1+A2 only 1.000 (cost 22, 92k, 0.5 s); each alone 1.000.
 #
 # Dirt the activities leave: bathe the bathroom, breakfast and cook the kitchen, RELAX the living
-# room (crumbs on the couch), so in A1 the living room can only be cleaned once RELAX is over. The
+# room (crumbs on the couch), so the living room can only be cleaned once RELAX is over. The
 # kitchen is not a goal: the human cooks and lunches there until 1 pm, after any cleaning.
 #
-# The RELAX branch. With room changes observable, A1 and A2 are told apart when A2's human walks
-# into the bedroom (minute 93), not when RELAX ends: after that every belief holds A1 alone, whose
-# RELAX end is known to the minute, so the policy planned with A1 and A2 from the start branches
-# at minute 92-94 on [human-in = bedroom] vs [], and with these durations both edges still go on
-# with robot-wait (the planner defers the living room and the hall to after minute 194, where a
-# long free window makes that no dearer). The RELAX end does branch in the monitor's replans, which
-# plan A1 in three timing variants (early / as expected / late), see test-run.yaml.
+# The RELAX branch (Figure 8's a and b). Planned with A1 and A2, the robot cleans the bedroom
+# while she bathes and waits there through RELAX (the bedroom is reached only through the living
+# room). At minute 150-152 the policy branches on the end of RELAX:
+#   b  [tv-on = false] (the news is over, A1): she walks to the kitchen to cook, and the robot
+#      goes straight into the living room (robot-move(livingroom) at 152), cleans it, the
+#      bathroom and the hall, and docks by minute 212;
+#   a  [] (the film goes on, A2): the living room stays hers until 192, and the robot waits
+#      (robot-wait) before doing the same.
+# `cohabit plan` on this file with only A1 and A2 prints it; tests/scenarios/test_run_test.cpp
+# runs both agendas end to end and checks that the two branches' next actions differ.
 #
-# Unlike scenarios/vacuum/domain.yaml, moves follow the home's doors
-# (scenarios/homes/peis-home.yaml): the dock is a spot in the hall, the bedroom is reached only
-# through the living room, and the human walks one room at a time.
 problem: peis-test-run
 
 types:
@@ -84,6 +85,10 @@ human-actions:
   - {action: bathe, duration: 25, effects: ["dirt(bathroom) := dirt(bathroom) + 1"]}
   - {action: breakfast, duration: 30, effects: ["dirt(kitchen) := dirt(kitchen) + 1"]}
   - action: relax
+    duration: 60
+    effects: ["dirt(livingroom) := dirt(livingroom) + 1"]
+    observe: ["tv-on = false"]
+  - action: watch-film
     duration: 100
     effects: ["dirt(livingroom) := dirt(livingroom) + 1"]
     observe: ["tv-on = false"]
@@ -99,7 +104,7 @@ agendas:
   - name: A2
     probability: 0.16666667
     actions: [sleep, go(livingroom), go(hall), go(bathroom), bathe, go(hall), go(kitchen), breakfast,
-              go(hall), go(livingroom), go(bedroom), read, go(livingroom), go(hall), go(kitchen), cook, lunch]
+              go(hall), go(livingroom), watch-film, go(hall), go(kitchen), cook, lunch]
   - name: A3
     probability: 0.16666667
     actions: [sleep, go(livingroom), go(hall), go(bathroom), bathe,

@@ -1,22 +1,24 @@
 # The paper's test run in the PEIS-Home (Cirillo, Karlsson & Saffiotti, ICAPS 2009, "A test run",
 # Figure 8): a morning from 8 am to 1 pm, every room dirty from the beginning; the human follows A1
-# (relaxes in the living room) of the six predefined agendas of test-run-problem.yaml, which the
-# recognizer narrows, A2 (reads in the bedroom) staying possible until minute 93. `--agenda A2`
-# runs the other one. The planner sees what the recognizer delivers: room changes (PIRs, layer 1's
-# place tracking) and the end of RELAX (the TV's power meter; relax has `appliance: tv`).
+# (the news on the couch, 60 minutes) of the six predefined agendas of test-run-problem.yaml, which
+# the recognizer narrows to A1 and A2 (a film on the couch, 100 minutes: the same to every sensor
+# until the news ends). `--agenda A2` runs the other one. The planner sees what the recognizer
+# delivers: room changes (PIRs, layer 1's place tracking) and the end of RELAX (the TV's power
+# meter; relax and watch-film have `appliance: tv`).
 #
 #   cohabit run scenarios/peis-home/test-run.yaml --out /tmp/tr --no-frames [--agenda A2] [--recognizer oracle]
 #
-# Measured (seed 1, noise 0): hmm and oracle, A1 and A2: goals achieved, success degree 1.000,
-# shared-room minutes 0.00, docked; hmm: 6 replans (the last ones plan A1 alone in three timing
-# variants of the activity under way, and branch on when RELAX ends); oracle: no replans. See the
-# problem file's header for why the A1/A2 branch is taken on the bedroom walk, not on RELAX.
-# Places are items and rooms of scenarios/homes/peis-home.yaml; the dirt matches the planner's
-# effects (bathe, breakfast, relax, cook).
+# Measured (seed 1, noise 0, default hmm recognizer): A1 and A2 both end "goals achieved, nothing
+# shared with the human", success degree 1.000, docked, after 3 replans, the last at 09:00 with A1
+# 0.50, A2 0.50; then at 10:34 A1 takes "branch b: relax, go(hall) observed complete ... ->
+# robot-move(livingroom)" and A2 "branch a: nothing observed -> robot-wait" (see the problem
+# file's header for the policy). Places are items and rooms of scenarios/homes/peis-home.yaml; the
+# dirt matches the planner's effects (bathe, breakfast, relax, watch-film, cook).
 scenario: peis-test-run
 home: ../homes/peis-home.yaml
 problem: test-run-problem.yaml
 seed: 1
+clock: "08:00"     # minute 0 is 8 am: the story of a run is told in times of day
 
 human:
   agenda: A1
@@ -32,6 +34,7 @@ human:
     bathe: {place: sink, dirt: 1}
     breakfast: {place: kitchen-table, dirt: 1}
     relax: {place: couch, appliance: tv, dirt: 1}
+    watch-film: {place: couch, appliance: tv, dirt: 1}
     read: {place: bed}
     cook: {place: stove, dirt: 1, appliance: stove}
     lunch: {place: kitchen-table}
