@@ -172,17 +172,40 @@ bool inside_by_crossings(const Polygon& p, Vec2 q) noexcept {
   return inside;
 }
 
+
+/// distance_to_boundary(p, q) <= tol, decided on squared distances (no square root, the
+/// simulator asks this of every room for every body many times a second) and handed to the exact
+/// test only when the squared answer is too close to call: the result is always the exact one's.
+bool near_boundary(const Polygon& p, Vec2 q, double tol) noexcept {
+  if (!(tol >= 0.0)) return distance_to_boundary(p, q) <= tol;
+  const std::size_t n = p.vertices.size();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = p.vertices[i];
+    const Vec2 d = p.vertices[(i + 1) % n] - a;
+    const double len2 = dot(d, d);
+    const Vec2 c = len2 <= 0.0 ? a : a + d * std::clamp(dot(q - a, d) / len2, 0.0, 1.0);
+    const Vec2 e = q - c;
+    best = std::min(best, dot(e, e));
+  }
+  // hypot and sqrt(x^2 + y^2) agree to a few ulps, far inside this margin.
+  const double t2 = tol * tol;
+  if (best > t2 * (1.0 + 1e-9)) return false;
+  if (best < t2 * (1.0 - 1e-9)) return true;
+  return distance_to_boundary(p, q) <= tol;
+}
+
 }  // namespace
 
 bool contains(const Polygon& p, Vec2 q, double tol) noexcept {
   if (p.vertices.size() < 3) return false;
-  if (distance_to_boundary(p, q) <= tol) return true;
+  if (near_boundary(p, q, tol)) return true;
   return inside_by_crossings(p, q);
 }
 
 bool contains_strictly(const Polygon& p, Vec2 q, double tol) noexcept {
   if (p.vertices.size() < 3) return false;
-  if (distance_to_boundary(p, q) <= tol) return false;
+  if (near_boundary(p, q, tol)) return false;
   return inside_by_crossings(p, q);
 }
 

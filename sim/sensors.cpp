@@ -130,10 +130,18 @@ void Sensors::observe_step() {
   if (!started_ || live_.empty()) return;
   watch_activities();
   const Vec2 here = ctx_.world.position(Agent::human);
-  const int room = room_at(ctx_.plan, here);
+  const int room = human_room(here);
   const bool moving = ctx_.world.moving(Agent::human);
   for (std::size_t i = 0; i < live_.size(); ++i)
     if (!live_[i].latched) live_[i].latched = position_truth(i, here, room, moving);
+}
+
+int Sensors::human_room(Vec2 here) {
+  if (!(here.x == cached_here_.x && here.y == cached_here_.y)) {
+    cached_here_ = here;
+    cached_room_ = room_at(ctx_.plan, here);
+  }
+  return cached_room_;
 }
 
 bool Sensors::position_truth(std::size_t i, Vec2 here, int room, bool moving) const {
@@ -152,7 +160,7 @@ bool Sensors::truth_now(std::size_t i) {
   const SensorDef& d = defs_[i];
   Live& l = live_[i];
   const Vec2 here = ctx_.world.position(Agent::human);
-  const int room = room_at(ctx_.plan, here);
+  const int room = human_room(here);
   const bool moving = ctx_.world.moving(Agent::human);
   const bool seen = l.latched || position_truth(i, here, room, moving);
   const std::size_t now_doing = human_.current();

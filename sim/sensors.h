@@ -190,12 +190,17 @@ class Sensors {
     bool sampled = false;         // noisy value at the last sample (reported latency later)
     bool reported = false;
   };
+  Vec2 cached_here_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  int cached_room_ = -1;
 
   [[nodiscard]] const Live& at(int sensor) const;
   /// Resolves the target of sensor i into live_[i].
   void resolve(std::size_t i);
   /// One sampling event: every sensor due now, then the next event.
   void tick();
+  /// room_at() of the human's position, remembered for the last position asked: every sensor
+  /// of every sample and every motion step asks, and she mostly stands still.
+  int human_room(Vec2 here);
   /// Samples sensor i now.
   void sample(std::size_t i);
   /// The truth of sensor i now; draws its motion stillness.
