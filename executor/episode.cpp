@@ -65,13 +65,54 @@ std::unique_ptr<planner::Problem> oracle_problem(const planner::Problem& origina
 
 }  // namespace
 
-void Episode::plan(const planner::SearchOptions& options, const planner::Termination& budget) {
-  search_ = std::make_unique<planner::Search>(*planned_, options);
+std::shared_ptr<const FirstPlanCache::Plan> FirstPlanCache::get(const std::string& key, const std::function<Plan()>& make) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto& slot = plans_[key];
+  if (!slot) slot = std::make_shared<const Plan>(make());
+  return slot;
+}
+
+namespace {
+
+/// Solves `problem` (which `owner` keeps alive, or which outlives the plan) into a Plan.
+FirstPlanCache::Plan solve_first(std::shared_ptr<const planner::Problem> problem, const planner::SearchOptions& options,
+                                 const planner::Termination& budget) {
+  FirstPlanCache::Plan plan;
+  auto search = std::make_shared<planner::Search>(*problem, options);
   const auto t0 = std::chrono::steady_clock::now();
-  status_ = search_->solve(budget);
-  if (status_ == planner::SearchStatus::Budget) budget_text_ = planner::describe(search_->stats().stop_reason, budget);
-  planning_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  policy_ = planner::extract_policy(*search_);
+  plan.status = search->solve(budget);
+  if (plan.status == planner::SearchStatus::Budget) plan.budget_text = planner::describe(search->stats().stop_reason, budget);
+  plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  plan.policy = planner::extract_policy(*search);
+  plan.problem = std::move(problem);
+  plan.search = std::move(search);
+  return plan;
+}
+
+}  // namespace
+
+void Episode::plan(const planner::SearchOptions& options, const planner::Termination& budget, FirstPlanCache* cache) {
+  // The derived problem (human-unaware, oracle) moves into the plan, which may outlive this
+  // episode in a cache; the scenario's own problem outlives the cache (one cache per scenario).
+  std::shared_ptr<const planner::Problem> problem =
+      derived_ ? std::shared_ptr<const planner::Problem>(std::move(derived_))
+               : std::shared_ptr<const planner::Problem>(std::shared_ptr<const planner::Problem>(), planned_);
+  std::shared_ptr<const FirstPlanCache::Plan> plan;
+  if (cache != nullptr && kind_ != ControllerKind::oracle) {
+    char key[160];
+    std::snprintf(key, sizeof key, "%s/%d/%llu/%zu/%.17g", std::string(to_string(kind_)).c_str(), options.conformant ? 1 : 0,
+                  static_cast<unsigned long long>(budget.max_nodes), budget.max_bytes, budget.max_seconds);
+    plan = cache->get(key, [&] { return solve_first(problem, options, budget); });
+  } else {
+    plan = std::make_shared<const FirstPlanCache::Plan>(solve_first(problem, options, budget));
+  }
+  cached_problem_ = plan->problem;
+  planned_ = plan->problem.get();
+  search_ = plan->search;
+  status_ = plan->status;
+  budget_text_ = plan->budget_text;
+  planning_s_ = plan->seconds;
+  policy_ = plan->policy;
 }
 
 Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
@@ -128,12 +169,12 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
         break;
       case ControllerKind::reactive: break;
     }
-    if (derived_) planned_ = derived_.get();
+    if (derived_) planned_ = derived_.get();  // plan() takes it over
     if (kind_ == ControllerKind::reactive) {
       controller_ = std::make_unique<ReactiveController>(problem, *sim_, controller_options.mapping,
                                                          controller_options.binding);
     } else {
-      plan(search_options, options.budget);
+      plan(search_options, options.budget, options.plan_cache);
       auto policy_controller = std::make_unique<PolicyController>(*search_, policy_, *sim_, controller_options);
       policy_controller_ = policy_controller.get();
       controller_ = std::move(policy_controller);

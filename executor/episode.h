@@ -14,6 +14,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <functional>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -31,6 +34,8 @@
 
 namespace cohabit::executor {
 
+class FirstPlanCache;
+
 /// What a run varies without editing the scenario: each set field overrides the scenario's.
 struct EpisodeOptions {
   ControllerKind controller = ControllerKind::human_aware;  ///< the robot's brain
@@ -45,6 +50,34 @@ struct EpisodeOptions {
   /// The first plan's budgets (the monitor's replans keep their own node budget). A plan cut
   /// short is followed all the same, as the best found; the result says which budget ended it.
   planner::Termination budget;
+  /// Where episodes of one scenario share their first plan (not owned; null: plan alone). Only
+  /// the controllers whose first problem does not depend on the run use it (human-aware,
+  /// no-monitor, conformant, human-unaware; the oracle plans for the run's true durations), and
+  /// the plan is the same either way: a cache, not an option.
+  FirstPlanCache* plan_cache = nullptr;
+};
+
+/// The first plans of a scenario's episodes, made once per controller and budget and shared
+/// read-only between episodes and threads (a sweep plans its 1 200 runs' policies six times,
+/// not 1 200). Use one cache per scenario object. Thread-safe.
+class FirstPlanCache {
+ public:
+  /// A solved first plan and what it was planned for.
+  struct Plan {
+    std::shared_ptr<const planner::Problem> problem;  ///< the problem the search refers to
+    std::shared_ptr<const planner::Search> search;
+    planner::Policy policy;
+    planner::SearchStatus status = planner::SearchStatus::Optimal;
+    std::string budget_text;  ///< which budget cut it short ("" : none)
+    double seconds = 0;       ///< how long planning took (wall clock, the first time)
+  };
+  /// The plan under `key`, made by `make` (under the cache's lock: concurrent askers wait for
+  /// the one plan) when it is not there yet.
+  std::shared_ptr<const Plan> get(const std::string& key, const std::function<Plan()>& make);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const Plan>> plans_;
 };
 
 /// The scenario does not fit its options, problem or home; `where` says which part to blame.
@@ -149,7 +182,7 @@ class Episode {
   [[nodiscard]] const planner::Problem& planned_problem() const noexcept { return *planned_; }
 
  private:
-  void plan(const planner::SearchOptions& options, const planner::Termination& budget);
+  void plan(const planner::SearchOptions& options, const planner::Termination& budget, FirstPlanCache* cache);
 
   const Scenario& scenario_;
   ControllerKind kind_;
@@ -157,7 +190,8 @@ class Episode {
   std::optional<double> until_;
   std::unique_ptr<planner::Problem> derived_;  // the oracle's or human-unaware problem
   const planner::Problem* planned_ = nullptr;
-  std::unique_ptr<planner::Search> search_;
+  std::shared_ptr<const planner::Problem> cached_problem_;  // a shared first plan's problem
+  std::shared_ptr<const planner::Search> search_;
   std::optional<planner::SearchStatus> status_;
   double planning_s_ = 0;
   std::string budget_text_;  // which budget cut the first plan short ("" : none)
