@@ -23,6 +23,7 @@
 #include "app/loader/yaml_loader.h"
 #include "app/policy_picture.h"
 #include "app/run_timeline.h"
+#include "app/runnable_scenario.h"
 #include "executor/episode.h"
 #include "executor/episode_report.h"
 #include "planner/grounding.h"
@@ -58,11 +59,6 @@ int bad(planner::Diagnostics& diags) {
 }
 
 
-/// The executor's scenario of a loaded bundle: the problem, the home and the truth.
-executor::Scenario to_scenario(ScenarioFile& file, sim::FloorPlan& plan, planner::Problem& problem) {
-  return {file.name, std::move(problem), std::move(plan), std::move(file.def), file.until_minutes, file.clock_minutes};
-}
-
 /// DIR/policy.svg: the policy followed at the end, its executed path drawn darker as the paper's
 /// Figure 8 draws it; after replans also DIR/policy-first.svg, the first policy and its path.
 /// Without Graphviz the DOT text is written instead, with a warning (the run is fine).
@@ -89,11 +85,8 @@ void write_run_policies(const executor::Episode& episode, const std::filesystem:
 
 int run_scenario(const RunArgs& args) {
   planner::Diagnostics diags;
-  auto scenario = load_scenario_file(args.scenario, diags);
-  if (!scenario) return bad(diags);
-  auto plan = load_home_file(scenario->home, diags);
-  std::unique_ptr<planner::Problem> problem = load_grounded_problem(scenario->problem, diags);
-  if (!plan || !problem) return bad(diags);
+  auto loaded = load_runnable_scenario(args.scenario, diags);
+  if (!loaded) return bad(diags);
   executor::EpisodeOptions options;
   options.controller = *executor::controller_from_string(args.controller);  // checked by the parser
   if (args.no_monitor && options.controller == executor::ControllerKind::human_aware)
@@ -109,34 +102,23 @@ int run_scenario(const RunArgs& args) {
   if (args.max_nodes > 0) options.budget.max_nodes = args.max_nodes;
   if (args.max_seconds > 0) options.budget.max_seconds = args.max_seconds;
   if (args.max_memory_mb > 0) options.budget.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
-  check_scenario_sensors(*scenario, *plan, diags);
-  // Every activity's place and appliance must be in the home: report them where they are written.
-  for (const auto& [action, place] : scenario->def.places) {
-    const planner::SourceLoc& at = scenario->place_locs.count(action) ? scenario->place_locs.at(action) : scenario->loc;
-    if (!sim::resolve_place(*plan, place.place))
-      diags.error(at, "the home has no room or item '" + place.place + "' (the place of '" + action + "')");
-    if (!place.appliance.empty() && !sim::resolve_place(*plan, place.appliance))
-      diags.error(at, "the home has no item '" + place.appliance + "' (the appliance of '" + action + "')");
-  }
+  const planner::Problem& problem = loaded->scenario.problem;
   if (!args.agenda.empty() &&
-      std::none_of(problem->agendas.begin(), problem->agendas.end(),
+      std::none_of(problem.agendas.begin(), problem.agendas.end(),
                    [&](const planner::Agenda& a) { return a.name == args.agenda; })) {
     std::string names;
-    for (const planner::Agenda& a : problem->agendas) names += (names.empty() ? "" : ", ") + a.name;
-    std::cerr << "cohabit run: error: --agenda " << args.agenda << ": the problem " << scenario->problem
+    for (const planner::Agenda& a : problem.agendas) names += (names.empty() ? "" : ", ") + a.name;
+    std::cerr << "cohabit run: error: --agenda " << args.agenda << ": the problem " << loaded->problem_path
               << " has no such agenda (it has " << names << ")\n";
     return kExitBadInput;
   }
-  if (!diags.ok()) return bad(diags);
 
-  const planner::SourceLoc scenario_loc = scenario->loc;
-  const planner::SourceLoc agenda_loc = scenario->agenda_loc.line > 0 ? scenario->agenda_loc : scenario->loc;
-  const executor::Scenario run = to_scenario(*scenario, *plan, *problem);
+  const executor::Scenario& run = loaded->scenario;
   std::unique_ptr<executor::Episode> episode;
   try {
     episode = std::make_unique<executor::Episode>(run, options);
   } catch (const executor::EpisodeError& e) {
-    diags.error(e.where() == executor::EpisodeError::Where::agenda ? agenda_loc : scenario_loc, e.what());
+    diags.error(e.where() == executor::EpisodeError::Where::agenda ? loaded->agenda_loc : loaded->loc, e.what());
     return bad(diags);
   }
 
