@@ -40,6 +40,8 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TBB REQUIRED)
+# Boost.Math (header-only): the Student-t quantiles of the sweep's confidence intervals.
+find_package(Boost 1.74 REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

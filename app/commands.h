@@ -32,6 +32,10 @@ void register_bench(CLI::App& app, int& exit_code);
 /// `cohabit run SCENARIO --out DIR`: plan a scenario and simulate it.
 void register_run(CLI::App& app, int& exit_code);
 
+/// `cohabit sweep SCENARIO --out DIR`: every controller on a grid of noise levels, agendas, duration
+/// spreads and runs (experiments/sweep.h); `cohabit sweep-merge DIR... --out DIR` joins shards.
+void register_sweep(CLI::App& app, int& exit_code);
+
 /// `cohabit recognize kasteren DIR`: measure the activity HMM on the van Kasteren House A data set
 /// (leave one day out) and print its accuracies and confusion matrix.
 void register_recognize(CLI::App& app, int& exit_code);

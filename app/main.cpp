@@ -26,6 +26,7 @@ int run(int argc, char** argv) {
   register_run(app, exit_code);
   register_generate(app, exit_code);
   register_bench(app, exit_code);
+  register_sweep(app, exit_code);
   register_recognize(app, exit_code);
   try {
     app.parse(argc, argv);

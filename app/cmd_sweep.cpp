@@ -1,0 +1,177 @@
+// `cohabit sweep SCENARIO --out DIR`: every controller on a grid of noise levels, agendas, duration
+// spreads and runs (experiments/sweep.h), and `cohabit sweep-merge DIR... --out DIR` for shards.
+// This file only reads the options and the scenario and maps the outcome to an exit code.
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/experiment_hooks.h"
+#include "app/runnable_scenario.h"
+#include "experiments/sweep.h"
+
+namespace cohabit::app {
+
+namespace {
+
+struct SweepArgs {
+  std::string scenario;
+  std::string out;
+  std::string noise = "0,0.5,1,2,4";
+  std::string controllers = "human-aware,conformant,no-monitor,reactive,human-unaware,oracle";
+  int runs = 20;
+  std::string agendas;
+  std::string sigma = "0";
+  std::string seed = "1";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string shard = "1/1";
+  bool resume = false;
+};
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (const char c : text + ",") {
+    if (c == ',') {
+      out.push_back(cell);
+      cell.clear();
+    } else if (c != ' ') {
+      cell += c;
+    }
+  }
+  return out;
+}
+
+/// A comma-separated list of finite numbers; nullopt after printing what is wrong.
+std::optional<std::vector<double>> numbers(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  for (const std::string& cell : split(text)) {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v)) {
+      std::cerr << "cohabit sweep: error: " << option << " " << text << ": expected comma-separated numbers, got '"
+                << cell << "'\n";
+      return std::nullopt;
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+void report(const experiments::SweepReport& r, const char* who) {
+  if (r.outcome != experiments::Outcome::Done) {
+    std::cerr << who << ": error: " << r.message << '\n';
+    return;
+  }
+  if (!r.message.empty()) std::cerr << who << ": warning: " << r.message << '\n';
+  std::printf("%zu runs (%zu done now, %zu already there) in %.1f s", r.total, r.ran, r.skipped, r.wall_seconds);
+  if (r.ran > 0 && r.wall_seconds > 0) std::printf(", %.2f runs/s", static_cast<double>(r.ran) / r.wall_seconds);
+  std::printf("\n");
+  for (const std::string& f : r.written)
+    if (f.ends_with(".csv") || f.ends_with(".md") || f.ends_with(".png")) std::printf("wrote %s\n", f.c_str());
+}
+
+int sweep_command(const SweepArgs& args) {
+  experiments::SweepSpec spec;
+  spec.scenario_path = args.scenario;
+  const auto noise = numbers("--noise", args.noise);
+  const auto sigma = numbers("--sigma", args.sigma);
+  if (!noise || !sigma) return kExitBadInput;
+  spec.noise = *noise;
+  spec.sigma = *sigma;
+  spec.controllers.clear();
+  for (const std::string& name : split(args.controllers)) {
+    const auto c = executor::controller_from_string(name);
+    if (!c) {
+      std::string all;
+      for (const auto k : executor::all_controllers()) all += (all.empty() ? "" : ", ") + std::string(executor::to_string(k));
+      std::cerr << "cohabit sweep: error: --controllers: unknown controller '" << name << "' (expected " << all << ")\n";
+      return kExitBadInput;
+    }
+    spec.controllers.push_back(*c);
+  }
+  if (!args.agendas.empty()) spec.agendas = split(args.agendas);
+  spec.runs = args.runs;
+  {
+    const auto [end, ec] = std::from_chars(args.seed.data(), args.seed.data() + args.seed.size(), spec.seed);
+    if (args.seed.empty() || ec != std::errc() || end != args.seed.data() + args.seed.size()) {
+      std::cerr << "cohabit sweep: error: --seed " << args.seed << ": expected a whole number from 0 to 18446744073709551615\n";
+      return kExitBadInput;
+    }
+  }
+  spec.jobs = args.jobs;
+  spec.resume = args.resume;
+  const auto slash = args.shard.find('/');
+  const auto read_int = [](const std::string& s, int& v) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return !s.empty() && ec == std::errc() && end == s.data() + s.size();
+  };
+  if (slash == std::string::npos || !read_int(args.shard.substr(0, slash), spec.shard) ||
+      !read_int(args.shard.substr(slash + 1), spec.shards)) {
+    std::cerr << "cohabit sweep: error: --shard " << args.shard << ": expected I/N, e.g. 2/8\n";
+    return kExitBadInput;
+  }
+  if (const std::string why = experiments::check_spec(spec); !why.empty()) {
+    std::cerr << "cohabit sweep: error: " << why << '\n';
+    return kExitBadInput;
+  }
+  planner::Diagnostics diags;
+  const auto loaded = load_runnable_scenario(args.scenario, diags);
+  if (!loaded) {
+    diags.sort();
+    std::cerr << diags.format();
+    return kExitBadInput;
+  }
+  const experiments::SweepReport r = experiments::run_sweep(spec, loaded->scenario, args.out, run_tool);
+  report(r, "cohabit sweep");
+  return exit_code(r.outcome);
+}
+
+}  // namespace
+
+void register_sweep(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", "Run every controller on a grid of recognizer noise levels, agendas, duration spreads and runs; "
+               "write results.csv, summary.md (means, 95 % intervals, paired differences) and plots");
+  auto args = std::make_shared<SweepArgs>();
+  cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--out", args->out, "output folder: sweep.json, results.csv, summary.md, sweep-*.png")->required();
+  cmd->add_option("--noise", args->noise, "noise levels, comma separated")->capture_default_str();
+  cmd->add_option("--controllers", args->controllers, "controllers, comma separated")->capture_default_str();
+  cmd->add_option("--runs", args->runs, "runs per cell (noise x agenda x sigma)")->check(CLI::Range(1, 1'000'000))->capture_default_str();
+  cmd->add_option("--agendas", args->agendas, "true agendas, comma separated (default: the scenario's)");
+  cmd->add_option("--sigma", args->sigma, "relative spreads of activity durations, comma separated (0: exact)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "base seed: each run's seed is derived from it and the cell")->capture_default_str();
+  cmd->add_option("--jobs", args->jobs, "runs at a time (threads; each run is single-threaded)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  cmd->add_option("--shard", args->shard, "run only the I-th of N slices of the grid (merge with sweep-merge)")
+      ->capture_default_str();
+  cmd->add_flag("--resume", args->resume, "keep the runs already in DIR/results.csv and do the others");
+  cmd->footer(
+      "Exit status: 0 done, 2 bad input (also: DIR holds another sweep), 4 a file could not be written.\n"
+      "Every row of results.csv ends with the `cohabit run` command that reproduces it alone.");
+  cmd->callback([args, &exit_code] { exit_code = sweep_command(*args); });
+
+  CLI::App* merge = app.add_subcommand("sweep-merge", "Merge the folders of a sweep's shards (--shard I/N) into one");
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  merge->add_option("DIRS", *dirs, "the shards' folders")->required();
+  merge->add_option("--out", *out, "output folder")->required();
+  merge->footer("Exit status: 0 done, 2 the folders are not the complete shards of one sweep, 4 cannot write.");
+  merge->callback([dirs, out, &exit_code] {
+    const experiments::SweepReport r = experiments::merge_sweeps(*dirs, *out, run_tool);
+    report(r, "cohabit sweep-merge");
+    exit_code = app::exit_code(r.outcome);
+  });
+}
+
+}  // namespace cohabit::app

@@ -1,0 +1,323 @@
+// Running a sweep and merging its shards (experiments/sweep.h): the folder's state (sweep.json,
+// results.csv), the thread pool over the episode API, the progress line, and the reports.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "experiments/file_io.h"
+#include "experiments/sweep.h"
+#include "experiments/sweep_report.h"
+
+namespace cohabit::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using RunKey = std::tuple<double, double, std::string, int, std::string>;  // sigma, noise, agenda, run, controller
+RunKey key_of(const SweepCell& c, const std::string& controller) { return {c.sigma, c.noise, c.agenda, c.run, controller}; }
+RunKey key_of(const SweepRow& r) { return key_of(r.cell, r.controller); }
+
+std::optional<std::string> slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream o;
+  o << in.rdbuf();
+  return o.str();
+}
+
+/// The rows of results.csv. A last line without its newline is a run cut short by a kill: it
+/// is dropped. Any other line that is not a row is an error (`error` says which).
+std::optional<std::vector<SweepRow>> read_rows(const fs::path& file, std::string& error) {
+  std::vector<SweepRow> rows;
+  const auto text = slurp(file);
+  if (!text) return rows;
+  std::size_t start = 0;
+  std::size_t line_no = 0;
+  while (start < text->size()) {
+    const std::size_t end = text->find('\n', start);
+    if (end == std::string::npos) break;  // cut short
+    const std::string line = text->substr(start, end - start);
+    start = end + 1;
+    ++line_no;
+    if (line_no == 1 && line == sweep_header()) continue;
+    const auto row = parse_row(line);
+    if (!row) {
+      error = file.string() + ":" + std::to_string(line_no) + ": not a row of a sweep's results.csv";
+      return std::nullopt;
+    }
+    rows.push_back(*row);
+  }
+  return rows;
+}
+
+std::string all_rows_text(const std::vector<SweepRow>& rows) {
+  std::string text = std::string(sweep_header()) + "\n";
+  for (const SweepRow& r : rows) text += format_row(r);
+  return text;
+}
+
+std::string clock_text(double seconds) {
+  const auto s = static_cast<long long>(std::max(0.0, seconds) + 0.5);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%lld:%02lld", s / 60, s % 60);
+  return buf;
+}
+
+/// The progress on stderr: a redrawn bar on a terminal, else a line at every tenth.
+class Progress {
+ public:
+  explicit Progress(std::size_t total) : total_(total), tty_(::isatty(2) == 1), t0_(std::chrono::steady_clock::now()) {}
+  void done_one() {
+    ++done_;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
+    char line[160];
+    if (tty_) {
+      const std::size_t width = 30;
+      const std::size_t filled = total_ ? width * done_ / total_ : width;
+      std::snprintf(line, sizeof line, "\rsweep [%s%s] %zu/%zu  %.1f runs/s  ETA %s ", std::string(filled, '#').c_str(),
+                    std::string(width - filled, '.').c_str(), done_, total_, rate, clock_text(eta).c_str());
+      std::cerr << line << (done_ == total_ ? "\n" : "") << std::flush;
+    } else {
+      const std::size_t tenth = total_ ? 10 * done_ / total_ : 10;
+      if (tenth > printed_ || done_ == total_) {
+        printed_ = tenth;
+        std::snprintf(line, sizeof line, "sweep: %zu/%zu runs (%zu %%), %.1f runs/s, ETA %s\n", done_, total_,
+                      total_ ? 100 * done_ / total_ : 100, rate, clock_text(eta).c_str());
+        std::cerr << line << std::flush;
+      }
+    }
+  }
+
+ private:
+  std::size_t total_;
+  std::size_t done_ = 0;
+  std::size_t printed_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+/// Writes results.csv (sorted), summary.md and the plots of `rows`.
+SweepReport finish(const SweepSpec& spec, std::vector<SweepRow> rows, const fs::path& dir, const ToolRunner& run_tool,
+                   SweepReport report) {
+  sort_rows(rows, spec.controllers);
+  const fs::path results = dir / "results.csv";
+  const fs::path summary = dir / "summary.md";
+  if (!write_file_atomically(results.string(), all_rows_text(rows)) ||
+      !write_file_atomically(summary.string(), summary_markdown(spec, rows))) {
+    report.outcome = Outcome::OutputError;
+    report.message = "cannot write into " + dir.string();
+    return report;
+  }
+  report.written.push_back(results.string());
+  report.written.push_back(summary.string());
+  std::string message;
+  if (!write_sweep_plots(dir.string(), spec, rows, run_tool, report.written, message)) report.message = message;
+  return report;
+}
+
+}  // namespace
+
+SweepReport run_sweep(const SweepSpec& given, const executor::Scenario& scenario, const std::string& out,
+                      const ToolRunner& run_tool) {
+  SweepReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto bad = [&](std::string why) {
+    report.outcome = Outcome::BadInput;
+    report.message = std::move(why);
+    return report;
+  };
+  if (const std::string why = check_spec(given); !why.empty()) return bad(why);
+  SweepSpec spec = given;
+  spec.agendas = sweep_agendas(given, scenario);
+  for (const std::string& a : spec.agendas)
+    if (std::none_of(scenario.problem.agendas.begin(), scenario.problem.agendas.end(),
+                     [&](const planner::Agenda& p) { return p.name == a; })) {
+      std::string names;
+      for (const planner::Agenda& p : scenario.problem.agendas) names += (names.empty() ? "" : ", ") + p.name;
+      return bad("the problem has no agenda '" + a + "' (it has " + names + ")");
+    }
+
+  const fs::path dir(out);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    report.outcome = Outcome::OutputError;
+    report.message = "cannot create the folder " + dir.string();
+    return report;
+  }
+  // The folder's sweep: --resume goes on with the same one only; without it a folder that holds
+  // rows is not overwritten.
+  std::string error;
+  const auto rows_there = read_rows(dir / "results.csv", error);
+  if (!rows_there) return bad(error);
+  if (const auto text = slurp(dir / "sweep.json")) {
+    const auto there = parse_spec_json(*text, error);
+    if (!there) return bad((dir / "sweep.json").string() + ": " + error);
+    if (spec.resume) {
+      if (const std::string diff = spec_difference(spec, *there, true); !diff.empty())
+        return bad("--resume: " + (dir / "sweep.json").string() + " was started with other parameters (" + diff +
+                   "); rerun with those, or use another --out");
+    }
+  }
+  if (!spec.resume && !rows_there->empty())
+    return bad(dir.string() + " already holds a sweep (" + std::to_string(rows_there->size()) +
+               " rows in results.csv): add --resume to go on with it, or use another --out");
+  if (spec.resume && !rows_there->empty() && !fs::exists(dir / "sweep.json"))
+    return bad("--resume: " + dir.string() + " has results.csv but no sweep.json: it was not started by cohabit sweep");
+
+  // What is left to run, in the sweep's order.
+  std::set<RunKey> done;
+  for (const SweepRow& r : *rows_there) done.insert(key_of(r));
+  std::vector<std::pair<SweepCell, executor::ControllerKind>> todo;
+  std::set<RunKey> wanted;
+  for (const SweepCell& c : shard_cells(spec))
+    for (const auto k : spec.controllers) {
+      const std::string name(executor::to_string(k));
+      wanted.insert(key_of(c, name));
+      if (done.count(key_of(c, name))) ++report.skipped;
+      else todo.emplace_back(c, k);
+    }
+  for (const SweepRow& r : *rows_there)
+    if (!wanted.count(key_of(r))) return bad((dir / "results.csv").string() + " holds a row this sweep does not have: " + r.command);
+  report.total = wanted.size();
+
+  // The kept rows without a line cut short, then the new ones appended as they end.
+  if (!write_file_atomically((dir / "sweep.json").string(), spec_json(spec)) ||
+      !write_file_atomically((dir / "results.csv").string(), all_rows_text(*rows_there))) {
+    report.outcome = Outcome::OutputError;
+    report.message = "cannot write into " + dir.string();
+    return report;
+  }
+  std::ofstream csv(dir / "results.csv", std::ios::app | std::ios::binary);
+  if (!csv) {
+    report.outcome = Outcome::OutputError;
+    report.message = "cannot append to " + (dir / "results.csv").string();
+    return report;
+  }
+
+  std::vector<SweepRow> rows = *rows_there;
+  std::mutex mutex;  // guards csv, rows, progress, failure
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::optional<SweepReport> failure;
+  Progress progress(todo.size());
+  // Every run of a controller on this scenario starts from the same first policy (but the
+  // oracle's): planned once, shared read-only; the rows are the same as without it.
+  executor::FirstPlanCache plans;
+  const auto work = [&] {
+    for (std::size_t i = next++; i < todo.size() && !stop; i = next++) {
+      const auto& [cell, controller] = todo[i];
+      try {
+        executor::EpisodeOptions options = episode_options(cell, controller);
+        options.plan_cache = &plans;
+        const executor::EpisodeResult result = executor::run_episode(scenario, options);
+        SweepRow row = make_row(spec, cell, controller, result);
+        const std::lock_guard<std::mutex> lock(mutex);
+        csv << format_row(row) << std::flush;
+        if (!csv) {
+          failure = SweepReport{};
+          failure->outcome = Outcome::OutputError;
+          failure->message = "cannot append to " + (dir / "results.csv").string();
+          stop = true;
+          return;
+        }
+        rows.push_back(std::move(row));
+        progress.done_one();
+      } catch (const executor::EpisodeError& e) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) {
+          failure = SweepReport{};
+          failure->outcome = Outcome::BadInput;
+          failure->message = "cannot run " + make_row(spec, cell, controller, {}).command + ": " + e.what();
+        }
+        stop = true;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const auto n = static_cast<std::size_t>(std::max(1, std::min<int>(spec.jobs, static_cast<int>(std::max<std::size_t>(1, todo.size())))));
+  for (std::size_t t = 1; t < n; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  csv.close();
+  report.ran = rows.size() - rows_there->size();
+  report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (failure) {
+    failure->ran = report.ran;
+    failure->skipped = report.skipped;
+    failure->total = report.total;
+    failure->wall_seconds = report.wall_seconds;
+    return *failure;
+  }
+  return finish(spec, std::move(rows), dir, run_tool, report);
+}
+
+SweepReport merge_sweeps(const std::vector<std::string>& dirs, const std::string& out, const ToolRunner& run_tool) {
+  SweepReport report;
+  const auto bad = [&](std::string why) {
+    report.outcome = Outcome::BadInput;
+    report.message = std::move(why);
+    return report;
+  };
+  if (dirs.empty()) return bad("sweep-merge needs the folders of the shards");
+  std::optional<SweepSpec> first;
+  std::set<int> shards_seen;
+  std::vector<SweepRow> rows;
+  for (const std::string& d : dirs) {
+    const fs::path dir(d);
+    const auto text = slurp(dir / "sweep.json");
+    if (!text) return bad(dir.string() + " holds no sweep.json: not a folder of cohabit sweep");
+    std::string error;
+    const auto spec = parse_spec_json(*text, error);
+    if (!spec) return bad((dir / "sweep.json").string() + ": " + error);
+    if (!first) first = *spec;
+    else if (const std::string diff = spec_difference(*spec, *first, false); !diff.empty())
+      return bad(dir.string() + " is a shard of another sweep than " + dirs.front() + " (" + diff + ")");
+    if (!shards_seen.insert(spec->shard).second)
+      return bad("shard " + std::to_string(spec->shard) + "/" + std::to_string(spec->shards) + " is given twice");
+    const auto shard_rows = read_rows(dir / "results.csv", error);
+    if (!shard_rows) return bad(error);
+    std::set<RunKey> want;
+    for (const SweepCell& c : shard_cells(*spec))
+      for (const auto k : spec->controllers) want.insert(key_of(c, std::string(executor::to_string(k))));
+    std::set<RunKey> have;
+    for (const SweepRow& r : *shard_rows) {
+      if (!want.count(key_of(r))) return bad((dir / "results.csv").string() + " holds a row not of its shard: " + r.command);
+      if (!have.insert(key_of(r)).second) return bad((dir / "results.csv").string() + " holds a row twice: " + r.command);
+    }
+    if (have.size() != want.size())
+      return bad("shard " + std::to_string(spec->shard) + "/" + std::to_string(spec->shards) + " (" + dir.string() + ") is not complete: " +
+                 std::to_string(have.size()) + " of " + std::to_string(want.size()) + " runs; finish it with --resume");
+    rows.insert(rows.end(), shard_rows->begin(), shard_rows->end());
+  }
+  for (int i = 1; i <= first->shards; ++i)
+    if (!shards_seen.count(i)) return bad("shard " + std::to_string(i) + "/" + std::to_string(first->shards) + " is missing");
+  SweepSpec merged = *first;
+  merged.shard = merged.shards = 1;
+  const fs::path dir(out);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir) || !write_file_atomically((dir / "sweep.json").string(), spec_json(merged))) {
+    report.outcome = Outcome::OutputError;
+    report.message = "cannot write into " + dir.string();
+    return report;
+  }
+  report.total = report.skipped = rows.size();
+  return finish(merged, std::move(rows), dir, run_tool, report);
+}
+
+}  // namespace cohabit::experiments
