@@ -124,7 +124,12 @@ void PolicyController::enter(std::int32_t id) {
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(node.action)];
   // Staying where the human is believed to be breaks a constraint already: a plan from here
   // (leaving), if the monitor has one; a move is guarded when it is about to drive instead.
-  if (options_.guard && cmd.kind != CommandKind::go_to && unsafe_here(nullptr) && replan_for_human(id)) return;
+  if (options_.guard && cmd.kind != CommandKind::go_to && unsafe_here(nullptr)) {
+    if (replan_for_human(id)) return;
+    // No plan gets it out (a plan from a state that already breaks a constraint is worth 0, so
+    // the monitor plans for where it expected her, and that plan stays): leave first.
+    if (escape(id)) return;
+  }
   auto done = [this](bool ok, std::string why) { command_done(ok, why); };
   sim::Robot& robot = sim_.robot();
   switch (cmd.kind) {
@@ -221,6 +226,35 @@ bool PolicyController::unsafe_here(const RobotCommand* move) {
   const planner::Time t = planner_now();
   for (const planner::NamedFormula& c : problem_->constraints)
     if (problem_->pool.progress(c.formula, state, t, *problem_) == planner::FormulaPool::kFalse) return true;
+  return false;
+}
+
+bool PolicyController::escape(std::int32_t id) {
+  if (!replanner_) return false;
+  const std::vector<planner::Value> state = mapped_state();
+  const planner::Time t = planner_now();
+  for (std::size_t a = 0; a < commands_.size(); ++a) {
+    const RobotCommand& move = commands_[a];
+    if (move.kind != CommandKind::go_to) continue;
+    if (!problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_)) continue;
+    if (unsafe_here(&move)) continue;
+    sim_.log()
+        .record(sim_.now(), "controller-escape", kWho)
+        .with("node", id)
+        .with("action", move.action_name)
+        .with("human_room", human_place_ ? human_place_() : std::string());
+    ++escapes_;
+    sim_.robot().go_to(move.argument, [this, id](bool, std::string) {
+      if (finished() || node_ != id) return;
+      if (planner_now() < problem_->horizon)
+        if (const auto plan = replanner_(ReplanReason::human_in_the_way)) {
+          adopt(*plan, ReplanReason::human_in_the_way);
+          return;
+        }
+      wait_for_plan(id);
+    });
+    return true;
+  }
   return false;
 }
 

@@ -196,6 +196,10 @@ class PolicyController : public RobotController {
   [[nodiscard]] bool unsafe_here(const RobotCommand* move);
   /// Asks the replanner for a plan around the human and adopts it; false if none was taken.
   bool replan_for_human(std::int32_t id);
+  /// The robot stands where the human is believed to be and no plan takes it out: drives to
+  /// the first neighbouring place (robot action order) whose move is admissible and safe
+  /// (`controller-escape`), then asks for a plan; false when there is none (or no replanner).
+  bool escape(std::int32_t id);
   /// Is the human believed in a room that no situation of node `at` (of the current policy) or
   /// of its successors has?
   [[nodiscard]] bool human_elsewhere(std::int32_t at);
@@ -223,6 +227,7 @@ class PolicyController : public RobotController {
   std::int32_t node_ = -1;
   sim::SimTime node_start_ = 0;
   std::int32_t deciding_ = -1;   // see deciding_node()
+  std::size_t escapes_ = 0;      // escape() drives
   bool decision_waits_ = false;  // an action ended at a minute's end: decide after its slice
   planner::Time node_rt_ = 0;
   planner::ObservationSequence human_obs_;

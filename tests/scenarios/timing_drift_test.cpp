@@ -48,3 +48,24 @@ TEST(TimingDrift, WithoutTheGuardTheFirstPolicySharesTheBedroomAndTheVerdictSays
 
 }  // namespace
 }  // namespace cohabit::scenarios
+
+namespace cohabit::scenarios {
+namespace {
+
+// A robot that finds itself in the human's room leaves by the first safe move when no plan gets
+// it out. The test run at noise 2 with this seed: a false alarm of the kitchen's PIR while she
+// watches TV sends the robot into the living room; a plan from a state that already breaks the
+// constraint is worth 0, and the robot used to wait there with her for 36 minutes (46.2 shared).
+TEST(TimingDrift, ARobotInTheHumansRoomLeavesWhenNoPlanGetsItOut) {
+  const std::string out = app::testing::fresh_dir("scenarios", "escape");
+  const auto r = app::testing::run_cohabit(
+      "run scenarios/peis-home/test-run.yaml --noise 2 --seed 4655114410080590192 --no-frames --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(app::testing::slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["success_degree"].get<double>(), 1.0);
+  EXPECT_LT(summary["shared_room_minutes"].get<double>(), 5.0) << r.output;
+  EXPECT_NE(app::testing::slurp(out + "/events.jsonl").find("\"controller-escape\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cohabit::scenarios
