@@ -243,7 +243,6 @@ bool PolicyController::escape(std::int32_t id) {
         .with("node", id)
         .with("action", move.action_name)
         .with("human_room", human_place_ ? human_place_() : std::string());
-    ++escapes_;
     sim_.robot().go_to(move.argument, [this, id](bool, std::string) {
       if (finished() || node_ != id) return;
       if (planner_now() < problem_->horizon)

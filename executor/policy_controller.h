@@ -227,7 +227,6 @@ class PolicyController : public RobotController {
   std::int32_t node_ = -1;
   sim::SimTime node_start_ = 0;
   std::int32_t deciding_ = -1;   // see deciding_node()
-  std::size_t escapes_ = 0;      // escape() drives
   bool decision_waits_ = false;  // an action ended at a minute's end: decide after its slice
   planner::Time node_rt_ = 0;
   planner::ObservationSequence human_obs_;
