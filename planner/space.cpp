@@ -15,6 +15,7 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
   belief_offsets_.push_back(0);
   analyse_goals();
+  key_states_on_fluents();
 }
 
 namespace {
@@ -59,9 +60,8 @@ void reads_of_formula(const Problem& p, FormulaId f, std::vector<bool>& slots) {
   }
 }
 
-/// Whether some outcome of `a` may write a slot marked in `slots`.
-bool writes_any(const Problem& p, const Action& a, const std::vector<bool>& slots) {
-  std::vector<bool> written(p.slots.size(), false);
+/// Marks the slots some outcome of `a` may write (every slot of a function written through DynSlot).
+void mark_written(const Problem& p, const Action& a, std::vector<bool>& written) {
   for (const Outcome& o : a.outcomes)
     for (const Assignment& e : o.effects) {
       const TermNode& t = p.pool.term(e.target);
@@ -72,12 +72,36 @@ bool writes_any(const Problem& p, const Action& a, const std::vector<bool>& slot
         for (std::size_t k = 0; k < f.slot_count; ++k) written[static_cast<std::size_t>(f.first_slot) + k] = true;
       }
     }
+}
+
+/// Whether some outcome of `a` may write a slot marked in `slots`.
+bool writes_any(const Problem& p, const Action& a, const std::vector<bool>& slots) {
+  std::vector<bool> written(p.slots.size(), false);
+  mark_written(p, a, written);
   for (std::size_t i = 0; i < slots.size(); ++i)
     if (slots[i] && written[i]) return true;
   return false;
 }
 
 }  // namespace
+
+void Space::key_states_on_fluents() {
+  // A slot no action writes and on which the initial states agree holds the same value in every
+  // state the space will ever hold (static facts such as adjacency are most of a state in the
+  // PEIS home: 64 of 74 slots). Hashing and comparing only the others is exact and cuts the
+  // cost of the interning every transition does.
+  const Problem& p = problem_;
+  std::vector<bool> fluent(p.slots.size(), false);
+  for (const Action& a : p.robot_actions) mark_written(p, a, fluent);
+  for (const Action& a : p.human_actions) mark_written(p, a, fluent);
+  for (const InitialState& is : p.initial_states)
+    for (std::size_t i = 0; i < fluent.size() && i < is.values.size(); ++i)
+      if (is.values[i] != p.initial_states.front().values[i]) fluent[i] = true;
+  std::vector<std::uint32_t> key;
+  for (std::size_t i = 0; i < fluent.size(); ++i)
+    if (fluent[i]) key.push_back(static_cast<std::uint32_t>(i));
+  if (key.size() < fluent.size()) states_.restrict_key(std::move(key));
+}
 
 void Space::analyse_goals() {
   const Problem& p = problem_;

@@ -162,6 +162,8 @@ class Space {
   FormulaId progress(FormulaId f, StateId state, Time t);
 
  private:
+  /// Has states_ hash and compare only the slots that can differ between states.
+  void key_states_on_fluents();
   SituationId intern_situation(const Situation& s);
   /// Sorts and merges `entries` (in place) and interns the belief they make.
   BeliefId intern_belief(std::vector<Weighted>& entries);
