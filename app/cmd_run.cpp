@@ -65,22 +65,19 @@ int bad(planner::Diagnostics& diags) {
 void write_run_policies(const executor::Episode& episode, const std::filesystem::path& dir) {
   const executor::PolicyController* controller = episode.policy_controller();
   if (controller == nullptr || controller->visits().empty()) return;
-  const auto draw = [&](const planner::Policy* policy, const std::string& name) {
+  const auto draw = [&](const planner::Policy& policy, const planner::Search& search, std::size_t plan,
+                        const std::string& name) {
     PictureOptions options;
-    const planner::Search* search = nullptr;
     for (const executor::Visit& v : controller->visits())
-      if (v.policy == policy) {
-        options.executed.push_back(v.node);
-        search = v.search;
-      }
-    if (search == nullptr) return;
-    const PictureResult pic = write_policy_svg(*policy, *search, options, (dir / name).string());
+      if (v.plan == plan) options.executed.push_back(v.node);
+    const PictureResult pic = write_policy_svg(policy, search, options, (dir / name).string());
     if (!pic.ok || pic.fallback) std::cerr << "cohabit run: warning: " << pic.message << '\n';
     else std::cout << "policy: " << pic.written << '\n';
   };
-  const planner::Policy* last = controller->visits().back().policy;
-  draw(last, "policy.svg");
-  if (controller->visits().front().policy != last) draw(controller->visits().front().policy, "policy-first.svg");
+  // Only the first plan and the current one are kept (the monitor frees those in between).
+  const std::size_t last = controller->visits().back().plan;
+  draw(controller->policy(), controller->search(), last, "policy.svg");
+  if (last != 0) draw(controller->first_policy(), controller->first_search(), 0, "policy-first.svg");
 }
 
 int run_scenario(const RunArgs& args) {

@@ -126,6 +126,18 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
   return p;
 }
 
+void Monitor::release_superseded() {
+  // The controller follows one plan at a time and keeps no pointer into the ones it left (its
+  // visits are numbers), so every plan of ours but the current one can go: a replan's search of
+  // 15 agenda variants holds some 200 MB, and a noisy run replans twenty times.
+  for (std::size_t i = 0; i < searches_.size(); ++i)
+    if (searches_[i] && searches_[i].get() != &controller_.search()) {
+      policies_[i].reset();
+      searches_[i].reset();
+      problems_[i].reset();
+    }
+}
+
 std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
   const std::vector<recognition::AgendaProbability> now = recognition_.recognizer().agendas().posterior_agendas();
   // How far the recognizer has moved from what the plan was made with, and from what the policy
@@ -150,6 +162,7 @@ std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
     return std::nullopt;
   auto problem = problem_now(HumanPlace::recognized);
   if (!problem) return std::nullopt;
+  release_superseded();
 
   ReplanRecord record;
   record.minute = static_cast<double>(controller_.planner_now());

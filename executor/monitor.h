@@ -105,7 +105,10 @@ class Monitor {
   const RecognitionRun& recognition_;
   MonitorOptions options_;
   std::vector<double> planned_with_;  // P(agenda) per library agenda at the last plan
-  // Every plan made, kept alive for the controller and for the run's report.
+  /// Frees the plans made here that the controller no longer follows.
+  void release_superseded();
+
+  // The plans made here: the one followed now stays alive, the superseded are freed (nullptr).
   std::vector<std::unique_ptr<planner::Problem>> problems_;
   std::vector<std::unique_ptr<planner::Search>> searches_;
   std::vector<std::unique_ptr<planner::Policy>> policies_;

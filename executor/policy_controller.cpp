@@ -31,7 +31,8 @@ PolicyController::PolicyController(const planner::Search& search, const planner:
       policy_(&policy),
       sim_(sim),
       options_(std::move(options)),
-      commands_(options_.binding.bind_all(*problem_)) {
+      commands_(options_.binding.bind_all(*problem_)),
+      first_{&search, &policy} {
   sim_.human().on_activity_end([this](const sim::Activity& a, sim::SimTime) { activity_end(a); });
 }
 
@@ -102,7 +103,8 @@ void PolicyController::enter(std::int32_t id) {
   retries_ = 0;
   stuck_waits_ = 0;
   visited_.push_back(id);
-  visits_.push_back({search_, policy_, id});
+  visits_.push_back({replans_, id});
+  robot_cost_ += node_cost(node);
   sim_.log()
       .record(sim_.now(), "policy-node", kWho)
       .with("node", id)
@@ -540,12 +542,11 @@ bool PolicyController::human_elsewhere(std::int32_t at) {
 ControllerView PolicyController::view() const {
   ControllerView v;
   v.decisions = visited_.size();
-  if (!visits_.empty()) {
+  if (node_ >= 0) {
     // The node of whichever policy is followed now (a replan switches policies).
-    const Visit& visit = visits_.back();
-    const planner::PolicyNode& node = visit.policy->nodes[static_cast<std::size_t>(visit.node)];
-    v.action = planner::action_name(node, visit.search->space());
-    v.node = "node " + std::to_string(visit.node) + ": " + v.action;
+    const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
+    v.action = planner::action_name(node, search_->space());
+    v.node = "node " + std::to_string(node_) + ": " + v.action;
     if (replans_ > 0) v.node += " (plan " + std::to_string(replans_ + 1) + ")";
     if (node.edges.size() > 1) v.node += " (branches on what it observes)";
   }
@@ -557,21 +558,18 @@ ControllerView PolicyController::view() const {
   return v;
 }
 
-double PolicyController::robot_cost() const {
-  double cost = 0;
-  for (const Visit& visit : visits_) {
-    const planner::PolicyNode& node = visit.policy->nodes[static_cast<std::size_t>(visit.node)];
-    if (node.terminal()) continue;
-    const planner::Space& space = visit.search->space();
-    const planner::Problem& p = space.problem();
-    const auto belief = space.belief(node.belief);
-    const auto best = std::max_element(belief.begin(), belief.end(),
-                                       [](const auto& a, const auto& b) { return a.probability < b.probability; });
-    const planner::Situation& sit = space.situation(best->situation);
-    cost += std::max(0, p.pool.eval(p.robot_actions[static_cast<std::size_t>(node.action)].cost,
-                                    space.state(sit.state), sit.rt, p));
-  }
-  return cost;
+double PolicyController::robot_cost() const { return robot_cost_; }
+
+double PolicyController::node_cost(const planner::PolicyNode& node) const {
+  if (node.terminal()) return 0;
+  const planner::Space& space = search_->space();
+  const planner::Problem& p = space.problem();
+  const auto belief = space.belief(node.belief);
+  const auto best = std::max_element(belief.begin(), belief.end(),
+                                     [](const auto& a, const auto& b) { return a.probability < b.probability; });
+  const planner::Situation& sit = space.situation(best->situation);
+  return std::max(0, p.pool.eval(p.robot_actions[static_cast<std::size_t>(node.action)].cost,
+                                 space.state(sit.state), sit.rt, p));
 }
 
 std::string PolicyController::sequence_text(const planner::ObservationSequence& seq) const {

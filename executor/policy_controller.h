@@ -94,11 +94,12 @@ struct PlanToFollow {
 /// along the node's most probable edge, logged with `forced`).
 using Replanner = std::function<std::optional<PlanToFollow>(ReplanReason)>;
 
-/// One policy node entered.
+/// One policy node entered. Plans are numbered by adoption: 0 is the first plan (the
+/// controller's constructor's), k the k-th replan adopted. Only the first plan and the current one
+/// stay alive (see first_search(), search()): a replanner may free the plans in between.
 struct Visit {
-  const planner::Search* search = nullptr;  ///< the search the policy came from
-  const planner::Policy* policy = nullptr;  ///< the policy the node belongs to
-  std::int32_t node = 0;                    ///< its id in that policy
+  std::size_t plan = 0;    ///< which plan the node belongs to
+  std::int32_t node = 0;   ///< its id in that plan's policy
 };
 
 /// Runs one policy on one HomeSim.
@@ -132,8 +133,13 @@ class PolicyController : public RobotController {
   /// The policy node ids entered, in order (the root first), of whichever policy was followed
   /// then (see visits()).
   [[nodiscard]] const std::vector<std::int32_t>& nodes_visited() const noexcept { return visited_; }
-  /// The nodes entered with the policy each belongs to (they differ after a replan).
+  /// The nodes entered with the plan each belongs to (they differ after a replan).
   [[nodiscard]] const std::vector<Visit>& visits() const noexcept { return visits_; }
+  /// The number of the plan followed now (0 before any replan is adopted; see Visit).
+  [[nodiscard]] std::size_t plan_number() const noexcept { return replans_; }
+  /// The first plan, which outlives the controller (its constructor's arguments).
+  [[nodiscard]] const planner::Search& first_search() const noexcept { return *first_.search; }
+  [[nodiscard]] const planner::Policy& first_policy() const noexcept { return *first_.policy; }
 
   /// Where the robot believes the human is (a room name, "" when unknown): the recognizer's
   /// place tracking, or the truth for an oracle. Read by ControllerOptions::guard.
@@ -215,6 +221,8 @@ class PolicyController : public RobotController {
   /// Switches to `plan` and enters its root.
   void adopt(const PlanToFollow& plan, ReplanReason why);
   [[nodiscard]] std::string sequence_text(const planner::ObservationSequence& seq) const;
+  /// The cost of `node`'s action in the state the planner expected there (its belief's most likely situation).
+  [[nodiscard]] double node_cost(const planner::PolicyNode& node) const;
 
   const planner::Search* search_;  // the policy being followed; a replan swaps all three
   const planner::Problem* problem_;
@@ -242,6 +250,8 @@ class PolicyController : public RobotController {
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
   std::vector<std::int32_t> visited_;
   std::vector<Visit> visits_;
+  PlanToFollow first_;
+  double robot_cost_ = 0;  // accumulated on entering each node: superseded plans may be gone
   Replanner replanner_;
   std::size_t replans_ = 0;
   std::vector<planner::ObservationSequence> observed_;
