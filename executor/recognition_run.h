@@ -61,8 +61,9 @@ class RecognitionRun {
   /// Trains the recognizer for the scenario. `controller` (may be null) receives the completion
   /// events when the scenario's recognizer is hmm. Throws std::invalid_argument for rules or
   /// agendas the recognizer cannot use.
+  /// `training` (may be null) shares the trained HMM between the runs of one scenario.
   RecognitionRun(const planner::Problem& problem, const sim::FloorPlan& plan, const ScenarioDef& scenario,
-                 sim::HomeSim& sim, PolicyController* controller);
+                 sim::HomeSim& sim, PolicyController* controller, TrainingCache* training = nullptr);
 
   /// Call after every step of the simulation (`dt` ms just simulated, steps of at most a minute
   /// that meet every minute's end): samples the truth for the score and, when sim.now() ends a
@@ -79,10 +80,11 @@ class RecognitionRun {
   [[nodiscard]] const HomeRecognizer& recognizer() const { return *recognizer_; }
   /// The room layer 1 places the human in ("" until a motion sensor fired).
   [[nodiscard]] const std::string& place() const { return last_.place; }
-  /// The same room followed reading by reading up to this very moment, not to the last slice's
-  /// end: the guard that keeps the robot out of her room must not act on a place up to a
-  /// minute old (she may have stepped into the hall the robot is about to drive into). Equal
-  /// to place() at every minute's end.
+  /// The room followed reading by reading up to this very moment, not to the last slice's end:
+  /// the guard that keeps the robot out of her room must not act on a place up to a minute old
+  /// (she may have stepped into the hall the robot is about to drive into). Unlike place(), a
+  /// move needs kLiveConfirmation (two motion onsets in the new room within 30 s), so a
+  /// single false alarm sends no robot away and starts no replan.
   [[nodiscard]] const std::string& live_place() const;
   /// The last slice's most probable activity by layer 3 ("" before the first slice or when
   /// every agenda is over).

@@ -96,8 +96,11 @@ std::vector<bool> RuleLayer::evaluate(const std::vector<bool>& sensor_on, std::s
   return holds;
 }
 
-PlaceTracker::PlaceTracker(std::vector<std::string> sensors, std::vector<MotionSensor> motion)
-    : sensor_count_(sensors.size()) {
+PlaceTracker::PlaceTracker(std::vector<std::string> sensors, std::vector<MotionSensor> motion,
+                           PlaceConfirmation confirm)
+    : sensor_count_(sensors.size()), confirm_(confirm) {
+  if (confirm_.onsets < 1) errors_.push_back("place confirmation: at least one onset");
+  if (confirm_.window_ms < 0 || confirm_.held_ms < 0) errors_.push_back("place confirmation: negative window");
   const NameIndex sensor_index = index_sensors(sensors, errors_);
   std::vector<bool> used(sensors.size(), false);
   for (std::size_t m = 0; m < motion.size(); ++m) {
@@ -115,23 +118,45 @@ PlaceTracker::PlaceTracker(std::vector<std::string> sensors, std::vector<MotionS
     }
   }
   was_on_.assign(watches_.size(), false);
+  onsets_.assign(watches_.size(), {});
+  on_since_.assign(watches_.size(), 0);
 }
 
-const std::string& PlaceTracker::update(const std::vector<bool>& sensor_on) {
+const std::string& PlaceTracker::update(const std::vector<bool>& sensor_on, std::int64_t now_ms) {
   check_size(sensor_on, sensor_count_, "PlaceTracker::update");
+  const auto needed = static_cast<std::size_t>(std::max(1, confirm_.onsets));
   const Watch* fired = nullptr;
   for (std::size_t w = 0; w < watches_.size(); ++w) {
     const bool on = sensor_on[watches_[w].sensor];
-    if (on && !was_on_[w] && !fired && watches_[w].room != place_) fired = &watches_[w];
+    const bool onset = on && !was_on_[w];
     was_on_[w] = on;
+    if (onset) on_since_[w] = now_ms;
+    if (watches_[w].room == place_) continue;
+    const bool held = on && !onset && confirm_.held_ms > 0 && !onsets_[w].empty() &&
+                      now_ms - on_since_[w] >= confirm_.held_ms;
+    if (!onset && !held) continue;
+    bool confirmed = needed == 1 || place_.empty() || held;
+    if (!confirmed) {
+      std::vector<std::int64_t>& times = onsets_[w];
+      times.push_back(now_ms);
+      // Only the onsets within the window count; `needed` of them move the place.
+      std::erase_if(times, [&](std::int64_t t) { return now_ms - t > confirm_.window_ms; });
+      confirmed = times.size() >= needed;
+    }
+    if (confirmed && !fired) fired = &watches_[w];
   }
-  if (fired) place_ = fired->room;
+  if (fired) {
+    place_ = fired->room;
+    for (auto& times : onsets_) times.clear();
+  }
   return place_;
 }
 
 void PlaceTracker::reset() {
   place_.clear();
   was_on_.assign(watches_.size(), false);
+  onsets_.assign(watches_.size(), {});
+  on_since_.assign(watches_.size(), 0);
 }
 
 }  // namespace cohabit::recognition

@@ -83,14 +83,26 @@ struct MotionSensor {
   std::string room;
 };
 
+/// When a firing elsewhere moves the tracked place. A false alarm is one short pulse; a person
+/// arriving somewhere moves, and the room's sensor stays on or fires again within seconds.
+struct PlaceConfirmation {
+  /// Onsets in the new room needed to move there (1: the first one moves the place) ...
+  int onsets = 1;
+  /// ... all within this many milliseconds of update() time;
+  std::int64_t window_ms = 0;
+  /// or one onset whose sensor has stayed on this long (0: onsets only).
+  std::int64_t held_ms = 0;
+};
+
 /// Tracks the human's room from motion sensors: the room of the most recent motion firing (a
-/// sensor turning on). Presence sensors go quiet while a person sits still, so the place is kept
-/// until another room's sensor fires, not dropped when the sensor turns off.
+/// sensor turning on), or, with a PlaceConfirmation of two onsets, of the most recent room that
+/// fired twice within the window. Presence sensors go quiet while a person sits still, so the
+/// place is kept until another room's sensor fires, not dropped when the sensor turns off.
 class PlaceTracker {
  public:
   /// `sensors`: all sensor names, in reading-vector order (as for RuleLayer); `motion`: which of
   /// them are motion sensors and where. Unknown or repeated sensor names go to errors().
-  PlaceTracker(std::vector<std::string> sensors, std::vector<MotionSensor> motion);
+  PlaceTracker(std::vector<std::string> sensors, std::vector<MotionSensor> motion, PlaceConfirmation confirm = {});
 
   [[nodiscard]] const std::vector<std::string>& errors() const { return errors_; }
   [[nodiscard]] bool ok() const { return errors_.empty(); }
@@ -100,7 +112,10 @@ class PlaceTracker {
   /// a room other than the current one wins: the human moved, and a tie has to go somewhere
   /// deterministic. A sensor already on at the first slice counts as turning on. Throws
   /// std::invalid_argument when `sensor_on` has the wrong size.
-  const std::string& update(const std::vector<bool>& sensor_on);
+  /// `now_ms` (non-decreasing) matters only with a confirmation of more than one onset; call
+  /// again with unchanged readings and a later time to let a sensor held on confirm. The first
+  /// place is taken at the first onset anywhere (nothing better is known).
+  const std::string& update(const std::vector<bool>& sensor_on, std::int64_t now_ms = 0);
 
   /// The current place ("" when unknown).
   [[nodiscard]] const std::string& place() const { return place_; }
@@ -117,6 +132,9 @@ class PlaceTracker {
   std::size_t sensor_count_ = 0;
   std::vector<Watch> watches_;  ///< the valid entries of `motion`
   std::vector<bool> was_on_;    ///< per watch, its reading in the previous slice
+  PlaceConfirmation confirm_;
+  std::vector<std::vector<std::int64_t>> onsets_;  ///< per watch, its recent onset times
+  std::vector<std::int64_t> on_since_;             ///< per watch, when it last turned on
   std::string place_;
   std::vector<std::string> errors_;
 };

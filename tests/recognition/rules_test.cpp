@@ -112,6 +112,49 @@ TEST(RulesPlaceTracker, FeedsTheRuleLayer) {
   EXPECT_EQ(fridge, (std::vector<bool>{false, true, false, false}));
 }
 
+TEST(RulesPlaceTracker, WithConfirmationAOnePulseFalseAlarmMovesNobody) {
+  PlaceTracker tracker(kSensors, {{"motion-kitchen", "kitchen"}, {"motion-livingroom", "livingroom"}},
+                       PlaceConfirmation{2, 30'000});
+  ASSERT_TRUE(tracker.ok());
+  EXPECT_EQ(tracker.update(readings({"motion-kitchen"}), 0), "kitchen") << "the first place needs no confirmation";
+  EXPECT_EQ(tracker.update(readings({}), 1'000), "kitchen");
+  // One pulse in the living room: a false alarm as far as anyone can tell.
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 10'000), "kitchen");
+  EXPECT_EQ(tracker.update(readings({}), 11'000), "kitchen");
+  // A second onset there, 35 s after the first: outside the window, so it starts a new count.
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 45'000), "kitchen");
+  EXPECT_EQ(tracker.update(readings({}), 46'000), "kitchen");
+  // A third, within 30 s of the second: she is there.
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 50'000), "livingroom");
+  // Going back needs two onsets again; onsets counted before the move do not carry over.
+  EXPECT_EQ(tracker.update(readings({"motion-kitchen"}), 51'000), "livingroom");
+  EXPECT_EQ(tracker.update(readings({}), 52'000), "livingroom");
+  EXPECT_EQ(tracker.update(readings({"motion-kitchen"}), 53'000), "kitchen");
+  tracker.reset();
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 60'000), "livingroom") << "reset forgets the place";
+}
+
+TEST(RulesPlaceTracker, WithConfirmationASensorHeldOnMovesThePlace) {
+  // Noiseless, a walking person keeps a PIR on: one onset, then nothing until she leaves.
+  PlaceTracker tracker(kSensors, {{"motion-kitchen", "kitchen"}, {"motion-livingroom", "livingroom"}},
+                       PlaceConfirmation{2, 30'000, 2'000});
+  EXPECT_EQ(tracker.update(readings({"motion-kitchen"}), 0), "kitchen");
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 5'000), "kitchen");
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 6'999), "kitchen") << "on for 1.999 s";
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 7'000), "livingroom") << "on for 2 s";
+  // A pulse of one second does not.
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom", "motion-kitchen"}), 8'000), "livingroom");
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 9'000), "livingroom");
+  EXPECT_EQ(tracker.update(readings({"motion-livingroom"}), 20'000), "livingroom");
+}
+
+TEST(RulesPlaceTracker, RefusesAConfirmationOfNoOnsets) {
+  PlaceTracker tracker(kSensors, {{"motion-kitchen", "kitchen"}}, PlaceConfirmation{0, -1});
+  ASSERT_EQ(tracker.errors().size(), 2U);
+  EXPECT_EQ(tracker.errors()[0], "place confirmation: at least one onset");
+  EXPECT_EQ(tracker.errors()[1], "place confirmation: negative window");
+}
+
 TEST(RulesPlaceTracker, ReportsUnknownAndRepeatedSensors) {
   PlaceTracker tracker(kSensors, {{"motion-kitchn", "kitchen"}, {"tv", ""}, {"stove", "kitchen"},
                                   {"stove", "kitchen"}});

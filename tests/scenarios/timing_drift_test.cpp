@@ -53,18 +53,32 @@ namespace cohabit::scenarios {
 namespace {
 
 // A robot that finds itself in the human's room leaves by the first safe move when no plan gets
-// it out. The test run at noise 2 with this seed: a false alarm of the kitchen's PIR while she
-// watches TV sends the robot into the living room; a plan from a state that already breaks the
-// constraint is worth 0, and the robot used to wait there with her for 36 minutes (46.2 shared).
+// it out. It was found with seed 4655114410080590192 (noise 2), where one false alarm of the
+// kitchen's PIR sent the robot into the living room and it waited there with her for 36 minutes
+// (46.2 shared); since the live place needs two onsets or a held sensor (recognition_run.cpp),
+// that false alarm moves nobody and the run shares nothing. This seed still escapes: three
+// bedroom PIR onsets within 100 s, while she rests on the couch and the robot waits in the
+// bedroom, make the robot believe her there; no plan gets it out, and it leaves (into the living
+// room, where she really is: the run shares 10.3 minutes, which the escape cannot know).
 TEST(TimingDrift, ARobotInTheHumansRoomLeavesWhenNoPlanGetsItOut) {
   const std::string out = app::testing::fresh_dir("scenarios", "escape");
+  const auto r = app::testing::run_cohabit(
+      "run scenarios/peis-home/test-run.yaml --noise 2 --seed 13689268320360927361 --no-frames --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(app::testing::slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["success_degree"].get<double>(), 1.0);
+  EXPECT_NE(app::testing::slurp(out + "/events.jsonl").find("\"controller-escape\""), std::string::npos);
+}
+
+TEST(TimingDrift, OneFalseAlarmSendsTheRobotNowhere) {
+  // The seed the escape was found with: one kitchen false alarm no longer moves the live place.
+  const std::string out = app::testing::fresh_dir("scenarios", "one-false-alarm");
   const auto r = app::testing::run_cohabit(
       "run scenarios/peis-home/test-run.yaml --noise 2 --seed 4655114410080590192 --no-frames --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto summary = nlohmann::json::parse(app::testing::slurp(out + "/summary.json"));
   EXPECT_EQ(summary["success_degree"].get<double>(), 1.0);
-  EXPECT_LT(summary["shared_room_minutes"].get<double>(), 5.0) << r.output;
-  EXPECT_NE(app::testing::slurp(out + "/events.jsonl").find("\"controller-escape\""), std::string::npos);
+  EXPECT_LT(summary["shared_room_minutes"].get<double>(), 1.0) << r.output;
 }
 
 }  // namespace
