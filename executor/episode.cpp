@@ -13,6 +13,9 @@ namespace {
 /// The scenario's truth with the options applied.
 ScenarioDef apply(const ScenarioDef& scenario, const EpisodeOptions& options) {
   ScenarioDef def = scenario;
+  // The recognizer is trained on days of the scenario's own seed: --seed varies the run, and
+  // every run of a scenario at one noise level shares one recognizer (a deployed home's).
+  if (!def.training_seed) def.training_seed = def.seed;
   if (options.seed) def.seed = *options.seed;
   if (options.noise) def.noise = *options.noise;
   if (!options.true_agenda.empty()) def.true_agenda = options.true_agenda;
@@ -65,19 +68,12 @@ std::unique_ptr<planner::Problem> oracle_problem(const planner::Problem& origina
 
 }  // namespace
 
-std::shared_ptr<const FirstPlanCache::Plan> FirstPlanCache::get(const std::string& key, const std::function<Plan()>& make) {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  auto& slot = plans_[key];
-  if (!slot) slot = std::make_shared<const Plan>(make());
-  return slot;
-}
-
 namespace {
 
 /// Solves `problem` (which `owner` keeps alive, or which outlives the plan) into a Plan.
-FirstPlanCache::Plan solve_first(std::shared_ptr<const planner::Problem> problem, const planner::SearchOptions& options,
+FirstPlan solve_first(std::shared_ptr<const planner::Problem> problem, const planner::SearchOptions& options,
                                  const planner::Termination& budget) {
-  FirstPlanCache::Plan plan;
+  FirstPlan plan;
   auto search = std::make_shared<planner::Search>(*problem, options);
   const auto t0 = std::chrono::steady_clock::now();
   plan.status = search->solve(budget);
@@ -97,14 +93,14 @@ void Episode::plan(const planner::SearchOptions& options, const planner::Termina
   std::shared_ptr<const planner::Problem> problem =
       derived_ ? std::shared_ptr<const planner::Problem>(std::move(derived_))
                : std::shared_ptr<const planner::Problem>(std::shared_ptr<const planner::Problem>(), planned_);
-  std::shared_ptr<const FirstPlanCache::Plan> plan;
+  std::shared_ptr<const FirstPlan> plan;
   if (cache != nullptr && kind_ != ControllerKind::oracle) {
     char key[160];
     std::snprintf(key, sizeof key, "%s/%d/%llu/%zu/%.17g", std::string(to_string(kind_)).c_str(), options.conformant ? 1 : 0,
                   static_cast<unsigned long long>(budget.max_nodes), budget.max_bytes, budget.max_seconds);
     plan = cache->get(key, [&] { return solve_first(problem, options, budget); });
   } else {
-    plan = std::make_shared<const FirstPlanCache::Plan>(solve_first(problem, options, budget));
+    plan = std::make_shared<const FirstPlan>(solve_first(problem, options, budget));
   }
   cached_problem_ = plan->problem;
   planned_ = plan->problem.get();
@@ -182,7 +178,8 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     // The recognizer runs whenever there are sensors: it steers the policy with hmm, and is only
     // scored alongside otherwise.
     if (!def_.sensors.empty())
-      recognition_ = std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, policy_controller_);
+      recognition_ =
+          std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, policy_controller_, options.training_cache);
     if (policy_controller_ != nullptr && kind_ == ControllerKind::oracle) {
       sim::HomeSim* home = sim_.get();
       policy_controller_->set_human_place(

@@ -28,13 +28,27 @@
 #include "executor/recognition_run.h"
 #include "executor/robot_controller.h"
 #include "executor/scenario.h"
+#include "executor/shared_cache.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "sim/home_sim.h"
 
 namespace cohabit::executor {
 
-class FirstPlanCache;
+/// A solved first plan and what it was planned for.
+struct FirstPlan {
+    std::shared_ptr<const planner::Problem> problem;  ///< the problem the search refers to
+    std::shared_ptr<const planner::Search> search;
+    planner::Policy policy;
+    planner::SearchStatus status = planner::SearchStatus::Optimal;
+    std::string budget_text;  ///< which budget cut it short ("" : none)
+    double seconds = 0;       ///< how long planning took (wall clock, the first time)
+};
+
+/// The first plans of a scenario's episodes, made once per controller and budget and shared
+/// read-only between episodes and threads (a sweep plans its 1 200 runs' policies six times,
+/// not 1 200). Use one cache per scenario object.
+using FirstPlanCache = SharedCache<FirstPlan>;
 
 /// What a run varies without editing the scenario: each set field overrides the scenario's.
 struct EpisodeOptions {
@@ -55,30 +69,12 @@ struct EpisodeOptions {
   /// no-monitor, conformant, human-unaware; the oracle plans for the run's true durations), and
   /// the plan is the same either way: a cache, not an option.
   FirstPlanCache* plan_cache = nullptr;
+  /// Where episodes of one scenario share their trained recognizer (not owned; null: train
+  /// alone). Training depends on the scenario, its training seed and the noise level only, so
+  /// the recognizer is the same either way.
+  TrainingCache* training_cache = nullptr;
 };
 
-/// The first plans of a scenario's episodes, made once per controller and budget and shared
-/// read-only between episodes and threads (a sweep plans its 1 200 runs' policies six times,
-/// not 1 200). Use one cache per scenario object. Thread-safe.
-class FirstPlanCache {
- public:
-  /// A solved first plan and what it was planned for.
-  struct Plan {
-    std::shared_ptr<const planner::Problem> problem;  ///< the problem the search refers to
-    std::shared_ptr<const planner::Search> search;
-    planner::Policy policy;
-    planner::SearchStatus status = planner::SearchStatus::Optimal;
-    std::string budget_text;  ///< which budget cut it short ("" : none)
-    double seconds = 0;       ///< how long planning took (wall clock, the first time)
-  };
-  /// The plan under `key`, made by `make` (under the cache's lock: concurrent askers wait for
-  /// the one plan) when it is not there yet.
-  std::shared_ptr<const Plan> get(const std::string& key, const std::function<Plan()>& make);
-
- private:
-  std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const Plan>> plans_;
-};
 
 /// The scenario does not fit its options, problem or home; `where` says which part to blame.
 class EpisodeError : public std::runtime_error {

@@ -96,6 +96,8 @@ class HomeRecognizer {
   RecognizerSlice update(const std::vector<sim::SensorReading>& readings, sim::SimTime slice_end_ms);
   [[nodiscard]] const recognition::AgendaRecognizer& agendas() const { return agendas_; }
   [[nodiscard]] const RecognizerLayout& layout() const { return layout_; }
+  /// The layer-2 model it runs (trained, or shared from a TrainingCache).
+  [[nodiscard]] const recognition::BernoulliHmm& model() const { return model_; }
 
  private:
   const RecognizerLayout& layout_;

@@ -1,6 +1,7 @@
 #include "executor/recognizer_training.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <tuple>
@@ -59,7 +60,8 @@ recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, co
       training.true_agenda = agenda.name;
       training.durations.kind = sim::DurationModel::Kind::normal;
       training.durations.relative_sigma = scenario.recognizer.training_sigma;
-      training.seed = sim::stream_seed(scenario.seed, "training/" + agenda.name + "/" + std::to_string(day));
+      training.seed = sim::stream_seed(scenario.training_seed.value_or(scenario.seed),
+                                       "training/" + agenda.name + "/" + std::to_string(day));
       sim::HomeSim sim(plan, make_home_sim_def(problem, plan, training));
       sim.start();
       SliceFeatures extract(layout);
@@ -113,6 +115,13 @@ recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, co
   }
   if (report) *report = {labels.size(), slices};
   return recognition::estimate_from_counts(counts);
+}
+
+std::string training_key(const ScenarioDef& scenario) {
+  char key[80];
+  std::snprintf(key, sizeof key, "%llu/%.17g",
+                static_cast<unsigned long long>(scenario.training_seed.value_or(scenario.seed)), scenario.noise);
+  return key;
 }
 
 }  // namespace cohabit::executor

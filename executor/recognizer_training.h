@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "executor/home_recognizer.h"
+#include "executor/shared_cache.h"
 #include "executor/scenario_setup.h"
 #include "planner/problem.h"
 #include "recognition/hmm_learning.h"
@@ -52,9 +53,21 @@ std::vector<std::vector<std::size_t>> sensed_alike(const RecognizerLayout& layou
 
 /// Learns the activity HMM of `layout` for `scenario` in `plan` from config.training_days
 /// simulated mornings per agenda of `problem`, the emissions of activities sensed_alike() tied.
-/// Deterministic: seeds derive from scenario.seed.
+/// Deterministic: seeds derive from scenario.training_seed (else scenario.seed).
 recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, const sim::FloorPlan& plan,
                                              const ScenarioDef& scenario, const RecognizerLayout& layout,
                                              TrainingReport* report = nullptr);
+
+/// A trained activity HMM and what it was learned from.
+struct TrainedRecognizer {
+  recognition::BernoulliHmm model;
+  TrainingReport report;
+};
+
+/// Trained recognizers shared by the runs of one scenario, keyed by training_key().
+using TrainingCache = SharedCache<TrainedRecognizer>;
+
+/// What training depends on beyond the scenario object: its training seed and noise level.
+[[nodiscard]] std::string training_key(const ScenarioDef& scenario);
 
 }  // namespace cohabit::executor

@@ -53,6 +53,9 @@ struct ScenarioDef {
   std::string true_agenda;                      ///< one of the problem's agendas
   std::map<std::string, ActivityPlace> places;  ///< per planner human action name
   std::uint64_t seed = 1;
+  /// The seed of the recognizer's training days (unset: `seed`). An episode keeps the
+  /// scenario's here when a run seed overrides `seed`, so that runs share their training.
+  std::optional<std::uint64_t> training_seed;
   sim::DurationModel durations;
   StateMapping mapping;
   double noise = 0.0;                   ///< sensor noise knob (0: perfect sensors); overridable

@@ -218,12 +218,15 @@ SweepReport run_sweep(const SweepSpec& given, const executor::Scenario& scenario
   // Every run of a controller on this scenario starts from the same first policy (but the
   // oracle's): planned once, shared read-only; the rows are the same as without it.
   executor::FirstPlanCache plans;
+  // And one trained recognizer per noise level (training depends on nothing else of a run).
+  executor::TrainingCache trainings;
   const auto work = [&] {
     for (std::size_t i = next++; i < todo.size() && !stop; i = next++) {
       const auto& [cell, controller] = todo[i];
       try {
         executor::EpisodeOptions options = episode_options(cell, controller);
         options.plan_cache = &plans;
+        options.training_cache = &trainings;
         const executor::EpisodeResult result = executor::run_episode(scenario, options);
         SweepRow row = make_row(spec, cell, controller, result);
         const std::lock_guard<std::mutex> lock(mutex);

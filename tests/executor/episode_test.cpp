@@ -192,6 +192,36 @@ TEST(Episode, TwoThreadsGiveWhatOneAfterTheOtherGives) {
   EXPECT_EQ(parallel, sequential);
 }
 
+TEST(Episode, SharedFirstPlansAndTrainingGiveWhatEachRunAloneGives) {
+  FirstPlanCache plans;
+  TrainingCache trainings;
+  for (const double noise : {0.0, 1.0})
+    for (const std::uint64_t seed : {11u, 12u})
+      for (const ControllerKind k : {ControllerKind::human_aware, ControllerKind::reactive}) {
+        EpisodeOptions o;
+        o.controller = k;
+        o.noise = noise;
+        o.seed = seed;
+        o.sigma = 0.2;
+        const std::string alone = timeless(run_episode(afternoon(), o));
+        o.plan_cache = &plans;
+        o.training_cache = &trainings;
+        EXPECT_EQ(timeless(run_episode(afternoon(), o)), alone) << "noise " << noise << " seed " << seed;
+      }
+}
+
+TEST(Episode, TheRecognizerIsTrainedOnTheScenariosSeedWhateverTheRunsSeed) {
+  // Training days come from the scenario's seed: --seed varies the run, not the recognizer.
+  Episode a(afternoon(), [] { EpisodeOptions o; o.seed = 11; o.noise = 1.0; return o; }());
+  Episode b(afternoon(), [] { EpisodeOptions o; o.seed = 12; o.noise = 1.0; return o; }());
+  ASSERT_NE(a.recognition(), nullptr);
+  ASSERT_NE(b.recognition(), nullptr);
+  const auto& ma = a.recognition()->recognizer();
+  const auto& mb = b.recognition()->recognizer();
+  EXPECT_EQ(training_key(a.def()), training_key(b.def()));
+  EXPECT_TRUE(ma.model().emission.on() == mb.model().emission.on());
+}
+
 /// An observer that stops the run after a number of steps.
 struct StopAfter : EpisodeObserver {
   int left;
