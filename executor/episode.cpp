@@ -122,10 +122,12 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
       until_(options.until_minutes),
       planned_(&scenario.problem) {
   if (!until_) until_ = scenario.until_minutes;
-  if (options.sigma && !(*options.sigma >= 0 && *options.sigma <= 10))
-    throw EpisodeError(EpisodeError::Where::scenario, "the duration spread (sigma) must be a number from 0 to 10");
-  if (until_ && !(*until_ > 0 && *until_ <= 7 * 24 * 60))
+  if (options.sigma && !(*options.sigma >= 0 && *options.sigma <= sim::kMaxRelativeSigma))
+    throw EpisodeError(EpisodeError::Where::scenario, "the duration spread (sigma) must be a number from 0 to " +
+                                                          sim::format_number(sim::kMaxRelativeSigma));
+  if (until_ && !(*until_ > 0 && *until_ <= kMaxUntilMinutes))
     throw EpisodeError(EpisodeError::Where::scenario, "the run's end must be after 0 and within a week (minutes)");
+
   const planner::Problem& problem = scenario.problem;
   RecognizerConfig& recognizer = def_.recognizer;
   // Which recognizer steers the robot: the policy controllers that watch the human use the
@@ -208,7 +210,10 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     throw EpisodeError(EpisodeError::Where::scenario, e.what());
   }
   meter_ = std::make_unique<EpisodeMeter>(problem, scenario.plan);
-  limit_ = static_cast<sim::SimTime>(until_.value_or(problem.horizon + 30.0) * 60'000.0);
+  // Without an end the run stops 30 minutes after the horizon, and within a week whatever the
+  // horizon, so the limit always converts to the millisecond clock exactly.
+  limit_ = static_cast<sim::SimTime>(
+      std::min(until_.value_or(static_cast<double>(problem.horizon) + 30.0), kMaxUntilMinutes) * 60'000.0);
 }
 Episode::~Episode() = default;
 

@@ -36,6 +36,9 @@ namespace cohabit::executor {
 
 class FirstPlanCache;
 
+/// The longest run, in simulated minutes: a week (`--until`, a scenario's `until:`).
+inline constexpr double kMaxUntilMinutes = 7 * 24 * 60;
+
 /// What a run varies without editing the scenario: each set field overrides the scenario's.
 struct EpisodeOptions {
   ControllerKind controller = ControllerKind::human_aware;  ///< the robot's brain

@@ -27,8 +27,14 @@ sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::Fl
   sim::HomeSimDef def;
   def.seed = scenario.seed;
   def.durations = scenario.durations;
-  if (!(scenario.noise >= 0.0) || !std::isfinite(scenario.noise))
-    throw ScenarioError("the sensor noise must be a finite number >= 0, got " + sim::format_number(scenario.noise));
+  if (!(scenario.noise >= 0.0 && scenario.noise <= sim::kMaxNoise))
+    throw ScenarioError("the sensor noise must be a number from 0 to " + sim::format_number(sim::kMaxNoise) + ", got " +
+                        sim::format_number(scenario.noise));
+  if (scenario.durations.kind == sim::DurationModel::Kind::normal &&
+      !(scenario.durations.relative_sigma >= 0.0 && scenario.durations.relative_sigma <= sim::kMaxRelativeSigma))
+    throw ScenarioError("the duration spread (sigma) must be a number from 0 to " +
+                        sim::format_number(sim::kMaxRelativeSigma) + ", got " +
+                        sim::format_number(scenario.durations.relative_sigma));
   if (const auto errors = sim::validate_sensors(plan, scenario.sensors); !errors.empty())
     throw ScenarioError(errors.front().message);
   def.noise = scenario.noise;

@@ -32,6 +32,11 @@ struct ActivityPlace {
   std::string appliance;       ///< item switched on while it lasts ("" : none)
 };
 
+/// The most training mornings per agenda (each is a whole simulated morning) and the most layer-1
+/// rules a scenario's recognizer may have (docs/recognition.md, "On the simulator").
+inline constexpr int kMaxTrainingDays = 100;
+inline constexpr std::size_t kMaxRules = 1000;
+
 /// How the robot learns what the human does (docs/recognition.md, "On the simulator").
 struct RecognizerConfig {
   /// oracle: the simulated human's own activity ends (exact); hmm: the layered recognizer on the

@@ -33,6 +33,10 @@ std::pair<double, double> project(const Segment& s, Vec2 origin, Vec2 u) noexcep
 
 }  // namespace
 
+bool within_limits(Vec2 p) noexcept {
+  return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate;  // false for NaN too
+}
+
 std::string_view to_string(ItemKind kind) noexcept {
   switch (kind) {
     case ItemKind::bed: return "bed";

@@ -80,6 +80,20 @@ struct Dock {
   int col = 0;       ///< source column (0: none)
 };
 
+/// The documented limits of a home (docs/simulator.md, "What is validated"): every coordinate
+/// within ±kMaxCoordinate metres (10 km: Box2D and the clock stay exact well beyond any home), at
+/// most kMaxRooms rooms of at most kMaxRoomVertices vertices each, kMaxDoors doors and kMaxItems
+/// items. validate() checks the counts first and nothing else when one is exceeded, since its
+/// other checks grow with the square of the sizes.
+inline constexpr double kMaxCoordinate = 10'000.0;
+inline constexpr std::size_t kMaxRooms = 100;
+inline constexpr std::size_t kMaxRoomVertices = 256;
+inline constexpr std::size_t kMaxDoors = 400;
+inline constexpr std::size_t kMaxItems = 1000;
+
+/// True when both coordinates of `p` are finite and within ±kMaxCoordinate.
+[[nodiscard]] bool within_limits(Vec2 p) noexcept;
+
 /// A whole home.
 struct FloorPlan {
   std::string name;          ///< e.g. "peis-home"; informational
@@ -99,7 +113,7 @@ struct PlanError {
 
 /// Every problem with the plan, in a fixed order (rooms, doors, items, dock,
 /// connectivity); empty when the plan is usable. Checks: names present and
-/// unique (across rooms, doors and items), finite coordinates, rooms simple
+/// unique (across rooms, doors and items), the limits above, rooms simple
 /// with positive area and not overlapping each other, doors naming two known
 /// distinct rooms and fitting on a wall the two share, positive door widths
 /// and item sizes, items and the dock inside a room (the dock inside the room

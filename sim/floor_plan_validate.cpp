@@ -19,6 +19,9 @@ constexpr double kOverlapArea = 1e-9;
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
+/// The coordinate limit as messages say it.
+constexpr const char* kRange = "+-10000 m (docs/simulator.md)";
+
 /// Collects errors and remembers which names are taken.
 class Checker {
  public:
@@ -26,6 +29,7 @@ class Checker {
 
   std::vector<PlanError> run() {
     if (plan_.rooms.empty()) add(0, 0, "the floor plan has no rooms");
+    if (!check_counts()) return std::move(errors_);
     check_rooms();
     check_overlaps();
     check_doors();
@@ -63,6 +67,33 @@ class Checker {
             "; names must be unique among rooms, doors and items");
   }
 
+  /// The counts against the limits; false (after reporting the first excess) when one is over.
+  bool check_counts() {
+    const auto over = [&](std::size_t count, std::size_t max, const char* what, int line, int col) {
+      add(line, col, "the floor plan has " + std::to_string(count) + " " + what + "; at most " + std::to_string(max) +
+                         " are allowed");
+    };
+    if (plan_.rooms.size() > kMaxRooms) {
+      over(plan_.rooms.size(), kMaxRooms, "rooms", plan_.rooms[kMaxRooms].line, plan_.rooms[kMaxRooms].col);
+      return false;
+    }
+    for (const Room& r : plan_.rooms)
+      if (r.outline.vertices.size() > kMaxRoomVertices) {
+        add(r.line, r.col, "room " + quoted(r.name) + " has " + std::to_string(r.outline.vertices.size()) +
+                               " vertices; at most " + std::to_string(kMaxRoomVertices) + " are allowed");
+        return false;
+      }
+    if (plan_.doors.size() > kMaxDoors) {
+      over(plan_.doors.size(), kMaxDoors, "doors", plan_.doors[kMaxDoors].line, plan_.doors[kMaxDoors].col);
+      return false;
+    }
+    if (plan_.items.size() > kMaxItems) {
+      over(plan_.items.size(), kMaxItems, "items", plan_.items[kMaxItems].line, plan_.items[kMaxItems].col);
+      return false;
+    }
+    return true;
+  }
+
   void check_rooms() {
     usable_.assign(plan_.rooms.size(), false);
     for (std::size_t i = 0; i < plan_.rooms.size(); ++i) {
@@ -76,9 +107,9 @@ class Checker {
         continue;
       }
       bool finite = true;
-      for (const Vec2& v : r.outline.vertices) finite = finite && is_finite(v);
+      for (const Vec2& v : r.outline.vertices) finite = finite && within_limits(v);
       if (!finite) {
-        add(r.line, r.col, name + " has a vertex that is not a finite point");
+        add(r.line, r.col, name + " has a vertex that is not a finite point within " + kRange);
         continue;
       }
       const double a = area(r.outline);
@@ -152,8 +183,8 @@ class Checker {
       const Item& it = plan_.items[i];
       check_name("item", i, it.name, it.line, it.col);
       const std::string name = "item " + quoted(it.name);
-      if (!is_finite(it.position)) {
-        add(it.line, it.col, name + " has a position that is not a finite point");
+      if (!within_limits(it.position)) {
+        add(it.line, it.col, name + " has a position that is not a finite point within " + kRange);
         continue;
       }
       const int room = room_at(plan_, it.position);
@@ -162,9 +193,10 @@ class Checker {
       }
       if (!it.size) continue;
       const Vec2 s = *it.size;
-      if (!is_finite(s) || s.x <= 0.0 || s.y <= 0.0) {
+      if (!within_limits(s) || s.x <= 0.0 || s.y <= 0.0) {
         add(it.line, it.col,
-            name + " has size " + to_string(s) + "; width and depth must be positive");
+            name + " has size " + to_string(s) + "; width and depth must be positive and at most " +
+                format_number(kMaxCoordinate) + " m");
         continue;
       }
       if (room < 0) continue;
@@ -187,8 +219,8 @@ class Checker {
   void check_dock() {
     if (!plan_.dock) return;
     const Dock& d = *plan_.dock;
-    if (!is_finite(d.position)) {
-      add(d.line, d.col, "the dock has a position that is not a finite point");
+    if (!within_limits(d.position)) {
+      add(d.line, d.col, std::string("the dock has a position that is not a finite point within ") + kRange);
       return;
     }
     const std::string at = "the dock at " + to_string(d.position);

@@ -16,6 +16,14 @@ constexpr SimTime kMinDurationMs = 1000;
 Human::Human(SimContext ctx, RngStreams& rng, std::vector<Activity> agenda,
              DurationModel durations)
     : ctx_(ctx), rng_(rng.stream("human")), agenda_(std::move(agenda)), durations_(durations) {
+  if (durations_.kind == DurationModel::Kind::normal &&
+      !(durations_.relative_sigma >= 0.0 && durations_.relative_sigma <= kMaxRelativeSigma))
+    throw std::invalid_argument("Human: the relative sigma must be a number from 0 to " +
+                                format_number(kMaxRelativeSigma) + ", got " + format_number(durations_.relative_sigma));
+  for (const Activity& a : agenda_)
+    if (a.duration < 0 || a.duration > kMaxActivityMs)
+      throw std::invalid_argument("Human: the duration of '" + a.name + "' must be from 0 to " +
+                                  std::to_string(kMaxActivityMs) + " ms, got " + std::to_string(a.duration));
   // Drawn up front, in agenda order, from a stream nothing else reads: the same values the
   // activities would draw as they start, and known in advance to whoever is told the truth.
   for (const Activity& a : agenda_) drawn_.push_back(draw_duration(a));
@@ -118,6 +126,8 @@ SimTime Human::draw_duration(const Activity& a) {
   const double drawn = normal(rng_, d, durations_.relative_sigma * d);
   const double ms = std::round(drawn);
   if (!(ms >= static_cast<double>(kMinDurationMs))) return kMinDurationMs;  // NaN too
+  // Far in the tail a draw could exceed what the clock holds; the conversion must not wrap.
+  if (ms > static_cast<double>(kMaxActivityMs)) return kMaxActivityMs;
   return static_cast<SimTime>(ms);
 }
 

@@ -18,8 +18,9 @@
 // planner's timeline; by default the full duration is spent at the place.
 //
 // Durations follow a DurationModel: exact (as written), or normal around the
-// written duration with a relative sigma, drawn from the "human" RNG stream
-// and clamped to at least one second. Every draw is made when the human is
+// written duration with a relative sigma (at most kMaxRelativeSigma), drawn from
+// the "human" RNG stream and clamped to at least one second and at most
+// kMaxActivityMs. Every draw is made when the human is
 // built, in agenda order, so they do not depend on walking times.
 //
 // If the robot blocks the way (the World reports reached == false) the human
@@ -52,6 +53,14 @@ struct Activity {
   /// the walk began (at once on arrival if the walk took longer), as a planner's action does.
   bool walk_within_duration = false;
 };
+
+/// The widest relative spread of activity durations a model may have (a scenario's `sigma:`,
+/// `cohabit run --sigma`): beyond it a draw is noise, not a duration.
+inline constexpr double kMaxRelativeSigma = 10.0;
+
+/// The longest activity, written or drawn (about 31 700 years): an agenda of thousands of them
+/// still ends within what the millisecond clock holds. Longer draws are clamped to it.
+inline constexpr SimTime kMaxActivityMs = 1'000'000'000'000'000;
 
 /// How actual activity durations relate to the agenda's.
 struct DurationModel {

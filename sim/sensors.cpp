@@ -33,8 +33,9 @@ bool contains(const Rect& r, Vec2 p) noexcept { return p.x >= r.x0 && p.x <= r.x
 Sensors::Sensors(SimContext ctx, RngStreams& rng, const Human& human, const Robot& robot,
                  std::vector<SensorDef> defs, double noise)
     : ctx_(ctx), human_(human), robot_(robot), defs_(std::move(defs)), scale_(noise) {
-  if (!(noise >= 0.0) || !std::isfinite(noise))
-    throw std::invalid_argument("the sensor noise must be a finite number >= 0, got " + format_number(noise));
+  if (!(noise >= 0.0 && noise <= kMaxNoise))
+    throw std::invalid_argument("the sensor noise must be a number from 0 to " + format_number(kMaxNoise) + ", got " +
+                                format_number(noise));
   const std::vector<PlanError> errors = validate_sensors(ctx_.plan, defs_);
   if (!errors.empty()) throw std::invalid_argument(errors.front().message);
   live_.resize(defs_.size());

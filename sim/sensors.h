@@ -68,6 +68,17 @@ inline constexpr std::array<SensorKind, 4> kSensorKinds = {SensorKind::motion, S
 /// The kind with that name, or nullopt.
 [[nodiscard]] std::optional<SensorKind> sensor_kind_from_string(std::string_view name) noexcept;
 
+/// The documented ranges of the sensors' numbers (docs/simulator.md, "Sensors"), enforced by
+/// validate_sensors() and the Sensors process, so that no product of them overflows the clock:
+/// the noise knob at most kMaxNoise, false alarms at most kMaxFalseAlarmsPerHour, a latency or an
+/// open time at most kMaxSensorDelayMs, a period from kMinSensorPeriodMs to kMaxSensorDelayMs,
+/// and at most kMaxSensors sensors in a home.
+inline constexpr double kMaxNoise = 100.0;
+inline constexpr double kMaxFalseAlarmsPerHour = 3600.0;
+inline constexpr SimTime kMaxSensorDelayMs = 3'600'000;
+inline constexpr SimTime kMinSensorPeriodMs = 50;
+inline constexpr std::size_t kMaxSensors = 1000;
+
 /// The noise of one sensor at noise scale 1; the scenario knob multiplies miss, false alarms and
 /// latency (not the period).
 struct SensorNoise {
@@ -116,8 +127,8 @@ struct SensorDef {
 /// Every problem with `sensors` on `plan`, in sensor order, each with the sensor's line/col:
 /// missing or duplicate names, a target the home lacks or of the wrong sort (motion: a room;
 /// pressure, appliance: an item; contact: an item or a door), a miss or still fraction outside
-/// [0, 1], negative or non-finite false-alarm rates, negative latency or open time, a period
-/// that is not positive.
+/// [0, 1], false-alarm rates, latencies, open times and periods outside their ranges (above),
+/// more than kMaxSensors sensors.
 [[nodiscard]] std::vector<PlanError> validate_sensors(const FloorPlan& plan,
                                                       const std::vector<SensorDef>& sensors);
 

@@ -102,6 +102,13 @@ SensorDef make_sensor(SensorKind kind, std::string target) {
 
 std::vector<PlanError> validate_sensors(const FloorPlan& plan, const std::vector<SensorDef>& sensors) {
   std::vector<PlanError> errors;
+  if (sensors.size() > kMaxSensors) {
+    // Refused before anything else: every sensor is sampled every period for the whole run.
+    errors.push_back(PlanError{"the home has " + std::to_string(sensors.size()) + " sensors; at most " +
+                                   std::to_string(kMaxSensors) + " are allowed",
+                               sensors[kMaxSensors].line, sensors[kMaxSensors].col});
+    return errors;
+  }
   std::map<std::string, const SensorDef*, std::less<>> names;
   for (std::size_t i = 0; i < sensors.size(); ++i) {
     const SensorDef& s = sensors[i];
@@ -139,17 +146,19 @@ std::vector<PlanError> validate_sensors(const FloorPlan& plan, const std::vector
     const SensorNoise& n = s.noise;
     if (!(n.miss >= 0.0 && n.miss <= 1.0))
       add("the miss probability of " + label + " must be between 0 and 1, got " + format_number(n.miss));
-    if (!(n.false_alarms_per_hour >= 0.0) || !std::isfinite(n.false_alarms_per_hour))
-      add("the false alarms per hour of " + label + " must be a finite number >= 0, got " +
-          format_number(n.false_alarms_per_hour));
-    if (n.latency_ms < 0)
-      add("the latency of " + label + " must not be negative, got " + std::to_string(n.latency_ms) + " ms");
-    if (n.period_ms <= 0)
-      add("the sampling period of " + label + " must be positive, got " + std::to_string(n.period_ms) + " ms");
+    if (!(n.false_alarms_per_hour >= 0.0 && n.false_alarms_per_hour <= kMaxFalseAlarmsPerHour))
+      add("the false alarms per hour of " + label + " must be a number from 0 to " +
+          format_number(kMaxFalseAlarmsPerHour) + ", got " + format_number(n.false_alarms_per_hour));
+    const auto ms_range = [&](const char* what, SimTime v, SimTime lo) {
+      if (v < lo || v > kMaxSensorDelayMs)
+        add("the " + std::string(what) + " of " + label + " must be from " + std::to_string(lo) + " ms to " +
+            std::to_string(kMaxSensorDelayMs) + " ms (an hour), got " + std::to_string(v) + " ms");
+    };
+    ms_range("latency", n.latency_ms, 0);
+    ms_range("sampling period", n.period_ms, kMinSensorPeriodMs);
     if (!(s.still_fraction >= 0.0 && s.still_fraction <= 1.0))
       add("the still fraction of " + label + " must be between 0 and 1, got " + format_number(s.still_fraction));
-    if (s.open_ms < 0)
-      add("the open time of " + label + " must not be negative, got " + std::to_string(s.open_ms) + " ms");
+    ms_range("open time", s.open_ms, 0);
   }
   return errors;
 }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -136,6 +137,35 @@ TEST(Human, DurationsAreClampedToOneSecond) {
   sim.run_until(10 * kMinute);
   for (const Event& e : sim.log().of_kind("activity-end")) {
     EXPECT_GE(std::stoll(e.detail("duration")), 1000);
+  }
+}
+
+TEST(Human, SpreadsAndDurationsBeyondTheirRangesAreRefused) {
+  // A sigma of 1e300 once drew a duration that wrapped the clock to a negative time.
+  const FloorPlan home = test::three_rooms();
+  HomeSimDef def;
+  def.agenda = {{"read", "r1", 60'000, 0, false, "", false}};
+  def.durations = {DurationModel::Kind::normal, 1e300};
+  EXPECT_THROW({ HomeSim s(home, def); }, std::invalid_argument);
+  def.durations = {DurationModel::Kind::normal, kMaxRelativeSigma};
+  EXPECT_NO_THROW({ HomeSim s(home, def); });
+  def.durations = {};
+  def.agenda[0].duration = kMaxActivityMs + 1;
+  EXPECT_THROW({ HomeSim s(home, def); }, std::invalid_argument);
+}
+
+TEST(Human, DrawsFarInTheTailAreClampedWithinTheClock) {
+  const FloorPlan home = test::three_rooms();
+  HomeSimDef def;
+  // The longest activity at the widest spread: a draw may land anywhere up to ~90 times it.
+  def.agenda = {{"long", "r1", kMaxActivityMs, 0, false, "", false}};
+  def.durations = {DurationModel::Kind::normal, kMaxRelativeSigma};
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    def.seed = seed;
+    HomeSim sim(home, def);
+    const SimTime drawn = sim.human().true_durations().front();
+    EXPECT_GE(drawn, 1000) << seed;
+    EXPECT_LE(drawn, kMaxActivityMs) << seed;
   }
 }
 

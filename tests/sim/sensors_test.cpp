@@ -244,7 +244,7 @@ TEST(Sensors, ValidationNamesEveryProblemAtItsLine) {
                      "3:3: a contact sensor sits on an item or a door, but 'hall' is a room (sensor 'contact-hall')",
                      "4:3: the home has no item 'sofa' (the target of appliance sensor 'appliance-sofa')",
                      "6:3: the miss probability of sensor 'mat-couch' must be between 0 and 1, got 1.5",
-                     "6:3: the sampling period of sensor 'mat-couch' must be positive, got 0 ms",
+                     "6:3: the sampling period of sensor 'mat-couch' must be from 50 ms to 3600000 ms (an hour), got 0 ms",
                      "7:3: duplicate sensor name 'pir-bed' (first at line 1, column 3)",
                      "7:3: a motion sensor watches a room, but 'bed' is an item (sensor 'pir-bed')"}));
   HomeSimDef def;
@@ -253,6 +253,34 @@ TEST(Sensors, ValidationNamesEveryProblemAtItsLine) {
   def.sensors.clear();
   def.noise = -0.1;
   EXPECT_THROW({ HomeSim s(home, def); }, std::invalid_argument);
+  def.noise = 1e308;  // its products with a latency would overflow the clock
+  EXPECT_THROW({ HomeSim s(home, def); }, std::invalid_argument);
+}
+
+TEST(Sensors, NumbersBeyondTheirRangesAndTooManySensorsAreRefused) {
+  const FloorPlan home = test::peis_home();
+  SensorDef slow = make_sensor(SensorKind::motion, "kitchen");
+  slow.noise.latency_ms = kMaxSensorDelayMs + 1;
+  slow.noise.false_alarms_per_hour = 1e308;
+  slow.open_ms = -1;
+  const std::vector<PlanError> errors = validate_sensors(home, {slow});
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_NE(errors[0].message.find("false alarms per hour of sensor 'pir-kitchen' must be a number from 0 to 3600"),
+            std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[1].message.find("latency of sensor 'pir-kitchen' must be from 0 ms to 3600000 ms"),
+            std::string::npos) << errors[1].message;
+  EXPECT_NE(errors[2].message.find("open time"), std::string::npos) << errors[2].message;
+
+  std::vector<SensorDef> many;
+  for (std::size_t i = 0; i <= kMaxSensors; ++i) {
+    many.push_back(make_sensor(SensorKind::motion, "kitchen"));
+    many.back().name = "pir-" + std::to_string(i);
+    many.back().line = static_cast<int>(i) + 1;
+  }
+  const std::vector<PlanError> too_many = validate_sensors(home, many);
+  ASSERT_EQ(too_many.size(), 1u);
+  EXPECT_EQ(too_many[0].message, "the home has 1001 sensors; at most 1000 are allowed");
+  EXPECT_EQ(too_many[0].line, 1001);
 }
 
 }  // namespace
