@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/experiment_hooks.h"
 #include "app/exit_codes.h"
@@ -71,19 +72,20 @@ void register_bench(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"none", "domain"}))
       ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "worker threads (each run is single-threaded)")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_check(ranges::jobs()))
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output folder: problems/, results.csv, summary.md, the plot")->required();
   cmd->add_flag("--resume", args->resume, "keep the runs already in results.csv and do only the others");
   cmd->add_option("--problems", args->problems, "take the problems of this folder (written by `cohabit generate`) "
                                                 "instead of generating them");
-  cmd->add_option("--limit", args->limit, "only the first K problems")->check(CLI::PositiveNumber);
+  cmd->add_option("--limit", args->limit, "only the first K problems")
+      ->check(whole_check(ranges::count(1'000'000, "problems")));
   cmd->add_option("--max-seconds", args->max_seconds, "budget of every run (wall clock); a run over it has status "
                                                       "budget and the bench exits 3")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "generator seed")->capture_default_str();
+      ->check(number_check(ranges::max_seconds()));
+  cmd->add_option("--seed", args->seed, "generator seed")->check(whole_check(ranges::seed()))->capture_default_str();
   cmd->add_option("--count-per-cell", args->count_per_cell, "problems per cell (default: the paper's)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_check(ranges::count(10'000, "problems per cell")));
   cmd->add_option("--domain", args->domain, "the domain file the generated problems include");
   cmd->footer("Exit status: 0 done, 2 bad arguments or input, 3 some run hit its budget.");
   cmd->callback([args, &exit_code] { exit_code = bench_command(*args); });

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/experiment_hooks.h"
 #include "app/exit_codes.h"
@@ -74,24 +75,25 @@ void register_generate(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("generate", "Generate the problems of one of the paper's experimental setups");
   auto args = std::make_shared<GenerateArgs>();
   cmd->add_option("--setup", args->setup, "vacuum-1, vacuum-2, vacuum-3 or table")->required();
-  cmd->add_option("--seed", args->seed, "seed of the generator")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the generator")->check(whole_check(ranges::seed()))->capture_default_str();
   cmd->add_option("--out", args->out, "output folder (created if missing)")->required();
   cmd->add_option("--count-per-cell", args->count_per_cell,
                   "problems per (agendas x events) cell (default: the paper's: 9, 9, 50, 50)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_check(ranges::count(10'000, "problems per cell")));
   cmd->add_option("--domain", args->domain, "the domain file to include (default: the shipped scenarios/<domain>/domain.yaml)");
-  cmd->add_option("--limit", args->limit, "only the first K problems (cells in order)")->check(CLI::PositiveNumber);
+  cmd->add_option("--limit", args->limit, "only the first K problems (cells in order)")
+      ->check(whole_check(ranges::count(1'000'000, "problems")));
   cmd->add_option("--jobs", args->jobs, "worker threads (the output does not depend on it)")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_check(ranges::jobs()))
       ->capture_default_str();
   cmd->add_option("--max-seconds", args->max_seconds, "per candidate: reject it when its search takes longer")
-      ->check(CLI::PositiveNumber)
+      ->check(number_check(ranges::max_seconds()))
       ->capture_default_str();
   cmd->add_option("--max-nodes", args->max_nodes, "per candidate: reject it when its search expands more")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_check(ranges::max_nodes()))
       ->capture_default_str();
   cmd->add_option("--max-attempts", args->max_attempts, "per problem: give up after this many candidates")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_check(ranges::count(1'000'000'000, "candidates")))
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->footer("Writes DIR/<setup>-a<A>-e<E>-<k>.yaml and DIR/index.csv. Exit status: 0 done, 2 bad arguments,"

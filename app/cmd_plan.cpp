@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
@@ -52,7 +53,7 @@ int run_plan(const PlanArgs& args) {
   planner::Termination budget;
   if (args.max_nodes > 0) budget.max_nodes = args.max_nodes;
   if (args.max_seconds > 0) budget.max_seconds = args.max_seconds;
-  if (args.max_memory_mb > 0) budget.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
+  if (args.max_memory_mb > 0) budget.max_bytes = mib_to_bytes(args.max_memory_mb);
 
   planner::Search search(*problem, opt);
   const planner::SearchStatus status = search.solve(budget);
@@ -98,14 +99,17 @@ void register_plan(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"none", "domain"}))
       ->capture_default_str();
   cmd->add_option("--succ", args->succ, "stop at the first policy with at least this value (default: the problem's success-threshold, else optimal)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_check(ranges::success_degree()));
   cmd->add_option("--json", args->json, "write the policy graph as JSON to this file");
   cmd->add_option("--dot", args->dot, "write the policy graph as Graphviz DOT to this file");
   cmd->add_option("--svg", args->svg, "draw the policy graph with Graphviz into this SVG file");
   cmd->add_option("--png", args->png, "draw the policy graph with Graphviz into this PNG file");
-  cmd->add_option("--max-nodes", args->max_nodes, "budget: belief situations expanded");
-  cmd->add_option("--max-seconds", args->max_seconds, "budget: wall-clock seconds");
-  cmd->add_option("--max-memory", args->max_memory_mb, "budget: search memory in MiB");
+  cmd->add_option("--max-nodes", args->max_nodes, "budget: belief situations expanded")
+      ->check(whole_check(ranges::max_nodes()));
+  cmd->add_option("--max-seconds", args->max_seconds, "budget: wall-clock seconds")
+      ->check(number_check(ranges::max_seconds()));
+  cmd->add_option("--max-memory", args->max_memory_mb, "budget: search memory in MiB")
+      ->check(number_check(ranges::max_memory_mib()));
   cmd->add_flag("--brute-force", args->brute_force, "no pruning at all (the paper's exhaustive search)");
   cmd->footer("Exit status: 0 solved, 2 bad input, 3 a budget ran out (the best policy found so far is printed).");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });

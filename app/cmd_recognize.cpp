@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
@@ -303,7 +304,7 @@ void register_recognize(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"viterbi", "forward", "all"}))
       ->capture_default_str();
   kasteren->add_option("--pseudocount", args->pseudocount, "Dirichlet pseudocount of the counted parameters")
-      ->check(CLI::PositiveNumber)
+      ->check(number_check(ranges::pseudocount()))
       ->capture_default_str();
   kasteren->add_option("--select", args->select,
                         "nested: also choose extra features and pseudocounts per fold by an inner leave-one-day-out "

@@ -14,6 +14,7 @@
 #include <string>
 #include <tuple>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
@@ -101,7 +102,7 @@ int run_scenario(const RunArgs& args) {
   options.until_minutes = args.until;
   if (args.max_nodes > 0) options.budget.max_nodes = args.max_nodes;
   if (args.max_seconds > 0) options.budget.max_seconds = args.max_seconds;
-  if (args.max_memory_mb > 0) options.budget.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
+  if (args.max_memory_mb > 0) options.budget.max_bytes = mib_to_bytes(args.max_memory_mb);
   const planner::Problem& problem = loaded->scenario.problem;
   if (!args.agenda.empty() &&
       std::none_of(problem.agendas.begin(), problem.agendas.end(),
@@ -222,14 +223,15 @@ void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
   cmd->add_option("--out", args->out, "folder for events.jsonl, summary.json, timeline.png and frames/")->required();
-  cmd->add_option("--seed", args->seed, "override the scenario's seed");
-  cmd->add_option("--until", args->until, "stop after this many simulated minutes")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "override the scenario's seed")->check(whole_check(ranges::seed()));
+  cmd->add_option("--until", args->until, "stop after this many simulated minutes (at most a week)")
+      ->check(number_check(ranges::until_minutes()));
   cmd->add_option("--noise", args->noise, "sensor noise knob: 0 perfect, 1 the scenario's model (default: the scenario's)")
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(number_check(ranges::noise()));
   cmd->add_option("--agenda", args->agenda, "the agenda the human really follows (default: the scenario's)");
   cmd->add_option("--sigma", args->sigma,
                   "activity durations drawn from N(d, (SIGMA d)^2) instead of the scenario's model (0: exact)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_check(ranges::sigma()));
   cmd->add_option("--recognizer", args->recognizer,
                   "where activity ends come from: hmm (the layered recognizer on the sensors) or oracle (the "
                   "simulated human itself); default: the scenario's")
@@ -241,11 +243,11 @@ void register_run(CLI::App& app, int& exit_code) {
                   "(docs/executor.md)")
       ->check(CLI::IsMember(controllers));
   cmd->add_option("--max-nodes", args->max_nodes, "planning budget: belief situations expanded (exit 3 when it runs out)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_check(ranges::max_nodes()));
   cmd->add_option("--max-seconds", args->max_seconds, "planning budget: wall-clock seconds (exit 3 when it runs out)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_check(ranges::max_seconds()));
   cmd->add_option("--max-memory", args->max_memory_mb, "planning budget: search memory in MiB (exit 3 when it runs out)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_check(ranges::max_memory_mib()));
   cmd->add_flag("--no-monitor", args->no_monitor, "with hmm: never replan (the first policy to the end; --controller no-monitor)");
   // Frame options are checked by the parser, so bad ones exit 2 before anything runs.
   cmd->add_option_function<std::string>(
@@ -275,7 +277,8 @@ void register_run(CLI::App& app, int& exit_code) {
           },
           "WxH"));
   cmd->add_option("--video", args->frames.video, "also encode the frames into this MP4 file (needs ffmpeg)");
-  cmd->add_option("--fps", args->frames.fps, "frames per second of the video (default 10)")->check(CLI::Range(1, 120));
+  cmd->add_option("--fps", args->frames.fps, "frames per second of the video (default 10)")
+      ->check(whole_check(ranges::count(120, "frames per second")));
   cmd->footer("Writes DIR/events.jsonl, DIR/summary.json, DIR/timeline.png, DIR/recognition.csv (with sensors)\nand, unless --no-frames,"
               " "
               "DIR/frames/NNNNNN.png and DIR/frames/index.html. Without ffmpeg, --video only warns.\n"

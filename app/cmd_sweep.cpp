@@ -3,14 +3,15 @@
 // This file only reads the options and the scenario and maps the outcome to an exit code.
 #include <CLI/CLI.hpp>
 
-#include <charconv>
-#include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <thread>
 #include <vector>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/experiment_hooks.h"
@@ -49,20 +50,15 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-/// A comma-separated list of finite numbers; nullopt after printing what is wrong.
-std::optional<std::vector<double>> numbers(const std::string& option, const std::string& text) {
-  std::vector<double> out;
-  for (const std::string& cell : split(text)) {
-    double v = 0;
-    const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-    if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v)) {
-      std::cerr << "cohabit sweep: error: " << option << " " << text << ": expected comma-separated numbers, got '"
-                << cell << "'\n";
-      return std::nullopt;
-    }
-    out.push_back(v);
-  }
-  return out;
+/// `I/N` of --shard: two whole numbers with 1 <= I <= N <= 1000000, or nullopt with `why`.
+std::optional<std::pair<int, int>> parse_shard(const std::string& text, std::string* why) {
+  const auto slash = text.find('/');
+  const WholeRange range = ranges::count(1'000'000, "a shard");
+  const auto i = slash == std::string::npos ? std::nullopt : parse_whole(text.substr(0, slash), range, nullptr);
+  const auto n = slash == std::string::npos ? std::nullopt : parse_whole(text.substr(slash + 1), range, nullptr);
+  if (i && n && *i <= *n) return std::pair{static_cast<int>(*i), static_cast<int>(*n)};
+  if (why != nullptr) *why = "expected I/N with whole numbers 1 <= I <= N <= 1000000 (e.g. 2/8), got '" + text + "'";
+  return std::nullopt;
 }
 
 void report(const experiments::SweepReport& r, const char* who) {
@@ -81,11 +77,9 @@ void report(const experiments::SweepReport& r, const char* who) {
 int sweep_command(const SweepArgs& args) {
   experiments::SweepSpec spec;
   spec.scenario_path = args.scenario;
-  const auto noise = numbers("--noise", args.noise);
-  const auto sigma = numbers("--sigma", args.sigma);
-  if (!noise || !sigma) return kExitBadInput;
-  spec.noise = *noise;
-  spec.sigma = *sigma;
+  // The lists were checked by the parser (number_list_check); read them again for their values.
+  spec.noise = *parse_number_list(args.noise, ranges::noise(), nullptr);
+  spec.sigma = *parse_number_list(args.sigma, ranges::sigma(), nullptr);
   spec.controllers.clear();
   for (const std::string& name : split(args.controllers)) {
     const auto c = executor::controller_from_string(name);
@@ -99,25 +93,12 @@ int sweep_command(const SweepArgs& args) {
   }
   if (!args.agendas.empty()) spec.agendas = split(args.agendas);
   spec.runs = args.runs;
-  {
-    const auto [end, ec] = std::from_chars(args.seed.data(), args.seed.data() + args.seed.size(), spec.seed);
-    if (args.seed.empty() || ec != std::errc() || end != args.seed.data() + args.seed.size()) {
-      std::cerr << "cohabit sweep: error: --seed " << args.seed << ": expected a whole number from 0 to 18446744073709551615\n";
-      return kExitBadInput;
-    }
-  }
+  spec.seed = *parse_whole(args.seed, ranges::seed(), nullptr);  // checked by the parser
   spec.jobs = args.jobs;
   spec.resume = args.resume;
-  const auto slash = args.shard.find('/');
-  const auto read_int = [](const std::string& s, int& v) {
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return !s.empty() && ec == std::errc() && end == s.data() + s.size();
-  };
-  if (slash == std::string::npos || !read_int(args.shard.substr(0, slash), spec.shard) ||
-      !read_int(args.shard.substr(slash + 1), spec.shards)) {
-    std::cerr << "cohabit sweep: error: --shard " << args.shard << ": expected I/N, e.g. 2/8\n";
-    return kExitBadInput;
-  }
+  const auto [shard, shards] = *parse_shard(args.shard, nullptr);  // checked by the parser
+  spec.shard = shard;
+  spec.shards = shards;
   if (const std::string why = experiments::check_spec(spec); !why.empty()) {
     std::cerr << "cohabit sweep: error: " << why << '\n';
     return kExitBadInput;
@@ -143,17 +124,30 @@ void register_sweep(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SweepArgs>();
   cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
   cmd->add_option("--out", args->out, "output folder: sweep.json, results.csv, summary.md, sweep-*.png")->required();
-  cmd->add_option("--noise", args->noise, "noise levels, comma separated")->capture_default_str();
+  cmd->add_option("--noise", args->noise, "noise levels, comma separated")
+      ->check(number_list_check(ranges::noise()))
+      ->capture_default_str();
   cmd->add_option("--controllers", args->controllers, "controllers, comma separated")->capture_default_str();
-  cmd->add_option("--runs", args->runs, "runs per cell (noise x agenda x sigma)")->check(CLI::Range(1, 1'000'000))->capture_default_str();
+  cmd->add_option("--runs", args->runs, "runs per cell (noise x agenda x sigma)")
+      ->check(whole_check(ranges::count(1'000'000, "runs per cell")))
+      ->capture_default_str();
   cmd->add_option("--agendas", args->agendas, "true agendas, comma separated (default: the scenario's)");
   cmd->add_option("--sigma", args->sigma, "relative spreads of activity durations, comma separated (0: exact)")
+      ->check(number_list_check(ranges::sigma()))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "base seed: each run's seed is derived from it and the cell")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "base seed: each run's seed is derived from it and the cell")
+      ->check(whole_check(ranges::seed()))
+      ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "runs at a time (threads; each run is single-threaded)")
-      ->check(CLI::Range(1, 1024))
+      ->check(whole_check(ranges::jobs()))
       ->capture_default_str();
   cmd->add_option("--shard", args->shard, "run only the I-th of N slices of the grid (merge with sweep-merge)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            std::string why;
+            return parse_shard(text, &why) ? std::string() : why;
+          },
+          "I/N"))
       ->capture_default_str();
   cmd->add_flag("--resume", args->resume, "keep the runs already in DIR/results.csv and do the others");
   cmd->footer(

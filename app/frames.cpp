@@ -14,6 +14,13 @@
 
 namespace cohabit::app {
 
+namespace {
+
+/// The longest frame interval: a week, the longest run (executor::kMaxUntilMinutes).
+constexpr sim::SimTime kMaxFrameIntervalMs = 7LL * 24 * 3'600'000;
+
+}  // namespace
+
 std::optional<sim::SimTime> parse_duration(std::string_view text, std::string* why) {
   const auto fail = [&](const std::string& message) -> std::optional<sim::SimTime> {
     if (why != nullptr) *why = message;
@@ -40,6 +47,8 @@ std::optional<sim::SimTime> parse_duration(std::string_view text, std::string* w
     ++i;
     if (n > 10'000'000) return fail("'" + std::string(text) + "' is too long; " + hint);
     total += n * unit;
+    // Checked as it grows, so that no number of parts can overflow: no frame is more than a run apart.
+    if (total > kMaxFrameIntervalMs) return fail("'" + std::string(text) + "' is longer than a week; " + hint);
   }
   if (total < 1000) return fail("'" + std::string(text) + "' is shorter than one second; " + hint);
   return total;

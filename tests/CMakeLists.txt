@@ -32,9 +32,11 @@ foreach(suite IN LISTS COHABIT_TEST_SUITES)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# app/ is no library, but its policy pictures are tested as functions: compile them into test_app.
-target_sources(test_app PRIVATE ${PROJECT_SOURCE_DIR}/app/policy_picture.cpp ${PROJECT_SOURCE_DIR}/app/process.cpp)
-target_link_libraries(test_app PRIVATE cohabit_experiments)
+# app/ is no library, but its policy pictures and option numbers are tested as functions:
+# compile them into test_app.
+target_sources(test_app PRIVATE ${PROJECT_SOURCE_DIR}/app/policy_picture.cpp ${PROJECT_SOURCE_DIR}/app/process.cpp
+                               ${PROJECT_SOURCE_DIR}/app/cli_numbers.cpp)
+target_link_libraries(test_app PRIVATE cohabit_experiments CLI11::CLI11)
 
 # Include-layering rules (cmake/check_layering.cmake).
 add_test(NAME layering

@@ -2,13 +2,13 @@
 #include "app/loader/yaml_reader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "app/loader/numbers.h"
 #include "planner/suggest.h"
 
 namespace cohabit::app::yaml {
@@ -64,16 +64,6 @@ std::string quote(std::string_view s) {
   return out;
 }
 
-/// Parses the whole of `s` as a finite decimal number.
-std::optional<double> parse_number(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
 }  // namespace
 
 FileReader::FileReader(std::string path, const std::string& source, planner::Diagnostics& diags)
@@ -126,7 +116,7 @@ std::optional<Number> FileReader::number(const YAML::Node& node, std::string_vie
     error(at, "expected a number for " + quote(what) + ", got " + describe_node(node));
     return std::nullopt;
   }
-  const std::optional<double> v = parse_number(node.Scalar());
+  const std::optional<double> v = read_decimal(node.Scalar());
   if (!v) {
     error(at, "expected a number for " + quote(what) + ", got " + describe_node(node));
     return std::nullopt;
