@@ -11,7 +11,7 @@ namespace cohabit::app {
 
 std::optional<RunnableScenario> load_runnable_scenario(const std::string& path, planner::Diagnostics& diags) {
   auto file = load_scenario_file(path, diags);
-  if (!file) return std::nullopt;
+  if (!file || !check_scenario_paths(*file, diags)) return std::nullopt;
   auto plan = load_home_file(file->home, diags);
   std::unique_ptr<planner::Problem> problem = load_grounded_problem(file->problem, diags);
   if (!plan || !problem) return std::nullopt;

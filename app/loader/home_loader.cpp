@@ -25,7 +25,12 @@ class HomeReader {
     if (!r_.expect_map(root, "the home file", top, false)) return;
     Fields f(r_, root, "in the home file", {"name", "rooms", "doors", "items", "dock"});
     if (auto name = f.optional_text("name")) plan.name = name->text;
-    if (const Entry* e = f.require("rooms")) rooms(*e, plan);
+    if (const Entry* e = f.require("rooms")) {
+      rooms(*e, plan);
+      // Reported here, where the list is written; sim::validate() would know no line for it.
+      if (plan.rooms.empty() && (!e->value.IsSequence() || e->value.size() == 0))
+        r_.error(r_.loc(e->value, e->key.loc), "'rooms' is empty: a home needs at least one room");
+    }
     if (const Entry* e = f.find("doors")) doors(*e, plan);
     if (const Entry* e = f.find("items")) items(*e, plan);
     if (const Entry* e = f.find("dock")) dock(*e, plan);
@@ -39,14 +44,15 @@ class HomeReader {
                                         yaml::describe_node(node));
       return std::nullopt;
     }
-    auto x = r_.number(node[0], what, where);
-    auto y = r_.number(node[1], what, where);
+    auto x = r_.number_in(node[0], what, where, -sim::kMaxCoordinate, sim::kMaxCoordinate);
+    auto y = r_.number_in(node[1], what, where, -sim::kMaxCoordinate, sim::kMaxCoordinate);
     if (!x || !y) return std::nullopt;
     return sim::Vec2{x->value, y->value};
   }
 
   void rooms(const Entry& e, sim::FloorPlan& plan) {
-    if (!r_.expect_list(e.value, "rooms", e.key.loc)) return;
+    if (!r_.expect_list(e.value, "rooms", e.key.loc) || !r_.at_most(e.value, "rooms", e.key.loc, sim::kMaxRooms, "rooms"))
+      return;
     for (const YAML::Node& n : e.value) {
       if (!r_.expect_map(n, "a room", r_.loc(n, e.key.loc), false)) continue;
       Fields f(r_, n, "in room", {"name", "rect", "polygon"});
@@ -69,14 +75,16 @@ class HomeReader {
         double v[4];
         bool ok = true;
         for (std::size_t i = 0; i < 4; ++i) {
-          auto num = r_.number(rect->value[i], "rect", rect->key.loc);
+          auto num = r_.number_in(rect->value[i], "rect", rect->key.loc, -sim::kMaxCoordinate, sim::kMaxCoordinate);
           ok = ok && num.has_value();
           v[i] = num ? num->value : 0.0;
         }
         if (!ok) continue;
         room.outline.vertices = {{v[0], v[1]}, {v[2], v[1]}, {v[2], v[3]}, {v[0], v[3]}};
       } else {
-        if (!r_.expect_list(poly->value, "polygon", poly->key.loc, false)) continue;
+        if (!r_.expect_list(poly->value, "polygon", poly->key.loc, false) ||
+            !r_.at_most(poly->value, "polygon", poly->key.loc, sim::kMaxRoomVertices, "vertices"))
+          continue;
         for (const YAML::Node& p : poly->value)
           if (auto v = point(p, "polygon", poly->key.loc)) room.outline.vertices.push_back(*v);
       }
@@ -85,7 +93,8 @@ class HomeReader {
   }
 
   void doors(const Entry& e, sim::FloorPlan& plan) {
-    if (!r_.expect_list(e.value, "doors", e.key.loc)) return;
+    if (!r_.expect_list(e.value, "doors", e.key.loc) || !r_.at_most(e.value, "doors", e.key.loc, sim::kMaxDoors, "doors"))
+      return;
     for (const YAML::Node& n : e.value) {
       if (!r_.expect_map(n, "a door", r_.loc(n, e.key.loc), false)) continue;
       Fields f(r_, n, "in door", {"name", "rooms", "at", "width"});
@@ -103,13 +112,14 @@ class HomeReader {
       }
       if (const Entry* at = f.require("at"))
         if (auto p = point(at->value, "at", at->key.loc)) door.center = *p;
-      if (auto w = f.optional_positive("width")) door.width = w->value;
+      if (auto w = f.optional_in("width", 0.0, sim::kMaxCoordinate, true)) door.width = w->value;
       plan.doors.push_back(std::move(door));
     }
   }
 
   void items(const Entry& e, sim::FloorPlan& plan) {
-    if (!r_.expect_list(e.value, "items", e.key.loc)) return;
+    if (!r_.expect_list(e.value, "items", e.key.loc) || !r_.at_most(e.value, "items", e.key.loc, sim::kMaxItems, "items"))
+      return;
     for (const YAML::Node& n : e.value) {
       if (!r_.expect_map(n, "an item", r_.loc(n, e.key.loc), false)) continue;
       Fields f(r_, n, "in item", {"name", "kind", "at", "size"});
@@ -161,16 +171,18 @@ std::optional<sim::FloorPlan> load_home_file(const std::string& path, Diagnostic
   const std::size_t before = diags.items().size();
   FileReader reader(path, *source, diags);
   sim::FloorPlan plan;
+  const std::optional<YAML::Node> root = yaml::load_document(reader, *source, "a home: rooms, doors, items, dock");
+  if (!root) return std::nullopt;
   try {
-    const YAML::Node root = YAML::Load(*source);
-    HomeReader(reader, diags).read(root, plan);
+    HomeReader(reader, diags).read(*root, plan);
   } catch (const YAML::Exception& e) {
     diags.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
-                "yaml syntax error: " + e.msg);
+                "cannot read yaml: " + e.msg);
     return std::nullopt;
   }
   if (diags.items().size() != before) return std::nullopt;
-  for (const sim::PlanError& pe : sim::validate(plan)) diags.error({path, pe.line, pe.col}, pe.message);
+  for (const sim::PlanError& pe : sim::validate(plan))
+    diags.error({path, pe.line, pe.col}, pe.message);
   if (diags.items().size() != before) return std::nullopt;
   return plan;
 }

@@ -1,12 +1,15 @@
 #include "app/loader/scenario_loader.h"
 
 #include <filesystem>
+#include <limits>
+#include <tuple>
 
 #include "app/loader/home_loader.h"
 #include "app/loader/scenario_recognizer.h"
 #include "app/loader/scenario_sensors.h"
 #include "app/loader/yaml_loader.h"
 #include "app/loader/yaml_reader.h"
+#include "executor/episode.h"
 
 namespace cohabit::app {
 
@@ -14,6 +17,10 @@ using planner::Diagnostics;
 using planner::SourceLoc;
 
 namespace {
+
+/// The most activities a scenario's human may list, and the most dirt one may leave (units).
+constexpr std::size_t kMaxActivities = 10'000;
+constexpr double kMaxDirt = 1000.0;
 
 using yaml::Entry;
 using yaml::Fields;
@@ -41,9 +48,9 @@ void read_human(FileReader& r, const Entry& e, ScenarioFile& out) {
       r.error(d->loc, "expected 'exact' or 'normal' for 'durations', got '" + d->text + "'");
     }
   }
-  if (auto s = f.optional_positive("sigma")) out.def.durations.relative_sigma = s->value;
+  if (auto s = f.optional_in("sigma", 0.0, sim::kMaxRelativeSigma, true)) out.def.durations.relative_sigma = s->value;
   const Entry* acts = f.require("activities");
-  if (!acts) return;
+  if (!acts || !r.at_most(acts->value, "activities", acts->key.loc, kMaxActivities, "activities")) return;
   for (const Entry& a : yaml::named_entries(r, acts->value, "activities", acts->key.loc)) {
     if (!r.expect_map(a.value, "an activity", a.key.loc, false)) continue;
     Fields af(r, a.value, "in activity '" + a.key.text + "'", {"place", "dirt", "drink-request", "appliance"});
@@ -52,8 +59,7 @@ void read_human(FileReader& r, const Entry& e, ScenarioFile& out) {
       place.place = p->text;
       out.place_locs[a.key.text] = p->loc;
     }
-    if (const Entry* d = af.find("dirt"))
-      if (auto n = r.number(d->value, "dirt", d->key.loc)) place.dirt = n->value;
+    if (auto n = af.optional_in("dirt", 0.0, kMaxDirt)) place.dirt = n->value;
     if (auto d = af.optional_text("drink-request")) {
       if (d->text == "true" || d->text == "false") place.drink_request = d->text == "true";
       else r.error(d->loc, "expected true or false for 'drink-request', got '" + d->text + "'");
@@ -75,17 +81,25 @@ std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnost
   FileReader r(path, *source, diags);
   ScenarioFile out;
   out.loc = {path, 1, 1};
+  const std::optional<YAML::Node> doc = yaml::load_document(r, *source, "a scenario: home, problem, human");
+  if (!doc) return std::nullopt;
   try {
-    const YAML::Node root = YAML::Load(*source);
+    const YAML::Node& root = *doc;
     if (!r.expect_map(root, "the scenario file", out.loc, false)) return std::nullopt;
     Fields f(r, root, "in the scenario file", {"scenario", "home", "problem", "seed", "until", "clock", "human", "sensors", "recognizer"});
     if (auto n = f.optional_text("scenario")) out.name = n->text;
-    if (auto h = f.required_text("home")) out.home = relative_to(path, h->text);
-    if (auto p = f.required_text("problem")) out.problem = relative_to(path, p->text);
+    if (auto h = f.required_text("home")) {
+      out.home = relative_to(path, h->text);
+      out.home_loc = h->loc;
+    }
+    if (auto p = f.required_text("problem")) {
+      out.problem = relative_to(path, p->text);
+      out.problem_loc = p->loc;
+    }
     if (const Entry* s = f.find("seed"))
-      if (auto n = r.minutes(s->value, "seed", s->key.loc, false)) out.def.seed = static_cast<std::uint64_t>(n->value);
+      if (auto n = r.whole(s->value, "seed", s->key.loc, 0, std::numeric_limits<std::uint64_t>::max())) out.def.seed = *n;
     if (const Entry* u = f.find("until"))
-      if (auto n = r.minutes(u->value, "until", u->key.loc, true)) out.until_minutes = n->value;
+      if (auto n = r.minutes(u->value, "until", u->key.loc, true, executor::kMaxUntilMinutes)) out.until_minutes = n->value;
     if (auto c = f.optional_text("clock")) {
       // HH:MM on a 24-hour clock, e.g. "08:00".
       const std::string& t = c->text;
@@ -103,15 +117,26 @@ std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnost
     if (const Entry* rec = f.find("recognizer")) read_scenario_recognizer(r, *rec, out.def);
   } catch (const YAML::Exception& e) {
     diags.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
-                "yaml syntax error: " + e.msg);
+                "cannot read yaml: " + e.msg);
   }
   if (diags.items().size() != before) return std::nullopt;
   return out;
 }
 
+bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& diags) {
+  bool ok = true;
+  for (const auto& [file, at, what] : {std::tuple{&scenario.home, &scenario.home_loc, "home"},
+                                       std::tuple{&scenario.problem, &scenario.problem_loc, "problem"}}) {
+    if (yaml::read_file(*file)) continue;
+    diags.error(at->line > 0 ? *at : scenario.loc, std::string("cannot open the ") + what + " file '" + *file + "'");
+    ok = false;
+  }
+  return ok;
+}
+
 std::optional<ScenarioBundle> load_scenario_bundle(const std::string& path, planner::Diagnostics& diags) {
   auto scenario = load_scenario_file(path, diags);
-  if (!scenario) return std::nullopt;
+  if (!scenario || !check_scenario_paths(*scenario, diags)) return std::nullopt;
   auto plan = load_home_file(scenario->home, diags);
   std::unique_ptr<planner::Problem> problem = load_grounded_problem(scenario->problem, diags);
   if (!plan || !problem || !diags.ok()) return std::nullopt;

@@ -26,7 +26,13 @@ struct ScenarioFile {
   planner::SourceLoc agenda_loc;  ///< for errors about the true agenda
   std::map<std::string, planner::SourceLoc> place_locs;  ///< per activity: where its place is written
   planner::SourceLoc loc;         ///< the file's start
+  planner::SourceLoc home_loc;    ///< where `home:` names the home file
+  planner::SourceLoc problem_loc; ///< where `problem:` names the problem file
 };
+
+/// Reports, at the `home:` and `problem:` entries that name them, the files of `scenario` that
+/// cannot be opened (a loader would only know the missing file's own name). True when both can.
+bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& diags);
 
 /// Loads a scenario file (not the files it names). nullopt after errors, all in `diags`.
 std::optional<ScenarioFile> load_scenario_file(const std::string& path, planner::Diagnostics& diags);

@@ -56,7 +56,8 @@ void read_scenario_recognizer(FileReader& r, const Entry& entry, executor::Scena
     else r.error(k->loc, "expected 'hmm' or 'oracle' for 'kind', got '" + k->text + "'");
   }
   if (const Entry* d = f.find("training-days"))
-    if (auto n = r.minutes(d->value, "training-days", d->key.loc, true)) out.training_days = static_cast<int>(n->value);
+    if (auto n = r.whole(d->value, "training-days", d->key.loc, 1, executor::kMaxTrainingDays))
+      out.training_days = static_cast<int>(*n);
   if (const Entry* s = f.find("training-sigma"))
     if (auto n = r.number(s->value, "training-sigma", s->key.loc)) {
       if (n->value < 0 || n->value > 1) r.error(r.loc(s->value, s->key.loc), "expected a number in [0, 1] for 'training-sigma'");
@@ -77,7 +78,8 @@ void read_scenario_recognizer(FileReader& r, const Entry& entry, executor::Scena
   if (const Entry* rules = f.find("rules")) {
     std::vector<std::string> sensors;
     for (const sim::SensorDef& s : def.sensors) sensors.push_back(s.name);
-    if (r.expect_list(rules->value, "rules", rules->key.loc))
+    if (r.expect_list(rules->value, "rules", rules->key.loc) &&
+        r.at_most(rules->value, "rules", rules->key.loc, executor::kMaxRules, "rules"))
       for (const YAML::Node& rule : rules->value) read_rule(r, rule, sensors, out, rules->key.loc);
   }
   if (out.kind == executor::RecognizerConfig::Kind::hmm && def.sensors.empty())

@@ -2,14 +2,13 @@
 #include "app/loader/scenario_sensors.h"
 
 #include <array>
-#include <charconv>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <utility>
 
+#include "app/loader/numbers.h"
 #include "app/loader/scenario_loader.h"
 
 namespace cohabit::app {
@@ -64,8 +63,8 @@ Fields kind_fields(FileReader& r, const YAML::Node& map, std::string context, si
 }
 
 /// A duration: a number with a unit (`500ms`, `2s`, `1.5min`, `1h`) or a bare number of seconds,
-/// a whole number of milliseconds, >= 0 (> 0 when `positive`).
-std::optional<sim::SimTime> duration(FileReader& r, const Entry& e, bool positive) {
+/// a whole number of milliseconds from `min_ms` to sim::kMaxSensorDelayMs (an hour).
+std::optional<sim::SimTime> duration(FileReader& r, const Entry& e, sim::SimTime min_ms) {
   const std::string what = e.key.text;
   const std::string expected = "expected a duration for " + quote(what) + " (like 2s, 500ms or 1min), got ";
   if (!e.value.IsScalar()) {
@@ -84,52 +83,37 @@ std::optional<sim::SimTime> duration(FileReader& r, const Entry& e, bool positiv
       break;
     }
   }
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) {
+  const std::optional<double> value = read_decimal(s);
+  if (!value) {
     r.error(t->loc, expected + quote(t->text));
     return std::nullopt;
   }
-  const double ms = value * unit;
-  if (ms < 0.0 || (positive && ms <= 0.0)) {
-    r.error(t->loc, quote(what) + (positive ? " must be positive, got " : " must not be negative, got ") + t->text);
+  // Compared before rounding, so that no value beyond the range reaches the conversion.
+  const double ms = *value * unit;
+  if (!(ms >= static_cast<double>(min_ms) && ms <= static_cast<double>(sim::kMaxSensorDelayMs))) {
+    r.error(t->loc, quote(what) + " must be from " + std::to_string(min_ms) + " ms to 1h, got " + t->text);
     return std::nullopt;
   }
-  if (std::fabs(ms - std::round(ms)) > 1e-6 || ms > 1e15) {
+  if (std::fabs(ms - std::round(ms)) > 1e-6) {
     r.error(t->loc, "expected a whole number of milliseconds for " + quote(what) + ", got " + t->text);
     return std::nullopt;
   }
   return static_cast<sim::SimTime>(std::llround(ms));
 }
 
-/// A number in [lo, hi] (hi: infinity for none).
-std::optional<double> number_in(FileReader& r, const Entry& e, double lo, double hi) {
-  const std::optional<planner::Number> n = r.number(e.value, e.key.text, e.key.loc);
-  if (!n) return std::nullopt;
-  if (n->value < lo || n->value > hi) {
-    r.error(n->loc, quote(e.key.text) + (std::isinf(hi) ? " must not be negative" : " must be between 0 and 1") +
-                        ", got " + e.value.Scalar());
-    return std::nullopt;
-  }
-  return n->value;
-}
-
-/// Applies the noise (and kind-specific) fields present in `f` to `m`.
-void read_model(FileReader& r, const Fields& f, KindModel& m) {
-  constexpr double kNoLimit = std::numeric_limits<double>::infinity();
-  if (const Entry* e = f.find("miss"))
-    if (auto v = number_in(r, *e, 0.0, 1.0)) m.noise.miss = *v;
-  if (const Entry* e = f.find("false-alarms-per-hour"))
-    if (auto v = number_in(r, *e, 0.0, kNoLimit)) m.noise.false_alarms_per_hour = *v;
+/// Applies the noise (and kind-specific) fields present in `f` to `m`, each in its range
+/// (sim/sensors.h).
+void read_model(FileReader& r, Fields& f, KindModel& m) {
+  if (auto v = f.optional_in("miss", 0.0, 1.0)) m.noise.miss = v->value;
+  if (auto v = f.optional_in("false-alarms-per-hour", 0.0, sim::kMaxFalseAlarmsPerHour))
+    m.noise.false_alarms_per_hour = v->value;
   if (const Entry* e = f.find("latency"))
-    if (auto v = duration(r, *e, false)) m.noise.latency_ms = *v;
+    if (auto v = duration(r, *e, 0)) m.noise.latency_ms = *v;
   if (const Entry* e = f.find("period"))
-    if (auto v = duration(r, *e, true)) m.noise.period_ms = *v;
-  if (const Entry* e = f.find("still-fraction"))
-    if (auto v = number_in(r, *e, 0.0, 1.0)) m.still_fraction = *v;
+    if (auto v = duration(r, *e, sim::kMinSensorPeriodMs)) m.noise.period_ms = *v;
+  if (auto v = f.optional_in("still-fraction", 0.0, 1.0)) m.still_fraction = v->value;
   if (const Entry* e = f.find("open"))
-    if (auto v = duration(r, *e, false)) m.open_ms = *v;
+    if (auto v = duration(r, *e, 0)) m.open_ms = *v;
 }
 
 /// One entry of a kind's list: a target name, or {name, at, noise fields...}. `name_at` receives
@@ -178,8 +162,7 @@ std::optional<sim::SensorDef> read_sensor(FileReader& r, const YAML::Node& node,
 void read_scenario_sensors(FileReader& r, const Entry& entry, executor::ScenarioDef& def) {
   if (!r.expect_map(entry.value, "sensors", entry.key.loc, true)) return;
   Fields f(r, entry.value, "in sensors", {"noise", "model", "motion", "pressure", "contact", "appliance"});
-  if (const Entry* n = f.find("noise"))
-    if (auto v = number_in(r, *n, 0.0, std::numeric_limits<double>::infinity())) def.noise = *v;
+  if (auto v = f.optional_in("noise", 0.0, sim::kMaxNoise)) def.noise = v->value;
 
   std::array<KindModel, sim::kSensorKinds.size()> models;
   for (const sim::SensorKind k : sim::kSensorKinds) models[static_cast<std::size_t>(k)].noise = sim::default_noise(k);
@@ -188,17 +171,24 @@ void read_scenario_sensors(FileReader& r, const Entry& entry, executor::Scenario
     for (const Entry& k : kinds.entries()) {
       const sim::SensorKind kind = *sim::sensor_kind_from_string(k.key.text);  // a known key
       if (!r.expect_map(k.value, k.key.text, k.key.loc, true)) continue;
-      const Fields kf = kind_fields(r, k.value, "in sensors: model: " + k.key.text, kind, false);
+      Fields kf = kind_fields(r, k.value, "in sensors: model: " + k.key.text, kind, false);
       read_model(r, kf, models[static_cast<std::size_t>(kind)]);
     }
   }
 
   std::map<std::string, SourceLoc, std::less<>> names;  // where each sensor name is first used
+  std::size_t count = 0;
   for (const sim::SensorKind kind : sim::kSensorKinds) {
     const Entry* list = f.find(sim::to_string(kind));
     if (!list || !r.expect_list(list->value, list->key.text, list->key.loc, true) || !list->value.IsSequence())
       continue;
     for (const YAML::Node& node : list->value) {
+      // Counted over all kinds and refused at the first sensor too many, before it is read.
+      if (++count > sim::kMaxSensors) {
+        r.error(r.loc(node, list->key.loc), "more than " + std::to_string(sim::kMaxSensors) +
+                                                " sensors: a home may have at most " + std::to_string(sim::kMaxSensors));
+        return;
+      }
       SourceLoc name_at;
       std::optional<sim::SensorDef> s = read_sensor(r, node, kind, models[static_cast<std::size_t>(kind)],
                                                     r.loc(list->value, list->key.loc), name_at);

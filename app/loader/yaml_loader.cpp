@@ -77,20 +77,15 @@ void Loader::load(const std::string& path, const SourceLoc* from, ProblemSpec& s
     return;
   }
   FileReader reader(path, *source, diags_);
-  YAML::Node root;
-  try {
-    root = YAML::Load(*source);
-  } catch (const YAML::Exception& e) {
-    std::string msg = "yaml syntax error: " + e.msg;
-    if (e.msg == "illegal map value") msg += " (quote text that contains ': ')";
-    diags_.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
-                 std::move(msg));
-    return;
-  }
+  // An empty file is refused, included or not: it is a truncated or wrong file far more often
+  // than a problem with nothing in it (an included file must add something too).
+  const std::optional<YAML::Node> root =
+      yaml::load_document(reader, *source, from ? "a problem or domain: a map of sections" : "a problem: a map of sections");
+  if (!root) return;
   stack_.push_back(id);
   stack_names_.push_back(path);
   try {
-    read_root(reader, root, spec);
+    read_root(reader, *root, spec);
   } catch (const YAML::Exception& e) {
     diags_.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
                  "cannot read yaml: " + e.msg);
@@ -106,7 +101,6 @@ void Loader::read_includes(FileReader& reader, const Entry& entry, ProblemSpec& 
 }
 
 void Loader::read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& spec) {
-  if (root.IsNull() || !root.IsDefined()) return;  // an empty file says nothing
   if (!root.IsMap()) {
     reader.error(reader.loc(root, SourceLoc{reader.path(), 1, 1}),
                  "expected a map of sections at the top level, got " + yaml::describe_node(root));

@@ -133,11 +133,71 @@ std::optional<Number> FileReader::positive(const YAML::Node& node, std::string_v
   return n;
 }
 
+std::optional<Number> FileReader::number_in(const YAML::Node& node, std::string_view what, const SourceLoc& where,
+                                            double min, double max, bool above_min) {
+  std::optional<Number> n = number(node, what, where);
+  if (n && !((above_min ? n->value > min : n->value >= min) && n->value <= max)) {
+    error(n->loc, quote(what) + " must be a number " + (above_min ? "greater than " : "from ") + bound_text(min) +
+                      (above_min ? " and at most " : " to ") + bound_text(max) + ", got " + node.Scalar());
+    return std::nullopt;
+  }
+  return n;
+}
+
+std::optional<std::uint64_t> FileReader::whole(const YAML::Node& node, std::string_view what, const SourceLoc& where,
+                                               std::uint64_t min, std::uint64_t max) {
+  const SourceLoc at = loc(node, where);
+  const std::optional<std::uint64_t> v = node.IsScalar() ? read_digits(node.Scalar()) : std::nullopt;
+  if (!v || *v < min || *v > max) {
+    error(at, "expected a whole number from " + std::to_string(min) + " to " + std::to_string(max) + " for " +
+                  quote(what) + " (decimal digits only), got " + describe_node(node));
+    return std::nullopt;
+  }
+  return v;
+}
+
+bool FileReader::at_most(const YAML::Node& node, std::string_view what, const SourceLoc& where, std::size_t max,
+                         std::string_view noun) {
+  if (!(node.IsSequence() || node.IsMap()) || node.size() <= max) return true;
+  error(loc(node, where), quote(what) + " has " + std::to_string(node.size()) + " " + std::string(noun) +
+                              "; at most " + std::to_string(max) + " are allowed");
+  return false;
+}
+
+std::optional<YAML::Node> load_document(FileReader& reader, const std::string& source, std::string_view what) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(source);
+  } catch (const YAML::Exception& e) {
+    std::string msg = "yaml syntax error: " + e.msg;
+    if (e.msg == "illegal map value") msg += " (quote text that contains ': ')";
+    reader.error(e.mark.is_null() ? SourceLoc{reader.path(), 1, 1}
+                                  : SourceLoc{reader.path(), e.mark.line + 1, e.mark.column + 1},
+                 std::move(msg));
+    return std::nullopt;
+  }
+  const SourceLoc start{reader.path(), 1, 1};
+  if (docs.empty() || !docs.front().IsDefined() || docs.front().IsNull()) {
+    // Nothing but comments, blank lines or a bare `~`: the mistake is the whole file, at its start.
+    reader.error(start, "the file is empty (expected " + std::string(what) + ")");
+    return std::nullopt;
+  }
+  if (docs.size() > 1) {
+    reader.error(reader.loc(docs[1], start), "a second YAML document ('---'): a file holds one " + std::string(what));
+    return std::nullopt;
+  }
+  return docs.front();
+}
+
 std::optional<Number> FileReader::minutes(const YAML::Node& node, std::string_view what, const SourceLoc& where,
-                                          bool strictly_positive) {
+                                          bool strictly_positive, double max) {
   std::optional<Number> n = number(node, what, where);
   if (!n) return n;
-  if (n->value != std::floor(n->value) || std::fabs(n->value) > 1e9) {
+  if (n->value > max && n->value == std::floor(n->value)) {
+    error(n->loc, quote(what) + " must be at most " + bound_text(max) + " minutes, got " + node.Scalar());
+    return std::nullopt;
+  }
+  if (n->value != std::floor(n->value) || std::fabs(n->value) > max) {
     error(n->loc, "expected a whole number of minutes for " + quote(what) + ", got " + node.Scalar());
     return std::nullopt;
   }
@@ -239,6 +299,11 @@ std::optional<Text> Fields::required_text(std::string_view key) {
 std::optional<Text> Fields::optional_text(std::string_view key) {
   const Entry* e = find(key);
   return e ? reader_.text(e->value, key, e->key.loc) : std::nullopt;
+}
+
+std::optional<Number> Fields::optional_in(std::string_view key, double min, double max, bool above_min) {
+  const Entry* e = find(key);
+  return e ? reader_.number_in(e->value, key, e->key.loc, min, max, above_min) : std::nullopt;
 }
 
 std::optional<Number> Fields::required_positive(std::string_view key) {

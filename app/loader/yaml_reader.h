@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -50,9 +51,24 @@ class FileReader {
   /// A number that must be > 0.
   std::optional<planner::Number> positive(const YAML::Node& node, std::string_view what,
                                           const planner::SourceLoc& where);
-  /// A whole number of minutes, > 0 when `strictly_positive`, else >= 0.
+  /// A number from `min` to `max` (`min` excluded when `above_min`); reports `'what' must be a
+  /// number from MIN to MAX, got V` (or `greater than MIN and at most MAX`).
+  std::optional<planner::Number> number_in(const YAML::Node& node, std::string_view what,
+                                           const planner::SourceLoc& where, double min, double max,
+                                           bool above_min = false);
+  /// A whole number of minutes, > 0 when `strictly_positive`, else >= 0, at most `max`.
   std::optional<planner::Number> minutes(const YAML::Node& node, std::string_view what,
-                                         const planner::SourceLoc& where, bool strictly_positive);
+                                         const planner::SourceLoc& where, bool strictly_positive,
+                                         double max = 1e9);
+  /// A whole number of decimal digits (no sign, point or exponent) from `min` to `max`.
+  std::optional<std::uint64_t> whole(const YAML::Node& node, std::string_view what, const planner::SourceLoc& where,
+                                     std::uint64_t min, std::uint64_t max);
+  /// True when the sequence or map `node` has at most `max` entries; reports `'what' has N
+  /// <noun>; at most MAX are allowed` at the node otherwise. Checked before the entries are read,
+  /// so that a huge list is refused in the time it takes to count it.
+  bool at_most(const YAML::Node& node, std::string_view what, const planner::SourceLoc& where, std::size_t max,
+               std::string_view noun);
+
   /// A list of strings; a single string counts as a list of one. Reports
   /// `expected a list of strings for 'what', got ...`.
   std::vector<planner::Text> text_list(const YAML::Node& node, std::string_view what,
@@ -71,6 +87,12 @@ class FileReader {
   std::vector<std::string> lines_;
   planner::Diagnostics& diags_;
 };
+
+/// The one YAML document of `reader`'s file, whose text is `source`; nullopt after reporting a
+/// syntax error (at yaml-cpp's line:col, `1:1` when it knows none), an empty document (`the file
+/// is empty (expected WHAT)`: no content, comments only, or a bare `~`) or a second document. Every
+/// loader reads its file through it, so none accepts an empty file as an empty home or problem.
+std::optional<YAML::Node> load_document(FileReader& reader, const std::string& source, std::string_view what);
 
 /// One entry of a YAML map: its key (as Text) and its value.
 struct Entry {
@@ -98,6 +120,8 @@ class Fields {
   /// Required / optional scalar text, number and list-of-strings fields.
   std::optional<planner::Text> required_text(std::string_view key);
   std::optional<planner::Text> optional_text(std::string_view key);
+  /// An optional number from `min` to `max` (FileReader::number_in()).
+  std::optional<planner::Number> optional_in(std::string_view key, double min, double max, bool above_min = false);
   std::optional<planner::Number> required_positive(std::string_view key);
   std::optional<planner::Number> optional_positive(std::string_view key);
 

@@ -156,10 +156,10 @@ TEST_F(SensorsLoader, BadNumbersDurationsAndShapes) {
                       "  contact: [[fridge]]\n"
                       "  appliance: tv\n"),
             (Errors{"9:10: expected a number for 'noise', got 'lots'",
-                    "11:20: 'miss' must be between 0 and 1, got 1.5",
-                    "11:48: 'false-alarms-per-hour' must not be negative, got -1",
+                    "11:20: 'miss' must be a number from 0 to 1, got 1.5",
+                    "11:48: 'false-alarms-per-hour' must be a number from 0 to 3600, got -1",
                     "11:61: expected a duration for 'latency' (like 2s, 500ms or 1min), got '2 parsecs'",
-                    "11:80: 'period' must be positive, got 0s",
+                    "11:80: 'period' must be from 50 ms to 1h, got 0s",
                     "12:25: expected a whole number of milliseconds for 'latency', got 0.0001s",
                     "13:13: expected a target name or a map {name, at} for a contact sensor, got a sequence",
                     "14:14: expected a list for 'appliance', got 'tv'"}));
