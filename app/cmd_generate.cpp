@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/experiment_hooks.h"
 #include "app/exit_codes.h"
+#include "app/output_folder.h"
 #include "app/loader/yaml_loader.h"
 #include "experiments/generate.h"
 
@@ -40,8 +42,16 @@ int run_generate(const GenerateArgs& args) {
               << "' (expected one of: " << experiments::setup_names() << ")\n";
     return kExitBadInput;
   }
+  // Written into a staging folder beside --out and put in place when every problem is there
+  // (app/output_folder.h); a sibling, so the problems' relative include paths stay right.
+  OutputProblem problem;
+  std::optional<StagedFolder> staged = StagedFolder::open(args.out, "generate", problem);
+  if (!staged) {
+    std::cerr << "cohabit generate: error: " << (problem.bad_input ? "--out " : "") << problem.message << '\n';
+    return problem.bad_input ? kExitBadInput : kExitOutputError;
+  }
   o.seed = args.seed;
-  o.out_dir = args.out;
+  o.out_dir = staged->path().string();
   o.domain_file = args.domain;
   o.count_per_cell = args.count_per_cell;
   o.limit = args.limit;
@@ -53,9 +63,15 @@ int run_generate(const GenerateArgs& args) {
   o.load_problem = load_grounded_problem;
   const experiments::GenerateResult r = experiments::generate_problems(o);
   if (r.outcome != experiments::Outcome::Done) {
-    std::cerr << "cohabit generate: error: " << r.error << '\n';
+    std::cerr << "cohabit generate: error: " << renamed_in(r.error, o.out_dir, args.out) << '\n';
     return exit_code(r.outcome);
   }
+  const bool replaced = staged->replaces();
+  if (std::string error; !staged->commit(error)) {
+    std::cerr << error << '\n';
+    return kExitOutputError;
+  }
+  if (replaced) std::cerr << "cohabit generate: replaced the previous problems in " << args.out << '\n';
   int attempts = 0;
   for (const experiments::GeneratedProblem& p : r.problems) attempts += p.attempts;
   std::printf("generated %zu problems in %s in %.1f s: %d candidates, %d rejected on their optimum, %d on the "

@@ -8,9 +8,11 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/cli_numbers.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
 #include "app/policy_picture.h"
@@ -66,23 +68,40 @@ int run_plan(const PlanArgs& args) {
                 static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
                 planner::to_string(status));
   std::cout << line;
-  if (!args.json.empty() && !experiments::write_file_atomically(args.json, planner::policy_json(policy, search))) {
+  // The files are written under temporary names and renamed together at the end
+  // (app/output_folder.h): a failure leaves none of them, not the first half.
+  StagedFiles files;
+  if (!args.json.empty() && !experiments::write_file_atomically(files.stage(args.json), planner::policy_json(policy, search))) {
     std::cerr << args.json << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
-  if (!args.dot.empty() && !experiments::write_file_atomically(args.dot, policy_dot(policy, search))) {
+  if (!args.dot.empty() && !experiments::write_file_atomically(files.stage(args.dot), policy_dot(policy, search))) {
     std::cerr << args.dot << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
+  std::vector<std::string> warnings;
   for (const auto& [path, format] : {std::pair{args.svg, "svg"}, std::pair{args.png, "png"}}) {
     if (path.empty()) continue;
-    const PictureResult pic = write_policy_picture(policy_dot(policy, search), path, format);
+    const std::string staged = files.stage(path);
+    const PictureResult pic = write_policy_picture(policy_dot(policy, search), staged, format);
+    // The message names the file where it will be, not its temporary name.
+    const std::string final_written =
+        pic.fallback ? std::filesystem::path(path).replace_extension(".dot").string() : path;
+    const std::string message = renamed_in(renamed_in(pic.message, pic.written, final_written), staged, path);
     if (!pic.ok) {
-      std::cerr << pic.message << "\n";
+      std::cerr << message << "\n";
       return kExitBadInput;
     }
-    if (pic.fallback) std::cerr << "warning: " << pic.message << "\n";
+    if (pic.fallback) {
+      files.add(pic.written, final_written);
+      warnings.push_back(message);
+    }
   }
+  if (std::string error; !files.commit(error)) {
+    std::cerr << error << '\n';
+    return kExitOutputError;
+  }
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
   if (status != planner::SearchStatus::Budget) return kExitDone;
   std::cerr << "cohabit plan: " << planner::describe(search.stats().stop_reason, budget)
             << " ran out: the policy above is the best found so far\n";

@@ -19,6 +19,7 @@
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
 #include "app/frames.h"
+#include "app/output_folder.h"
 #include "app/loader/home_loader.h"
 #include "app/loader/scenario_loader.h"
 #include "app/loader/yaml_loader.h"
@@ -62,10 +63,13 @@ int bad(planner::Diagnostics& diags) {
 
 /// DIR/policy.svg: the policy followed at the end, its executed path drawn darker as the paper's
 /// Figure 8 draws it; after replans also DIR/policy-first.svg, the first policy and its path.
-/// Without Graphviz the DOT text is written instead, with a warning (the run is fine).
-void write_run_policies(const executor::Episode& episode, const std::filesystem::path& dir) {
+/// Without Graphviz the DOT text is written instead, with a warning (the run is fine). Returns the
+/// lines to print once the folder is in place (`policy: DIR/policy.svg`).
+std::vector<std::string> write_run_policies(const executor::Episode& episode, const std::filesystem::path& dir,
+                                            const std::filesystem::path& final_dir) {
+  std::vector<std::string> lines;
   const executor::PolicyController* controller = episode.policy_controller();
-  if (controller == nullptr || controller->visits().empty()) return;
+  if (controller == nullptr || controller->visits().empty()) return lines;
   const auto draw = [&](const planner::Policy* policy, const std::string& name) {
     PictureOptions options;
     const planner::Search* search = nullptr;
@@ -76,12 +80,16 @@ void write_run_policies(const executor::Episode& episode, const std::filesystem:
       }
     if (search == nullptr) return;
     const PictureResult pic = write_policy_svg(*policy, *search, options, (dir / name).string());
-    if (!pic.ok || pic.fallback) std::cerr << "cohabit run: warning: " << pic.message << '\n';
-    else std::cout << "policy: " << pic.written << '\n';
+    if (!pic.ok || pic.fallback) {
+      // Named where the file will be, not where it is written.
+      std::cerr << "cohabit run: warning: " << renamed_in(pic.message, dir.string(), final_dir.string()) << '\n';
+    }
+    else lines.push_back("policy: " + (final_dir / name).string());
   };
   const planner::Policy* last = controller->visits().back().policy;
   draw(last, "policy.svg");
   if (controller->visits().front().policy != last) draw(controller->visits().front().policy, "policy-first.svg");
+  return lines;
 }
 
 int run_scenario(const RunArgs& args) {
@@ -132,16 +140,23 @@ int run_scenario(const RunArgs& args) {
     std::cerr << "cohabit run: error: cannot draw pictures: " << e.what() << '\n';
     return kExitInternalError;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(args.out, ec);
-  const std::filesystem::path dir(args.out);
+  // Everything is written into a staging folder beside --out and put in its place when complete
+  // (app/output_folder.h): a failed or killed run never leaves a folder mixing two runs.
+  OutputProblem refused;
+  std::optional<StagedFolder> staged = StagedFolder::open(args.out, "run", refused);
+  if (!staged) {
+    std::cerr << (refused.bad_input ? "cohabit run: error: --out " : "") << refused.message << '\n';
+    return refused.bad_input ? kExitBadInput : kExitOutputError;
+  }
+  const std::filesystem::path dir = staged->path();
+  const std::filesystem::path final_dir(args.out);
   const SceneSource source{run.name, episode->recognition()};
   std::optional<FrameRecorder> frames;
-  if (args.frames.enabled) frames.emplace(args.frames, args.out, *renderer, source);
+  if (args.frames.enabled) frames.emplace(args.frames, dir.string(), *renderer, source);
   // A frame is taken whenever the clock reaches a multiple of the frame interval (0 included).
   const auto capture = [&] {
     if (frames && !frames->capture_due(episode->sim(), episode->controller())) {
-      std::cerr << frames->frames_dir() << ": error: cannot write the frames\n";
+      std::cerr << (final_dir / "frames").string() << ": error: cannot write the frames\n";
       return false;
     }
     return true;
@@ -162,7 +177,7 @@ int run_scenario(const RunArgs& args) {
                                   std::to_string(sim.now() / 60'000) + " simulated minutes",
                    agenda, sim.now());
   const executor::RecognitionRun* recognition = episode->recognition();
-  if (ec || !experiments::write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
+  if (!experiments::write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
       !experiments::write_file_atomically((dir / "summary.json").string(), executor::summary_json(result)) ||
       (recognition && !experiments::write_file_atomically((dir / "recognition.csv").string(), recognition->csv())) ||
       !experiments::write_file_atomically((dir / "timeline.png").string(), render::encode_png(renderer->draw_timeline(timeline))) ||
@@ -170,6 +185,14 @@ int run_scenario(const RunArgs& args) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
     return kExitOutputError;
   }
+  const std::vector<std::string> policies = write_run_policies(*episode, dir, final_dir);
+  const bool replaced = staged->replaces();
+  std::string commit_error;
+  if (!staged->commit(commit_error)) {
+    std::cerr << commit_error << '\n';
+    return kExitOutputError;
+  }
+  if (replaced) std::cerr << "cohabit run: replaced the previous run in " << args.out << '\n';
   char planned_text[32];
   std::snprintf(planned_text, sizeof planned_text, "%.3f", result.planned_value);
   const std::string planned = result.planning_status ? planned_text : "nothing";
@@ -191,22 +214,24 @@ int run_scenario(const RunArgs& args) {
     std::snprintf(timing, sizeof timing, "%.1f ms drawing + %.1f ms encoding a frame",
                   frames->timings_ms().first / static_cast<double>(list.size()),
                   frames->timings_ms().second / static_cast<double>(list.size()));
-    std::cout << "frames: " << (std::filesystem::path(frames->frames_dir()) / list.front().name).string() << " .. "
+    std::cout << "frames: " << (final_dir / "frames" / list.front().name).string() << " .. "
               << list.back().name << " (" << list.size() << ", one per " << args.frames.every_ms / 1000 << " s; "
               << timing << ")\n"
-              << "index: " << (std::filesystem::path(frames->frames_dir()) / "index.html").string() << '\n';
+              << "index: " << (final_dir / "frames" / "index.html").string() << '\n';
   }
   for (const std::string& step : executor::story(result, sim.log())) std::cout << "  " << step << '\n';
-  write_run_policies(*episode, dir);
-  std::cout << "timeline: " << (dir / "timeline.png").string() << '\n';
+  for (const std::string& line : policies) std::cout << line << '\n';
+  std::cout << "timeline: " << (final_dir / "timeline.png").string() << '\n';
   if (recognition) std::cout << executor::recognition_line(result) << '\n'
-                             << "recognition: " << (dir / "recognition.csv").string() << '\n';
+                             << "recognition: " << (final_dir / "recognition.csv").string() << '\n';
   if (frames && !args.frames.video.empty()) {
-    // A missing or failing ffmpeg is not bad input: the run and its frames are fine.
-    if (frames->video().made)
+    // Made from the frames in place, after the run's folder is complete: the video is an extra
+    // that may fail (a missing or failing ffmpeg is not bad input: the run and its frames are fine).
+    const VideoResult video = encode_video((final_dir / "frames").string(), args.frames.fps, args.frames.video);
+    if (video.made)
       std::cout << "video: " << args.frames.video << '\n';
     else
-      std::cerr << "cohabit run: warning: " << frames->video().message << '\n';
+      std::cerr << "cohabit run: warning: " << video.message << '\n';
   }
   if (!result.planning_budget.empty()) {
     std::cerr << "cohabit run: " << result.planning_budget

@@ -180,7 +180,6 @@ bool FrameRecorder::finish() {
       !experiments::write_file_atomically((std::filesystem::path(dir_) / "index.html").string(),
                              frames_index_html(source_.title, frames_, options_)))
     return false;
-  if (!options_.video.empty()) video_ = encode_video(dir_, options_.fps, options_.video);
   return true;
 }
 

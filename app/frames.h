@@ -6,9 +6,9 @@
 // capture_due() after every slice of simulated time. When the clock has reached the next
 // multiple of the frame interval the recorder builds a render::Scene from the HomeSim and the
 // policy controller (scene_of()), draws it and writes DIR/frames/NNNNNN.png (the frame index,
-// six digits) through a temporary name and a rename. finish() writes DIR/frames/index.html and,
-// when asked and ffmpeg is installed, the video. render/ never sees the simulation itself: the
-// Scene is a copy of what is to be drawn.
+// six digits) through a temporary name and a rename. finish() writes DIR/frames/index.html; the
+// video (when asked and ffmpeg is installed) is encoded by cmd_run from the frames in place.
+// render/ never sees the simulation itself: the Scene is a copy of what is to be drawn.
 #pragma once
 
 #include <cstdint>
@@ -90,16 +90,14 @@ class FrameRecorder {
   /// (and stops recording) if a file cannot be written.
   bool capture_due(sim::HomeSim& sim, const executor::RobotController& controller);
 
-  /// Writes index.html (if any frame was taken) and the video (if asked). False if index.html
-  /// cannot be written; a missing ffmpeg is reported in video(), not here.
+  /// Writes index.html (if any frame was taken). False if it cannot be written. The video is
+  /// made by the caller (encode_video()) once the run's folder is in place.
   bool finish();
 
   /// The frames written, in order.
   [[nodiscard]] const std::vector<FrameFile>& frames() const noexcept { return frames_; }
   /// The folder of the frames.
   [[nodiscard]] const std::string& frames_dir() const noexcept { return dir_; }
-  /// The video's outcome (after finish()).
-  [[nodiscard]] const VideoResult& video() const noexcept { return video_; }
   /// Milliseconds spent drawing, and encoding and writing, so far.
   [[nodiscard]] std::pair<double, double> timings_ms() const noexcept { return {draw_ms_, encode_ms_}; }
 
@@ -112,7 +110,6 @@ class FrameRecorder {
   sim::SimTime next_ms_ = 0;
   bool failed_ = false;
   std::vector<FrameFile> frames_;
-  VideoResult video_;
   double draw_ms_ = 0.0;
   double encode_ms_ = 0.0;
 };

@@ -32,10 +32,10 @@ foreach(suite IN LISTS COHABIT_TEST_SUITES)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# app/ is no library, but its policy pictures and option numbers are tested as functions:
-# compile them into test_app.
+# app/ is no library, but its policy pictures, option numbers and output folders are tested as
+# functions: compile them into test_app.
 target_sources(test_app PRIVATE ${PROJECT_SOURCE_DIR}/app/policy_picture.cpp ${PROJECT_SOURCE_DIR}/app/process.cpp
-                               ${PROJECT_SOURCE_DIR}/app/cli_numbers.cpp)
+                               ${PROJECT_SOURCE_DIR}/app/cli_numbers.cpp ${PROJECT_SOURCE_DIR}/app/output_folder.cpp)
 target_link_libraries(test_app PRIVATE cohabit_experiments CLI11::CLI11)
 
 # Include-layering rules (cmake/check_layering.cmake).

@@ -121,15 +121,31 @@ TEST(Frames, SameRunSameBytes) {
   EXPECT_EQ(slurp(a + "/timeline.png"), slurp(b + "/timeline.png"));
 }
 
-TEST(Frames, FramesOfAnEarlierRunAreRemoved) {
+TEST(Frames, FramesOfAnEarlierRunGoWithIt) {
+  // A rerun replaces the previous run's folder whole: none of its frames stay beside the new ones.
   const std::string out = dir("stale");
+  ASSERT_EQ(run_cohabit(kAfternoon + " --out " + out + " --frames-every 5m").code, 0);
+  ASSERT_TRUE(std::filesystem::exists(frame(out, 5)));
+  const auto r = run_cohabit(kAfternoon + " --out " + out + " --frames-every 20m");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("replaced the previous run in " + out), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(frame(out, 5)));
+  EXPECT_TRUE(std::filesystem::exists(frame(out, 2)));
+}
+
+TEST(Frames, AFolderHoldingOtherFilesIsRefusedAndLeftAlone) {
+  const std::string out = dir("foreign");
   std::filesystem::create_directories(out + "/frames");
   std::ofstream(frame(out, 99)) << "old";
   std::ofstream(out + "/frames/notes.txt") << "mine";
-  ASSERT_EQ(run_cohabit(kAfternoon + " --out " + out + " --frames-every 20m").code, 0);
-  EXPECT_FALSE(std::filesystem::exists(frame(out, 99)));
-  EXPECT_TRUE(std::filesystem::exists(out + "/frames/notes.txt"));
-  EXPECT_TRUE(std::filesystem::exists(frame(out, 2)));
+  const auto r = run_cohabit(kAfternoon + " --out " + out + " --frames-every 20m");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("cohabit run: error: --out " + out + ": it is a folder that holds other files"),
+            std::string::npos) << r.output;
+  EXPECT_EQ(slurp(frame(out, 99)), "old");
+  EXPECT_EQ(slurp(out + "/frames/notes.txt"), "mine");
+  EXPECT_FALSE(std::filesystem::exists(frame(out, 0)));
+  EXPECT_FALSE(std::filesystem::exists(out + "/events.jsonl"));
 }
 
 TEST(Frames, BadSizeIsBadInputAndWritesNothing) {
