@@ -12,11 +12,13 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "experiments/bench.h"
 #include "experiments/file_io.h"
+#include "experiments/parameters.h"
 #include "planner/evaluator.h"
 #include "planner/policy.h"
 #include "planner/search.h"
@@ -136,7 +138,47 @@ Outcome collect_problems(const BenchOptions& o, std::string& dir, std::vector<Ge
   return Outcome::Done;
 }
 
+/// Whether `o.out_dir` may take this bench: a missing or empty folder, the same bench with
+/// --resume, or a bench.json bench whose results.csv has no rows yet. "" when it may, else why not.
+std::string check_folder(const BenchOptions& o, const Parameters& mine) {
+  const fs::path dir(o.out_dir);
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(dir, ec))) return "";
+  if (!fs::is_directory(dir, ec)) return o.out_dir + " exists and is not a folder";
+  if (fs::is_empty(dir, ec)) return "";
+  const fs::path spec = dir / "bench.json";
+  const std::vector<RunRecord> rows = read_results((dir / "results.csv").string());
+  const std::optional<std::string> text = read_whole_file(spec.string());
+  if (!text)
+    return o.out_dir + " holds other files and no bench.json (it was not started by this cohabit bench): use another "
+                       "--out, or remove it";
+  std::string error;
+  const std::optional<Parameters> there = parse_parameters_json(*text, error);
+  if (!there) return spec.string() + ": " + error;
+  if (o.resume) {
+    if (const std::string diff = parameter_difference(mine, *there); !diff.empty())
+      return "--resume: " + spec.string() + " was started with other parameters (" + diff +
+             "); rerun with those, or use another --out";
+    return "";
+  }
+  if (!rows.empty())
+    return o.out_dir + " already holds a bench (" + std::to_string(rows.size()) +
+           " rows in results.csv): add --resume to go on with it, or use another --out";
+  return "";
+}
+
 }  // namespace
+
+Parameters bench_parameters(const BenchOptions& o) {
+  return {{"setup", o.setup != nullptr ? o.setup->name : ""},
+          {"controls", parameter_text(o.controls)},
+          {"problems", o.problems_dir},
+          {"limit", std::to_string(o.limit)},
+          {"max-seconds", parameter_text(o.max_seconds)},
+          {"seed", std::to_string(o.seed)},
+          {"count-per-cell", std::to_string(o.count_per_cell)},
+          {"domain", o.domain_file}};
+}
 
 BenchResult run_bench(const BenchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -146,15 +188,22 @@ BenchResult run_bench(const BenchOptions& o) {
   if (o.setup == nullptr || o.out_dir.empty() || o.jobs < 1 || o.controls.empty())
     return fail("a setup, --out, --jobs >= 1 and at least one --control are required");
   if (!o.load_problem) return fail("no problem loader given");
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (!fs::is_directory(o.out_dir, ec)) return fail(o.out_dir + ": cannot create the folder");
+  const Parameters parameters = bench_parameters(o);
+  if (const std::string why = check_folder(o, parameters); !why.empty()) return fail(why);
+  // A folder made here is removed again if the bench ends in bad input: a refused bench leaves
+  // nothing behind (a folder that was there is never removed).
+  CreatedFolder created(o.out_dir);
+  if (!created.ok()) return unwritable(o.out_dir);
+  if (!write_file_atomically((fs::path(o.out_dir) / "bench.json").string(), parameters_json(parameters)))
+    return unwritable((fs::path(o.out_dir) / "bench.json").string());
   std::string dir;
   std::vector<GeneratedProblem> problems;
   BenchTotals totals;
   std::string why;
-  if (const Outcome code = collect_problems(o, dir, problems, totals.generate_seconds, why); code != Outcome::Done)
+  if (const Outcome code = collect_problems(o, dir, problems, totals.generate_seconds, why); code != Outcome::Done) {
+    if (code != Outcome::BadInput) created.keep();
     return {code, why};
+  }
   totals.problems = problems.size();
 
   const std::string results_path = (fs::path(o.out_dir) / "results.csv").string();
@@ -207,7 +256,9 @@ BenchResult run_bench(const BenchOptions& o) {
   worker();
   for (std::thread& t : pool) t.join();
   progress.finish();
-  if (failed) return write_failed ? BenchResult{Outcome::OutputError, failure} : fail(failure);
+  if (failed && !write_failed) return fail(failure);
+  created.keep();  // results.csv holds complete rows that a --resume goes on from
+  if (failed) return {Outcome::OutputError, failure};
 
   // The summary covers this bench's problems and modes, resumed runs included.
   std::set<std::string> files;

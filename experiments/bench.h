@@ -27,6 +27,7 @@
 
 #include "experiments/generate.h"
 #include "experiments/hooks.h"
+#include "experiments/parameters.h"
 
 namespace cohabit::experiments {
 
@@ -72,7 +73,12 @@ struct BenchResult {
 };
 
 /// Runs the bench; progress and warnings go to stderr, an error comes back in the result.
+/// DIR/bench.json keeps bench_parameters(): a folder with rows is refused without --resume, and
+/// with --resume unless its parameters are these (BadInput naming the first that differs).
 [[nodiscard]] BenchResult run_bench(const BenchOptions& options);
+
+/// What defines a bench's folder (experiments/parameters.h): every option but jobs and resume.
+[[nodiscard]] Parameters bench_parameters(const BenchOptions& options);
 
 // ---- bench_results.cpp ----------------------------------------------------------------------
 

@@ -171,8 +171,10 @@ GenerateResult generate_problems(const GenerateOptions& o) {
   const std::string domain = o.domain_file.empty() ? default_domain_file(*o.setup) : o.domain_file;
   std::error_code ec;
   if (!fs::is_regular_file(domain, ec)) return fail(Outcome::BadInput, domain + ": error: domain file not found");
-  fs::create_directories(o.out_dir, ec);
-  if (!fs::is_directory(o.out_dir, ec)) return fail(Outcome::BadInput, o.out_dir + ": error: cannot create the folder");
+  // Removed again when generation ends in bad input (a candidate the loader refuses), unless it
+  // was there before.
+  CreatedFolder created(o.out_dir);
+  if (!created.ok()) return fail(Outcome::OutputError, o.out_dir + ": error: cannot create the folder");
   // The include path, relative to the folder the problem files are in.
   const fs::path rel = fs::relative(fs::canonical(domain), fs::canonical(o.out_dir), ec);
   const std::string include = (ec || rel.empty() ? fs::absolute(domain) : rel).generic_string();
@@ -192,6 +194,8 @@ GenerateResult generate_problems(const GenerateOptions& o) {
   result.value_rejections = shared.value_rejections;
   result.max_search_seconds = static_cast<double>(shared.max_search_micros) * 1e-6;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (shared.failed && shared.failure.outcome == Outcome::BadInput) return fail(shared.failure.outcome, shared.failure.message);
+  created.keep();
   if (shared.failed) return fail(shared.failure.outcome, shared.failure.message);
 
   const std::string index = (fs::path(o.out_dir) / "index.csv").string();

@@ -5,19 +5,18 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "experiments/parameters.h"
 #include "experiments/sweep.h"
+#include "sim/human.h"
 #include "sim/rng.h"
+#include "sim/sensors.h"
 
 namespace cohabit::experiments {
 
 namespace {
 
 /// The shortest text that reads back as exactly `v` ("0.2", not "0.20000000000000001").
-std::string number(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
-}
+std::string number(double v) { return parameter_text(v); }
 
 std::string shell_quoted(const std::string& s) {
   const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
@@ -90,9 +89,12 @@ std::string check_spec(const SweepSpec& spec) {
   if (spec.jobs < 1 || spec.jobs > 1024) return "--jobs must be a whole number from 1 to 1024";
   if (spec.shards < 1 || spec.shard < 1 || spec.shard > spec.shards) return "--shard must be I/N with 1 <= I <= N";
   for (const double n : spec.noise)
-    if (!std::isfinite(n) || n < 0 || n > 100) return "a noise level must be a number from 0 to 100, got " + number(n);
+    if (!(n >= 0 && n <= sim::kMaxNoise))
+      return "a noise level must be a number from 0 to " + number(sim::kMaxNoise) + ", got " + number(n);
   for (const double s : spec.sigma)
-    if (!std::isfinite(s) || s < 0 || s > 10) return "a duration spread (--sigma) must be a number from 0 to 10, got " + number(s);
+    if (!(s >= 0 && s <= sim::kMaxRelativeSigma))
+      return "a duration spread (--sigma) must be a number from 0 to " + number(sim::kMaxRelativeSigma) + ", got " +
+             number(s);
   std::vector<executor::ControllerKind> seen = spec.controllers;
   std::sort(seen.begin(), seen.end());
   if (std::adjacent_find(seen.begin(), seen.end()) != seen.end()) return "--controllers names a controller twice";
@@ -285,35 +287,28 @@ std::optional<SweepSpec> parse_spec_json(const std::string& text, std::string& e
   }
 }
 
+namespace {
+
+/// The parameters that define a sweep (experiments/parameters.h), the shard last when it counts.
+Parameters spec_parameters(const SweepSpec& spec, bool with_shard) {
+  std::vector<std::string> controllers;
+  for (const auto c : spec.controllers) controllers.emplace_back(executor::to_string(c));
+  Parameters out{{"scenario", spec.scenario_path},
+                 {"noise", parameter_text(spec.noise)},
+                 {"controllers", parameter_text(controllers)},
+                 {"runs", std::to_string(spec.runs)},
+                 {"agendas", parameter_text(spec.agendas)},
+                 {"sigma", parameter_text(spec.sigma)},
+                 {"seed", std::to_string(spec.seed)},
+                 {"shards", std::to_string(spec.shards)}};
+  if (with_shard) out.push_back({"shard", std::to_string(spec.shard)});
+  return out;
+}
+
+}  // namespace
+
 std::string spec_difference(const SweepSpec& here, const SweepSpec& there, bool with_shard) {
-  const auto list = [](const std::vector<double>& v) {
-    std::string out;
-    for (const double x : v) out += (out.empty() ? "" : ",") + number(x);
-    return out;
-  };
-  const auto names = [](const std::vector<std::string>& v) {
-    std::string out;
-    for (const std::string& x : v) out += (out.empty() ? "" : ",") + x;
-    return out;
-  };
-  const auto kinds = [](const std::vector<executor::ControllerKind>& v) {
-    std::string out;
-    for (const auto c : v) out += (out.empty() ? "" : ",") + std::string(executor::to_string(c));
-    return out;
-  };
-  const auto differ = [](const std::string& what, const std::string& a, const std::string& b) {
-    return a == b ? std::string() : what + ": " + a + " here, " + b + " in the folder";
-  };
-  for (const std::string& d :
-       {differ("scenario", here.scenario_path, there.scenario_path), differ("noise", list(here.noise), list(there.noise)),
-        differ("controllers", kinds(here.controllers), kinds(there.controllers)),
-        differ("runs", std::to_string(here.runs), std::to_string(there.runs)),
-        differ("agendas", names(here.agendas), names(there.agendas)), differ("sigma", list(here.sigma), list(there.sigma)),
-        differ("seed", std::to_string(here.seed), std::to_string(there.seed)),
-        differ("shards", std::to_string(here.shards), std::to_string(there.shards)),
-        with_shard ? differ("shard", std::to_string(here.shard), std::to_string(there.shard)) : std::string()})
-    if (!d.empty()) return d;
-  return "";
+  return parameter_difference(spec_parameters(here, with_shard), spec_parameters(there, with_shard));
 }
 
 }  // namespace cohabit::experiments

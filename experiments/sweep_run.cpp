@@ -11,7 +11,6 @@
 #include <iostream>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "experiments/file_io.h"
@@ -28,19 +27,12 @@ using RunKey = std::tuple<double, double, std::string, int, std::string>;  // si
 RunKey key_of(const SweepCell& c, const std::string& controller) { return {c.sigma, c.noise, c.agenda, c.run, controller}; }
 RunKey key_of(const SweepRow& r) { return key_of(r.cell, r.controller); }
 
-std::optional<std::string> slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream o;
-  o << in.rdbuf();
-  return o.str();
-}
 
 /// The rows of results.csv. A last line without its newline is a run cut short by a kill: it
 /// is dropped. Any other line that is not a row is an error (`error` says which).
 std::optional<std::vector<SweepRow>> read_rows(const fs::path& file, std::string& error) {
   std::vector<SweepRow> rows;
-  const auto text = slurp(file);
+  const auto text = read_whole_file(file.string());
   if (!text) return rows;
   std::size_t start = 0;
   std::size_t line_no = 0;
@@ -153,18 +145,14 @@ SweepReport run_sweep(const SweepSpec& given, const executor::Scenario& scenario
 
   const fs::path dir(out);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    report.outcome = Outcome::OutputError;
-    report.message = "cannot create the folder " + dir.string();
-    return report;
-  }
+  if (fs::exists(fs::symlink_status(dir, ec)) && !fs::is_directory(dir, ec))
+    return bad(dir.string() + " exists and is not a folder");
   // The folder's sweep: --resume goes on with the same one only; without it a folder that holds
   // rows is not overwritten.
   std::string error;
   const auto rows_there = read_rows(dir / "results.csv", error);
   if (!rows_there) return bad(error);
-  if (const auto text = slurp(dir / "sweep.json")) {
+  if (const auto text = read_whole_file((dir / "sweep.json").string())) {
     const auto there = parse_spec_json(*text, error);
     if (!there) return bad((dir / "sweep.json").string() + ": " + error);
     if (spec.resume) {
@@ -195,6 +183,14 @@ SweepReport run_sweep(const SweepSpec& given, const executor::Scenario& scenario
     if (!wanted.count(key_of(r))) return bad((dir / "results.csv").string() + " holds a row this sweep does not have: " + r.command);
   report.total = wanted.size();
 
+  // Made only now that the sweep is known to be good, and removed again if a run is refused as
+  // bad input before any row is kept (a folder that was there is never removed).
+  CreatedFolder created(dir.string());
+  if (!created.ok()) {
+    report.outcome = Outcome::OutputError;
+    report.message = "cannot create the folder " + dir.string();
+    return report;
+  }
   // The kept rows without a line cut short, then the new ones appended as they end.
   if (!write_file_atomically((dir / "sweep.json").string(), spec_json(spec)) ||
       !write_file_atomically((dir / "results.csv").string(), all_rows_text(*rows_there))) {
@@ -256,6 +252,7 @@ SweepReport run_sweep(const SweepSpec& given, const executor::Scenario& scenario
   csv.close();
   report.ran = rows.size() - rows_there->size();
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!failure || failure->outcome != Outcome::BadInput || report.ran > 0) created.keep();
   if (failure) {
     failure->ran = report.ran;
     failure->skipped = report.skipped;
@@ -279,7 +276,7 @@ SweepReport merge_sweeps(const std::vector<std::string>& dirs, const std::string
   std::vector<SweepRow> rows;
   for (const std::string& d : dirs) {
     const fs::path dir(d);
-    const auto text = slurp(dir / "sweep.json");
+    const auto text = read_whole_file((dir / "sweep.json").string());
     if (!text) return bad(dir.string() + " holds no sweep.json: not a folder of cohabit sweep");
     std::string error;
     const auto spec = parse_spec_json(*text, error);

@@ -110,6 +110,29 @@ INSTANTIATE_TEST_SUITE_P(Paper, BenchSetup, ::testing::Values("vacuum-1", "vacuu
                            return name;
                          });
 
+TEST(Bench, ResumeWithAnotherSeedIsRefusedNamingIt) {
+  TempDir dir("resume-seed");
+  const std::string base = "bench --setup vacuum-1 --out " + dir.str() + " --limit 1 --count-per-cell 1 --control none";
+  ASSERT_EQ(run_cohabit(base).code, 0);
+  const std::string rows = slurp(dir.str() + "/results.csv");
+  const CliResult other = run_cohabit(base + " --resume --seed 2");
+  EXPECT_EQ(other.code, 2) << other.output;
+  EXPECT_NE(other.output.find("cohabit bench: error: --resume: " + dir.str() +
+                              "/bench.json was started with other parameters (seed: 2 here, 1 in the folder)"),
+            std::string::npos)
+      << other.output;
+  const CliResult budget = run_cohabit(base + " --resume --max-seconds 5");
+  EXPECT_EQ(budget.code, 2) << budget.output;
+  EXPECT_NE(budget.output.find("(max-seconds: 5 here, 0 in the folder)"), std::string::npos) << budget.output;
+  const CliResult again = run_cohabit(base);
+  EXPECT_EQ(again.code, 2) << again.output;
+  EXPECT_NE(again.output.find("already holds a bench (1 rows in results.csv): add --resume"), std::string::npos)
+      << again.output;
+  EXPECT_EQ(slurp(dir.str() + "/results.csv"), rows) << "the refused benches changed nothing";
+  const CliResult same = run_cohabit(base + " --resume --jobs 2");  // jobs do not define a bench
+  EXPECT_EQ(same.code, 0) << same.output;
+}
+
 TEST(Bench, BadArgumentsExitTwo) {
   EXPECT_EQ(run_cohabit("bench --setup vacuum-9 --out /tmp/cohabit-bench-never").code, 2);
   EXPECT_EQ(run_cohabit("bench --setup vacuum-1 --control fast --out /tmp/cohabit-bench-never").code, 2);

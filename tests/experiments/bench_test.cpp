@@ -123,14 +123,19 @@ TEST(Bench, ResumeRunsNothingTwice) {
   o.out_dir = fresh_dir("experiments", "resume");
   o.limit = 2;
   o.count_per_cell = 1;
-  o.controls = {"none"};
+  o.controls = {"none", "domain"};
   o.load_problem = app::load_grounded_problem;  // no run_tool: the plot is skipped
   ASSERT_EQ(run_bench(o).outcome, Outcome::Done);
   const std::string results = o.out_dir + "/results.csv";
-  ASSERT_EQ(read_results(results).size(), 2u);
-  // A killed bench leaves a partial last line: resume drops it and keeps the complete rows.
+  const std::vector<RunRecord> all = read_results(results);
+  ASSERT_EQ(all.size(), 4u);
+  // A killed bench: two complete rows and a partial last line. Resume drops the partial line,
+  // keeps the complete rows and runs the other two.
+  {
+    ResultsFile kept(results, {all[0], all[1]}, true);
+    ASSERT_TRUE(kept.ok());
+  }
   { std::ofstream(results, std::ios::app) << "vacuum-1-a1-e3-0.yaml,1,3,dom"; }
-  o.controls = {"none", "domain"};
   o.resume = true;
   ASSERT_EQ(run_bench(o).outcome, Outcome::Done);
   const std::vector<RunRecord> rows = read_results(results);
@@ -139,6 +144,61 @@ TEST(Bench, ResumeRunsNothingTwice) {
   for (const RunRecord& r : rows) ++runs[r.file + " " + r.control];
   for (const auto& [k, n] : runs) EXPECT_EQ(n, 1) << k;
   EXPECT_NE(slurp(o.out_dir + "/summary.md").find("4 policies pass, 0 fail"), std::string::npos);
+}
+
+TEST(Bench, AResumeWithOtherParametersIsRefusedNamingTheFirstThatDiffers) {
+  BenchOptions o;
+  o.setup = find_setup("vacuum-1");
+  o.out_dir = fresh_dir("experiments", "resume-other");
+  o.limit = 1;
+  o.count_per_cell = 1;
+  o.controls = {"none"};
+  o.load_problem = app::load_grounded_problem;
+  ASSERT_EQ(run_bench(o).outcome, Outcome::Done);
+  const std::string before = slurp(o.out_dir + "/results.csv");
+  o.resume = true;
+  o.seed = 2;  // other problems under the same file names: their rows must not mix
+  BenchResult r = run_bench(o);
+  EXPECT_EQ(r.outcome, Outcome::BadInput);
+  EXPECT_NE(r.error.find("--resume: " + o.out_dir + "/bench.json was started with other parameters (seed: 2 here, 1 "
+                         "in the folder)"),
+            std::string::npos)
+      << r.error;
+  o.seed = 1;
+  o.controls = {"none", "domain"};
+  r = run_bench(o);
+  EXPECT_EQ(r.outcome, Outcome::BadInput);
+  EXPECT_NE(r.error.find("(controls: none,domain here, none in the folder)"), std::string::npos) << r.error;
+  // Without --resume a folder with rows is not started afresh either.
+  o.controls = {"none"};
+  o.resume = false;
+  r = run_bench(o);
+  EXPECT_EQ(r.outcome, Outcome::BadInput);
+  EXPECT_NE(r.error.find("already holds a bench (1 rows in results.csv): add --resume"), std::string::npos) << r.error;
+  EXPECT_EQ(slurp(o.out_dir + "/results.csv"), before) << "a refused bench changes nothing";
+  // The same parameters go on (nothing left to run).
+  o.resume = true;
+  EXPECT_EQ(run_bench(o).outcome, Outcome::Done);
+}
+
+TEST(Bench, AFolderOfSomethingElseIsRefusedAndABadInputLeavesNoFolder) {
+  BenchOptions o;
+  o.setup = find_setup("vacuum-1");
+  o.load_problem = app::load_grounded_problem;
+  o.out_dir = fresh_dir("experiments", "foreign");
+  fs::create_directories(o.out_dir);
+  std::ofstream(o.out_dir + "/notes.txt") << "mine\n";
+  BenchResult r = run_bench(o);
+  EXPECT_EQ(r.outcome, Outcome::BadInput);
+  EXPECT_NE(r.error.find("holds other files and no bench.json"), std::string::npos) << r.error;
+  EXPECT_EQ(slurp(o.out_dir + "/notes.txt"), "mine\n");
+  EXPECT_FALSE(fs::exists(o.out_dir + "/bench.json"));
+
+  o.out_dir = fresh_dir("experiments", "bad-problems");
+  o.problems_dir = "/nonexistent/cohabit-problems";
+  r = run_bench(o);
+  EXPECT_EQ(r.outcome, Outcome::BadInput);
+  EXPECT_FALSE(fs::exists(o.out_dir)) << "nothing is left of a bench refused for bad input";
 }
 
 TEST(Bench, TheLoaderIsRequired) {
