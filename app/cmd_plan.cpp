@@ -8,8 +8,11 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
 #include "app/policy_picture.h"
@@ -52,7 +55,7 @@ int run_plan(const PlanArgs& args) {
   planner::Termination budget;
   if (args.max_nodes > 0) budget.max_nodes = args.max_nodes;
   if (args.max_seconds > 0) budget.max_seconds = args.max_seconds;
-  if (args.max_memory_mb > 0) budget.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
+  if (args.max_memory_mb > 0) budget.max_bytes = mib_to_bytes(args.max_memory_mb);
 
   planner::Search search(*problem, opt);
   const planner::SearchStatus status = search.solve(budget);
@@ -65,23 +68,40 @@ int run_plan(const PlanArgs& args) {
                 static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
                 planner::to_string(status));
   std::cout << line;
-  if (!args.json.empty() && !experiments::write_file_atomically(args.json, planner::policy_json(policy, search))) {
+  // The files are written under temporary names and renamed together at the end
+  // (app/output_folder.h): a failure leaves none of them, not the first half.
+  StagedFiles files;
+  if (!args.json.empty() && !experiments::write_file_atomically(files.stage(args.json), planner::policy_json(policy, search))) {
     std::cerr << args.json << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
-  if (!args.dot.empty() && !experiments::write_file_atomically(args.dot, policy_dot(policy, search))) {
+  if (!args.dot.empty() && !experiments::write_file_atomically(files.stage(args.dot), policy_dot(policy, search))) {
     std::cerr << args.dot << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
+  std::vector<std::string> warnings;
   for (const auto& [path, format] : {std::pair{args.svg, "svg"}, std::pair{args.png, "png"}}) {
     if (path.empty()) continue;
-    const PictureResult pic = write_policy_picture(policy_dot(policy, search), path, format);
+    const std::string staged = files.stage(path);
+    const PictureResult pic = write_policy_picture(policy_dot(policy, search), staged, format);
+    // The message names the file where it will be, not its temporary name.
+    const std::string final_written =
+        pic.fallback ? std::filesystem::path(path).replace_extension(".dot").string() : path;
+    const std::string message = renamed_in(renamed_in(pic.message, pic.written, final_written), staged, path);
     if (!pic.ok) {
-      std::cerr << pic.message << "\n";
+      std::cerr << message << "\n";
       return kExitBadInput;
     }
-    if (pic.fallback) std::cerr << "warning: " << pic.message << "\n";
+    if (pic.fallback) {
+      files.add(pic.written, final_written);
+      warnings.push_back(message);
+    }
   }
+  if (std::string error; !files.commit(error)) {
+    std::cerr << error << '\n';
+    return kExitOutputError;
+  }
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
   if (status != planner::SearchStatus::Budget) return kExitDone;
   std::cerr << "cohabit plan: " << planner::describe(search.stats().stop_reason, budget)
             << " ran out: the policy above is the best found so far\n";
@@ -98,14 +118,17 @@ void register_plan(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"none", "domain"}))
       ->capture_default_str();
   cmd->add_option("--succ", args->succ, "stop at the first policy with at least this value (default: the problem's success-threshold, else optimal)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_check(ranges::success_degree()));
   cmd->add_option("--json", args->json, "write the policy graph as JSON to this file");
   cmd->add_option("--dot", args->dot, "write the policy graph as Graphviz DOT to this file");
   cmd->add_option("--svg", args->svg, "draw the policy graph with Graphviz into this SVG file");
   cmd->add_option("--png", args->png, "draw the policy graph with Graphviz into this PNG file");
-  cmd->add_option("--max-nodes", args->max_nodes, "budget: belief situations expanded");
-  cmd->add_option("--max-seconds", args->max_seconds, "budget: wall-clock seconds");
-  cmd->add_option("--max-memory", args->max_memory_mb, "budget: search memory in MiB");
+  cmd->add_option("--max-nodes", args->max_nodes, "budget: belief situations expanded")
+      ->check(whole_check(ranges::max_nodes()));
+  cmd->add_option("--max-seconds", args->max_seconds, "budget: wall-clock seconds")
+      ->check(number_check(ranges::max_seconds()));
+  cmd->add_option("--max-memory", args->max_memory_mb, "budget: search memory in MiB")
+      ->check(number_check(ranges::max_memory_mib()));
   cmd->add_flag("--brute-force", args->brute_force, "no pruning at all (the paper's exhaustive search)");
   cmd->footer("Exit status: 0 solved, 2 bad input, 3 a budget ran out (the best policy found so far is printed).");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });

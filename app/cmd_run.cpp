@@ -14,10 +14,12 @@
 #include <string>
 #include <tuple>
 
+#include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
 #include "app/frames.h"
+#include "app/output_folder.h"
 #include "app/loader/home_loader.h"
 #include "app/loader/scenario_loader.h"
 #include "app/loader/yaml_loader.h"
@@ -61,23 +63,30 @@ int bad(planner::Diagnostics& diags) {
 
 /// DIR/policy.svg: the policy followed at the end, its executed path drawn darker as the paper's
 /// Figure 8 draws it; after replans also DIR/policy-first.svg, the first policy and its path.
-/// Without Graphviz the DOT text is written instead, with a warning (the run is fine).
-void write_run_policies(const executor::Episode& episode, const std::filesystem::path& dir) {
+/// Without Graphviz the DOT text is written instead, with a warning (the run is fine). Returns the
+/// lines to print once the folder is in place (`policy: DIR/policy.svg`).
+std::vector<std::string> write_run_policies(const executor::Episode& episode, const std::filesystem::path& dir,
+                                            const std::filesystem::path& final_dir) {
+  std::vector<std::string> lines;
   const executor::PolicyController* controller = episode.policy_controller();
-  if (controller == nullptr || controller->visits().empty()) return;
+  if (controller == nullptr || controller->visits().empty()) return lines;
   const auto draw = [&](const planner::Policy& policy, const planner::Search& search, std::size_t plan,
                         const std::string& name) {
     PictureOptions options;
     for (const executor::Visit& v : controller->visits())
       if (v.plan == plan) options.executed.push_back(v.node);
     const PictureResult pic = write_policy_svg(policy, search, options, (dir / name).string());
-    if (!pic.ok || pic.fallback) std::cerr << "cohabit run: warning: " << pic.message << '\n';
-    else std::cout << "policy: " << pic.written << '\n';
+    if (!pic.ok || pic.fallback) {
+      // Named where the file will be, not where it is written.
+      std::cerr << "cohabit run: warning: " << renamed_in(pic.message, dir.string(), final_dir.string()) << '\n';
+    }
+    else lines.push_back("policy: " + (final_dir / name).string());
   };
   // Only the first plan and the current one are kept (the monitor frees those in between).
   const std::size_t last = controller->visits().back().plan;
   draw(controller->policy(), controller->search(), last, "policy.svg");
   if (last != 0) draw(controller->first_policy(), controller->first_search(), 0, "policy-first.svg");
+  return lines;
 }
 
 int run_scenario(const RunArgs& args) {
@@ -98,7 +107,7 @@ int run_scenario(const RunArgs& args) {
   options.until_minutes = args.until;
   if (args.max_nodes > 0) options.budget.max_nodes = args.max_nodes;
   if (args.max_seconds > 0) options.budget.max_seconds = args.max_seconds;
-  if (args.max_memory_mb > 0) options.budget.max_bytes = static_cast<std::size_t>(args.max_memory_mb * 1024 * 1024);
+  if (args.max_memory_mb > 0) options.budget.max_bytes = mib_to_bytes(args.max_memory_mb);
   const planner::Problem& problem = loaded->scenario.problem;
   if (!args.agenda.empty() &&
       std::none_of(problem.agendas.begin(), problem.agendas.end(),
@@ -128,16 +137,23 @@ int run_scenario(const RunArgs& args) {
     std::cerr << "cohabit run: error: cannot draw pictures: " << e.what() << '\n';
     return kExitInternalError;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(args.out, ec);
-  const std::filesystem::path dir(args.out);
+  // Everything is written into a staging folder beside --out and put in its place when complete
+  // (app/output_folder.h): a failed or killed run never leaves a folder mixing two runs.
+  OutputProblem refused;
+  std::optional<StagedFolder> staged = StagedFolder::open(args.out, "run", refused);
+  if (!staged) {
+    std::cerr << (refused.bad_input ? "cohabit run: error: --out " : "") << refused.message << '\n';
+    return refused.bad_input ? kExitBadInput : kExitOutputError;
+  }
+  const std::filesystem::path dir = staged->path();
+  const std::filesystem::path final_dir(args.out);
   const SceneSource source{run.name, episode->recognition()};
   std::optional<FrameRecorder> frames;
-  if (args.frames.enabled) frames.emplace(args.frames, args.out, *renderer, source);
+  if (args.frames.enabled) frames.emplace(args.frames, dir.string(), *renderer, source);
   // A frame is taken whenever the clock reaches a multiple of the frame interval (0 included).
   const auto capture = [&] {
     if (frames && !frames->capture_due(episode->sim(), episode->controller())) {
-      std::cerr << frames->frames_dir() << ": error: cannot write the frames\n";
+      std::cerr << (final_dir / "frames").string() << ": error: cannot write the frames\n";
       return false;
     }
     return true;
@@ -158,7 +174,7 @@ int run_scenario(const RunArgs& args) {
                                   std::to_string(sim.now() / 60'000) + " simulated minutes",
                    agenda, sim.now());
   const executor::RecognitionRun* recognition = episode->recognition();
-  if (ec || !experiments::write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
+  if (!experiments::write_file_atomically((dir / "events.jsonl").string(), sim.log().to_jsonl()) ||
       !experiments::write_file_atomically((dir / "summary.json").string(), executor::summary_json(result)) ||
       (recognition && !experiments::write_file_atomically((dir / "recognition.csv").string(), recognition->csv())) ||
       !experiments::write_file_atomically((dir / "timeline.png").string(), render::encode_png(renderer->draw_timeline(timeline))) ||
@@ -166,6 +182,14 @@ int run_scenario(const RunArgs& args) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
     return kExitOutputError;
   }
+  const std::vector<std::string> policies = write_run_policies(*episode, dir, final_dir);
+  const bool replaced = staged->replaces();
+  std::string commit_error;
+  if (!staged->commit(commit_error)) {
+    std::cerr << commit_error << '\n';
+    return kExitOutputError;
+  }
+  if (replaced) std::cerr << "cohabit run: replaced the previous run in " << args.out << '\n';
   char planned_text[32];
   std::snprintf(planned_text, sizeof planned_text, "%.3f", result.planned_value);
   const std::string planned = result.planning_status ? planned_text : "nothing";
@@ -187,22 +211,24 @@ int run_scenario(const RunArgs& args) {
     std::snprintf(timing, sizeof timing, "%.1f ms drawing + %.1f ms encoding a frame",
                   frames->timings_ms().first / static_cast<double>(list.size()),
                   frames->timings_ms().second / static_cast<double>(list.size()));
-    std::cout << "frames: " << (std::filesystem::path(frames->frames_dir()) / list.front().name).string() << " .. "
+    std::cout << "frames: " << (final_dir / "frames" / list.front().name).string() << " .. "
               << list.back().name << " (" << list.size() << ", one per " << args.frames.every_ms / 1000 << " s; "
               << timing << ")\n"
-              << "index: " << (std::filesystem::path(frames->frames_dir()) / "index.html").string() << '\n';
+              << "index: " << (final_dir / "frames" / "index.html").string() << '\n';
   }
   for (const std::string& step : executor::story(result, sim.log())) std::cout << "  " << step << '\n';
-  write_run_policies(*episode, dir);
-  std::cout << "timeline: " << (dir / "timeline.png").string() << '\n';
+  for (const std::string& line : policies) std::cout << line << '\n';
+  std::cout << "timeline: " << (final_dir / "timeline.png").string() << '\n';
   if (recognition) std::cout << executor::recognition_line(result) << '\n'
-                             << "recognition: " << (dir / "recognition.csv").string() << '\n';
+                             << "recognition: " << (final_dir / "recognition.csv").string() << '\n';
   if (frames && !args.frames.video.empty()) {
-    // A missing or failing ffmpeg is not bad input: the run and its frames are fine.
-    if (frames->video().made)
+    // Made from the frames in place, after the run's folder is complete: the video is an extra
+    // that may fail (a missing or failing ffmpeg is not bad input: the run and its frames are fine).
+    const VideoResult video = encode_video((final_dir / "frames").string(), args.frames.fps, args.frames.video);
+    if (video.made)
       std::cout << "video: " << args.frames.video << '\n';
     else
-      std::cerr << "cohabit run: warning: " << frames->video().message << '\n';
+      std::cerr << "cohabit run: warning: " << video.message << '\n';
   }
   if (!result.planning_budget.empty()) {
     std::cerr << "cohabit run: " << result.planning_budget
@@ -219,14 +245,15 @@ void register_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
   cmd->add_option("--out", args->out, "folder for events.jsonl, summary.json, timeline.png and frames/")->required();
-  cmd->add_option("--seed", args->seed, "override the scenario's seed");
-  cmd->add_option("--until", args->until, "stop after this many simulated minutes")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "override the scenario's seed")->check(whole_check(ranges::seed()));
+  cmd->add_option("--until", args->until, "stop after this many simulated minutes (at most a week)")
+      ->check(number_check(ranges::until_minutes()));
   cmd->add_option("--noise", args->noise, "sensor noise knob: 0 perfect, 1 the scenario's model (default: the scenario's)")
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(number_check(ranges::noise()));
   cmd->add_option("--agenda", args->agenda, "the agenda the human really follows (default: the scenario's)");
   cmd->add_option("--sigma", args->sigma,
                   "activity durations drawn from N(d, (SIGMA d)^2) instead of the scenario's model (0: exact)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_check(ranges::sigma()));
   cmd->add_option("--recognizer", args->recognizer,
                   "where activity ends come from: hmm (the layered recognizer on the sensors) or oracle (the "
                   "simulated human itself); default: the scenario's")
@@ -238,11 +265,11 @@ void register_run(CLI::App& app, int& exit_code) {
                   "(docs/executor.md)")
       ->check(CLI::IsMember(controllers));
   cmd->add_option("--max-nodes", args->max_nodes, "planning budget: belief situations expanded (exit 3 when it runs out)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_check(ranges::max_nodes()));
   cmd->add_option("--max-seconds", args->max_seconds, "planning budget: wall-clock seconds (exit 3 when it runs out)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_check(ranges::max_seconds()));
   cmd->add_option("--max-memory", args->max_memory_mb, "planning budget: search memory in MiB (exit 3 when it runs out)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_check(ranges::max_memory_mib()));
   cmd->add_flag("--no-monitor", args->no_monitor, "with hmm: never replan (the first policy to the end; --controller no-monitor)");
   // Frame options are checked by the parser, so bad ones exit 2 before anything runs.
   cmd->add_option_function<std::string>(
@@ -272,7 +299,8 @@ void register_run(CLI::App& app, int& exit_code) {
           },
           "WxH"));
   cmd->add_option("--video", args->frames.video, "also encode the frames into this MP4 file (needs ffmpeg)");
-  cmd->add_option("--fps", args->frames.fps, "frames per second of the video (default 10)")->check(CLI::Range(1, 120));
+  cmd->add_option("--fps", args->frames.fps, "frames per second of the video (default 10)")
+      ->check(whole_check(ranges::count(120, "frames per second")));
   cmd->footer("Writes DIR/events.jsonl, DIR/summary.json, DIR/timeline.png, DIR/recognition.csv (with sensors)\nand, unless --no-frames,"
               " "
               "DIR/frames/NNNNNN.png and DIR/frames/index.html. Without ffmpeg, --video only warns.\n"

@@ -50,6 +50,9 @@ struct FirstPlan {
 /// not 1 200). Use one cache per scenario object.
 using FirstPlanCache = SharedCache<FirstPlan>;
 
+/// The longest run, in simulated minutes: a week (`--until`, a scenario's `until:`).
+inline constexpr double kMaxUntilMinutes = 7 * 24 * 60;
+
 /// What a run varies without editing the scenario: each set field overrides the scenario's.
 struct EpisodeOptions {
   ControllerKind controller = ControllerKind::human_aware;  ///< the robot's brain
