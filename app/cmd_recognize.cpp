@@ -26,8 +26,10 @@
 #include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/recognize_report.h"
 #include "experiments/file_io.h"
 #include "recognition/kasteren.h"
+#include "recognition/kasteren_published.h"
 #include "recognition/kasteren_selection.h"
 
 namespace cohabit::app {
@@ -42,39 +44,9 @@ struct RecognizeArgs {
   std::string inference = "all";
   double pseudocount = 1.0;
   std::string select = "nested";
+  std::string protocol = "strict";
   std::string json;
 };
-
-std::string percent(double x) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%5.1f%%", 100.0 * x);
-  return buf;
-}
-
-std::string pad(const std::string& s, std::size_t width, bool right = false) {
-  if (s.size() >= width) return s;
-  return right ? std::string(width - s.size(), ' ') + s : s + std::string(width - s.size(), ' ');
-}
-
-/// The confusion matrix with class names, per-class accuracy and the two figures under it.
-void print_confusion(const ka::Evaluation& ev, int days, bool nested) {
-  static const std::vector<std::string> kShort{"idle", "leave", "toilet", "shower", "bed", "breakf", "dinner", "drink"};
-  std::cout << "\nconfusion matrix, " << (nested ? std::string("nested selection") : ka::describe(ev.options)) << " + "
-            << ka::to_string(ev.options.inference) << " (rows: annotated, columns: inferred; slices of "
-            << "all " << days << " test days)\n";
-  std::string line = pad("", 18);
-  for (const std::string& s : kShort) line += pad(s, 7, true);
-  std::cout << line << pad("slices", 8, true) << pad("accuracy", 10, true) << '\n';
-  for (int c = 0; c < ka::kClasses; ++c) {
-    line = pad(ka::class_names()[static_cast<std::size_t>(c)], 18);
-    for (int p = 0; p < ka::kClasses; ++p) line += pad(std::to_string(ev.confusion(c, p)), 7, true);
-    const double acc = ev.per_class[static_cast<std::size_t>(c)];
-    std::cout << line << pad(std::to_string(ev.confusion.row(c).sum()), 8, true)
-              << pad(std::isnan(acc) ? "-" : percent(acc), 10, true) << '\n';
-  }
-  std::cout << "timeslice accuracy " << percent(ev.timeslice_accuracy) << ", class accuracy "
-            << percent(ev.class_accuracy) << '\n';
-}
 
 nlohmann::json to_json(const ka::Evaluation& ev, const ka::Slices& slices) {
   nlohmann::json j;
@@ -112,7 +84,14 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   }
-  const ka::Slices slices = ka::discretise(data);
+  const ka::Protocol protocol = *ka::protocol_from_string(args.protocol);
+  ka::Slices slices;
+  try {
+    slices = ka::discretise(data, protocol);
+  } catch (const std::invalid_argument& e) {  // data that parsed but cannot be sliced (e.g. no activity)
+    std::cerr << args.dir << ": error: " << e.what() << '\n';
+    return kExitBadInput;
+  }
 
   std::vector<ka::Representation> reps;
   if (args.representation == "all") reps = ka::all_representations();
@@ -127,25 +106,39 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   std::cout << "van Kasteren House A (" << args.dir << "): " << slices.days << " days from "
             << slices.day_name(0) << ", " << slices.size() << " slices of " << slices.slice_seconds << " s, "
             << data.sensors.size() << " sensor and " << data.activities.size() << " activity rows\n"
+            << (protocol == ka::Protocol::Paper
+                    ? "protocol paper: the authors' slicing (from the first activity's start " +
+                          ka::format_time(slices.start) +
+                          " to the last one's end; ends in the slice after; later rows win; ties in last to the "
+                          "higher sensor)\n"
+                    : std::string("protocol strict: whole days from midnight, every slice an interval touches, "
+                                  "the shortest activity wins\n"))
             << "HMM over " << ka::kClasses << " states (idle + 7 activities), naive-Bayes Bernoulli emissions, "
             << "parameters by counting (pseudocount " << args.pseudocount << ");\n"
             << "leave one day out: " << slices.days << " folds, each test day unseen in training\n\n";
   std::cout << pad("configuration", 34) << pad("inference", 10) << pad("timeslice", 11, true) << pad("class", 8, true)
-            << "   (mean over folds: timeslice, class)\n";
+            << "   (mean over folds: timeslice, class)   published HMM\n";
 
   recognition::CountingOptions counting;
   counting.initial_pseudocount = counting.transition_pseudocount = counting.emission_pseudocount = args.pseudocount;
   nlohmann::json results = nlohmann::json::array();
   ka::Evaluation shown;
-  const auto row = [](const std::string& name, ka::Inference inf, const ka::Evaluation& ev) {
-    std::cout << pad(name, 34) << pad(std::string(ka::to_string(inf)), 10) << pad(percent(ev.timeslice_accuracy), 11, true)
+  const auto row = [](const std::string& name, ka::Inference inf, const ka::Evaluation& ev, bool plain = false) {
+    std::cout << pad(name + " ", 34) << pad(std::string(ka::to_string(inf)) + " ", 10) << pad(percent(ev.timeslice_accuracy), 11, true)
               << pad(percent(ev.class_accuracy), 8, true) << "   (" << percent(ev.fold_mean_timeslice) << ", "
-              << percent(ev.fold_mean_class) << ")\n";
+              << percent(ev.fold_mean_class) << ")";
+    // Only the plain representations have a published counterpart (Tables 3 and 6).
+    const auto pub = plain ? ka::published("HMM", ev.options.representation, inf) : std::nullopt;
+    if (pub) std::cout << "        " << percent(pub->timeslice / 100.0) << " " << percent(pub->class_accuracy / 100.0);
+    std::cout << '\n';
   };
+  // The models both printed comparisons show: the paper's own, and nested selection.
+  std::map<ka::Inference, ka::Evaluation> plain_best;
   for (const ka::Representation rep : reps)
     for (const ka::Inference inf : infs) {
       const ka::Evaluation ev = ka::leave_one_day_out(slices, {rep, inf, counting});
-      row(std::string(ka::to_string(rep)), inf, ev);
+      row(std::string(ka::to_string(rep)), inf, ev, true);
+      if (rep == ka::Representation::ChangePointLast) plain_best[inf] = ev;
       nlohmann::json j = to_json(ev, slices);
       j["variant"] = "plain";
       results.push_back(j);
@@ -156,11 +149,22 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   const bool extras = std::find(reps.begin(), reps.end(), ka::Representation::ChangePointLast) != reps.end();
   if (extras) {
     std::cout << "with extra features (fixed in advance, not tuned):\n";
-    for (const auto& [hours, silence] : std::vector<std::pair<int, bool>>{{24, false}, {0, true}, {24, true}})
+    // The last two rows were tried for the issue 16 comparison: the (last sensor, silence) pair,
+    // and emissions weighted by 0.5 at inference (neither closes the gap; docs/recognition.md).
+    struct Extra {
+      int hours;
+      bool silence;
+      bool last_silence;
+      double emission_weight;
+    };
+    for (const Extra& e : std::vector<Extra>{
+             {24, false, false, 1.0}, {0, true, false, 1.0}, {24, true, false, 1.0}, {0, true, true, 1.0}, {0, true, false, 0.5}})
       for (const ka::Inference inf : infs) {
         ka::EvaluationOptions o{ka::Representation::ChangePointLast, inf, counting};
-        o.hour_bins = hours;
-        o.silence = silence;
+        o.hour_bins = e.hours;
+        o.silence = e.silence;
+        o.last_silence = e.last_silence;
+        o.emission_weight = e.emission_weight;
         const ka::Evaluation ev = ka::leave_one_day_out(slices, o);
         row(ka::describe(o), inf, ev);
         nlohmann::json j = to_json(ev, slices);
@@ -187,6 +191,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   const bool nested = extras && args.select == "nested";
   std::vector<std::pair<ka::Inference, ka::NestedEvaluation>> selections;
   std::vector<bool> hsmm_selected;  // per selection: with the HSMM candidates
+  std::vector<bool> timeslice_scored;  // per selection: chosen by inner timeslice accuracy alone
   if (nested) {
     const std::vector<ka::EvaluationOptions> grid = ka::default_selection_grid();
     std::vector<ka::EvaluationOptions> grid_hsmm = grid;  // the HMM candidates plus the HSMM ones
@@ -194,6 +199,8 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     std::cout << "nested selection (each fold chooses among " << grid.size()
               << " configurations by leave-one-day-out on its own 27 training days; outer figures";
     if (hsmm) std::cout << "; \"+hsmm\": " << grid_hsmm.size() - grid.size() << " HSMM candidates added";
+    if (protocol == ka::Protocol::Paper)
+      std::cout << "; \"timeslice score\": the inner folds maximise timeslice accuracy alone";
     std::cout << "):\n";
     // One run per inference, and one with the HSMM candidates if Viterbi is chosen; they share
     // nothing but the read-only slices. The HSMM run is the longest, so it gets a thread of its
@@ -202,15 +209,21 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     struct Run {
       ka::Inference inference;
       bool with_hsmm;
+      double timeslice_weight;
       ka::NestedEvaluation result;
     };
     std::vector<Run> runs;
-    for (const ka::Inference inf : infs) runs.push_back({inf, false, {}});
-    if (hsmm) runs.push_back({ka::Inference::Viterbi, true, {}});
+    for (const ka::Inference inf : infs) runs.push_back({inf, false, 0.5, {}});
+    // Against the published figures, which favour the long activities (Table 2), the inner folds
+    // may also chase timeslice accuracy alone; still chosen on training days only.
+    if (protocol == ka::Protocol::Paper)
+      for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}});
+    if (hsmm) runs.push_back({ka::Inference::Viterbi, true, 0.5, {}});
     const auto run = [&](std::size_t k) {
       ka::NestedOptions no;
       no.inference = runs[k].inference;
       no.grid = runs[k].with_hsmm ? grid_hsmm : grid;
+      no.timeslice_weight = runs[k].timeslice_weight;
       runs[k].result = ka::nested_leave_one_day_out(slices, no);
     };
     const auto run_range = [&](std::size_t from, std::size_t to) {
@@ -229,7 +242,9 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     for (Run& r : runs) {
       const ka::Inference inf = r.inference;
       ka::NestedEvaluation ne = std::move(r.result);
-      const std::string name = r.with_hsmm ? "nested selection +hsmm" : "nested selection";
+      const std::string name = r.with_hsmm                 ? "nested selection +hsmm"
+                               : r.timeslice_weight == 1.0 ? "nested selection, timeslice score"
+                                                           : "nested selection";
       row(name, inf, ne.evaluation);
       nlohmann::json j = to_json(ne.evaluation, slices);
       j["variant"] = name;
@@ -242,6 +257,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       results.push_back(j);
       selections.emplace_back(inf, std::move(ne));
       hsmm_selected.push_back(r.with_hsmm);
+      timeslice_scored.push_back(r.timeslice_weight == 1.0);
     }
     for (std::size_t s = 0; s < selections.size(); ++s) {
       const auto& [inf, ne] = selections[s];
@@ -250,19 +266,47 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
         ++tally[ka::describe(c) + (c.inference == ka::Inference::HsmmViterbi ? " hsmm" : "")];
       std::vector<std::pair<std::string, int>> sorted(tally.begin(), tally.end());
       std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-      std::cout << "  chosen with " << ka::to_string(inf) << (hsmm_selected[s] ? " +hsmm" : "") << ":";
+      std::cout << "  chosen with " << ka::to_string(inf) << (hsmm_selected[s] ? " +hsmm" : "")
+                << (timeslice_scored[s] ? ", timeslice score" : "") << ":";
       for (std::size_t k = 0; k < sorted.size(); ++k)
         std::cout << (k ? "," : "") << ' ' << sorted[k].first << " (" << sorted[k].second << " folds)";
       std::cout << '\n';
     }
-    // The default configuration is the honest best: nested selection, Viterbi if it ran.
-    if (reps.size() > 1 || infs.size() > 1) {
-      shown = selections.front().second.evaluation;
-      for (std::size_t s = 0; s < selections.size(); ++s)
-        if (selections[s].first == ka::Inference::Viterbi && !hsmm_selected[s]) shown = selections[s].second.evaluation;
-    }
   }
-  print_confusion(shown, slices.days, nested && (reps.size() > 1 || infs.size() > 1));
+  // Beside the published figures: the paper's own model and the honest best, offline and online
+  // alike (the robot has only the online figure).
+  std::vector<OfflineOnline> compared;
+  const auto find = [](const auto& m, ka::Inference i) -> const ka::Evaluation* {
+    const auto it = m.find(i);
+    return it == m.end() ? nullptr : &it->second;
+  };
+  if (!plain_best.empty())
+    compared.push_back({"HMM change point + last (the paper's model)", find(plain_best, ka::Inference::Viterbi),
+                        find(plain_best, ka::Inference::Forward)});
+  std::map<ka::Inference, ka::Evaluation> nested_hmm, nested_timeslice;
+  const ka::Evaluation* nested_hsmm = nullptr;
+  for (std::size_t s = 0; s < selections.size(); ++s) {
+    if (hsmm_selected[s]) nested_hsmm = &selections[s].second.evaluation;
+    else if (timeslice_scored[s]) nested_timeslice[selections[s].first] = selections[s].second.evaluation;
+    else nested_hmm[selections[s].first] = selections[s].second.evaluation;
+  }
+  if (!nested_hmm.empty())
+    compared.push_back({"nested selection", find(nested_hmm, ka::Inference::Viterbi), find(nested_hmm, ka::Inference::Forward)});
+  if (!nested_timeslice.empty())
+    compared.push_back({"nested selection, timeslice score", find(nested_timeslice, ka::Inference::Viterbi),
+                        find(nested_timeslice, ka::Inference::Forward)});
+  if (nested_hsmm != nullptr) compared.push_back({"nested selection +hsmm", nested_hsmm, nullptr});
+  if (!compared.empty()) {
+    print_published_comparison(std::cout, compared);
+    print_recall_table(std::cout, compared);
+  }
+  // The confusion matrices of the honest best, nested selection, offline and online; else of the
+  // one plain configuration chosen.
+  if (!nested_hmm.empty() && (reps.size() > 1 || infs.size() > 1)) {
+    for (const auto& [inf, ev] : nested_hmm) print_confusion(std::cout, ev, "nested selection + " + std::string(ka::to_string(inf)));
+  } else {
+    print_confusion(std::cout, shown, ka::describe(shown.options) + " + " + std::string(ka::to_string(shown.options.inference)));
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   char line[64];
   std::snprintf(line, sizeof line, "seconds: %.3f\n", seconds);
@@ -278,6 +322,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     doc["classes"] = ka::class_names();
     doc["pseudocount"] = args.pseudocount;
     doc["selection"] = args.select;
+    doc["protocol"] = args.protocol;
     doc["results"] = results;
     doc["seconds"] = seconds;
     if (!experiments::write_file_atomically(args.json, doc.dump(2) + "\n")) {
@@ -310,6 +355,11 @@ void register_recognize(CLI::App& app, int& exit_code) {
                         "nested: also choose extra features and pseudocounts per fold by an inner leave-one-day-out "
                         "on the training days (the default shown); none: only the fixed configurations")
       ->check(CLI::IsMember({"nested", "none"}))
+      ->capture_default_str();
+  kasteren->add_option("--protocol", args->protocol,
+                        "strict: whole days from midnight, our slicing (the default); paper: the authors' slicing, as "
+                        "the data's README describes it, for a like-for-like comparison with the published figures")
+      ->check(CLI::IsMember({"strict", "paper"}))
       ->capture_default_str();
   kasteren->add_option("--json", args->json, "write every configuration's figures, confusion matrix and folds as JSON");
   kasteren->footer("Exit status: 0 done, 2 bad input (a missing folder or file, or a malformed row as file:line:col).");

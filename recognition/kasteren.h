@@ -9,8 +9,10 @@
 //     forward filtering) --> confusion matrix (annotated x inferred), timeslice and class accuracy
 //
 // Choices made here, and why (docs/recognition.md says the same):
-// - Days run midnight to midnight, from the first day with any record to the last: 28 days of
-//   1440 slices for House A. Leave-one-day-out then tests on calendar days, and no slice is left out.
+// - Strict protocol (the default): days run midnight to midnight, from the first day with any
+//   record to the last: 28 days of 1440 slices for House A. Leave-one-day-out then tests on
+//   calendar days, and no slice is left out. The paper protocol (Protocol::Paper) follows the
+//   authors' code instead; the conventions below are the strict ones.
 // - An interval [start, end] occupies every slice from the one holding `start` to the one holding
 //   the last second before `end` (at least the slice holding `start`), so no annotated activity,
 //   however short, vanishes between two slices.
@@ -126,27 +128,60 @@ enum class Representation {
 /// The four representations in the order above.
 [[nodiscard]] const std::vector<Representation>& all_representations();
 
+/// How the timeline is cut into slices and labelled.
+enum class Protocol {
+  /// Ours: whole calendar days from midnight, an interval occupies every slice it touches, the
+  /// shortest of overlapping activities wins, same-second ties of "last" to the higher sensor.
+  Strict,
+  /// The authors' released code (the data's README): the timeline runs from the first activity's
+  /// start to the last one's end, the grid starts there, ends (sensor off, activity end) are marked
+  /// in the slice given by rounding up, later activity rows win, and of the sensors changing in one
+  /// slice "last" takes the highest sensor number. Days are cut at the slices' calendar midnights,
+  /// so the first and last day are partial.
+  Paper
+};
+/// "strict", "paper".
+[[nodiscard]] std::string_view to_string(Protocol p);
+/// The inverse of to_string; nullopt for anything else.
+[[nodiscard]] std::optional<Protocol> protocol_from_string(std::string_view s);
+
 /// The discretised data set: labels and sensor representations of every slice of every day.
+/// Days may differ in length (the paper protocol's first and last day are partial).
 struct Slices {
-  std::int64_t start = 0;   ///< midnight opening the first day
+  std::int64_t start = 0;   ///< start of slice 0: a midnight (strict) or the first activity's start (paper)
   int slice_seconds = 60;
-  int slices_per_day = 0;
+  int slices_per_day = 0;   ///< slices in 24 hours (a whole day)
   int days = 0;
-  std::vector<int> labels;  ///< class per slice, days * slices_per_day entries
+  /// days + 1 entries: day d holds slices [day_starts[d], day_starts[d + 1]).
+  std::vector<std::size_t> day_starts;
+  std::vector<int> labels;  ///< class per slice
   FeatureMatrix raw;        ///< slices x 14
   FeatureMatrix changepoint;
   FeatureMatrix last;
 
   /// The total number of slices.
   [[nodiscard]] std::size_t size() const { return labels.size(); }
+  /// The first slice of day `d`.
+  [[nodiscard]] std::size_t day_begin(int d) const { return day_starts.at(static_cast<std::size_t>(d)); }
+  /// The number of slices of day `d`.
+  [[nodiscard]] std::size_t day_length(int d) const { return day_begin(d + 1) - day_begin(d); }
+  /// Which slice of its (whole) day slice `t` starts in, 0 .. slices_per_day - 1: the clock the
+  /// hour-of-day feature reads, whatever the grid's offset from midnight.
+  [[nodiscard]] int slice_of_day(std::size_t t) const;
   /// The feature matrix of a representation (a copy; changepoint+last is 28 columns wide).
   [[nodiscard]] FeatureMatrix features(Representation r) const;
   /// The date of day `d`, `DD-Mon-YYYY`.
-  [[nodiscard]] std::string day_name(int d) const { return format_date(start + std::int64_t{d} * 86400); }
+  [[nodiscard]] std::string day_name(int d) const;
 };
 
-/// Discretises the data into slices of `slice_seconds` (which must divide a day) over whole days.
+/// Discretises the data into slices of `slice_seconds` (which must divide a day) over whole days
+/// (Protocol::Strict).
 [[nodiscard]] Slices discretise(const HouseData& data, int slice_seconds = 60);
+/// Discretises by the authors' conventions (Protocol::Paper; recognition/kasteren_paper.cpp).
+/// Throws std::invalid_argument without activity rows or for a slice length that does not divide a day.
+[[nodiscard]] Slices discretise_paper(const HouseData& data, int slice_seconds = 60);
+/// discretise or discretise_paper.
+[[nodiscard]] Slices discretise(const HouseData& data, Protocol protocol, int slice_seconds = 60);
 
 // ---- Leave-one-day-out evaluation ----------------------------------------------------------
 
@@ -179,6 +214,15 @@ struct EvaluationOptions {
   /// geometric durations of an HMM lack: ten minutes of silence after cooking is idle, seven
   /// hours is a night).
   bool silence = false;
+  /// Append, one-hot, the pair (last sensor, silence bin): 15 x 7 columns, "no sensor yet" being
+  /// the 15th. Naive Bayes multiplies the last-sensor and silence factors as if independent; the
+  /// pair lets "bedroom door, quiet for hours" (a night) differ from "bedroom door, quiet for ten
+  /// minutes" (dressing) per activity, which no product of the two can express.
+  bool last_silence = false;
+  /// The exponent on the emission likelihoods at inference (1: the HMM as counted). Naive Bayes
+  /// over 28 or more correlated features (a sensor's change point and last columns move together)
+  /// is overconfident per slice; a weight below 1 lets the counted chain smooth over slivers.
+  double emission_weight = 1.0;
 };
 
 /// The first slice count of each silence bin (0 = a change in this slice); the last bin is open.
@@ -186,7 +230,8 @@ struct EvaluationOptions {
 inline constexpr std::array<int, 7> kSilenceBinStarts{0, 1, 3, 10, 30, 90, 270};
 
 /// The feature matrix of a configuration: the representation's columns, then hour_bins one-hot
-/// columns, then kSilenceBinStarts.size() one-hot silence columns (if chosen). Silence counts across
+/// columns, then kSilenceBinStarts.size() one-hot silence columns (if chosen), then the 15 x 7
+/// (last sensor, silence bin) columns (if chosen). Silence counts across
 /// midnight (the previous day's last change is known online); before the first change ever it is
 /// in the last bin.
 [[nodiscard]] FeatureMatrix feature_matrix(const Slices& slices, const EvaluationOptions& options);
@@ -241,7 +286,11 @@ struct Evaluation {
 /// Infers one day's classes with `model` (Viterbi path or per-slice argmax of forward filtering);
 /// `day_features` are the day's rows of feature_matrix. Each day is one sequence started from the
 /// model's pi (counted from the training days' midnights). Throws for Inference::HsmmViterbi.
-[[nodiscard]] std::vector<int> infer_day(const BernoulliHmm& model, const FeatureMatrix& day_features, Inference inference);
+[[nodiscard]] std::vector<int> infer_day(const BernoulliHmm& model, const FeatureMatrix& day_features, Inference inference,
+                                         double emission_weight = 1.0);
+/// Viterbi path or per-step argmax of forward filtering on (already weighted) T x N emission
+/// log-likelihoods; the shared tail of infer_day and DayCounts::infer.
+[[nodiscard]] std::vector<int> infer_weighted(const Hmm& hmm, Eigen::MatrixXd log_likelihoods, Inference inference);
 /// Infers one day's classes by HSMM Viterbi: `model`'s emissions, `chain`'s durations and
 /// switches, the day left- and right-censored (it is cut out of a longer stretch).
 [[nodiscard]] std::vector<int> infer_day_hsmm(const BernoulliHmm& model, const Hsmm& chain, const FeatureMatrix& day_features);

@@ -49,6 +49,27 @@ const std::vector<Representation>& all_representations() {
   return all;
 }
 
+std::string_view to_string(Protocol p) { return p == Protocol::Paper ? "paper" : "strict"; }
+
+std::optional<Protocol> protocol_from_string(std::string_view s) {
+  if (s == "strict") return Protocol::Strict;
+  if (s == "paper") return Protocol::Paper;
+  return std::nullopt;
+}
+
+int Slices::slice_of_day(std::size_t t) const {
+  const std::int64_t at = start + static_cast<std::int64_t>(t) * slice_seconds;
+  return static_cast<int>((at - floor_to_day(at)) / slice_seconds);
+}
+
+std::string Slices::day_name(int d) const {
+  return format_date(start + static_cast<std::int64_t>(day_begin(d)) * slice_seconds);
+}
+
+Slices discretise(const HouseData& data, Protocol protocol, int slice_seconds) {
+  return protocol == Protocol::Paper ? discretise_paper(data, slice_seconds) : discretise(data, slice_seconds);
+}
+
 FeatureMatrix Slices::features(Representation r) const {
   switch (r) {
     case Representation::Raw: return raw;
@@ -81,6 +102,7 @@ Slices discretise(const HouseData& data, int slice_seconds) {
   s.start = floor_to_day(first);
   s.days = static_cast<int>((floor_to_day(last) - s.start) / kDay) + 1;
   const Eigen::Index total = Eigen::Index{s.days} * s.slices_per_day;
+  for (int d = 0; d <= s.days; ++d) s.day_starts.push_back(static_cast<std::size_t>(d) * static_cast<std::size_t>(s.slices_per_day));
   const auto slice_of = [&](std::int64_t t) { return static_cast<Eigen::Index>((t - s.start) / slice_seconds); };
   // An interval occupies the slices from its start's to its last second's (end - 1), and at least
   // its start's: an event of 0 or 1 s still shows up once.
@@ -173,22 +195,32 @@ FeatureMatrix feature_matrix(const Slices& slices, const EvaluationOptions& opti
   if (options.hour_bins < 0 || (options.hour_bins > 0 && slices.slices_per_day % options.hour_bins != 0))
     throw std::invalid_argument("hour bins must divide the " + std::to_string(slices.slices_per_day) +
                                 " slices of a day, got " + std::to_string(options.hour_bins));
-  const Eigen::Index silence_cols = options.silence ? static_cast<Eigen::Index>(kSilenceBinStarts.size()) : 0;
-  FeatureMatrix x = FeatureMatrix::Zero(base.rows(), base.cols() + options.hour_bins + silence_cols);
+  const auto silence_bins = static_cast<Eigen::Index>(kSilenceBinStarts.size());
+  const Eigen::Index silence_cols = options.silence ? silence_bins : 0;
+  const Eigen::Index sensors = slices.last.cols();
+  const Eigen::Index pair_cols = options.last_silence ? (sensors + 1) * silence_bins : 0;
+  FeatureMatrix x = FeatureMatrix::Zero(base.rows(), base.cols() + options.hour_bins + silence_cols + pair_cols);
   x.leftCols(base.cols()) = base;
   if (options.hour_bins > 0) {
     const int per_bin = slices.slices_per_day / options.hour_bins;
     for (Eigen::Index t = 0; t < x.rows(); ++t)
-      x(t, base.cols() + (t % slices.slices_per_day) / per_bin) = 1.0;
+      x(t, base.cols() + slices.slice_of_day(static_cast<std::size_t>(t)) / per_bin) = 1.0;
   }
-  if (options.silence) {
+  if (options.silence || options.last_silence) {
     const Eigen::Index col0 = base.cols() + options.hour_bins;
+    const Eigen::Index pair0 = col0 + silence_cols;
     long quiet = kSilenceBinStarts.back();  // before the first change: as long a silence as can be
     for (Eigen::Index t = 0; t < x.rows(); ++t) {
       quiet = slices.changepoint.row(t).sum() > 0.0 ? 0 : quiet + 1;
       Eigen::Index bin = 0;
-      while (bin + 1 < silence_cols && quiet >= kSilenceBinStarts[static_cast<std::size_t>(bin + 1)]) ++bin;
-      x(t, col0 + bin) = 1.0;
+      while (bin + 1 < silence_bins && quiet >= kSilenceBinStarts[static_cast<std::size_t>(bin + 1)]) ++bin;
+      if (options.silence) x(t, col0 + bin) = 1.0;
+      if (options.last_silence) {
+        Eigen::Index last = sensors;  // no sensor has changed yet
+        slices.last.row(t).maxCoeff(&last);
+        if (slices.last.row(t).sum() == 0.0) last = sensors;
+        x(t, pair0 + last * silence_bins + bin) = 1.0;
+      }
     }
   }
   return x;
@@ -198,6 +230,12 @@ std::string describe(const EvaluationOptions& o) {
   std::string s(to_string(o.representation));
   if (o.hour_bins > 0) s += "+hour" + std::to_string(o.hour_bins);
   if (o.silence) s += "+silence";
+  if (o.last_silence) s += "+lastxsilence";
+  if (o.emission_weight != 1.0) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, " w=%g", o.emission_weight);
+    s += buf;
+  }
   const CountingOptions& c = o.counting;
   if (c.initial_pseudocount != 1.0 || c.transition_pseudocount != 1.0 || c.emission_pseudocount != 1.0) {
     char buf[96];
@@ -210,10 +248,23 @@ std::string describe(const EvaluationOptions& o) {
   return s;
 }
 
-std::vector<int> infer_day(const BernoulliHmm& model, const FeatureMatrix& day, Inference inference) {
+std::vector<int> infer_day(const BernoulliHmm& model, const FeatureMatrix& day, Inference inference,
+                           double emission_weight) {
   if (inference == Inference::HsmmViterbi) throw std::invalid_argument("HSMM Viterbi needs the HSMM: use infer_day_hsmm");
-  const Eigen::MatrixXd l = model.emission.likelihoods(day);
-  return inference == Inference::Viterbi ? viterbi(model.hmm, l).path : argmax_rows(forward(model.hmm, l).alpha);
+  if (emission_weight == 1.0) {  // the plain HMM, through the same path as always
+    const Eigen::MatrixXd l = model.emission.likelihoods(day);
+    return inference == Inference::Viterbi ? viterbi(model.hmm, l).path : argmax_rows(forward(model.hmm, l).alpha);
+  }
+  return infer_weighted(model.hmm, emission_weight * model.emission.log_likelihoods(day), inference);
+}
+
+std::vector<int> infer_weighted(const Hmm& hmm, Eigen::MatrixXd log_likelihoods, Inference inference) {
+  if (inference == Inference::Viterbi) return viterbi_log(hmm, log_likelihoods).path;
+  if (inference != Inference::Forward) throw std::invalid_argument("only Viterbi and forward take weighted emissions");
+  // Rows rescaled to a maximum of 1 before exp: only ratios within a row matter to the filter.
+  const Eigen::VectorXd row_max = log_likelihoods.rowwise().maxCoeff();
+  log_likelihoods.colwise() -= row_max;
+  return argmax_rows(forward(hmm, log_likelihoods.array().exp().matrix()).alpha);
 }
 
 HsmmOptions hsmm_options(const CountingOptions& counting, int slices_per_day) {
@@ -232,16 +283,15 @@ SegmentCounts count_day_segments(const Slices& slices, const std::vector<int>& t
   for (std::size_t k = 0; k < days.size(); ++k)
     if (days[k] < 0 || days[k] >= slices.days || (k > 0 && days[k] == days[k - 1]))
       throw std::invalid_argument("training day " + std::to_string(days[k]) + " is out of range or repeated");
-  const auto per_day = static_cast<std::size_t>(slices.slices_per_day);
   std::vector<std::vector<int>> runs;  // consecutive training days, joined
   for (std::size_t k = 0; k < days.size(); ++k) {
     if (k == 0 || days[k] != days[k - 1] + 1) runs.emplace_back();
-    const auto from = slices.labels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(days[k]) * per_day);
-    runs.back().insert(runs.back().end(), from, from + static_cast<std::ptrdiff_t>(per_day));
+    const auto from = slices.labels.begin() + static_cast<std::ptrdiff_t>(slices.day_begin(days[k]));
+    runs.back().insert(runs.back().end(), from, from + static_cast<std::ptrdiff_t>(slices.day_length(days[k])));
   }
   SegmentCounts counts = count_segments(runs, kClasses);
   counts.first.setZero();
-  for (const int d : days) counts.first(slices.labels[static_cast<std::size_t>(d) * per_day]) += 1.0;
+  for (const int d : days) counts.first(slices.labels[slices.day_begin(d)]) += 1.0;
   return counts;
 }
 
@@ -275,17 +325,17 @@ void summarise(Evaluation& ev, const std::vector<Eigen::MatrixXi>& fold_confusio
 Evaluation leave_one_day_out(const Slices& slices, const EvaluationOptions& options) {
   if (slices.days < 2) throw std::invalid_argument("leave-one-day-out needs at least two days");
   const FeatureMatrix x = feature_matrix(slices, options);
-  const auto per_day = static_cast<std::size_t>(slices.slices_per_day);
   Evaluation ev;
   ev.options = options;
   std::vector<Eigen::MatrixXi> confusions;
   for (int test = 0; test < slices.days; ++test) {
     std::vector<LabelledSequence> train;
     for (int d = 0; d < slices.days; ++d)
-      if (d != test) train.push_back({&slices.labels, static_cast<std::size_t>(d) * per_day, per_day, &x});
+      if (d != test) train.push_back({&slices.labels, slices.day_begin(d), slices.day_length(d), &x});
     const BernoulliHmm model = estimate_by_counting(train, kClasses, options.counting);
 
-    const auto first = static_cast<Eigen::Index>(static_cast<std::size_t>(test) * per_day);
+    const std::size_t per_day = slices.day_length(test);
+    const auto first = static_cast<Eigen::Index>(slices.day_begin(test));
     const FeatureMatrix day = x.middleRows(first, static_cast<Eigen::Index>(per_day));
     std::vector<int> inferred;
     if (options.inference == Inference::HsmmViterbi) {
@@ -294,7 +344,7 @@ Evaluation leave_one_day_out(const Slices& slices, const EvaluationOptions& opti
         if (d != test) days.push_back(d);
       inferred = infer_day_hsmm(model, count_hsmm(slices, days, hsmm_options(options.counting, slices.slices_per_day)), day);
     } else {
-      inferred = infer_day(model, day, options.inference);
+      inferred = infer_day(model, day, options.inference, options.emission_weight);
     }
     Eigen::MatrixXi fold = Eigen::MatrixXi::Zero(kClasses, kClasses);
     for (std::size_t t = 0; t < per_day; ++t)

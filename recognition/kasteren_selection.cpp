@@ -18,18 +18,17 @@ Eigen::MatrixXi confusion_of(const std::vector<int>& truth, const std::vector<in
 }
 
 /// The features of a candidate, which decide which DayCounts it uses.
-std::tuple<int, int, bool> feature_key(const EvaluationOptions& o) {
-  return {static_cast<int>(o.representation), o.hour_bins, o.silence};
+std::tuple<int, int, bool, bool> feature_key(const EvaluationOptions& o) {
+  return {static_cast<int>(o.representation), o.hour_bins, o.silence, o.last_silence};
 }
 
 }  // namespace
 
 DayCounts::DayCounts(const Slices& slices, const EvaluationOptions& options)
     : slices_(&slices), x_(feature_matrix(slices, options)) {
-  const auto per_day = static_cast<std::size_t>(slices.slices_per_day);
   per_day_.reserve(static_cast<std::size_t>(slices.days));
   for (int d = 0; d < slices.days; ++d)
-    per_day_.push_back(count_sequence({&slices.labels, static_cast<std::size_t>(d) * per_day, per_day, &x_}, kClasses));
+    per_day_.push_back(count_sequence({&slices.labels, slices.day_begin(d), slices.day_length(d), &x_}, kClasses));
   row_start_.reserve(static_cast<std::size_t>(x_.rows()) + 1);
   for (Eigen::Index t = 0; t < x_.rows(); ++t) {
     row_start_.push_back(active_.size());
@@ -47,11 +46,12 @@ Eigen::MatrixXd DayCounts::log_likelihoods(const BernoulliEmission& emission, in
   const Eigen::ArrayXXd on = emission.on().array();
   const Eigen::MatrixXd gain = (on.log() - (1.0 - on).log()).matrix();  // N x D
   const Eigen::VectorXd base = (1.0 - on).log().rowwise().sum().matrix();
-  const Eigen::Index steps = slices_->slices_per_day;
+  const auto steps = static_cast<Eigen::Index>(slices_->day_length(d));
+  const std::size_t first = slices_->day_begin(d);
   Eigen::MatrixXd ll(steps, gain.rows());
   const Eigen::Index n = gain.rows();
   for (Eigen::Index t = 0; t < steps; ++t) {
-    const auto row = static_cast<std::size_t>(Eigen::Index{d} * steps + t);
+    const std::size_t row = first + static_cast<std::size_t>(t);
     for (Eigen::Index i = 0; i < n; ++i) {
       double l = base(i);
       for (std::size_t k = row_start_[row]; k < row_start_[row + 1]; ++k) l += gain(i, active_[k]);
@@ -65,13 +65,11 @@ std::vector<int> DayCounts::infer_hsmm(const BernoulliHmm& model, const Hsmm& ch
   return hsmm_viterbi_log(chain, log_likelihoods(model.emission, d)).path;
 }
 
-std::vector<int> DayCounts::infer(const BernoulliHmm& model, int d, Inference inference) const {
+std::vector<int> DayCounts::infer(const BernoulliHmm& model, int d, Inference inference, double emission_weight) const {
   if (inference == Inference::HsmmViterbi) throw std::invalid_argument("HSMM Viterbi needs the HSMM: use infer_hsmm");
   Eigen::MatrixXd ll = log_likelihoods(model.emission, d);
-  if (inference == Inference::Viterbi) return viterbi_log(model.hmm, ll).path;
-  const Eigen::VectorXd row_max = ll.rowwise().maxCoeff();
-  ll.colwise() -= row_max;
-  return argmax_rows(forward(model.hmm, ll.array().exp().matrix()).alpha);
+  if (emission_weight != 1.0) ll *= emission_weight;
+  return infer_weighted(model.hmm, std::move(ll), inference);
 }
 
 BernoulliHmm DayCounts::model(const std::vector<int>& training_days, const CountingOptions& counting) const {
@@ -88,12 +86,12 @@ BernoulliHmm DayCounts::model(const std::vector<int>& training_days, const Count
 }
 
 FeatureMatrix DayCounts::day(int d) const {
-  return x_.middleRows(Eigen::Index{d} * slices_->slices_per_day, slices_->slices_per_day);
+  return x_.middleRows(static_cast<Eigen::Index>(slices_->day_begin(d)), static_cast<Eigen::Index>(slices_->day_length(d)));
 }
 
 std::vector<int> DayCounts::labels(int d) const {
-  const auto begin = slices_->labels.begin() + static_cast<std::ptrdiff_t>(d) * slices_->slices_per_day;
-  return {begin, begin + slices_->slices_per_day};
+  const auto begin = slices_->labels.begin() + static_cast<std::ptrdiff_t>(slices_->day_begin(d));
+  return {begin, begin + static_cast<std::ptrdiff_t>(slices_->day_length(d))};
 }
 
 std::vector<EvaluationOptions> selection_grid(const std::vector<Representation>& representations) {
@@ -129,16 +127,18 @@ std::vector<EvaluationOptions> hsmm_selection_grid() {
 
 std::vector<EvaluationOptions> default_selection_grid() { return selection_grid({Representation::ChangePointLast}); }
 
-double selection_score(const Eigen::MatrixXi& confusion) {
+double selection_score(const Eigen::MatrixXi& confusion, double timeslice_weight) {
+  if (!(timeslice_weight >= 0.0 && timeslice_weight <= 1.0))
+    throw std::invalid_argument("the timeslice weight must be in [0, 1], got " + std::to_string(timeslice_weight));
   const double timeslice = static_cast<double>(confusion.trace()) / static_cast<double>(confusion.sum());
-  return 0.5 * (timeslice + class_accuracy(confusion));
+  return timeslice_weight * timeslice + (1.0 - timeslice_weight) * class_accuracy(confusion);
 }
 
 NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOptions& options) {
   if (slices.days < 3) throw std::invalid_argument("nested leave-one-day-out needs at least three days");
   if (options.grid.empty()) throw std::invalid_argument("nested selection needs at least one candidate");
   // One DayCounts per distinct feature configuration; candidates differing in pseudocounts share it.
-  std::map<std::tuple<int, int, bool>, DayCounts> counts;
+  std::map<std::tuple<int, int, bool, bool>, DayCounts> counts;
   for (const EvaluationOptions& c : options.grid)
     if (counts.find(feature_key(c)) == counts.end()) counts.emplace(feature_key(c), DayCounts(slices, c));
 
@@ -155,7 +155,7 @@ NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOpti
   const auto infer = [&](const DayCounts& dc, const EvaluationOptions& cand, const std::vector<int>& train, int day) {
     const BernoulliHmm m = dc.model(train, cand.counting);
     if (cand.inference == Inference::HsmmViterbi) return dc.infer_hsmm(m, chain(train, cand.counting), day);
-    return dc.infer(m, day, options.inference);
+    return dc.infer(m, day, options.inference, cand.emission_weight);
   };
 
   NestedEvaluation out;
@@ -180,7 +180,7 @@ NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOpti
         if (options.observer) options.observer(outer, inner, train);
         pooled += confusion_of(dc.labels(inner), infer(dc, cand, train, inner));
       }
-      const double score = selection_score(pooled);
+      const double score = selection_score(pooled, options.timeslice_weight);
       if (score > best_score) {
         best_score = score;
         best = k;

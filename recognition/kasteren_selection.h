@@ -43,7 +43,8 @@ class DayCounts {
   [[nodiscard]] Eigen::MatrixXd log_likelihoods(const BernoulliEmission& emission, int d) const;
   /// Infers day `d` with `model`: viterbi_log on log_likelihoods, or the argmax of forward filtering
   /// (throws for Inference::HsmmViterbi, which needs infer_hsmm).
-  [[nodiscard]] std::vector<int> infer(const BernoulliHmm& model, int d, Inference inference) const;
+  [[nodiscard]] std::vector<int> infer(const BernoulliHmm& model, int d, Inference inference,
+                                      double emission_weight = 1.0) const;
   /// Infers day `d` by HSMM Viterbi with `model`'s emissions and `chain` (as infer_day_hsmm).
   [[nodiscard]] std::vector<int> infer_hsmm(const BernoulliHmm& model, const Hsmm& chain, int d) const;
   /// Day `d`'s labels, slices_per_day entries.
@@ -77,10 +78,11 @@ using FoldObserver = std::function<void(int outer, int evaluated, const std::vec
 /// candidates, no fold of House A chooses last, so the figures are the same at twice the cost.)
 [[nodiscard]] std::vector<EvaluationOptions> default_selection_grid();
 
-/// What the inner folds maximise: the mean of timeslice and class accuracy of their pooled
-/// confusion matrix (both figures matter; class accuracy alone would trade thousands of long-
-/// activity slices for a few short ones).
-[[nodiscard]] double selection_score(const Eigen::MatrixXi& confusion);
+/// What the inner folds maximise: by default the mean of timeslice and class accuracy of their
+/// pooled confusion matrix (both figures matter; class accuracy alone would trade thousands of
+/// long-activity slices for a few short ones); `timeslice_weight` w gives w * timeslice +
+/// (1 - w) * class instead (w in [0, 1]).
+[[nodiscard]] double selection_score(const Eigen::MatrixXi& confusion, double timeslice_weight = 0.5);
 
 /// Nested selection's settings.
 struct NestedOptions {
@@ -89,6 +91,10 @@ struct NestedOptions {
   /// Inference::HsmmViterbi: such a candidate is decoded as an HSMM counted on the same days.
   std::vector<EvaluationOptions> grid = default_selection_grid();
   FoldObserver observer;                                 ///< optional
+  /// The inner score's weight on timeslice accuracy (selection_score): 0.5 balances the two
+  /// figures; 1 chases timeslice accuracy alone, as a comparison with figures that favour the
+  /// long activities needs.
+  double timeslice_weight = 0.5;
 };
 
 /// The outcome: outer figures as for one configuration, and what each fold chose.

@@ -87,14 +87,22 @@ TEST(RecognizeCommand, PrintsEveryConfigurationAndTheConfusionMatrix) {
   ASSERT_TRUE(in.good());
   const auto doc = nlohmann::json::parse(in);
   EXPECT_EQ(doc["days"], 28);
-  // 8 plain, 6 with extra features, 3 with explicit durations, 2 nested, 1 nested with HSMM candidates
-  ASSERT_EQ(doc["results"].size(), 20u);
-  EXPECT_EQ(doc["results"][14]["inference"], "hsmm-viterbi");
-  EXPECT_EQ(doc["results"][15]["configuration"], "changepoint+last+silence");
-  EXPECT_EQ(doc["results"][17]["configuration"], "nested selection");
-  EXPECT_TRUE(doc["results"][17]["folds"][0].contains("chosen"));
-  EXPECT_EQ(doc["results"][19]["configuration"], "nested selection +hsmm");
-  EXPECT_TRUE(doc["results"][19]["folds"][0].contains("chosen_inference"));
+  // 8 plain, 10 with extra features, 3 with explicit durations, 2 nested, 1 nested with HSMM candidates
+  ASSERT_EQ(doc["results"].size(), 24u);
+  EXPECT_EQ(doc["results"][14]["configuration"], "changepoint+last+silence+lastxsilence");
+  EXPECT_EQ(doc["results"][16]["configuration"], "changepoint+last+silence w=0.5");
+  EXPECT_EQ(doc["results"][18]["inference"], "hsmm-viterbi");
+  EXPECT_EQ(doc["results"][19]["configuration"], "changepoint+last+silence");
+  EXPECT_EQ(doc["results"][21]["configuration"], "nested selection");
+  EXPECT_TRUE(doc["results"][21]["folds"][0].contains("chosen"));
+  EXPECT_EQ(doc["results"][23]["configuration"], "nested selection +hsmm");
+  EXPECT_TRUE(doc["results"][23]["folds"][0].contains("chosen_inference"));
+  EXPECT_EQ(doc["protocol"], "strict");
+  // Beside the published figures, offline and online, and the per-class table beside Table 2.
+  for (const char* part : {"against the published figures", "published HMM", "published CRF", "online (forward filtering)",
+                           "points against the published HMM", "published HMM, offline (Table 2)",
+                           "nested selection, online", "confusion matrix, nested selection + forward"})
+    EXPECT_TRUE(contains(r.output, part)) << part << "\n" << r.output;
   for (const auto& res : doc["results"]) {
     EXPECT_EQ(res["folds"].size(), 28u);
     EXPECT_GT(res["timeslice_accuracy"].get<double>(), 0.4);
@@ -111,6 +119,23 @@ TEST(RecognizeCommand, SelectNoneKeepsTheFixedConfigurations) {
   EXPECT_FALSE(contains(r.output, "nested")) << r.output;
   EXPECT_TRUE(contains(r.output, "changepoint+last+silence          hsmm-viterbi")) << r.output;
   EXPECT_EQ(run_cohabit("recognize kasteren . --select best").code, 2);
+}
+
+TEST(RecognizeCommand, ThePaperProtocolPrintsBothFiguresBesideThePublishedOnes) {
+  if (!kd::kasteren_present()) GTEST_SKIP() << kd::kasteren_missing();
+  const std::string json = temp_dir("paper") + "/results.json";
+  const CliResult r = run_cohabit("recognize kasteren '" + kd::kasteren_dir() + "' --protocol paper --json '" + json + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* part : {"protocol paper", "25-Feb-2008 00:22:46", "40004 slices", "published HMM", "94.5%", "79.4%",
+                           "94.4%", "73.3%", "95.6%", "70.8%", "HMM change point + last (the paper's model)",
+                           "nested selection, offline", "nested selection, online", "60.9"})
+    EXPECT_TRUE(contains(r.output, part)) << part << "\n" << r.output;
+  std::ifstream in(json);
+  ASSERT_TRUE(in.good());
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["protocol"], "paper");
+  EXPECT_EQ(doc["slices"], 40004);
+  EXPECT_EQ(run_cohabit("recognize kasteren . --protocol authors").code, 2);
 }
 
 TEST(RecognizeCommand, OneConfigurationShowsItsOwnConfusionMatrix) {

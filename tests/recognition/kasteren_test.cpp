@@ -311,6 +311,7 @@ TEST(Kasteren, DaySegmentsJoinConsecutiveTrainingDaysOnly) {
   Slices s;
   s.slices_per_day = 4;
   s.days = 3;
+  s.day_starts = {0, 4, 8, 12};
   s.labels = {1, 1, 0, 0, 0, 2, 2, 1, 1, 1, 1, 0};
   // All three days form one run: complete segments 0x3 (across the first midnight), 2x2 and 1x4
   // (across the second); the first and last segments touch the ends and are not durations.
