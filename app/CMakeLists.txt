@@ -6,6 +6,10 @@ cohabit_add_library(cohabit_loader ALIAS cohabit::loader
   PUBLIC cohabit_planner cohabit_sim cohabit_executor
   PRIVATE yaml-cpp)
 
+if(COHABIT_FUZZ)
+  return()  # the fuzz harnesses need the loader only
+endif()
+
 # The command-line program, placed at build/cohabit.
 file(GLOB COHABIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(cohabit ${COHABIT_APP_SOURCES})

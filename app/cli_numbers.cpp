@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "app/loader/numbers.h"
@@ -71,6 +72,72 @@ std::optional<std::vector<double>> parse_number_list(std::string_view text, cons
     if (comma == text.size()) return out;
     start = comma + 1;
   }
+}
+
+namespace {
+
+/// `10080 minutes (168h)`: a bound in minutes, and in hours and minutes when it is that long.
+std::string minutes_text(double minutes) {
+  std::string out = bound_text(minutes) + (minutes == 1 ? " minute" : " minutes");
+  if (minutes >= 60 && minutes == std::floor(minutes)) {
+    const auto m = static_cast<long long>(minutes);
+    out += " (" + std::to_string(m / 60) + "h" + (m % 60 ? std::to_string(m % 60) + "m" : "") + ")";
+  }
+  return out;
+}
+
+/// The minutes of `1h30m`-style text, or nullopt; whole numbers, units h, m, s in that order.
+std::optional<double> unit_minutes(std::string_view text) {
+  constexpr std::string_view kUnits = "hms";
+  constexpr std::int64_t kSeconds[] = {3600, 60, 1};
+  std::int64_t total = 0;  // seconds
+  std::size_t next_unit = 0;
+  std::size_t i = 0;
+  if (text.empty()) return std::nullopt;
+  while (i < text.size()) {
+    std::int64_t n = 0;
+    std::size_t digits = 0;
+    for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i, ++digits) {
+      if (digits == 9) return std::nullopt;  // beyond any week in any unit: no overflow below
+      n = n * 10 + (text[i] - '0');
+    }
+    if (digits == 0 || i == text.size()) return std::nullopt;
+    const std::size_t unit = kUnits.find(text[i], next_unit);
+    if (unit == std::string_view::npos) return std::nullopt;
+    total += n * kSeconds[unit];
+    next_unit = unit + 1;
+    ++i;
+  }
+  return static_cast<double>(total) / 60.0;
+}
+
+}  // namespace
+
+std::optional<double> parse_minutes(std::string_view text, const NumberRange& range, std::string* why) {
+  std::optional<double> v = read_decimal(text);
+  if (!v) v = unit_minutes(text);
+  if (v && (range.above_min ? *v > range.min : *v >= range.min) && *v <= range.max) return v;
+  if (why != nullptr) {
+    *why = "expected simulated time " + std::string(range.above_min ? "greater than " : "from ") +
+           minutes_text(range.min) + (range.above_min ? " and at most " : " to ") + minutes_text(range.max) +
+           ", as minutes (90) or with units (90m, 5h, 1h30m, 45s), got '" + std::string(text) + "'";
+  }
+  return std::nullopt;
+}
+
+CLI::Validator minutes_transform(const NumberRange& range) {
+  return CLI::Validator(
+      [range](std::string& text) {
+        std::string why;
+        const std::optional<double> v = parse_minutes(text, range, &why);
+        if (!v) return why;
+        // %.17g: the double CLI11 reads back is the one parsed.
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", *v);
+        text = buf;
+        return std::string();
+      },
+      "MINUTES|DURATION");
 }
 
 CLI::Validator number_check(const NumberRange& range) {

@@ -52,6 +52,16 @@ struct WholeRange {
 [[nodiscard]] std::optional<std::vector<double>> parse_number_list(std::string_view text, const NumberRange& range,
                                                                    std::string* why);
 
+/// A span of simulated time in minutes: a bare number is minutes (`90`, `7.5`); otherwise whole
+/// numbers with units h, m and s, each at most once and in that order (`90m`, `5h`, `1h30m`,
+/// `45s`), as --frames-every takes them. In `range` (its `what` is ignored: the message says
+/// "simulated time" and shows the bounds in minutes and hours), or nullopt with `why`.
+[[nodiscard]] std::optional<double> parse_minutes(std::string_view text, const NumberRange& range, std::string* why);
+
+/// A CLI11 transform for options read by parse_minutes(): it rewrites the text as the number of
+/// minutes, so that the option converts it as a plain number.
+[[nodiscard]] CLI::Validator minutes_transform(const NumberRange& range);
+
 /// CLI11 checks for option->check(): they accept exactly what the parse_* functions above accept.
 [[nodiscard]] CLI::Validator number_check(const NumberRange& range);
 [[nodiscard]] CLI::Validator whole_check(const WholeRange& range);
@@ -62,7 +72,8 @@ namespace ranges {
 
 /// --seed: any 64-bit seed.
 [[nodiscard]] WholeRange seed();
-/// --until: minutes of simulated time, > 0 and at most executor::kMaxUntilMinutes (a week).
+/// --until: minutes of simulated time, > 0 and at most executor::kMaxUntilMinutes (a week), read
+/// by parse_minutes().
 [[nodiscard]] NumberRange until_minutes();
 /// --noise: the sensors' noise knob, 0 .. sim::kMaxNoise.
 [[nodiscard]] NumberRange noise();

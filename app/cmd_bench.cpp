@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/budgets.h"
 #include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/experiment_hooks.h"
@@ -53,7 +54,12 @@ int bench_command(const BenchArgs& args) {
   o.seed = args.seed;
   o.count_per_cell = args.count_per_cell;
   o.domain_file = args.domain;
-  o.load_problem = load_grounded_problem;
+  // Every run at a time grounds and plans within its share of the default memory budget.
+  const planner::Termination budget = command_budget(0, 0, 0);
+  o.max_bytes = budget.max_bytes / static_cast<std::size_t>(std::max(1, args.jobs));
+  o.load_problem = [grounding = budget](const std::string& path, planner::Diagnostics& diags) {
+    return load_grounded_problem_within(path, diags, grounding);
+  };
   o.run_tool = run_tool;
   const experiments::BenchResult r = experiments::run_bench(o);
   if (!r.error.empty()) std::cerr << "cohabit bench: error: " << r.error << '\n';

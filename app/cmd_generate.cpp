@@ -2,12 +2,14 @@
 // experimental setups as YAML problem files, plus DIR/index.csv (experiments/generate.h).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "app/budgets.h"
 #include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/experiment_hooks.h"
@@ -60,7 +62,14 @@ int run_generate(const GenerateArgs& args) {
   o.max_nodes = args.max_nodes;
   o.max_attempts = args.max_attempts;
   o.progress = !args.quiet;
-  o.load_problem = load_grounded_problem;
+  // A candidate is rejected on a search over 2 GiB (deterministic, so the same seed makes the
+  // same problems); on a machine with less, its share of the default memory budget.
+  const planner::Termination budget = command_budget(0, 0, 0);
+  o.max_memory_mb = std::min(o.max_memory_mb, static_cast<double>(budget.max_bytes / static_cast<std::size_t>(std::max(1, args.jobs))) /
+                                                  (1024.0 * 1024.0));
+  o.load_problem = [grounding = budget](const std::string& path, planner::Diagnostics& diags) {
+    return load_grounded_problem_within(path, diags, grounding);
+  };
   const experiments::GenerateResult r = experiments::generate_problems(o);
   if (r.outcome != experiments::Outcome::Done) {
     std::cerr << "cohabit generate: error: " << renamed_in(r.error, o.out_dir, args.out) << '\n';

@@ -3,6 +3,7 @@
 // This file only reads the options and the scenario and maps the outcome to an exit code.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/budgets.h"
 #include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
@@ -104,12 +106,11 @@ int sweep_command(const SweepArgs& args) {
     return kExitBadInput;
   }
   planner::Diagnostics diags;
-  const auto loaded = load_runnable_scenario(args.scenario, diags);
-  if (!loaded) {
-    diags.sort();
-    std::cerr << diags.format();
-    return kExitBadInput;
-  }
+  const planner::Termination budget = command_budget(0, 0, 0);
+  const auto loaded = load_runnable_scenario(args.scenario, diags, budget);
+  if (!loaded) return report_load_failure("cohabit sweep", diags);
+  // Each of the runs at a time plans within its share of the memory.
+  spec.max_bytes = budget.max_bytes / static_cast<std::size_t>(std::max(1, spec.jobs));
   const experiments::SweepReport r = experiments::run_sweep(spec, loaded->scenario, args.out, run_tool);
   report(r, "cohabit sweep");
   return exit_code(r.outcome);

@@ -6,6 +6,7 @@
 #include <malloc.h>
 
 #include <exception>
+#include <new>
 #include <iostream>
 
 #include "app/commands.h"
@@ -19,7 +20,8 @@ int run(int argc, char** argv) {
   CLI::App app{"cohabit: plans a robot's actions around a human's uncertain agenda", "cohabit"};
   app.require_subcommand(1);
   app.footer("Run `cohabit COMMAND --help` for the options of a command.\n"
-             "Exit status: 0 done, 1 internal error, 2 bad input, 3 budget exhausted.");
+             "Exit status: 0 done, 1 internal error, 2 bad input, 3 budget exhausted, 4 cannot write,\n"
+             "5 an expectation failed (cohabit test).");
   int exit_code = kExitDone;
   register_check(app, exit_code);
   register_plan(app, exit_code);
@@ -28,6 +30,7 @@ int run(int argc, char** argv) {
   register_bench(app, exit_code);
   register_sweep(app, exit_code);
   register_recognize(app, exit_code);
+  register_test(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -48,6 +51,11 @@ int main(int argc, char** argv) {
   mallopt(M_TOP_PAD, 64 << 20);
   try {
     return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    // The last resort: every budget counts its own tables and should have stopped first.
+    std::cerr << "cohabit: budget ran out: the memory of the process (an allocation failed; lower --max-memory "
+                 "to stop in time, or give the process more memory)\n";
+    return cohabit::app::kExitBudgetExhausted;
   } catch (const std::exception& e) {
     std::cerr << "cohabit: internal error: " << e.what() << '\n';
   } catch (...) {

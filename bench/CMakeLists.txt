@@ -5,5 +5,7 @@ foreach(src IN LISTS COHABIT_BENCH_SOURCES)
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE
     cohabit_warnings benchmark::benchmark cohabit_loader cohabit_planner cohabit_executor cohabit_render TBB::tbb)
-  target_compile_definitions(bench_${name} PRIVATE COHABIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(bench_${name} PRIVATE COHABIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COHABIT_BINARY="$<TARGET_FILE:cohabit>")
+  add_dependencies(bench_${name} cohabit)
 endforeach()

@@ -81,6 +81,17 @@ void BM_DrawFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_DrawFrame)->Unit(benchmark::kMillisecond);
 
+/// The map's label layout alone (render/map_layout.h), part of every BM_DrawFrame.
+void BM_LayoutMap(benchmark::State& state) {
+  const Morning& m = morning();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const render::MapLayout map = renderer().map_layout(m.scenes[i++ % m.scenes.size()], 960, 640);
+    benchmark::DoNotOptimize(map.labels.data());
+  }
+}
+BENCHMARK(BM_LayoutMap)->Unit(benchmark::kMicrosecond);
+
 /// Encodes a frame of the morning with the settings given as arguments:
 /// level, filter (PngOptions::Filter), strategy (PngOptions::Strategy).
 void BM_EncodePng(benchmark::State& state) {

@@ -12,7 +12,9 @@
 #   executor/     -> none of experiments, render, app
 #   experiments/  -> neither render nor app (the YAML loader and the process runner
 #                    are passed in as callbacks: experiments/hooks.h)
-#   app/          -> anything
+#   app/          -> anything but fuzz/
+#   fuzz/         -> neither render nor experiments (the harnesses feed the input readers only);
+#                    no folder includes fuzz/ (harnesses and their mutator are no library)
 #
 # Usage:
 #   cmake -DROOT=<repo root> -P cmake/check_layering.cmake   (script mode)
@@ -20,14 +22,15 @@
 #                                                             ROOT = project root)
 # tests/layering (fixtures for the self-test) is never part of the real scan.
 
-set(COHABIT_LAYER_FORBIDDEN_planner     recognition sim executor experiments render app)
-set(COHABIT_LAYER_FORBIDDEN_recognition planner sim executor experiments render app)
-set(COHABIT_LAYER_FORBIDDEN_sim         planner recognition executor experiments render app)
-set(COHABIT_LAYER_FORBIDDEN_render      planner recognition executor experiments app)
-set(COHABIT_LAYER_FORBIDDEN_executor    experiments render app)
-set(COHABIT_LAYER_FORBIDDEN_experiments render app)
-set(COHABIT_LAYER_FORBIDDEN_app)
-set(COHABIT_LAYERS planner recognition sim render executor experiments app)
+set(COHABIT_LAYER_FORBIDDEN_planner     recognition sim executor experiments render app fuzz)
+set(COHABIT_LAYER_FORBIDDEN_recognition planner sim executor experiments render app fuzz)
+set(COHABIT_LAYER_FORBIDDEN_sim         planner recognition executor experiments render app fuzz)
+set(COHABIT_LAYER_FORBIDDEN_render      planner recognition executor experiments app fuzz)
+set(COHABIT_LAYER_FORBIDDEN_executor    experiments render app fuzz)
+set(COHABIT_LAYER_FORBIDDEN_experiments render app fuzz)
+set(COHABIT_LAYER_FORBIDDEN_app         fuzz)
+set(COHABIT_LAYER_FORBIDDEN_fuzz        render experiments)
+set(COHABIT_LAYERS planner recognition sim render executor experiments app fuzz)
 
 function(cohabit_check_layering root)
   get_filename_component(root "${root}" ABSOLUTE)

@@ -80,12 +80,50 @@ std::string summary_json(const EpisodeResult& r) {
                             {"seed", r.seed},
                             {"noise", r.noise}};
   summary["recognizer"] = recognition_summary(r);
+  // Only runs with faults or a retreat have these keys: every other summary stays as it was.
+  if (!r.faults.empty()) {
+    nlohmann::json faults = nlohmann::json::array();
+    const auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+    for (const FaultOutcome& f : r.faults)
+      faults.push_back({{"kind", f.kind},
+                        {"target", f.target},
+                        {"description", f.description},
+                        {"start_minute", opt(f.start_minute)},
+                        {"end_minute", opt(f.end_minute)},
+                        {"failed_commands", f.failed_commands},
+                        {"failed_why", f.failed_why},
+                        {"retries", f.retries},
+                        {"holds", f.holds},
+                        {"human_elsewhere", f.elsewhere},
+                        {"unexpected_observations", f.unexpected},
+                        {"replans", f.replans},
+                        {"said", fault_line(f)}});
+    summary["faults"] = faults;
+  }
+  // Only runs whose first plan is below the best value have it.
+  if (!r.planning_why.empty()) summary["planning_why"] = r.planning_why;
+  if (r.retreat)
+    summary["retreat"] = {{"from", r.retreat->from}, {"to", r.retreat->to}, {"reason", r.retreat->reason},
+                          {"reached", r.retreat->reached}};
   return summary.dump(2) + "\n";
 }
 
 std::string verdict(const EpisodeResult& r) {
   std::string out;
   if (r.outcome != RunOutcome::success) out = std::string(to_string(r.outcome)) + ": ";
+  // A success short of every goal says how far short, in degrees of the best conceivable.
+  double best = 0;
+  for (const GoalResult& g : r.goals) best += g.weight;
+  if (r.outcome == RunOutcome::success && r.success_degree < best - 1e-9) {
+    char partial[96];
+    std::snprintf(partial, sizeof partial, "partial (%g of %g): ", r.success_degree, best);
+    out = partial;
+  }
+  if (r.retreat && r.outcome == RunOutcome::retreated)
+    out = "retreated from the " + r.retreat->from + " to the " + r.retreat->to + " (" + r.retreat->reason + "): ";
+  else if (r.retreat)
+    out += "the retreat from the " + r.retreat->from + " to the " + r.retreat->to + " did not get there (" +
+           r.retreat->reason + "): ";
   const auto achieved = static_cast<std::size_t>(
       std::count_if(r.goals.begin(), r.goals.end(), [](const GoalResult& g) { return g.achieved; }));
   char text[160];
@@ -148,6 +186,7 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
     if (rec.adopted) adopted.push_back(&rec);
   std::size_t replans = 0;
   bool after_branch = false;  // a branch line waits for the action it led to
+  std::size_t branch_line = 0;
   char text[96];
   for (const sim::Event& e : log.events()) {
     if (e.kind == "replan") {
@@ -174,18 +213,27 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
       ++replans;
       std::snprintf(text, sizeof text, " -> plan %zu, value %.2f", replans + 1, std::strtod(e.detail("value").c_str(), nullptr));
       lines.push_back(line + text);
+      branch_line = lines.size() - 1;  // a branch's action follows the last line but fault lines
     } else if (e.kind == "policy-edge" && e.detail("branch") == "true") {
       const std::string observed = e.detail("observed");
       lines.push_back(when(e.time, r.clock_minutes) + " branch " + e.detail("edge") + ": " +
                       (observed.empty() ? observation_words(e.detail("observations"))
                                         : observed + " observed complete (" + e.detail("observations") + ")"));
       after_branch = true;
+      branch_line = lines.size() - 1;
     } else if (e.kind == "policy-node" && after_branch) {
       // What the branch made the robot do next: the difference the observation made.
-      lines.back() += " -> " + e.detail("action");
+      lines[branch_line] += " -> " + e.detail("action");
       after_branch = false;
-    } else if (e.kind == "replan") {
-      after_branch = false;
+    } else if (e.kind == "fault-start" || e.kind == "fault-end") {
+      const std::string& kind = e.details.size() > 1 ? e.details[1].second : std::string();  // door, sensor, ...
+      lines.push_back(when(e.time, r.clock_minutes) + (e.kind == "fault-start" ? " fault " : " fault over: ") +
+                      e.detail("fault") + (kind.empty() ? "" : " " + kind) +
+                      (e.kind == "fault-start" ? (e.detail("minutes") == "0" ? std::string(" (for good)") : " (" + e.detail("minutes") + " min)")
+                                               : std::string()));
+    } else if (e.kind == "controller-retreat") {
+      lines.push_back(when(e.time, r.clock_minutes) + " retreat " + e.detail("from") + " -> " + e.detail("to") + ": " +
+                      e.detail("reason"));
     }
   }
   return lines;

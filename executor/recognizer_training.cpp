@@ -58,6 +58,7 @@ recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, co
     for (int day = 0; day < scenario.recognizer.training_days; ++day) {
       ScenarioDef training = scenario;
       training.true_agenda = agenda.name;
+      training.faults.clear();  // the training mornings are the home as it was, before any fault
       training.durations.kind = sim::DurationModel::Kind::normal;
       training.durations.relative_sigma = scenario.recognizer.training_sigma;
       training.seed = sim::stream_seed(scenario.training_seed.value_or(scenario.seed),

@@ -37,8 +37,11 @@ sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::Fl
                         sim::format_number(scenario.durations.relative_sigma));
   if (const auto errors = sim::validate_sensors(plan, scenario.sensors); !errors.empty())
     throw ScenarioError(errors.front().message);
+  if (const auto errors = sim::validate_faults(plan, scenario.sensors, scenario.faults); !errors.empty())
+    throw ScenarioError(errors.front().message);
   def.noise = scenario.noise;
   def.sensors = scenario.sensors;
+  def.faults = scenario.faults;
 
   const planner::Agenda* agenda = nullptr;
   for (const planner::Agenda& a : problem.agendas)

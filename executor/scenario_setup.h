@@ -66,6 +66,7 @@ struct ScenarioDef {
   double noise = 0.0;                   ///< sensor noise knob (0: perfect sensors); overridable
   std::vector<sim::SensorDef> sensors;  ///< the home's sensors (docs/simulator.md, "Sensors")
   RecognizerConfig recognizer;          ///< where the robot's knowledge of the human comes from
+  std::vector<sim::FaultDef> faults;    ///< injected faults (docs/simulator.md, "Faults")
 };
 
 /// A scenario that does not fit its problem or home; `what` names the offending item.
@@ -75,8 +76,8 @@ struct ScenarioError : std::runtime_error {
 
 /// The HomeSimDef of a scenario. Throws ScenarioError for an unknown agenda, a human action with
 /// no place, a place the home does not have, a noise knob that is negative or not finite, or a
-/// sensor sim::validate_sensors() rejects (the first problem; check them beforehand to report
-/// each at its line).
+/// sensor sim::validate_sensors() or a fault sim::validate_faults() rejects (the first problem;
+/// check them beforehand to report each at its line).
 sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::FloorPlan& plan,
                                   const ScenarioDef& scenario);
 

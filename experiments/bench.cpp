@@ -43,7 +43,7 @@ struct Task {
 
 /// Loads, grounds and solves `path` with `control`, and checks the policy independently.
 bool run_one(const ProblemLoader& load_problem, const std::string& path, const GeneratedProblem& p,
-             const std::string& control, double max_seconds, RunRecord& r, std::string& error) {
+             const std::string& control, double max_seconds, std::size_t max_bytes, RunRecord& r, std::string& error) {
   planner::Diagnostics diags;
   const std::unique_ptr<planner::Problem> problem = load_problem(path, diags);
   if (!problem || !diags.ok()) {
@@ -57,6 +57,7 @@ bool run_one(const ProblemLoader& load_problem, const std::string& path, const G
   opt.success_threshold.reset();
   planner::Termination budget;
   if (max_seconds > 0) budget.max_seconds = max_seconds;
+  if (max_bytes > 0) budget.max_bytes = max_bytes;
 
   planner::Search search(*problem, opt);
   const auto wall0 = std::chrono::steady_clock::now();
@@ -235,7 +236,7 @@ BenchResult run_bench(const BenchOptions& o) {
       RunRecord r;
       std::string error;
       const bool ok = run_one(o.load_problem, (fs::path(dir) / t.problem->file).string(), *t.problem, t.control,
-                              o.max_seconds, r, error);
+                              o.max_seconds, o.max_bytes, r, error);
       std::lock_guard<std::mutex> lock(mutex);
       if (!ok) {
         if (!failed.exchange(true)) failure = (fs::path(dir) / t.problem->file).string() + ":\n" + error;

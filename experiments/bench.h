@@ -41,6 +41,7 @@ struct BenchOptions {
   std::string problems_dir;  ///< empty: generate into out_dir/problems
   std::size_t limit = 0;     ///< > 0: only the first K problems
   double max_seconds = 0;    ///< > 0: wall-clock budget of every run
+  std::size_t max_bytes = 0; ///< > 0: memory budget of every run (0: the planner's default)
   // Passed to the generator.
   std::uint64_t seed = 1;
   int count_per_cell = 0;

@@ -39,6 +39,9 @@ struct SweepSpec {
   int shard = 1;                     ///< this is shard `shard` of `shards` (1-based)
   int shards = 1;
   bool resume = false;               ///< keep DIR's rows and run only the missing ones
+  /// The memory budget of each run's planning (0: the planner's default). How the machine runs
+  /// the sweep, not what it measures: not one of the parameters in sweep.json.
+  std::size_t max_bytes = 0;
 };
 
 /// One cell of the grid: what the human and the sensors do.
@@ -62,7 +65,9 @@ struct SweepRow {
   std::int64_t violation_seconds = 0;
   std::int64_t contacts = 0;
   std::int64_t replans = 0;
-  double planning_seconds = 0;
+  double planning_seconds = 0;  ///< the first plan's, wall clock (shared plans: the time it took once)
+  double replan_seconds = 0;    ///< the monitor's replans together, wall clock
+  double cpu_seconds = 0;       ///< CPU time of the run's thread (shared training and first plans when it made them)
   std::optional<double> activity_accuracy;  ///< the recognizer's (layer 3), when the home has sensors
   std::optional<double> agenda_delay;       ///< minutes from the agendas parting to the truth staying most probable
   double robot_cost = 0;

@@ -178,6 +178,9 @@ const std::vector<Metric>& sweep_metrics() {
       {"agenda delay (minutes)", "agenda_delay_minutes", [](const SweepRow& r) -> std::optional<double> { return r.agenda_delay; }},
       {"planning seconds (first plan)", "planning_seconds",
        [](const SweepRow& r) -> std::optional<double> { return r.planning_seconds; }},
+      {"replanning seconds (the monitor's)", "replan_seconds",
+       [](const SweepRow& r) -> std::optional<double> { return r.replan_seconds; }},
+      {"CPU seconds of the run", "cpu_seconds", [](const SweepRow& r) -> std::optional<double> { return r.cpu_seconds; }},
   };
   return metrics;
 }

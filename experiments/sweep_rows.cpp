@@ -77,7 +77,7 @@ std::optional<Int> read_int(const std::string& s) {
   return v;
 }
 
-constexpr std::size_t kColumns = 19;  // sweep_header()
+constexpr std::size_t kColumns = 21;  // sweep_header()
 
 }  // namespace
 
@@ -155,6 +155,7 @@ SweepRow make_row(const SweepSpec& spec, const SweepCell& cell, executor::Contro
   row.contacts = static_cast<std::int64_t>(r.contacts);
   row.replans = static_cast<std::int64_t>(r.replan_count);
   row.planning_seconds = r.planning_seconds;
+  for (const executor::ReplanRecord& replan : r.replans) row.replan_seconds += replan.seconds;
   if (r.recognition) {
     row.activity_accuracy = r.recognition->activity_accuracy();
     row.agenda_delay = r.recognition->delay_minutes();
@@ -168,7 +169,7 @@ SweepRow make_row(const SweepSpec& spec, const SweepCell& cell, executor::Contro
 
 const char* sweep_header() {
   return "sigma,noise,agenda,run,seed,controller,outcome,success_degree,goals_achieved,goals,shared_minutes,"
-         "violation_seconds,contacts,replans,planning_seconds,activity_accuracy,agenda_delay_minutes,robot_cost,command";
+         "violation_seconds,contacts,replans,planning_seconds,replan_seconds,cpu_seconds,activity_accuracy,agenda_delay_minutes,robot_cost,command";
 }
 
 std::string format_row(const SweepRow& r) {
@@ -177,7 +178,8 @@ std::string format_row(const SweepRow& r) {
   o << number(r.cell.sigma) << ',' << number(r.cell.noise) << ',' << csv_quoted(r.cell.agenda) << ',' << r.cell.run << ','
     << r.cell.seed << ',' << r.controller << ',' << r.outcome << ',' << number(r.success_degree) << ','
     << r.goals_achieved << ',' << r.goals << ',' << number(r.shared_minutes) << ',' << r.violation_seconds << ','
-    << r.contacts << ',' << r.replans << ',' << number(r.planning_seconds) << ',' << opt(r.activity_accuracy) << ','
+    << r.contacts << ',' << r.replans << ',' << number(r.planning_seconds) << ','
+    << number(r.replan_seconds) << ',' << number(r.cpu_seconds) << ',' << opt(r.activity_accuracy) << ','
     << opt(r.agenda_delay) << ',' << number(r.robot_cost) << ',' << csv_quoted(r.command) << '\n';
   return o.str();
 }
@@ -199,9 +201,11 @@ std::optional<SweepRow> parse_row(const std::string& line) {
   const auto contacts = read_int<std::int64_t>(c[12]);
   const auto replans = read_int<std::int64_t>(c[13]);
   const auto planning = read_double(c[14]);
-  const auto cost = read_double(c[17]);
+  const auto replanning = read_double(c[15]);
+  const auto cpu = read_double(c[16]);
+  const auto cost = read_double(c[19]);
   if (!sigma || !noise || !run || !seed || !degree || !achieved || !goals || !shared || !violation || !contacts ||
-      !replans || !planning || !cost || c[2].empty() || c[5].empty() || !executor::controller_from_string(c[5]))
+      !replans || !planning || !replanning || !cpu || !cost || c[2].empty() || c[5].empty() || !executor::controller_from_string(c[5]))
     return std::nullopt;
   r.cell = {*sigma, *noise, c[2], *run, *seed};
   r.controller = c[5];
@@ -214,16 +218,18 @@ std::optional<SweepRow> parse_row(const std::string& line) {
   r.contacts = *contacts;
   r.replans = *replans;
   r.planning_seconds = *planning;
-  if (!c[15].empty()) {
-    r.activity_accuracy = read_double(c[15]);
+  r.replan_seconds = *replanning;
+  r.cpu_seconds = *cpu;
+  if (!c[17].empty()) {
+    r.activity_accuracy = read_double(c[17]);
     if (!r.activity_accuracy) return std::nullopt;
   }
-  if (!c[16].empty()) {
-    r.agenda_delay = read_double(c[16]);
+  if (!c[18].empty()) {
+    r.agenda_delay = read_double(c[18]);
     if (!r.agenda_delay) return std::nullopt;
   }
   r.robot_cost = *cost;
-  r.command = c[18];
+  r.command = c[20];
   return r;
 }
 

@@ -1,9 +1,9 @@
 // Running a sweep and merging its shards (experiments/sweep.h): the folder's state (sweep.json,
 // results.csv), the thread pool over the episode API, the progress line, and the reports.
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,9 +11,10 @@
 #include <iostream>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include "experiments/file_io.h"
+#include "experiments/job_pool.h"
+#include "experiments/progress.h"
 #include "experiments/sweep.h"
 #include "experiments/sweep_report.h"
 
@@ -26,6 +27,14 @@ namespace {
 using RunKey = std::tuple<double, double, std::string, int, std::string>;  // sigma, noise, agenda, run, controller
 RunKey key_of(const SweepCell& c, const std::string& controller) { return {c.sigma, c.noise, c.agenda, c.run, controller}; }
 RunKey key_of(const SweepRow& r) { return key_of(r.cell, r.controller); }
+
+// CPU time of the calling thread: a run is single-threaded on one pool thread, so this is what
+// the run cost whatever else the machine (or the other jobs) did.
+double thread_cpu_seconds() {
+  timespec t{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0) return 0.0;
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
 
 
 /// The rows of results.csv. A last line without its newline is a run cut short by a kill: it
@@ -58,49 +67,6 @@ std::string all_rows_text(const std::vector<SweepRow>& rows) {
   for (const SweepRow& r : rows) text += format_row(r);
   return text;
 }
-
-std::string clock_text(double seconds) {
-  const auto s = static_cast<long long>(std::max(0.0, seconds) + 0.5);
-  char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%lld:%02lld", s / 60, s % 60);
-  return buf;
-}
-
-/// The progress on stderr: a redrawn bar on a terminal, else a line at every tenth.
-class Progress {
- public:
-  explicit Progress(std::size_t total) : total_(total), tty_(::isatty(2) == 1), t0_(std::chrono::steady_clock::now()) {}
-  void done_one() {
-    ++done_;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0;
-    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0;
-    char line[160];
-    if (tty_) {
-      const std::size_t width = 30;
-      const std::size_t filled = total_ ? width * done_ / total_ : width;
-      std::snprintf(line, sizeof line, "\rsweep [%s%s] %zu/%zu  %.1f runs/s  ETA %s ", std::string(filled, '#').c_str(),
-                    std::string(width - filled, '.').c_str(), done_, total_, rate, clock_text(eta).c_str());
-      std::cerr << line << (done_ == total_ ? "\n" : "") << std::flush;
-    } else {
-      const std::size_t tenth = total_ ? 10 * done_ / total_ : 10;
-      if (tenth > printed_ || done_ == total_) {
-        printed_ = tenth;
-        std::snprintf(line, sizeof line, "sweep: %zu/%zu runs (%zu %%), %.1f runs/s, ETA %s\n", done_, total_,
-                      total_ ? 100 * done_ / total_ : 100, rate, clock_text(eta).c_str());
-        std::cerr << line << std::flush;
-      }
-    }
-  }
-
- private:
-  std::size_t total_;
-  std::size_t done_ = 0;
-  std::size_t printed_ = 0;
-  bool tty_;
-  std::chrono::steady_clock::time_point t0_;
-};
 
 /// Writes results.csv (sorted), summary.md and the plots of `rows`.
 SweepReport finish(const SweepSpec& spec, std::vector<SweepRow> rows, const fs::path& dir, const ToolRunner& run_tool,
@@ -207,51 +173,45 @@ SweepReport run_sweep(const SweepSpec& given, const executor::Scenario& scenario
 
   std::vector<SweepRow> rows = *rows_there;
   std::mutex mutex;  // guards csv, rows, progress, failure
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
   std::optional<SweepReport> failure;
-  Progress progress(todo.size());
+  ProgressBar progress(todo.size());
   // Every run of a controller on this scenario starts from the same first policy (but the
   // oracle's): planned once, shared read-only; the rows are the same as without it.
   executor::FirstPlanCache plans;
   // And one trained recognizer per noise level (training depends on nothing else of a run).
   executor::TrainingCache trainings;
-  const auto work = [&] {
-    for (std::size_t i = next++; i < todo.size() && !stop; i = next++) {
-      const auto& [cell, controller] = todo[i];
-      try {
-        executor::EpisodeOptions options = episode_options(cell, controller);
-        options.plan_cache = &plans;
-        options.training_cache = &trainings;
-        const executor::EpisodeResult result = executor::run_episode(scenario, options);
-        SweepRow row = make_row(spec, cell, controller, result);
-        const std::lock_guard<std::mutex> lock(mutex);
-        csv << format_row(row) << std::flush;
-        if (!csv) {
-          failure = SweepReport{};
-          failure->outcome = Outcome::OutputError;
-          failure->message = "cannot append to " + (dir / "results.csv").string();
-          stop = true;
-          return;
-        }
-        rows.push_back(std::move(row));
-        progress.done_one();
-      } catch (const executor::EpisodeError& e) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) {
-          failure = SweepReport{};
-          failure->outcome = Outcome::BadInput;
-          failure->message = "cannot run " + make_row(spec, cell, controller, {}).command + ": " + e.what();
-        }
-        stop = true;
+  run_jobs(todo.size(), spec.jobs, [&](std::size_t i) {
+    const auto& [cell, controller] = todo[i];
+    try {
+      executor::EpisodeOptions options = episode_options(cell, controller);
+      options.plan_cache = &plans;
+      if (spec.max_bytes > 0) options.budget.max_bytes = spec.max_bytes;
+      options.training_cache = &trainings;
+      const double cpu_before = thread_cpu_seconds();
+      const executor::EpisodeResult result = executor::run_episode(scenario, options);
+      SweepRow row = make_row(spec, cell, controller, result);
+      row.cpu_seconds = thread_cpu_seconds() - cpu_before;
+      const std::lock_guard<std::mutex> lock(mutex);
+      csv << format_row(row) << std::flush;
+      if (!csv) {
+        failure = SweepReport{};
+        failure->outcome = Outcome::OutputError;
+        failure->message = "cannot append to " + (dir / "results.csv").string();
+        return false;
       }
+      rows.push_back(std::move(row));
+      progress.done_one();
+      return true;
+    } catch (const executor::EpisodeError& e) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) {
+        failure = SweepReport{};
+        failure->outcome = Outcome::BadInput;
+        failure->message = "cannot run " + make_row(spec, cell, controller, {}).command + ": " + e.what();
+      }
+      return false;
     }
-  };
-  std::vector<std::thread> threads;
-  const auto n = static_cast<std::size_t>(std::max(1, std::min<int>(spec.jobs, static_cast<int>(std::max<std::size_t>(1, todo.size())))));
-  for (std::size_t t = 1; t < n; ++t) threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads) t.join();
+  });
   csv.close();
   report.ran = rows.size() - rows_there->size();
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -24,8 +24,8 @@ CmpOp cmp_of(K k) {
 
 }  // namespace
 
-Binder::Binder(Problem& problem, Diagnostics& diags, const SymbolTable& symbols)
-    : p_(problem), diags_(diags), symbols_(symbols) {}
+Binder::Binder(Problem& problem, Diagnostics& diags, const SymbolTable& symbols, GroundingBudget* budget)
+    : p_(problem), diags_(diags), symbols_(symbols), budget_(budget) {}
 
 std::string Binder::suggest(const std::string& name, const std::vector<std::string>& candidates) {
   return did_you_mean(name, candidates);
@@ -93,7 +93,7 @@ std::optional<TypedTerm> Binder::term(const Text& text, std::vector<Binding> env
 
 std::optional<FormulaId> Binder::formula(const Syntax& tree, const Text& text, std::vector<Binding> env,
                                          FormulaRole role) {
-  Ctx c{&text, std::move(env), role};
+  Ctx c{&text, std::move(env), role, {}, 0};
   try {
     std::vector<std::string> bound;
     for (const auto& b : c.env) bound.push_back(b.name);
@@ -135,19 +135,9 @@ std::optional<FormulaId> Binder::formula(const Syntax& tree, const Text& text, s
       fail(c, offset, "unknown name '" + name + "'" + hint);
     }
     std::vector<FormulaId> parts;
-    std::function<void(std::size_t)> expand = [&](std::size_t i) {
-      if (i == free.size()) {
-        parts.push_back(bind_formula(tree, c));
-        return;
-      }
-      auto dom = domain_of(free[i].first, free[i].second, "", 0, tree, c);
-      for (const Binding& b : dom) {
-        c.env.push_back(b);
-        expand(i + 1);
-        c.env.pop_back();
-      }
-    };
-    expand(0);
+    for_each_binding(
+        free.size(), [&](std::size_t i) { return domain_of(free[i].first, free[i].second, "", 0, tree, c); }, c,
+        free[0].second, node_count(tree), [&] { parts.push_back(bind_formula(tree, c)); });
     return p_.pool.conj(parts);
   } catch (const Fail&) {
     return std::nullopt;
@@ -155,7 +145,7 @@ std::optional<FormulaId> Binder::formula(const Syntax& tree, const Text& text, s
 }
 
 std::optional<TypedTerm> Binder::term(const Syntax& tree, const Text& text, std::vector<Binding> env) {
-  Ctx c{&text, std::move(env), FormulaRole::Condition};
+  Ctx c{&text, std::move(env), FormulaRole::Condition, {}, 0};
   try {
     return bind_term(tree, c);
   } catch (const Fail&) {
@@ -164,7 +154,7 @@ std::optional<TypedTerm> Binder::term(const Syntax& tree, const Text& text, std:
 }
 
 std::optional<TypedTerm> Binder::target(const Syntax& tree, const Text& text, std::vector<Binding> env) {
-  Ctx c{&text, std::move(env), FormulaRole::Condition};
+  Ctx c{&text, std::move(env), FormulaRole::Condition, {}, 0};
   try {
     const std::string& name = tree.text;
     auto fit = symbols_.functions.find(name);
@@ -214,37 +204,43 @@ FormulaId Binder::bind_formula(const Syntax& s, Ctx& c) {
     case K::And:
     case K::Or: {
       std::vector<FormulaId> parts;
-      for (const auto& k : s.kids) parts.push_back(bind_formula(*k, c));
+      for (const auto& k : s.kids) parts.push_back(sub_formula(*k, c));
       return s.kind == K::And ? pool.conj(parts) : pool.disj(parts);
     }
     case K::Implies: {
-      const FormulaId l = bind_formula(*s.kids[0], c);
-      const FormulaId r = bind_formula(*s.kids[1], c);
-      return pool.disj(pool.negate(l), r);
+      // a implies (b implies c) is (not a) or (not b) or c: one disjunction however long the chain.
+      std::vector<FormulaId> parts;
+      for (std::size_t i = 0; i < s.kids.size(); ++i) {
+        const FormulaId f = sub_formula(*s.kids[i], c);
+        parts.push_back(i + 1 < s.kids.size() ? pool.negate(f) : f);
+      }
+      return pool.disj(parts);
     }
-    case K::Not: return pool.negate(bind_formula(*s.kids[0], c));
+    case K::Not: return pool.negate(sub_formula(*s.kids[0], c));
     case K::Always:
     case K::Eventually:
     case K::Next:
     case K::Until:
     case K::Release: {
       if (c.role == FormulaRole::Precondition || c.role == FormulaRole::Goal || c.role == FormulaRole::Condition) {
-        const char* word = s.kind == K::Always ? "always" : s.kind == K::Eventually ? "eventually"
-                         : s.kind == K::Next ? "next" : s.kind == K::Until ? "until" : "release";
-        const char* where = c.role == FormulaRole::Precondition ? "in a precondition"
-                          : c.role == FormulaRole::Goal         ? "in a goal"
-                                                                : "in a condition";
-        fail(c, s.offset, std::string("temporal operator '") + word + "' is not allowed " + where +
-                              ": preconditions, goals and conditions are state formulas (temporal "
-                              "requirements belong in constraints or search control)");
+        fail_with(c, s.offset, [&] {
+          const char* word = s.kind == K::Always ? "always" : s.kind == K::Eventually ? "eventually"
+                           : s.kind == K::Next ? "next" : s.kind == K::Until ? "until" : "release";
+          const char* where = c.role == FormulaRole::Precondition ? "in a precondition"
+                            : c.role == FormulaRole::Goal         ? "in a goal"
+                                                                  : "in a condition";
+          return std::string("temporal operator '") + word + "' is not allowed " + where +
+                 ": preconditions, goals and conditions are state formulas (temporal "
+                 "requirements belong in constraints or search control)";
+        });
       }
-      const FormulaId a = bind_formula(*s.kids[0], c);
+      const FormulaId a = sub_formula(*s.kids[0], c);
       switch (s.kind) {
         case K::Always: return pool.always(a);
         case K::Eventually: return pool.eventually(a);
         case K::Next: return pool.next(a);
-        case K::Until: return pool.until(a, bind_formula(*s.kids[1], c));
-        default: return pool.release(a, bind_formula(*s.kids[1], c));
+        case K::Until: return pool.until(a, sub_formula(*s.kids[1], c));
+        default: return pool.release(a, sub_formula(*s.kids[1], c));
       }
     }
     case K::Forall:
@@ -253,31 +249,13 @@ FormulaId Binder::bind_formula(const Syntax& s, Ctx& c) {
     case K::Call: return bind_call_formula(s, c);
     default:
       if (is_cmp(s.kind)) return bind_compare(s, c);
-      fail(c, s.offset, "expected a formula, found a term");
+      fail_with(c, s.offset, [] { return std::string("expected a formula, found a term"); });
   }
 }
 
-FormulaId Binder::bind_quant(const Syntax& s, Ctx& c) {
-  std::vector<FormulaId> parts;
-  std::function<void(std::size_t)> expand = [&](std::size_t i) {
-    if (i == s.vars.size()) {
-      parts.push_back(bind_formula(*s.kids[0], c));
-      return;
-    }
-    auto dom = domain_of(s.vars[i], s.var_offsets[i], s.type_name, s.type_offset, *s.kids[0], c);
-    for (const Binding& b : dom) {
-      c.env.push_back(b);
-      expand(i + 1);
-      c.env.pop_back();
-    }
-  };
-  expand(0);
-  return s.kind == K::Forall ? p_.pool.conj(parts) : p_.pool.disj(parts);
-}
-
 FormulaId Binder::bind_compare(const Syntax& s, Ctx& c) {
-  TypedTerm l = bind_term(*s.kids[0], c);
-  TypedTerm r = bind_term(*s.kids[1], c);
+  TypedTerm l = sub_term(*s.kids[0], c);
+  TypedTerm r = sub_term(*s.kids[1], c);
   const CmpOp op = cmp_of(s.kind);
   const bool ordering = op != CmpOp::Eq && op != CmpOp::Ne;
   auto mismatch = [&]() {
@@ -306,17 +284,13 @@ FormulaId Binder::bind_name_formula(const Syntax& s, Ctx& c) {
   if (!lookup(c, s.text)) {
     auto d = symbols_.definitions.find(s.text);
     if (d != symbols_.definitions.end() && d->second.params.empty()) {
-      if (!d->second.tree) throw Fail{};
-      if (++c.depth > 32) fail(c, s.offset, "definition '" + s.text + "' refers to itself");
-      Ctx inner{&d->second.body, {}, c.role, c.depth};
-      const FormulaId f = bind_formula(*d->second.tree, inner);
-      --c.depth;
-      return f;
+      Ctx inner = expansion(d->second, s, {}, c);
+      return bind_formula(*d->second.tree, inner);
     }
   }
   TypedTerm t = bind_term(s, c);
   if (t.type.kind != TermType::Kind::Bool)
-    fail(c, s.offset, "expected a formula, but '" + s.text + "' is " + type_text(t.type));
+    fail_with(c, s.offset, [&] { return "expected a formula, but '" + s.text + "' is " + type_text(t.type); });
   return p_.pool.cmp(CmpOp::Eq, t.id, p_.pool.constant(1));
 }
 
@@ -324,10 +298,13 @@ FormulaId Binder::bind_call_formula(const Syntax& s, Ctx& c) {
   auto ty = symbols_.types.find(s.text);
   if (ty != symbols_.types.end() && symbols_.functions.find(s.text) == symbols_.functions.end()) {
     if (s.kids.size() != 1)
-      fail(c, s.offset, "type test '" + s.text + "' takes 1 argument, got " + std::to_string(s.kids.size()));
-    TypedTerm arg = bind_term(*s.kids[0], c);
+      fail_with(c, s.offset, [&] {
+        return "type test '" + s.text + "' takes 1 argument, got " + std::to_string(s.kids.size());
+      });
+    TypedTerm arg = sub_term(*s.kids[0], c);
     if (arg.type.kind != TermType::Kind::Object)
-      fail(c, s.kids[0]->offset, "type test '" + s.text + "' needs an object, got " + type_text(arg.type));
+      fail_with(c, s.kids[0]->offset,
+                [&] { return "type test '" + s.text + "' needs an object, got " + type_text(arg.type); });
     const Type& type = p_.types[ty->second];
     if (p_.pool.term_is_constant(arg.id)) {
       const Value v = p_.pool.term(arg.id).a;
@@ -339,35 +316,34 @@ FormulaId Binder::bind_call_formula(const Syntax& s, Ctx& c) {
   }
   auto d = symbols_.definitions.find(s.text);
   if (d != symbols_.definitions.end() && symbols_.functions.find(s.text) == symbols_.functions.end()) {
-    auto env = bind_definition_args(d->second, s, c);
-    if (!d->second.tree) throw Fail{};
-    if (++c.depth > 32) fail(c, s.offset, "definition '" + s.text + "' refers to itself");
-    Ctx inner{&d->second.body, std::move(env), c.role, c.depth};
-    const FormulaId f = bind_formula(*d->second.tree, inner);
-    --c.depth;
-    return f;
+    Ctx inner = expansion(d->second, s, bind_definition_args(d->second, s, c), c);
+    return bind_formula(*d->second.tree, inner);
   }
   TypedTerm t = bind_term(s, c);
   if (t.type.kind != TermType::Kind::Bool)
-    fail(c, s.offset, "expected a formula, but '" + s.text + "(...)' is " + type_text(t.type));
+    fail_with(c, s.offset, [&] { return "expected a formula, but '" + s.text + "(...)' is " + type_text(t.type); });
   return p_.pool.cmp(CmpOp::Eq, t.id, p_.pool.constant(1));
 }
 
 std::vector<Binding> Binder::bind_definition_args(const Definition& d, const Syntax& s, Ctx& c) {
   if (s.kids.size() != d.params.size())
-    fail(c, s.offset, "'" + d.name + "' takes " + std::to_string(d.params.size()) + " argument" +
-                          (d.params.size() == 1 ? "" : "s") + ", got " + std::to_string(s.kids.size()));
+    fail_with(c, s.offset, [&] {
+      return "'" + d.name + "' takes " + std::to_string(d.params.size()) + " argument" +
+             (d.params.size() == 1 ? "" : "s") + ", got " + std::to_string(s.kids.size());
+    });
   std::vector<Binding> env;
   for (std::size_t i = 0; i < s.kids.size(); ++i) {
-    TypedTerm a = bind_term(*s.kids[i], c);
+    TypedTerm a = sub_term(*s.kids[i], c);
     if (!p_.pool.term_is_constant(a.id) || a.type.kind != TermType::Kind::Object)
-      fail(c, s.kids[i]->offset, "argument " + std::to_string(i + 1) + " of '" + d.name +
-                                     "' must be an object or a quantified variable");
+      fail_with(c, s.kids[i]->offset, [&] {
+        return "argument " + std::to_string(i + 1) + " of '" + d.name + "' must be an object or a quantified variable";
+      });
     const Value v = p_.pool.term(a.id).a;
     if (p_.types[d.param_types[i]].index[v] < 0)
-      fail(c, s.kids[i]->offset, "type mismatch: argument " + std::to_string(i + 1) + " of '" + d.name +
-                                     "' must be a " + p_.types[d.param_types[i]].name + ", '" + p_.objects[v] +
-                                     "' is not");
+      fail_with(c, s.kids[i]->offset, [&] {
+        return "type mismatch: argument " + std::to_string(i + 1) + " of '" + d.name + "' must be a " +
+               p_.types[d.param_types[i]].name + ", '" + p_.objects[v] + "' is not";
+      });
     Binding b;
     b.name = d.params[i];
     b.type.kind = TermType::Kind::Object;
@@ -376,6 +352,39 @@ std::vector<Binding> Binder::bind_definition_args(const Definition& d, const Syn
     env.push_back(b);
   }
   return env;
+}
+
+Binder::Ctx Binder::expansion(const Definition& d, const Syntax& use, std::vector<Binding> env, const Ctx& c) {
+  if (!d.tree) throw Fail{};  // its syntax error is already reported
+  if (std::find(c.expanding.begin(), c.expanding.end(), &d) != c.expanding.end()) {
+    std::string cycle;
+    for (auto it = std::find(c.expanding.begin(), c.expanding.end(), &d); it != c.expanding.end(); ++it)
+      cycle += (*it)->name + " -> ";
+    fail(c, use.offset, "definition '" + d.name + "' refers to itself (" + cycle + d.name + ")");
+  }
+  // The use is one level and the body takes its place below it, so a chain of definitions is as
+  // deep as the formula it spells out (and cannot take the binder deeper than kMaxNesting).
+  if (c.level + 1 + d.tree->height > kMaxNesting)
+    fail(c, use.offset, "formula nested deeper than " + std::to_string(kMaxNesting) +
+                            " levels (the limit) once definition '" + d.name + "' is expanded");
+  Ctx inner{&d.body, std::move(env), c.role, c.expanding, c.level + 1};
+  inner.expanding.push_back(&d);
+  return inner;
+}
+
+FormulaId Binder::sub_formula(const Syntax& kid, Ctx& c) {
+  // No guard needed on the way out: a Fail abandons the whole context.
+  ++c.level;
+  const FormulaId f = bind_formula(kid, c);
+  --c.level;
+  return f;
+}
+
+TypedTerm Binder::sub_term(const Syntax& kid, Ctx& c) {
+  ++c.level;
+  TypedTerm t = bind_term(kid, c);
+  --c.level;
+  return t;
 }
 
 }  // namespace cohabit::planner

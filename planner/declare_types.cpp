@@ -133,11 +133,16 @@ class IncludeClosure {
 
 }  // namespace
 
-void declare_types(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags) {
+void declare_types(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags,
+                   GroundingBudget& budget) {
   std::vector<const TypeSpec*> specs = declare_type_names(spec, p, symbols, diags);
   std::vector<std::vector<ObjectId>> own = declare_objects(spec, p, symbols, diags);
   IncludeClosure closure(p, symbols, std::move(specs), std::move(own), diags);
   for (TypeId t = 0; t < static_cast<TypeId>(p.types.size()); ++t) {
+    // Every type gets an index over every object: types times objects, counted before it is made.
+    budget.at("declaring type '" + p.types[static_cast<std::size_t>(t)].name + "'",
+              static_cast<std::size_t>(t) < spec.types.size() ? spec.types[static_cast<std::size_t>(t)].name.loc : spec.loc);
+    budget.check();
     const std::set<ObjectId> objs = closure.objects_of(t);
     Type& type = p.types[static_cast<std::size_t>(t)];
     type.objects.assign(objs.begin(), objs.end());

@@ -1,11 +1,39 @@
 // Grounding phase 1b: state variables (each with one slot per argument tuple) and definitions.
-#include <cstdio>
+#include <charconv>
+#include <cstdint>
+#include <string_view>
 
 #include "planner/grounding_phases.h"
 #include "planner/suggest.h"
 
 namespace cohabit::planner {
 namespace {
+
+/// Reads `int LO..HI` (spaces allowed around the numbers and the dots) into lo and hi; false when
+/// the text is not of that form. A bound too large for 64 bits reads as out of range.
+bool read_int_range(std::string_view s, std::int64_t& lo, std::int64_t& hi, bool& huge) {
+  std::size_t i = 3;  // after "int"
+  auto spaces = [&] {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+  };
+  auto number = [&](std::int64_t& out) {
+    spaces();
+    if (i < s.size() && s[i] == '+') ++i;
+    const char* begin = s.data() + i;
+    const auto [end, ec] = std::from_chars(begin, s.data() + s.size(), out);
+    if (end == begin) return false;
+    if (ec == std::errc::result_out_of_range) huge = true;
+    i += static_cast<std::size_t>(end - begin);
+    return true;
+  };
+  if (!number(lo)) return false;
+  spaces();
+  if (s.compare(i, 2, "..") != 0) return false;
+  i += 2;
+  if (!number(hi)) return false;
+  spaces();
+  return i == s.size();
+}
 
 /// `bool`, `int LO..HI` or a type name.
 std::optional<Range> parse_range(const Text& t, const SymbolTable& symbols, Diagnostics& diags) {
@@ -18,22 +46,27 @@ std::optional<Range> parse_range(const Text& t, const SymbolTable& symbols, Diag
     return r;
   }
   if (s.rfind("int", 0) == 0) {
-    long long lo = 0, hi = 0;
-    char dots[3] = {0};
-    int used = -1;  // characters read: the whole text must be the range
-    if (std::sscanf(s.c_str(), "int %lld %2[.] %lld %n", &lo, dots, &hi, &used) == 3 && used >= 0 &&
-        static_cast<std::size_t>(used) == s.size() && std::string(dots) == "..") {
-      if (lo > hi) {
-        diags.error(t.loc, "empty integer range '" + s + "': the lower bound is above the upper");
-        return std::nullopt;
-      }
-      r.kind = Range::Kind::Int;
-      r.lo = static_cast<Value>(lo);
-      r.hi = static_cast<Value>(hi);
-      return r;
+    std::int64_t lo = 0, hi = 0;
+    bool huge = false;
+    if (!read_int_range(s, lo, hi, huge)) {
+      diags.error(t.loc, "expected a range 'int LO..HI' (for example 'int 0..9'), got '" + s + "'");
+      return std::nullopt;
     }
-    diags.error(t.loc, "expected a range 'int LO..HI' (for example 'int 0..9'), got '" + s + "'");
-    return std::nullopt;
+    // Bounds as large as integer literals: then any two values add up without overflow, and the
+    // binder can check longer sums from the bounds.
+    if (huge || lo < -kMaxInteger || hi > kMaxInteger || lo > kMaxInteger || hi < -kMaxInteger) {
+      diags.error(t.loc, "range '" + s + "' is too large: the bounds must be within -" + std::to_string(kMaxInteger) +
+                             ".." + std::to_string(kMaxInteger));
+      return std::nullopt;
+    }
+    if (lo > hi) {
+      diags.error(t.loc, "empty integer range '" + s + "': the lower bound is above the upper");
+      return std::nullopt;
+    }
+    r.kind = Range::Kind::Int;
+    r.lo = static_cast<Value>(lo);
+    r.hi = static_cast<Value>(hi);
+    return r;
   }
   auto ty = symbols.types.find(s);
   if (ty == symbols.types.end()) {
@@ -69,7 +102,8 @@ std::optional<SignatureSyntax> new_signature(const Text& t, const SymbolTable& s
 
 }  // namespace
 
-void declare_functions(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags) {
+void declare_functions(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags,
+                       GroundingBudget& budget) {
   for (const FunctionSpec& fs : spec.functions) {
     const auto sig = new_signature(fs.signature, symbols, diags);
     if (!sig) continue;
@@ -83,10 +117,14 @@ void declare_functions(const ProblemSpec& spec, Problem& p, SymbolTable& symbols
     }
     auto range = parse_range(fs.range, symbols, diags);
     if (!ok || !range) continue;
+    const std::string what = "state variable '" + f.name + "'";
+    if (!tuples_fit(tuple_count(p, f.params), what, fs.signature.loc, budget, diags)) continue;
+    budget.at("declaring " + what, fs.signature.loc);
     f.range = *range;
     f.first_slot = static_cast<SlotId>(p.slots.size());
     const auto fn = static_cast<std::int32_t>(p.functions.size());
     for_each_tuple(p, f.params, [&](const std::vector<ObjectId>& args) {
+      budget.step();
       p.slots.push_back(Slot{fn, args, slot_name(p, f.name, args)});
       return true;
     });

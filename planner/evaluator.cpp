@@ -132,115 +132,168 @@ class Checker {
     return v;
   }
 
-  /// The recomputed (value, cost) of node `id` reached with belief `b`.
+  /// One node reached with one belief: its own checks, then its successors one by one.
+  struct Visit {
+    int id = 0;
+    Belief belief;
+    int depth = 0;
+    std::string where;
+    double stop = 0, value = 0, cost = 0;
+    bool done = false;  ///< value and cost are final
+    /// The successors by observation sequence (probability, situations), and the stated edges.
+    std::vector<std::pair<ObservationKey, std::pair<double, Belief>>> groups;
+    std::map<ObservationKey, const json*> stated;
+    std::size_t next = 0;  ///< the group to check next
+    double pending = 0;    ///< the probability of the successor being visited
+  };
+
+  /// The recomputed (value, cost) of node `id` reached with belief `b`. A depth-first walk with
+  /// an explicit stack: a policy is as deep as its horizon over its shortest action.
   std::pair<double, double> visit(int id, const Belief& b, int depth) {
-    const auto key = std::make_pair(id, b);
-    if (auto it = memo_.find(key); it != memo_.end()) return it->second;
-    const auto result = evaluate(id, b, depth);
-    memo_.emplace(key, result);
-    return result;
+    std::vector<Visit> stack;
+    stack.push_back(start(id, b, depth));
+    for (;;) {
+      Visit& v = stack.back();
+      if (!v.done) {
+        if (v.next < v.groups.size()) {
+          step(v, stack);
+        } else {
+          finish(v);
+        }
+        continue;
+      }
+      const std::pair<double, double> result{v.value, v.cost};
+      memo_.emplace(std::make_pair(v.id, std::move(v.belief)), result);
+      stack.pop_back();
+      if (stack.empty()) return result;
+      Visit& parent = stack.back();
+      parent.value += parent.pending * result.first;
+      parent.cost += parent.pending * result.second;
+    }
   }
 
-  std::pair<double, double> evaluate(int id, const Belief& b, int depth) {
+  /// The node's own checks; a node that acts also gets its successors grouped.
+  Visit start(int id, const Belief& b, int depth) {
+    Visit v;
+    v.id = id;
+    v.belief = b;
+    v.depth = depth;
     ++out_.visits;
     reached_.insert(id);
     const json& node = *nodes_.at(id);
     const std::string action = node.at("action").get<std::string>();
-    const std::string where = "node " + std::to_string(id) + " (" + action + ")";
-    compare_belief(node, b, where);
+    v.where = "node " + std::to_string(id) + " (" + action + ")";
+    compare_belief(node, b, v.where);
     const Time rt = b.front().first.rt;
     if (node.at("time").get<Time>() != rt)
-      report(where + ": time " + std::to_string(node.at("time").get<Time>()) + ", but the robot's time is " + std::to_string(rt));
+      report(v.where + ": time " + std::to_string(node.at("time").get<Time>()) + ", but the robot's time is " +
+             std::to_string(rt));
+    v.stop = stop_value(b);
     const json& edges = node.at("edges");
-    const double stop = stop_value(b);
-    double value = 0, cost = 0;
     if (action == "success" || action == "failure") {
-      if (!edges.empty()) report(where + ": a terminal node has " + std::to_string(edges.size()) + " edge(s)");
-      value = stop;
-      if ((action == "success") != (value > kCheckEps)) report(where + ": marked " + action + " with value " + num(value));
-    } else {
-      const auto act = actions_.find(action);
-      if (act == actions_.end()) {
-        report(where + ": '" + action + "' is not a robot action");
-        return {0.0, 0.0};
-      }
-      if (rt >= problem_.horizon) {
-        report(where + ": starts at t=" + std::to_string(rt) + ", not before the horizon " + std::to_string(problem_.horizon));
-        return {0.0, 0.0};
-      }
-      if (depth > 100000) {
-        report(where + ": the policy is too deep");
-        return {0.0, 0.0};
-      }
-      const auto [v, c] = expand(act->second, b, edges, where, depth);
-      value = v;
-      cost = c;
-      if (value < stop - kCheckEps) report(where + ": worth " + num(value) + ", less than stopping (" + num(stop) + ")");
+      if (!edges.empty()) report(v.where + ": a terminal node has " + std::to_string(edges.size()) + " edge(s)");
+      v.value = v.stop;
+      if ((action == "success") != (v.value > kCheckEps))
+        report(v.where + ": marked " + action + " with value " + num(v.value));
+      return v;  // finish() compares the value and cost with the node's
     }
-    if (differ(node.at("value").get<double>(), value))
-      report(where + ": value " + num(node.at("value").get<double>()) + ", recomputed " + num(value));
-    if (differ(node.at("cost").get<double>(), cost))
-      report(where + ": cost " + num(node.at("cost").get<double>()) + ", recomputed " + num(cost));
-    return {value, cost};
+    const auto act = actions_.find(action);
+    if (act == actions_.end()) {
+      report(v.where + ": '" + action + "' is not a robot action");
+    } else if (rt >= problem_.horizon) {
+      report(v.where + ": starts at t=" + std::to_string(rt) + ", not before the horizon " +
+             std::to_string(problem_.horizon));
+    } else if (depth > 100000) {
+      // Only a malformed policy, with a cycle, gets here: time grows along every edge.
+      report(v.where + ": the policy is too deep");
+    } else {
+      expand(act->second, v, edges);
+      return v;
+    }
+    v.done = true;  // worth nothing, and nothing more to say about it
+    return v;
   }
 
-  /// Checks robot action `a` in `b` and its edges; returns the recomputed (value, cost).
-  std::pair<double, double> expand(std::int32_t a, const Belief& b, const json& edges, const std::string& where, int depth) {
-    std::map<ObservationKey, std::pair<double, std::vector<std::pair<RefSituation, double>>>> groups;
-    double cost = 0;
+  /// Checks robot action `a` in the visit's belief and groups its outcomes by observation sequence.
+  void expand(std::int32_t a, Visit& v, const json& edges) {
+    std::map<ObservationKey, std::pair<double, Belief>> groups;
     bool inapplicable = false, violates = false, pruned = false;
-    for (const auto& [s, p] : b) {
+    for (const auto& [s, p] : v.belief) {
       if (!model_.applicable(s, a) && !inapplicable) {
         inapplicable = true;
-        report(where + ": the precondition fails in " + describe(s));
+        report(v.where + ": the precondition fails in " + describe(s));
       }
-      cost += p * model_.cost(s, a);
+      v.cost += p * model_.cost(s, a);
       for (RefBranch& br : model_.branches(s, a)) {
         const double q = p * br.probability;
         if (q <= 0) continue;
         if (br.violates && !violates) {
           violates = true;
-          report(where + ": violates an interaction constraint from " + describe(s) + " (reaching " + describe(br.next) + ")");
+          report(v.where + ": violates an interaction constraint from " + describe(s) + " (reaching " + describe(br.next) + ")");
         }
         if (br.pruned && !pruned) {
           pruned = true;
-          report(where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
+          report(v.where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
         }
         auto& g = groups[model_.key(br.observations)];
         g.first += q;
         g.second.emplace_back(std::move(br.next), q);
       }
     }
-    std::map<ObservationKey, const json*> stated;
+    v.groups.assign(std::make_move_iterator(groups.begin()), std::make_move_iterator(groups.end()));
     for (const json& e : edges) {
       const ObservationKey k = observation_key(e.at("observations"));
-      if (!stated.emplace(k, &e).second) report(where + ": two edges for " + observation_text(k));
+      if (!v.stated.emplace(k, &e).second) report(v.where + ": two edges for " + observation_text(k));
     }
-    double value = 0;
-    for (auto& [k, g] : groups) {
-      auto& [total, entries] = g;
-      auto it = stated.find(k);
-      if (it == stated.end()) {
-        report(where + ": no edge for the observation sequence " + observation_text(k) + " (p=" + num(total) + ")");
-        continue;
-      }
-      const json& e = *it->second;
-      if (differ(e.at("probability").get<double>(), total))
-        report(where + ": edge " + observation_text(k) + " has probability " + num(e.at("probability").get<double>()) +
-               ", recomputed " + num(total));
-      const int target = e.at("target").get<int>();
-      if (!nodes_.count(target)) {
-        report(where + ": edge " + observation_text(k) + " leads to node " + std::to_string(target) + ", which does not exist");
-        continue;
-      }
-      for (auto& entry : entries) entry.second /= total;
-      const auto [v, c] = visit(target, canonical(std::move(entries)), depth + 1);
-      value += total * v;
-      cost += total * c;
+  }
+
+  /// Checks the edge of the next group and visits its target (pushing it when not memoised).
+  void step(Visit& v, std::vector<Visit>& stack) {
+    auto& [k, g] = v.groups[v.next++];
+    auto& [total, entries] = g;
+    auto it = v.stated.find(k);
+    if (it == v.stated.end()) {
+      report(v.where + ": no edge for the observation sequence " + observation_text(k) + " (p=" + num(total) + ")");
+      return;
     }
-    for (const auto& [k, e] : stated)
-      if (!groups.count(k)) report(where + ": edge " + observation_text(k) + " is not a possible observation sequence");
-    return {value, cost};
+    const json& e = *it->second;
+    if (differ(e.at("probability").get<double>(), total))
+      report(v.where + ": edge " + observation_text(k) + " has probability " + num(e.at("probability").get<double>()) +
+             ", recomputed " + num(total));
+    const int target = e.at("target").get<int>();
+    if (!nodes_.count(target)) {
+      report(v.where + ": edge " + observation_text(k) + " leads to node " + std::to_string(target) + ", which does not exist");
+      return;
+    }
+    for (auto& entry : entries) entry.second /= total;
+    Belief next = canonical(std::move(entries));
+    if (auto m = memo_.find(std::make_pair(target, next)); m != memo_.end()) {
+      v.value += total * m->second.first;
+      v.cost += total * m->second.second;
+      return;
+    }
+    v.pending = total;
+    const int depth = v.depth + 1;
+    stack.push_back(start(target, next, depth));  // invalidates v
+  }
+
+  /// After the successors: the edges no outcome explains, and the node's value and cost.
+  void finish(Visit& v) {
+    v.done = true;
+    const json& node = *nodes_.at(v.id);
+    for (const auto& stated : v.stated) {
+      // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+      const auto& k = stated.first;
+      const bool possible = std::any_of(v.groups.begin(), v.groups.end(), [&](const auto& g) { return g.first == k; });
+      if (!possible) report(v.where + ": edge " + observation_text(k) + " is not a possible observation sequence");
+    }
+    const std::string action = node.at("action").get<std::string>();
+    if (action != "success" && action != "failure" && v.value < v.stop - kCheckEps)
+      report(v.where + ": worth " + num(v.value) + ", less than stopping (" + num(v.stop) + ")");
+    if (differ(node.at("value").get<double>(), v.value))
+      report(v.where + ": value " + num(node.at("value").get<double>()) + ", recomputed " + num(v.value));
+    if (differ(node.at("cost").get<double>(), v.cost))
+      report(v.where + ": cost " + num(node.at("cost").get<double>()) + ", recomputed " + num(v.cost));
   }
 
   const Problem& problem_;

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+#include "planner/small_stack.h"
 
 namespace cohabit::planner {
 namespace {
@@ -10,18 +14,6 @@ namespace {
 template <typename T>
 void append_bytes(std::string& key, const T& v) {
   key.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-
-bool compare(CmpOp op, Value l, Value r) {
-  switch (op) {
-    case CmpOp::Eq: return l == r;
-    case CmpOp::Ne: return l != r;
-    case CmpOp::Lt: return l < r;
-    case CmpOp::Le: return l <= r;
-    case CmpOp::Gt: return l > r;
-    case CmpOp::Ge: return l >= r;
-  }
-  return false;
 }
 
 CmpOp negated(CmpOp op) {
@@ -36,23 +28,32 @@ CmpOp negated(CmpOp op) {
   return op;
 }
 
-const char* cmp_text(CmpOp op) {
-  switch (op) {
-    case CmpOp::Eq: return "=";
-    case CmpOp::Ne: return "!=";
-    case CmpOp::Lt: return "<";
-    case CmpOp::Le: return "<=";
-    case CmpOp::Gt: return ">";
-    case CmpOp::Ge: return ">=";
-  }
-  return "?";
-}
-
 }  // namespace
+
+bool compare(CmpOp op, Value l, Value r) {
+  switch (op) {
+    case CmpOp::Eq: return l == r;
+    case CmpOp::Ne: return l != r;
+    case CmpOp::Lt: return l < r;
+    case CmpOp::Le: return l <= r;
+    case CmpOp::Gt: return l > r;
+    case CmpOp::Ge: return l >= r;
+  }
+  return false;
+}
 
 FormulaPool::FormulaPool() {
   intern(FormulaNode{FormulaOp::True});
   intern(FormulaNode{FormulaOp::False});
+}
+
+std::size_t FormulaPool::bytes() const {
+  // An unordered_map entry: its node (key, value, next pointer, hash), the key's heap text when
+  // it is longer than the short-string buffer, and a bucket pointer.
+  constexpr std::size_t kIndexEntry = sizeof(std::string) + 3 * sizeof(void*) + 32;
+  return terms_.capacity() * sizeof(TermNode) + term_args_.capacity() * sizeof(TermId) +
+         formulas_.capacity() * sizeof(FormulaNode) + kids_.capacity() * sizeof(FormulaId) + term_time_.capacity() / 8 +
+         (term_index_.size() + formula_index_.size()) * kIndexEntry;
 }
 
 // --- Terms -------------------------------------------------------------------------------------
@@ -92,16 +93,22 @@ TermId FormulaPool::dyn_slot(std::int32_t fn, std::span<const TermId> args) {
   return intern_term(TermNode{TermOp::DynSlot, fn, 0}, args);
 }
 
+TermId FormulaPool::fold(std::int64_t v) {
+  if (v < kMinValue || v > kMaxValue)
+    throw std::overflow_error("FormulaPool: constant " + std::to_string(v) + " is outside the planner's integers");
+  return constant(static_cast<Value>(v));
+}
+
 TermId FormulaPool::add(TermId l, TermId r) {
   if (terms_[l].op == TermOp::Const && terms_[r].op == TermOp::Const)
-    return constant(terms_[l].a + terms_[r].a);
+    return fold(std::int64_t{terms_[l].a} + terms_[r].a);
   if (terms_[r].op == TermOp::Const && terms_[r].a == 0) return l;
   return intern_term(TermNode{TermOp::Add, l, r});
 }
 
 TermId FormulaPool::sub(TermId l, TermId r) {
   if (terms_[l].op == TermOp::Const && terms_[r].op == TermOp::Const)
-    return constant(terms_[l].a - terms_[r].a);
+    return fold(std::int64_t{terms_[l].a} - terms_[r].a);
   if (terms_[r].op == TermOp::Const && terms_[r].a == 0) return l;
   return intern_term(TermNode{TermOp::Sub, l, r});
 }
@@ -241,212 +248,89 @@ FormulaId FormulaPool::release(FormulaId l, FormulaId r) {
   return intern(FormulaNode{FormulaOp::Release, CmpOp::Eq, l, r});
 }
 
-FormulaId FormulaPool::negate(FormulaId f) {
-  const FormulaNode n = formulas_[f];
-  switch (n.op) {
-    case FormulaOp::True: return kFalse;
-    case FormulaOp::False: return kTrue;
-    case FormulaOp::Cmp: return cmp(negated(n.cmp), n.a, n.b);
-    case FormulaOp::And:
-    case FormulaOp::Or: {
-      std::vector<FormulaId> kids(children(f).begin(), children(f).end());
-      for (FormulaId& k : kids) k = negate(k);
-      return n.op == FormulaOp::And ? disj(kids) : conj(kids);
+FormulaId FormulaPool::negate(FormulaId root) {
+  // Leaves negate in place; every other operator waits in a frame for its operands' negations.
+  auto leaf = [&](FormulaId f, FormulaId& out) {
+    const FormulaNode& n = formulas_[f];
+    switch (n.op) {
+      case FormulaOp::True: out = kFalse; return true;
+      case FormulaOp::False: out = kTrue; return true;
+      case FormulaOp::Cmp: out = cmp(negated(n.cmp), n.a, n.b); return true;
+      default: return false;
     }
-    // Next is self-dual on the timelines we use: every state but the last has a successor, and at
-    // the end pending obligations are read weakly either way.
-    case FormulaOp::Next: return next(negate(n.a));
-    case FormulaOp::Always: return eventually(negate(n.a));
-    case FormulaOp::Eventually: return always(negate(n.a));
-    case FormulaOp::Until: return release(negate(n.a), negate(n.b));
-    case FormulaOp::Release: return until(negate(n.a), negate(n.b));
-  }
-  return f;
-}
-
-// --- Semantics ---------------------------------------------------------------------------------
-
-Value FormulaPool::eval(TermId term, std::span<const Value> state, Time t, const SlotResolver& r) const {
-  const TermNode& n = terms_[term];
-  switch (n.op) {
-    case TermOp::Const: return n.a;
-    case TermOp::Slot: return state[static_cast<std::size_t>(n.a)];
-    case TermOp::Time: return t;
-    case TermOp::Add: return eval(n.a, state, t, r) + eval(n.b, state, t, r);
-    case TermOp::Sub: return eval(n.a, state, t, r) - eval(n.b, state, t, r);
-    case TermOp::DynSlot: {
-      const std::size_t k = r.arity(n.a);
-      Value small[8];
-      std::vector<Value> big;
-      Value* out = small;
-      if (k > 8) {
-        big.resize(k);
-        out = big.data();
-      }
-      for (std::size_t i = 0; i < k; ++i)
-        out[i] = eval(term_args_[static_cast<std::size_t>(n.b) + i], state, t, r);
-      const SlotId s = r.slot_of(n.a, std::span<const Value>(out, k));
-      return s < 0 ? 0 : state[static_cast<std::size_t>(s)];
-    }
-  }
-  return 0;
-}
-
-
-bool FormulaPool::holds(FormulaId f, std::span<const Value> state, Time t, const SlotResolver& r) const {
-  const FormulaNode& n = formulas_[f];
-  switch (n.op) {
-    case FormulaOp::True: return true;
-    case FormulaOp::False: return false;
-    case FormulaOp::Cmp: return compare(n.cmp, eval(n.a, state, t, r), eval(n.b, state, t, r));
-    case FormulaOp::And:
-      for (FormulaId k : children(f))
-        if (!holds(k, state, t, r)) return false;
-      return true;
-    case FormulaOp::Or:
-      for (FormulaId k : children(f))
-        if (holds(k, state, t, r)) return true;
-      return false;
-    case FormulaOp::Next:
-    case FormulaOp::Always:
-    case FormulaOp::Eventually: return holds(n.a, state, t, r);
-    case FormulaOp::Until:
-    case FormulaOp::Release: return holds(n.b, state, t, r);
-  }
-  return false;
-}
-
-FormulaId FormulaPool::progress(FormulaId f, std::span<const Value> state, Time t, const SlotResolver& r) {
-  const FormulaNode n = formulas_[f];
-  if (!n.temporal) return holds(f, state, t, r) ? kTrue : kFalse;
-  switch (n.op) {
-    case FormulaOp::True:
-    case FormulaOp::False:
-    case FormulaOp::Cmp: return holds(f, state, t, r) ? kTrue : kFalse;
-    case FormulaOp::And:
-    case FormulaOp::Or: {
-      const bool is_and = n.op == FormulaOp::And;
-      std::vector<FormulaId> out;
-      out.reserve(static_cast<std::size_t>(n.b));
-      for (std::int32_t i = 0; i < n.b; ++i) {
-        // kids_ may grow while progressing; index it afresh each time.
-        const FormulaId k = kids_[static_cast<std::size_t>(n.a + i)];
-        const FormulaId p = progress(k, state, t, r);
-        if (is_and && p == kFalse) return kFalse;
-        if (!is_and && p == kTrue) return kTrue;
-        out.push_back(p);
-      }
-      return is_and ? conj(out) : disj(out);
-    }
-    case FormulaOp::Next: return n.a;
-    case FormulaOp::Always: return conj(progress(n.a, state, t, r), f);
-    case FormulaOp::Eventually: return disj(progress(n.a, state, t, r), f);
-    case FormulaOp::Until: {
-      const FormulaId right = progress(n.b, state, t, r);
-      if (right == kTrue) return kTrue;
-      return disj(right, conj(progress(n.a, state, t, r), f));
-    }
-    case FormulaOp::Release: {
-      const FormulaId right = progress(n.b, state, t, r);
-      if (right == kFalse) return kFalse;
-      return conj(right, disj(progress(n.a, state, t, r), f));
-    }
-  }
-  return f;
-}
-
-bool FormulaPool::holds_at_end(FormulaId f) const {
-  const FormulaNode& n = formulas_[f];
-  switch (n.op) {
-    case FormulaOp::True: return true;
-    case FormulaOp::False: return false;
-    // A pending state formula is an obligation on a next state that never comes.
-    case FormulaOp::Cmp: return true;
-    case FormulaOp::And:
-      for (FormulaId k : children(f))
-        if (!holds_at_end(k)) return false;
-      return true;
-    case FormulaOp::Or:
-      for (FormulaId k : children(f))
-        if (holds_at_end(k)) return true;
-      return false;
-    case FormulaOp::Next:
-    case FormulaOp::Always:
-    case FormulaOp::Release: return true;
-    case FormulaOp::Eventually:
-    case FormulaOp::Until: return false;
-  }
-  return false;
-}
-
-// --- Printing ----------------------------------------------------------------------------------
-
-std::string FormulaPool::term_to_string(TermId t, const Namer& namer) const {
-  const TermNode& n = terms_[t];
-  switch (n.op) {
-    case TermOp::Const: return std::to_string(n.a);
-    case TermOp::Slot: return namer.slot_name(n.a);
-    case TermOp::Time: return "time";
-    case TermOp::Add: return term_to_string(n.a, namer) + " + " + term_to_string(n.b, namer);
-    case TermOp::Sub: {
-      const TermNode& right = terms_[n.b];
-      const bool paren = right.op == TermOp::Add || right.op == TermOp::Sub;
-      std::string rs = term_to_string(n.b, namer);
-      return term_to_string(n.a, namer) + " - " + (paren ? "(" + rs + ")" : rs);
-    }
-    case TermOp::DynSlot: {
-      std::string s = namer.function_name(n.a) + "(";
-      // Arity is not stored in the node; arguments were interned contiguously, and the namer's
-      // function knows its arity through the name. We print what the resolver would read.
-      const auto* resolver = dynamic_cast<const SlotResolver*>(&namer);
-      const std::size_t k = resolver ? resolver->arity(n.a) : 0;
-      for (std::size_t i = 0; i < k; ++i) {
-        if (i) s += ", ";
-        s += term_to_string(term_args_[static_cast<std::size_t>(n.b) + i], namer);
-      }
-      return s + ")";
-    }
-  }
-  return "?";
-}
-
-std::string FormulaPool::to_string(FormulaId f, const Namer& namer) const {
-  const FormulaNode& n = formulas_[f];
-  auto wrap = [&](FormulaId k) {
-    const FormulaOp op = formulas_[k].op;
-    std::string s = to_string(k, namer);
-    return (op == FormulaOp::And || op == FormulaOp::Or || op == FormulaOp::Until ||
-            op == FormulaOp::Release)
-               ? "(" + s + ")"
-               : s;
   };
-  switch (n.op) {
-    case FormulaOp::True: return "true";
-    case FormulaOp::False: return "false";
-    case FormulaOp::Cmp: {
-      auto side = [&](TermId t, TermId other) {
-        const TermNode& tn = terms_[t];
-        if (tn.op == TermOp::Const) return namer.value_name(other, tn.a);
-        return term_to_string(t, namer);
-      };
-      return side(n.a, n.b) + " " + cmp_text(n.cmp) + " " + side(n.b, n.a);
+  FormulaId last = kTrue;
+  if (leaf(root, last)) return last;
+  SmallStack<RewriteFrame, 16> frames;
+  SmallStack<FormulaId, 32> results;
+  frames.push({root, 0, 0});
+  while (!frames.empty()) {
+    RewriteFrame& fr = frames.top();
+    const FormulaNode n = formulas_[fr.f];  // a copy: interning moves formulas_
+    const std::int32_t stage = fr.stage++;
+    const std::int32_t operands = n.op == FormulaOp::And || n.op == FormulaOp::Or ? n.b
+                                  : n.op == FormulaOp::Until || n.op == FormulaOp::Release ? 2 : 1;
+    if (stage > 0) results.push(last);
+    if (stage < operands) {
+      const FormulaId want = n.op == FormulaOp::And || n.op == FormulaOp::Or ? kids_[static_cast<std::size_t>(n.a + stage)]
+                             : stage == 0 ? n.a : n.b;
+      if (!leaf(want, last)) frames.push({want, 0, static_cast<std::uint32_t>(results.size())});
+      continue;
     }
-    case FormulaOp::And:
-    case FormulaOp::Or: {
-      std::string s;
-      for (FormulaId k : children(f)) {
-        if (!s.empty()) s += n.op == FormulaOp::And ? " and " : " or ";
-        s += wrap(k);
-      }
-      return s;
+    const std::vector<FormulaId> got = results.above(fr.base);
+    switch (n.op) {
+      case FormulaOp::And: last = disj(got); break;
+      case FormulaOp::Or: last = conj(got); break;
+      // Next is self-dual on the timelines we use: every state but the last has a successor, and at
+      // the end pending obligations are read weakly either way.
+      case FormulaOp::Next: last = next(got[0]); break;
+      case FormulaOp::Always: last = eventually(got[0]); break;
+      case FormulaOp::Eventually: last = always(got[0]); break;
+      case FormulaOp::Until: last = release(got[0], got[1]); break;
+      case FormulaOp::Release: last = until(got[0], got[1]); break;
+      default: break;  // leaves never get a frame
     }
-    case FormulaOp::Next: return "next " + wrap(n.a);
-    case FormulaOp::Always: return "always " + wrap(n.a);
-    case FormulaOp::Eventually: return "eventually " + wrap(n.a);
-    case FormulaOp::Until: return wrap(n.a) + " until " + wrap(n.b);
-    case FormulaOp::Release: return wrap(n.a) + " release " + wrap(n.b);
+    results.truncate(fr.base);
+    frames.pop();
   }
-  return "?";
+  return last;
+}
+
+std::vector<TermId> FormulaPool::reads(FormulaId root, const SlotResolver& r) const {
+  std::vector<TermId> out;
+  std::unordered_set<FormulaId> seen_formulas;
+  std::unordered_set<TermId> seen_terms;
+  std::vector<FormulaId> formulas{root};
+  std::vector<TermId> terms;
+  while (!formulas.empty()) {
+    const FormulaId f = formulas.back();
+    formulas.pop_back();
+    if (!seen_formulas.insert(f).second) continue;
+    const FormulaNode& n = formulas_[f];
+    switch (n.op) {
+      case FormulaOp::True:
+      case FormulaOp::False: break;
+      case FormulaOp::Cmp: terms.insert(terms.end(), {n.a, n.b}); break;
+      case FormulaOp::And:
+      case FormulaOp::Or: formulas.insert(formulas.end(), children(f).begin(), children(f).end()); break;
+      case FormulaOp::Until:
+      case FormulaOp::Release: formulas.insert(formulas.end(), {n.a, n.b}); break;
+      default: formulas.push_back(n.a); break;
+    }
+  }
+  while (!terms.empty()) {
+    const TermId t = terms.back();
+    terms.pop_back();
+    if (!seen_terms.insert(t).second) continue;
+    const TermNode& n = terms_[t];
+    if (n.op == TermOp::Slot || n.op == TermOp::DynSlot) out.push_back(t);
+    if (n.op == TermOp::Add || n.op == TermOp::Sub) terms.insert(terms.end(), {n.a, n.b});
+    if (n.op == TermOp::DynSlot) {
+      const auto args = term_args(t, r.arity(n.a));
+      terms.insert(terms.end(), args.begin(), args.end());
+    }
+  }
+  return out;
 }
 
 }  // namespace cohabit::planner

@@ -7,6 +7,11 @@
 // formulas have equal ids and a progressed formula can be compared and hashed as an integer.
 // The planner then evaluates formulas in a state and progresses them along a timeline of states:
 // progress(f, s, t) is what must hold of the rest of the timeline after s held at time t.
+//
+// Every walk over a formula or term (evaluation, progression, negation, printing, planner/
+// formula_eval.cpp and formula_print.cpp) keeps its own stack: a pool's formulas may be as deep
+// as their inputs make them (a sum of 50 000 state variables is a chain of 50 000 Add terms) and
+// progression makes them deeper step by step, so none of them recurses.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +36,9 @@ struct TermNode {
 
 /// Comparison operators.
 enum class CmpOp : std::uint8_t { Eq, Ne, Lt, Le, Gt, Ge };
+
+/// Whether `l op r`.
+bool compare(CmpOp op, Value l, Value r);
 
 /// Formula operators, in negation normal form.
 enum class FormulaOp : std::uint8_t { True, False, Cmp, And, Or, Next, Always, Eventually, Until, Release };
@@ -91,9 +99,14 @@ class FormulaPool {
   [[nodiscard]] std::span<const FormulaId> children(FormulaId f) const;
   [[nodiscard]] std::span<const TermId> term_args(TermId t, std::size_t arity) const;
   [[nodiscard]] std::size_t formula_count() const { return formulas_.size(); }
+  /// Approximate bytes held: the node tables and their indexes (an index entry counted as a node
+  /// of the hash table and a short key). O(1), so a budget may read it often.
+  [[nodiscard]] std::size_t bytes() const;
   [[nodiscard]] bool term_mentions_time(TermId t) const;
   /// Whether a term reads no state and no time.
   [[nodiscard]] bool term_is_constant(TermId t) const { return terms_[t].op == TermOp::Const; }
+  /// Every Slot and DynSlot term `f` reads, each once (the arguments of a DynSlot included).
+  [[nodiscard]] std::vector<TermId> reads(FormulaId f, const SlotResolver& r) const;
 
   // --- Semantics -----------------------------------------------------------------------------
   /// The value of a term in `state` at time `t`. A DynSlot whose arguments fall outside their types
@@ -124,6 +137,9 @@ class FormulaPool {
   FormulaId intern(const FormulaNode& n, std::span<const FormulaId> kids = {});
   TermId intern_term(const TermNode& n, std::span<const TermId> args = {});
   FormulaId nary(FormulaOp op, std::span<const FormulaId> parts);
+  /// Sum and difference of two constants, folded; throws std::overflow_error when the result is
+  /// no Value (the binder checks every sum before it builds it, so this is an internal error).
+  TermId fold(std::int64_t v);
 
   std::vector<TermNode> terms_;
   std::vector<TermId> term_args_;

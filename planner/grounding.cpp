@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <new>
 
+#include "planner/grounding_budget.h"
 #include "planner/grounding_phases.h"
 
 namespace cohabit::planner {
@@ -44,20 +47,59 @@ void for_each_tuple(const Problem& p, std::span<const TypeId> types,
   }
 }
 
+std::uint64_t tuple_count(const Problem& p, std::span<const TypeId> types) {
+  std::uint64_t n = 1;
+  for (TypeId t : types) {
+    const std::uint64_t k = p.types[static_cast<std::size_t>(t)].objects.size();
+    if (k == 0) return 0;
+    n = n > std::numeric_limits<std::uint64_t>::max() / k ? std::numeric_limits<std::uint64_t>::max() : n * k;
+  }
+  return n;
+}
+
+bool tuples_fit(std::uint64_t count, const std::string& what, const SourceLoc& loc, const GroundingBudget& budget,
+                Diagnostics& diags) {
+  if (!budget.would_pass_limit(count)) return true;
+  diags.error(loc, what + " has " +
+                       (count == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64")
+                                                                            : std::to_string(count)) +
+                       " instances, one per tuple of its parameters' objects: more than the " +
+                       std::to_string(kMaxGroundingSteps) + " steps a grounding may take (the limit)");
+  return false;
+}
+
 namespace {
 
 /// Phase 4: the clocks, the horizon, the success threshold and the agenda requirement.
 void assemble_settings(const ProblemSpec& spec, Problem& p, Diagnostics& diags) {
   auto whole = [&](const std::optional<Number>& n, const char* what, Time def) -> Time {
     if (!n) return def;
-    if (n->value < 0 || n->value != std::floor(n->value) || n->value > 1e9) {
+    if (n->value < 0 || n->value != std::floor(n->value)) {
       diags.error(n->loc, std::string(what) + " must be a whole number of minutes >= 0, got " + format_number(n->value));
+      return def;
+    }
+    // Beyond this a robot action's end would not be a Time (planner/types.h).
+    if (n->value > static_cast<double>(kMaxMinutes)) {
+      diags.error(n->loc, std::string(what) + " must be at most " + std::to_string(kMaxMinutes) + " minutes, got " +
+                              format_number(n->value));
       return def;
     }
     return static_cast<Time>(n->value);
   };
   p.robot_time = whole(spec.robot_time, "robot-time", 0);
   p.human_time = whole(spec.human_time, "human-time", 0);
+  if (!spec.horizon && p.longest_agenda_end_exact() > kMaxMinutes) {
+    // The default horizon is the end of the longest agenda; past kMaxMinutes it is no horizon
+    // the planner can keep exact clocks for.
+    std::size_t longest = 0;
+    for (std::size_t i = 1; i < p.agendas.size(); ++i)
+      if (p.agendas[i].duration(p.human_actions) > p.agendas[longest].duration(p.human_actions)) longest = i;
+    const SourceLoc& at = longest < spec.agendas.size() ? spec.agendas[longest].loc : spec.loc;
+    diags.error(at, "agenda '" + p.agendas[longest].name + "' ends at minute " +
+                        std::to_string(p.human_time + p.agendas[longest].duration(p.human_actions)) +
+                        ", after the latest horizon (" + std::to_string(kMaxMinutes) +
+                        "): give a 'horizon' or shorten its actions");
+  }
   p.horizon = whole(spec.horizon, "horizon", p.longest_agenda_end());
   if (spec.success_threshold) {
     const double v = spec.success_threshold->value;
@@ -69,23 +111,45 @@ void assemble_settings(const ProblemSpec& spec, Problem& p, Diagnostics& diags) 
 
 }  // namespace
 
-std::unique_ptr<Problem> ground(const ProblemSpec& spec, Diagnostics& diags) {
+std::unique_ptr<Problem> ground(const ProblemSpec& spec, Diagnostics& diags, const Termination& termination) {
   auto p = std::make_unique<Problem>();
   p->name = spec.name;
-  SymbolTable symbols;
-  declare_types(spec, *p, symbols, diags);
-  declare_functions(spec, *p, symbols, diags);
-  declare_definitions(spec, symbols, diags);
+  GroundingBudget budget(termination, *p);
+  try {
+    SymbolTable symbols;
+    declare_types(spec, *p, symbols, diags, budget);
+    declare_functions(spec, *p, symbols, diags, budget);
+    declare_definitions(spec, symbols, diags);
 
-  Binder binder(*p, diags, symbols);
-  ground_robot_actions(spec, symbols, binder, *p, diags);
-  HumanSchemas human = parse_human_schemas(spec, symbols, diags);
-  ground_agendas(spec, symbols, human, binder, *p, diags);
+    Binder binder(*p, diags, symbols, &budget);
+    ground_robot_actions(spec, symbols, binder, *p, diags, budget);
+    HumanSchemas human = parse_human_schemas(spec, symbols, diags);
+    ground_agendas(spec, symbols, human, binder, *p, diags, budget);
 
-  compile_initial_states(spec, symbols, binder, *p, diags);
-  compile_goals(spec, binder, *p, diags);
-  p->constraint = compile_named_formulas(spec.constraints, p->constraints, FormulaRole::Constraint, binder, *p);
-  p->control = compile_named_formulas(spec.search_control, p->search_control, FormulaRole::Control, binder, *p);
+    budget.at("compiling the initial states", spec.loc);
+    compile_initial_states(spec, symbols, binder, *p, diags);
+    budget.at("compiling the goals", spec.loc);
+    compile_goals(spec, binder, *p, diags);
+    budget.at("compiling the constraints", spec.loc);
+    p->constraint = compile_named_formulas(spec.constraints, p->constraints, FormulaRole::Constraint, binder, *p);
+    budget.at("compiling the search control", spec.loc);
+    p->control = compile_named_formulas(spec.search_control, p->search_control, FormulaRole::Control, binder, *p);
+    budget.check();
+  } catch (const GroundingStopped& stop) {
+    diags.stopped({stop.reason, describe(stop.reason, termination), budget.what(), budget.where()});
+    return nullptr;
+  } catch (const GroundingTooLarge& e) {
+    // Exact to the step, so the same file always stops at the same place.
+    if (!e.reported)
+      diags.error(budget.where(), "grounding takes more than " + std::to_string(kMaxGroundingSteps) +
+                                    " steps (parameter tuples, state-variable slots and quantifier instances, the "
+                                    "limit) by " + budget.what());
+    return nullptr;
+  } catch (const std::bad_alloc&) {
+    // The estimate missed something; the memory ran out all the same.
+    diags.stopped({StopReason::bytes, "the memory of the process", budget.what(), budget.where()});
+    return nullptr;
+  }
 
   assemble_settings(spec, *p, diags);
   if (!diags.ok()) return nullptr;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "planner/binder.h"
+#include "planner/grounding_budget.h"
 #include "planner/problem.h"
 #include "planner/spec.h"
 #include "planner/symbols.h"
@@ -39,13 +40,21 @@ bool parse_signature_reported(const Text& t, SignatureSyntax& out, Diagnostics& 
 /// returns false; an iteration, not a recursion, however many parameters there are.
 void for_each_tuple(const Problem& p, std::span<const TypeId> types,
                     const std::function<bool(const std::vector<ObjectId>&)>& each);
+/// How many tuples of objects of `types` there are, saturating at UINT64_MAX.
+std::uint64_t tuple_count(const Problem& p, std::span<const TypeId> types);
+/// Whether the `count` tuples of `what` (declared at `loc`) fit the steps left to grounding;
+/// reports them, with their product, otherwise.
+bool tuples_fit(std::uint64_t count, const std::string& what, const SourceLoc& loc, const GroundingBudget& budget,
+                Diagnostics& diags);
 
 // --- 1. Declare symbols ------------------------------------------------------------------------
 
 /// Types and objects in declaration order, then each type's objects through its includes.
-void declare_types(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags);
+void declare_types(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags,
+                   GroundingBudget& budget);
 /// State variables and their slots, one per argument tuple.
-void declare_functions(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags);
+void declare_functions(const ProblemSpec& spec, Problem& p, SymbolTable& symbols, Diagnostics& diags,
+                       GroundingBudget& budget);
 /// Definitions, parsed once here and expanded where used.
 void declare_definitions(const ProblemSpec& spec, SymbolTable& symbols, Diagnostics& diags);
 
@@ -72,12 +81,12 @@ std::optional<Action> instantiate(const Schema& s, const std::vector<ObjectId>& 
                                   Problem& p, Diagnostics& diags);
 /// Every robot action instance whose precondition is not false.
 void ground_robot_actions(const ProblemSpec& spec, const SymbolTable& symbols, Binder& binder, Problem& p,
-                          Diagnostics& diags);
+                          Diagnostics& diags, GroundingBudget& budget);
 /// The human action schemas, checked; grounded later, per instance an agenda names.
 HumanSchemas parse_human_schemas(const ProblemSpec& spec, const SymbolTable& symbols, Diagnostics& diags);
 /// The agendas, grounding each human action instance the first time one names it.
 void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSchemas& human, Binder& binder,
-                    Problem& p, Diagnostics& diags);
+                    Problem& p, Diagnostics& diags, GroundingBudget& budget);
 
 // --- 3. Compile formulas -----------------------------------------------------------------------
 

@@ -20,6 +20,10 @@ class Instantiator {
       diags_.error(text.loc, "a duration must be a whole number of minutes known without the state");
     } else if (p_.pool.term(d->id).a <= 0) {
       diags_.error(text.loc, "a duration must be positive, got " + std::to_string(p_.pool.term(d->id).a));
+    } else if (p_.pool.term(d->id).a > kMaxMinutes) {
+      // Beyond this a robot action's end would not be a Time (planner/types.h).
+      diags_.error(text.loc, "a duration must be at most " + std::to_string(kMaxMinutes) + " minutes, got " +
+                                 std::to_string(p_.pool.term(d->id).a));
     } else {
       return p_.pool.term(d->id).a;
     }

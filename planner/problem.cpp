@@ -13,8 +13,8 @@ bool Range::contains(Value v, const std::vector<Type>& types) const {
   return false;
 }
 
-Time Agenda::duration(const std::vector<Action>& human) const {
-  Time t = 0;
+std::int64_t Agenda::duration(const std::vector<Action>& human) const {
+  std::int64_t t = 0;
   for (std::int32_t a : actions) t += human[a].duration;
   return t;
 }
@@ -68,10 +68,43 @@ std::string Problem::state_to_string(std::span<const Value> state) const {
   return out;
 }
 
-Time Problem::longest_agenda_end() const {
-  Time longest = human_time;
+std::int64_t Problem::longest_agenda_end_exact() const {
+  std::int64_t longest = human_time;
   for (const Agenda& a : agendas) longest = std::max(longest, a.start_or(human_time) + a.duration(human_actions));
   return longest;
+}
+
+Time Problem::longest_agenda_end() const {
+  return static_cast<Time>(std::min<std::int64_t>(longest_agenda_end_exact(), kMaxMinutes));
+}
+
+namespace {
+
+/// Heap bytes of a string beyond its object (none while it fits the short-string buffer).
+std::size_t heap(const std::string& s) { return s.capacity() > 15 ? s.capacity() + 1 : 0; }
+
+/// Bytes of `n` actions as large as `last`.
+std::size_t action_bytes(const std::vector<Action>& actions) {
+  if (actions.empty()) return actions.capacity() * sizeof(Action);
+  const Action& a = actions.back();
+  std::size_t one = heap(a.name) + a.outcomes.capacity() * sizeof(Outcome) +
+                    a.observations.capacity() * sizeof(ObservationRule);
+  for (const Outcome& o : a.outcomes) one += o.effects.capacity() * sizeof(Assignment);
+  return actions.capacity() * sizeof(Action) + actions.size() * one;
+}
+
+}  // namespace
+
+std::size_t Problem::bytes_estimate() const {
+  std::size_t b = pool.bytes() + action_bytes(robot_actions) + action_bytes(human_actions);
+  // Every type holds an index entry per object, and at most every object.
+  b += types.capacity() * sizeof(Type) + types.size() * objects.size() * (sizeof(std::int32_t) + sizeof(ObjectId));
+  b += objects.capacity() * (sizeof(std::string) + sizeof(TypeId)) + (objects.empty() ? 0 : objects.size() * heap(objects.back()));
+  b += slots.capacity() * sizeof(Slot);
+  if (!slots.empty())
+    b += slots.size() * (slots.back().args.capacity() * sizeof(ObjectId) + heap(slots.back().name));
+  b += initial_states.size() * slots.size() * sizeof(Value);
+  return b;
 }
 
 }  // namespace cohabit::planner

@@ -89,7 +89,8 @@ struct Agenda {
   /// that many minutes ago according to the recognizer.
   std::optional<Time> start;
   [[nodiscard]] Time start_or(Time human_time) const { return start.value_or(human_time); }
-  [[nodiscard]] Time duration(const std::vector<Action>& human) const;
+  /// The sum of its actions' durations (in 64 bits: many durations of up to kMaxMinutes).
+  [[nodiscard]] std::int64_t duration(const std::vector<Action>& human) const;
 };
 
 struct InitialState {
@@ -153,8 +154,14 @@ class Problem : public SlotResolver, public FormulaPool::Namer {
   [[nodiscard]] std::string formula_text(FormulaId f) const { return pool.to_string(f, *this); }
   /// The range of the slot or function a term reads, or nullptr for arithmetic/time/constants.
   [[nodiscard]] const Range* range_of_term(TermId t) const;
-  /// The end of the longest agenda (human_time + its duration).
+  /// The end of the longest agenda (human_time + its duration), but at most kMaxMinutes, the
+  /// latest horizon (so that a horizon set from it keeps the planner's clocks exact).
   [[nodiscard]] Time longest_agenda_end() const;
+  /// The end of the longest agenda, however late.
+  [[nodiscard]] std::int64_t longest_agenda_end_exact() const;
+  /// Approximate bytes held, from the sizes of its tables (each action and slot counted as large
+  /// as the last one): what grounding's memory budget reads. O(1).
+  [[nodiscard]] std::size_t bytes_estimate() const;
 };
 
 }  // namespace cohabit::planner

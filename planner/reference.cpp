@@ -129,9 +129,10 @@ std::size_t ReferenceModel::completing(const RefSituation& s, Time end) const {
   std::size_t n = 0;
   Time t = s.ht;
   while (n < s.agenda.size()) {
-    const Time done = t + problem_.human_actions[static_cast<std::size_t>(s.agenda[n])].duration;
+    // In 64 bits: t may be near 2e9 (planner/types.h), one more duration is not a Time.
+    const std::int64_t done = std::int64_t{t} + problem_.human_actions[static_cast<std::size_t>(s.agenda[n])].duration;
     if (done > end) break;
-    t = done;
+    t = static_cast<Time>(done);
     ++n;
   }
   return n;

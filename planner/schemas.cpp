@@ -79,7 +79,7 @@ std::optional<Schema> parse_schema(const ActionSpec& a, bool robot, const Symbol
 }
 
 void ground_robot_actions(const ProblemSpec& spec, const SymbolTable& symbols, Binder& binder, Problem& p,
-                          Diagnostics& diags) {
+                          Diagnostics& diags, GroundingBudget& budget) {
   std::set<std::string> names;
   for (const ActionSpec& a : spec.robot_actions) {
     auto s = parse_schema(a, true, symbols, diags);
@@ -88,7 +88,11 @@ void ground_robot_actions(const ProblemSpec& spec, const SymbolTable& symbols, B
       diags.error(a.signature.loc, "robot action '" + s->sig.name + "' is declared twice");
       continue;
     }
+    const std::string what = "robot action '" + s->sig.name + "'";
+    if (!tuples_fit(tuple_count(p, s->param_types), what, a.signature.loc, budget, diags)) continue;
+    budget.at("grounding " + what, a.signature.loc);
     for_each_tuple(p, s->param_types, [&](const std::vector<ObjectId>& args) {
+      budget.step();
       auto act = instantiate(*s, args, true, binder, p, diags);
       if (!act) return false;  // report a schema's errors once, not per instance
       if (act->precondition != FormulaPool::kFalse) p.robot_actions.push_back(std::move(*act));
@@ -115,7 +119,7 @@ HumanSchemas parse_human_schemas(const ProblemSpec& spec, const SymbolTable& sym
 }
 
 void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSchemas& human, Binder& binder,
-                    Problem& p, Diagnostics& diags) {
+                    Problem& p, Diagnostics& diags, GroundingBudget& budget) {
   std::map<std::string, std::int32_t> instances;  // `name,arg,...` -> index into p.human_actions
   std::set<std::string> names;
   double sum = 0;
@@ -128,6 +132,8 @@ void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSc
       diags.error(as.probability.loc, "an agenda probability must be in [0, 1], got " + format_number(ag.probability));
     sum += ag.probability;
     for (const Text& t : as.actions) {
+      budget.at("grounding agenda '" + ag.name + "'", t.loc);
+      budget.step();
       InstanceParse ip = parse_instance(t.text);
       if (ip.error) {
         diags.error(t.at(ip.error->offset), "syntax error: " + ip.error->message);

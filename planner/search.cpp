@@ -16,7 +16,7 @@ const char* to_string(SearchStatus s) {
 }
 
 Search::Search(const Problem& problem, SearchOptions options)
-    : problem_(problem), options_(options), space_(problem, SpaceOptions{options.use_control, !options.conformant}) {}
+    : problem_(problem), options_(options), space_(problem, SpaceOptions{options.use_control, !options.conformant, std::nullopt}) {}
 
 NodeInfo& Search::info(BeliefId b) {
   // Every belief the space has interned may become a node: size the table to the space.
@@ -33,6 +33,13 @@ void Search::initialize() {
 }
 
 void Search::push(BeliefId b) {
+  if (stack_.size() == stack_.capacity() && !stack_.empty() &&
+      bytes() + 2 * stack_.capacity() * sizeof(Frame) >= termination_.max_bytes) {
+    // Growing the stack holds the old array and one twice as large at once: stop before that
+    // passes the memory budget (the next step stops the search; the child is never entered).
+    pending_stop_ = StopReason::bytes;
+    return;
+  }
   Frame f;
   f.belief = b;
   // Stopping is always possible; it is the first option and wins every tie.
@@ -58,11 +65,14 @@ void Search::finish_top(bool exact) {
   edges_.insert(edges_.end(), f.best_edges.begin(), f.best_edges.end());
   n.solved = true;
   n.exact = exact;
+  frame_edge_bytes_ -= (f.edges.capacity() + f.best_edges.capacity()) * sizeof(Edge);
   stack_.pop_back();
 }
 
 std::size_t Search::bytes() const {
-  return space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) + edges_.capacity() * sizeof(Edge);
+  // The stack counts too: with a far horizon the depth-first search goes millions of frames deep.
+  return space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) + edges_.capacity() * sizeof(Edge) +
+         stack_.capacity() * sizeof(Frame) + frame_edge_bytes_;
 }
 
 double Search::elapsed() const {
@@ -70,6 +80,7 @@ double Search::elapsed() const {
 }
 
 StopReason Search::over_budget() {
+  if (pending_stop_ != StopReason::none) return pending_stop_;
   if (termination_.nodes_reached(stats_.expanded)) return StopReason::nodes;
   if ((stats_.generated & 63) == 0) {
     const std::size_t now = bytes();
@@ -146,6 +157,7 @@ SearchStatus Search::step() {
       f.best_value = f.value;
       f.best_cost = f.cost;
       f.best_action = f.action;
+      frame_edge_bytes_ -= f.best_edges.capacity() * sizeof(Edge);  // freed; f.edges' list stays counted
       f.best_edges = std::move(f.edges);
     }
     f.action = -1;
@@ -177,6 +189,8 @@ SearchStatus Search::step() {
       }
     }
     f.action = a;
+    frame_edge_bytes_ -= f.edges.capacity() * sizeof(Edge);
+    frame_edge_bytes_ += ex.edges.capacity() * sizeof(Edge);
     f.edges = std::move(ex.edges);
     f.child = 0;
     f.value = 0;

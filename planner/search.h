@@ -78,6 +78,8 @@ class Search {
 
   [[nodiscard]] BeliefId root() const { return root_; }
   [[nodiscard]] const NodeInfo& node(BeliefId b) const { return nodes_[b.index()]; }
+  /// Whether the search solved `b` (false for a belief interned after the search, or never reached).
+  [[nodiscard]] bool solved(BeliefId b) const { return b.index() < nodes_.size() && nodes_[b.index()].solved; }
   /// The successors of a solved node's chosen action.
   [[nodiscard]] std::span<const Edge> edges(BeliefId b) const {
     const NodeInfo& n = node(b);
@@ -130,6 +132,10 @@ class Search {
   std::vector<NodeInfo> nodes_;
   std::vector<Edge> edges_;  // every solved node's chosen edges, back to back
   std::vector<Frame> stack_;
+  /// The heap bytes of the stack's edge lists: a search as deep as its horizon holds millions.
+  std::size_t frame_edge_bytes_ = 0;
+  /// A budget push() found spent (growing the stack would pass it); the next step stops on it.
+  StopReason pending_stop_ = StopReason::none;
   BeliefId root_ = BeliefId::none();
   SearchStatus status_ = SearchStatus::InProgress;
   SearchStats stats_;

@@ -11,7 +11,8 @@ constexpr double kQuantum = 1125899906842624.0;  // 2^50: beliefs equal to ~1e-1
 }  // namespace
 
 Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), options_(options) {
-  ic_timed_ = problem_.pool.node(problem_.constraint).mentions_time;
+  constraint_ = options_.constraint.value_or(problem_.constraint);
+  ic_timed_ = problem_.pool.node(constraint_).mentions_time;
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
   belief_offsets_.push_back(0);
   analyse_goals();
@@ -20,43 +21,16 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
 
 namespace {
 
-/// Adds the slots a term or formula reads (every slot of a function read through DynSlot).
-void reads_of_term(const Problem& p, TermId t, std::vector<bool>& slots) {
-  const TermNode& n = p.pool.term(t);
-  switch (n.op) {
-    case TermOp::Slot: slots[static_cast<std::size_t>(n.a)] = true; break;
-    case TermOp::DynSlot: {
-      const Function& f = p.functions[static_cast<std::size_t>(n.a)];
-      for (std::size_t k = 0; k < f.slot_count; ++k) slots[static_cast<std::size_t>(f.first_slot) + k] = true;
-      for (TermId a : p.pool.term_args(t, f.params.size())) reads_of_term(p, a, slots);
-      break;
-    }
-    case TermOp::Add:
-    case TermOp::Sub:
-      reads_of_term(p, n.a, slots);
-      reads_of_term(p, n.b, slots);
-      break;
-    default: break;
-  }
-}
-
+/// Marks the slots a formula reads (every slot of a function read through DynSlot).
 void reads_of_formula(const Problem& p, FormulaId f, std::vector<bool>& slots) {
-  const FormulaNode& n = p.pool.node(f);
-  switch (n.op) {
-    case FormulaOp::Cmp:
-      reads_of_term(p, n.a, slots);
-      reads_of_term(p, n.b, slots);
-      break;
-    case FormulaOp::And:
-    case FormulaOp::Or:
-      for (FormulaId k : p.pool.children(f)) reads_of_formula(p, k, slots);
-      break;
-    case FormulaOp::True:
-    case FormulaOp::False: break;
-    default:
-      reads_of_formula(p, n.a, slots);
-      if (n.op == FormulaOp::Until || n.op == FormulaOp::Release) reads_of_formula(p, n.b, slots);
-      break;
+  for (TermId t : p.pool.reads(f, p)) {
+    const TermNode& n = p.pool.term(t);
+    if (n.op == TermOp::Slot) {
+      slots[static_cast<std::size_t>(n.a)] = true;
+      continue;
+    }
+    const Function& fn = p.functions[static_cast<std::size_t>(n.a)];
+    for (std::size_t k = 0; k < fn.slot_count; ++k) slots[static_cast<std::size_t>(fn.first_slot) + k] = true;
   }
 }
 
@@ -309,7 +283,7 @@ BeliefId Space::initial_belief(std::string* why) {
       sit.rt = problem_.robot_time;
       sit.ht = ag.start_or(problem_.human_time);
       sit.rest = suffix(ag.actions);
-      sit.ic = problem_.constraint;
+      sit.ic = constraint_;
       sit.since = ic_timed_ ? std::min(sit.rt, sit.ht) : 0;
       if (why && progress(sit.ic, s, sit.since) == FormulaPool::kFalse)
         *why = "the initial state violates an interaction constraint: " + problem_.state_to_string(is.values);
@@ -344,14 +318,23 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
     next_.clear();
     for (const Partial& pt : cur_) {
       // The current state held until t: check its end when a constraint reads the clock.
-      if (timed && progress(pt.ic, pt.state, t) == FormulaPool::kFalse) return false;
+      if (timed && progress(pt.ic, pt.state, t) == FormulaPool::kFalse) {
+        violation_ = {t, pt.state, index, robot, true};
+        return false;
+      }
       const FormulaId after = progress(pt.ic, pt.state, pt.since);
-      if (after == FormulaPool::kFalse) return false;
+      if (after == FormulaPool::kFalse) {
+        violation_ = {pt.since, pt.state, index, robot, true};
+        return false;
+      }
       for (const Outcome& o : act.outcomes) {
         if (o.probability <= 0) continue;
         apply(o, state(pt.state), t, scratch_state_);
         const StateId ns{states_.intern(scratch_state_)};
-        if (progress(after, ns, t) == FormulaPool::kFalse) return false;
+        if (progress(after, ns, t) == FormulaPool::kFalse) {
+          violation_ = {t, ns, index, robot, false};
+          return false;
+        }
         // This timeline's observations so far, then the new one (a human's only when non-empty).
         const auto begin = static_cast<std::uint32_t>(obs_arena_.size());
         for (std::uint32_t k = pt.obs_begin; k < pt.obs_end; ++k) obs_arena_.push_back(obs_arena_[k]);
@@ -374,7 +357,7 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
   while (rest != 0) {
     const auto [first, tail] = suffixes_[static_cast<std::size_t>(rest)];
     const Action& h = problem_.human_actions[static_cast<std::size_t>(first)];
-    if (ht + h.duration > end) break;
+    if (std::int64_t{ht} + h.duration > end) break;  // ht may be near 2e9: no Time overflow
     ht += h.duration;
     if (!step(first, ht, false)) return ExpandStatus::Violates;
     rest = tail;

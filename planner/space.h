@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -89,6 +90,20 @@ struct SpaceOptions {
   /// false: every observation is empty (a conformant planner: its policies never branch on what
   /// the robot sees, so each action has one successor belief).
   bool observe = true;
+  /// The interaction constraint to check instead of the problem's conjunction of all of them
+  /// (planner/explain.h checks one constraint at a time to say which one forbids an action).
+  std::optional<FormulaId> constraint;
+};
+
+/// Where the last transition that returned ExpandStatus::Violates broke the constraint: the state
+/// in which it went false, at what time, and the action whose end produced that state (or, with
+/// `held`, the state that held until `time` when a constraint reading the clock failed on it).
+struct ViolationPoint {
+  Time time = 0;
+  StateId state{0};
+  std::int32_t action = -1;  ///< index into Problem::human_actions or, with `robot`, robot_actions
+  bool robot = false;
+  bool held = false;
 };
 
 class Space {
@@ -157,6 +172,8 @@ class Space {
   /// The paper's Res_a and Obs_a for one situation: every (probability, successor, observation
   /// sequence), or a status saying why the action is not admissible there.
   ExpandStatus transition(const Situation& from, std::int32_t action, std::vector<Branch>& out);
+  /// Where the last transition() or expand() that found a violation found it.
+  [[nodiscard]] const ViolationPoint& last_violation() const { return violation_; }
 
   /// progress(f, state, t), memoised.
   FormulaId progress(FormulaId f, StateId state, Time t);
@@ -178,6 +195,8 @@ class Space {
 
   const Problem& problem_;
   SpaceOptions options_;
+  FormulaId constraint_ = FormulaPool::kTrue;  // what the situations' `ic` starts as
+  ViolationPoint violation_;
   bool ic_timed_ = false;
   RowInterner<Value> states_;
   RowInterner<std::int32_t> situation_rows_;

@@ -27,6 +27,11 @@ std::string Diagnostics::format() const {
     }
     out += ": error: " + d.message + "\n";
   }
+  if (stop_) {
+    out += stop_->loc.file.empty() ? std::string("<input>") : stop_->loc.file;
+    if (stop_->loc.line > 0) out += ":" + std::to_string(stop_->loc.line) + ":" + std::to_string(stop_->loc.col);
+    out += ": budget ran out: " + stop_->budget + (stop_->what.empty() ? "" : " while " + stop_->what) + "\n";
+  }
   return out;
 }
 

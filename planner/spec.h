@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "planner/termination.h"
+
 namespace cohabit::planner {
 
 /// Where a piece of text starts: file, 1-based line and column.
@@ -49,6 +51,15 @@ struct Diagnostic {
   std::string message;
 };
 
+/// A budget that stopped reading or grounding an input before it was done: no error in the
+/// input, but no result either (the command line exits 3 naming it, app/budgets.h).
+struct BudgetStop {
+  StopReason reason = StopReason::none;
+  std::string budget;  ///< describe() of the budget: "the memory budget (1.0 GiB)"
+  std::string what;    ///< what was being done: "grounding robot action 'move'"
+  SourceLoc loc;       ///< where in the input (file empty when nowhere in particular)
+};
+
 /// Collects every error of an input instead of stopping at the first.
 class Diagnostics {
  public:
@@ -56,8 +67,14 @@ class Diagnostics {
   void error(const SourceLoc& loc, std::string message) {
     items_.push_back({loc, std::move(message)});
   }
-  /// True when no error was recorded.
-  [[nodiscard]] bool ok() const { return items_.empty(); }
+  /// Records that a budget stopped the work (the first one stays).
+  void stopped(BudgetStop stop) {
+    if (!stop_) stop_ = std::move(stop);
+  }
+  /// The budget that stopped the work, if one did.
+  [[nodiscard]] const std::optional<BudgetStop>& budget_stop() const { return stop_; }
+  /// True when no error was recorded and no budget stopped the work.
+  [[nodiscard]] bool ok() const { return items_.empty() && !stop_; }
   /// The errors, in the order they were found.
   [[nodiscard]] const std::vector<Diagnostic>& items() const { return items_; }
   /// Sorts the errors by file, line and column (stable), for output.
@@ -67,6 +84,7 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> items_;
+  std::optional<BudgetStop> stop_;
 };
 
 /// `room: {}` or `location: {includes: [room]}`: a type; its objects are its own plus those of the

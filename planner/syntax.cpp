@@ -1,176 +1,212 @@
-#include "planner/syntax.h"
-
-#include <array>
-#include <cctype>
+// The formula language's expression parser: an operator-precedence parser with an explicit stack
+// of pending operators and one of finished operands, so that neither nesting nor long chains use
+// the call stack. It accepts exactly the grammar of planner/syntax.h and reports the errors a
+// recursive-descent reading of that grammar would, at the same offsets.
+#include <algorithm>
+#include <optional>
 #include <stdexcept>
+
+#include "planner/syntax.h"
+#include "planner/syntax_lexer.h"
+#include "planner/types.h"
 
 namespace cohabit::planner {
 namespace {
 
-constexpr std::array<std::string_view, 16> kKeywords = {
-    "and", "or", "not", "implies", "forall", "exists", "in", "always",
-    "eventually", "next", "until", "release", "true", "false", "time", "sense"};
+using K = Syntax::Kind;
 
-enum class Tok : std::uint8_t {
-  End, Name, Int, LParen, RParen, LBracket, RBracket, Comma, Colon, Assign,
-  Eq, Ne, Lt, Le, Gt, Ge, Plus, Minus, Arrow, Dot, Bad
+/// What may begin the operand the parser expects next: after a formula operator, a bracket or at
+/// the start, anything (`unary`); after `+ - = < ...` or a negation, only `-` or a primary
+/// (`neg`); the assignment target of an effect, only a primary.
+enum class Level : std::uint8_t { Formula, Term, Primary };
+
+// Binding strengths, loosest first. A quantifier's body extends as far as it can, so nothing but
+// a closing bracket or the end reduces it.
+constexpr int kQuant = 0, kImplies = 1, kOr = 2, kAnd = 3, kUntil = 4, kPrefix = 5, kCmp = 6, kSum = 7,
+              kNegate = 8;
+
+/// An operator or bracket waiting for its operands.
+struct Pending {
+  enum class What : std::uint8_t {
+    Group,   ///< `(` or `[`: a barrier; its content becomes the operand
+    Call,    ///< `name(`: a barrier collecting arguments
+    Prefix,  ///< one operand: not, always, eventually, next, '-', a quantifier
+    Binary,  ///< two operands: until, release (right-associative), comparisons (non-associative)
+    Chain,   ///< two or more: and, or, implies, + and -
+  };
+  Pending(What w, K k, int p, std::size_t at) : what(w), kind(k), prec(p), offset(at) {}
+
+  What what;
+  K kind = K::Name;
+  int prec = 0;
+  std::size_t offset = 0;      ///< of the token that opened it
+  Tok close = Tok::RParen;     ///< Group: the closing token
+  std::size_t count = 0;       ///< Chain: operands it takes; Call: arguments finished so far
+  std::unique_ptr<Syntax> node;  ///< Prefix quantifier (vars filled in), Call (the name), Sum (minus flags)
+
+  [[nodiscard]] bool barrier() const { return what == What::Group || what == What::Call; }
 };
 
-struct Token {
-  Tok kind = Tok::End;
-  std::size_t offset = 0;
-  std::string text;
+/// A binary or chain operator as read from a token.
+struct Operator {
+  Pending::What what;
+  K kind;
+  int prec;
+  bool minus = false;  ///< a '-' of a sum
 };
 
-bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+std::optional<Operator> operator_of(const Token& t) {
+  using W = Pending::What;
+  switch (t.kind) {
+    case Tok::Plus: return Operator{W::Chain, K::Sum, kSum};
+    case Tok::Minus: return Operator{W::Chain, K::Sum, kSum, true};
+    case Tok::Eq: return Operator{W::Binary, K::Eq, kCmp};
+    case Tok::Ne: return Operator{W::Binary, K::Ne, kCmp};
+    case Tok::Lt: return Operator{W::Binary, K::Lt, kCmp};
+    case Tok::Le: return Operator{W::Binary, K::Le, kCmp};
+    case Tok::Gt: return Operator{W::Binary, K::Gt, kCmp};
+    case Tok::Ge: return Operator{W::Binary, K::Ge, kCmp};
+    case Tok::Arrow: return Operator{W::Chain, K::Implies, kImplies};
+    case Tok::Name:
+      if (t.text == "until") return Operator{W::Binary, K::Until, kUntil};
+      if (t.text == "release") return Operator{W::Binary, K::Release, kUntil};
+      if (t.text == "and") return Operator{W::Chain, K::And, kAnd};
+      if (t.text == "or") return Operator{W::Chain, K::Or, kOr};
+      if (t.text == "implies") return Operator{W::Chain, K::Implies, kImplies};
+      return std::nullopt;
+    default: return std::nullopt;
+  }
+}
 
-std::vector<Token> lex(std::string_view s) {
-  std::vector<Token> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const char c = s[i];
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      ++i;
-      continue;
-    }
-    Token& t = out.emplace_back();
-    t.offset = i;
-    if (name_start(c)) {
-      std::size_t j = i + 1;
-      while (j < s.size()) {
-        if (name_char(s[j])) {
-          ++j;
-        } else if (s[j] == '-' && j + 1 < s.size() && std::isalpha(static_cast<unsigned char>(s[j + 1]))) {
-          j += 2;
-        } else {
+std::optional<K> prefix_of(const Token& t) {
+  if (t.kind != Tok::Name) return std::nullopt;
+  if (t.text == "not") return K::Not;
+  if (t.text == "always") return K::Always;
+  if (t.text == "eventually") return K::Eventually;
+  if (t.text == "next") return K::Next;
+  return std::nullopt;
+}
+
+std::unique_ptr<Syntax> make_node(K kind, std::size_t offset) {
+  auto n = std::make_unique<Syntax>();
+  n->kind = kind;
+  n->offset = offset;
+  return n;
+}
+
+class ExpressionParser : public TokenCursor {
+ public:
+  using TokenCursor::TokenCursor;
+
+  /// A whole formula up to the end of the text (Level::Formula), or one primary (Level::Primary),
+  /// stopping at the token after it.
+  std::unique_ptr<Syntax> expression(Level top) {
+    Level level = top;
+    for (;;) {
+      operand(level);
+      // After an operand: an operator, a closing bracket, a comma between arguments or the end.
+      for (;;) {
+        if (top == Level::Primary && !inside_brackets()) return finish();
+        const Token& t = peek();
+        if (const auto op = operator_of(t)) {
+          level = shift_operator(*op);
           break;
         }
+        if (t.kind == Tok::RParen || t.kind == Tok::RBracket) {
+          close_bracket();
+          continue;
+        }
+        if (t.kind == Tok::Comma && reduce_to_barrier() && pending_.back().what == Pending::What::Call) {
+          take();
+          ++pending_.back().count;
+          level = Level::Formula;
+          break;
+        }
+        if (t.kind == Tok::End && !inside_brackets()) return finish();
+        fail(t, expected_after_operand());
       }
-      t.kind = Tok::Name;
-      t.text = std::string(s.substr(i, j - i));
-      i = j;
-    } else if (std::isdigit(static_cast<unsigned char>(c))) {
-      std::size_t j = i;
-      while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
-      t.kind = Tok::Int;
-      t.text = std::string(s.substr(i, j - i));
-      i = j;
-    } else {
-      auto two = [&](char next) { return i + 1 < s.size() && s[i + 1] == next; };
-      std::size_t len = 1;
-      switch (c) {
-        case '(': t.kind = Tok::LParen; break;
-        case ')': t.kind = Tok::RParen; break;
-        case '[': t.kind = Tok::LBracket; break;
-        case ']': t.kind = Tok::RBracket; break;
-        case ',': t.kind = Tok::Comma; break;
-        case '.': t.kind = Tok::Dot; break;
-        case '+': t.kind = Tok::Plus; break;
-        case ':':
-          t.kind = two('=') ? Tok::Assign : Tok::Colon;
-          len = two('=') ? 2 : 1;
-          break;
-        case '=':
-          t.kind = Tok::Eq;
-          len = two('=') ? 2 : 1;
-          break;
-        case '!':
-          t.kind = two('=') ? Tok::Ne : Tok::Bad;
-          len = two('=') ? 2 : 1;
-          break;
-        case '<':
-          t.kind = two('=') ? Tok::Le : Tok::Lt;
-          len = two('=') ? 2 : 1;
-          break;
-        case '>':
-          t.kind = two('=') ? Tok::Ge : Tok::Gt;
-          len = two('=') ? 2 : 1;
-          break;
-        case '-':
-          t.kind = two('>') ? Tok::Arrow : Tok::Minus;
-          len = two('>') ? 2 : 1;
-          break;
-        default:
-          t.kind = Tok::Bad;
-          // A non-ASCII character: report all of its UTF-8 bytes, not a broken first byte.
-          while (i + len < s.size() && (static_cast<unsigned char>(s[i + len]) & 0xC0) == 0x80) ++len;
-          break;
-      }
-      t.text.assign(s.data() + i, len);
-      i += len;
     }
   }
-  Token end;
-  end.kind = Tok::End;
-  end.offset = s.size();
-  out.push_back(end);
-  return out;
-}
 
-struct Failure {
-  SyntaxError error;
-};
-
-std::string describe(const Token& t) {
-  if (t.kind == Tok::End) return "end of text";
-  if (t.kind == Tok::Bad) return "unexpected character '" + t.text + "'";
-  return "'" + t.text + "'";
-}
-
-class Parser {
- public:
-  explicit Parser(std::string_view text) : toks_(lex(text)) {}
-
-  const Token& peek() const { return toks_[pos_]; }
-  bool at_word(std::string_view w) const { return peek().kind == Tok::Name && peek().text == w; }
-  Token take() { return toks_[pos_ < toks_.size() - 1 ? pos_++ : pos_]; }
-
-  [[noreturn]] void fail(const Token& t, const std::string& expected) const {
-    // A character outside the language is the error, whatever was expected there.
-    if (t.kind == Tok::Bad) throw Failure{{t.offset, describe(t) + hint(t.text)}};
-    throw Failure{{t.offset, "expected " + expected + ", found " + describe(t)}};
+ private:
+  /// Shifts prefix operators, quantifiers, brackets and calls until a leaf is pushed.
+  void operand(Level level) {
+    for (;;) {
+      const Token& t = peek();
+      if (level == Level::Formula) {
+        if (const auto k = prefix_of(t)) {
+          push(Pending(Pending::What::Prefix, *k, kPrefix, t.offset));
+          take();
+          continue;
+        }
+        if (at_word("forall") || at_word("exists")) {
+          quantifier();
+          continue;
+        }
+      }
+      if (level != Level::Primary && t.kind == Tok::Minus) {
+        push(Pending(Pending::What::Prefix, K::Negate, kNegate, t.offset));
+        take();
+        level = Level::Term;
+        continue;
+      }
+      if (t.kind == Tok::Int) {
+        operands_.push_back(integer(t));
+        take();
+        return;
+      }
+      if (t.kind == Tok::LParen || t.kind == Tok::LBracket) {
+        Pending g(Pending::What::Group, K::Name, -1, t.offset);
+        g.close = t.kind == Tok::LParen ? Tok::RParen : Tok::RBracket;
+        push(std::move(g));
+        take();
+        level = Level::Formula;
+        continue;
+      }
+      if (t.kind == Tok::Name) {
+        if (is_keyword(t.text) && t.text != "true" && t.text != "false" && t.text != "time")
+          fail(t, "a term or formula");
+        const Token name = take();
+        if (peek().kind == Tok::LParen) {
+          take();
+          if (peek().kind == Tok::RParen) fail(peek(), "an argument");
+          Pending call(Pending::What::Call, K::Call, -1, name.offset);
+          call.node = make_node(K::Call, name.offset);
+          call.node->text = name.text;
+          push(std::move(call));
+          level = Level::Formula;
+          continue;
+        }
+        auto n = make_node(K::Name, name.offset);
+        n->text = name.text;
+        operands_.push_back(std::move(n));
+        return;
+      }
+      fail(t, "a term or formula");
+    }
   }
-  static std::string hint(const std::string& bad) {
-    if (bad == "!") return " (write 'not' or '!=')";
-    if (bad == "&") return " (write 'and')";
-    if (bad == "|") return " (write 'or')";
-    return "";
-  }
-  void expect(Tok k, const char* what) {
-    if (peek().kind != k) fail(peek(), what);
-    take();
-  }
-  void expect_end(const char* what = "an operator or end of text") {
-    if (peek().kind != Tok::End) fail(peek(), what);
-  }
 
-  static std::unique_ptr<Syntax> node(Syntax::Kind k, std::size_t off) {
-    auto n = std::make_unique<Syntax>();
-    n->kind = k;
-    n->offset = off;
+  std::unique_ptr<Syntax> integer(const Token& t) const {
+    auto n = make_node(K::Int, t.offset);
+    try {
+      n->value = std::stoll(t.text);
+    } catch (const std::out_of_range&) {
+      throw SyntaxFailure{{t.offset, "integer '" + t.text + "' is too large"}};
+    }
+    if (n->value > kMaxInteger) throw SyntaxFailure{{t.offset, "integer '" + t.text + "' is too large"}};
     return n;
   }
-  static std::unique_ptr<Syntax> binary(Syntax::Kind k, std::unique_ptr<Syntax> l, std::unique_ptr<Syntax> r) {
-    auto n = node(k, l->offset);
-    n->kids.push_back(std::move(l));
-    n->kids.push_back(std::move(r));
-    return n;
-  }
 
-  std::unique_ptr<Syntax> formula() {
-    if (at_word("forall") || at_word("exists")) return quant();
-    return implies();
-  }
-
-  std::unique_ptr<Syntax> quant() {
+  /// `forall x, y in T:` — the variables and type; the body follows as the operator's operand.
+  void quantifier() {
     const Token kw = take();
-    auto n = node(kw.text == "forall" ? Syntax::Kind::Forall : Syntax::Kind::Exists, kw.offset);
+    Pending q(Pending::What::Prefix, kw.text == "forall" ? K::Forall : K::Exists, kQuant, kw.offset);
+    q.node = make_node(q.kind, kw.offset);
     for (;;) {
       const Token& v = peek();
       if (v.kind != Tok::Name || is_keyword(v.text)) fail(v, "a variable name after '" + kw.text + "'");
-      n->vars.push_back(v.text);
-      n->var_offsets.push_back(v.offset);
+      q.node->vars.push_back(v.text);
+      q.node->var_offsets.push_back(v.offset);
       take();
       if (peek().kind != Tok::Comma) break;
       take();
@@ -179,243 +215,128 @@ class Parser {
       take();
       const Token& ty = peek();
       if (ty.kind != Tok::Name || is_keyword(ty.text)) fail(ty, "a type name after 'in'");
-      n->type_name = ty.text;
-      n->type_offset = ty.offset;
+      q.node->type_name = ty.text;
+      q.node->type_offset = ty.offset;
       take();
     }
     if (peek().kind != Tok::Colon && peek().kind != Tok::Dot) fail(peek(), "':' after the quantified variables");
     take();
-    n->kids.push_back(formula());
-    return n;
+    push(std::move(q));
   }
 
-  std::unique_ptr<Syntax> implies() {
-    auto l = disjunction();
-    if (at_word("implies") || peek().kind == Tok::Arrow) {
-      take();
-      auto r = (at_word("forall") || at_word("exists")) ? quant() : implies();
-      return binary(Syntax::Kind::Implies, std::move(l), std::move(r));
-    }
-    return l;
-  }
-
-  std::unique_ptr<Syntax> nary(Syntax::Kind kind, const char* word, std::unique_ptr<Syntax> (Parser::*sub)()) {
-    auto first = (this->*sub)();
-    if (!at_word(word)) return first;
-    auto n = node(kind, first->offset);
-    n->kids.push_back(std::move(first));
-    while (at_word(word)) {
-      take();
-      if (at_word("forall") || at_word("exists")) {
-        n->kids.push_back(quant());
-        break;
-      }
-      n->kids.push_back((this->*sub)());
-    }
-    return n;
-  }
-
-  std::unique_ptr<Syntax> disjunction() { return nary(Syntax::Kind::Or, "or", &Parser::conjunction); }
-  std::unique_ptr<Syntax> conjunction() { return nary(Syntax::Kind::And, "and", &Parser::temporal); }
-
-  std::unique_ptr<Syntax> temporal() {
-    auto l = unary();
-    if (at_word("until") || at_word("release")) {
-      const bool until = peek().text == "until";
-      take();
-      auto r = temporal();
-      return binary(until ? Syntax::Kind::Until : Syntax::Kind::Release, std::move(l), std::move(r));
-    }
-    return l;
-  }
-
-  std::unique_ptr<Syntax> unary() {
-    static constexpr std::pair<std::string_view, Syntax::Kind> ops[] = {
-        {"not", Syntax::Kind::Not}, {"always", Syntax::Kind::Always},
-        {"eventually", Syntax::Kind::Eventually}, {"next", Syntax::Kind::Next}};
-    for (const auto& [word, kind] : ops) {
-      if (at_word(word)) {
-        const Token t = take();
-        auto n = node(kind, t.offset);
-        n->kids.push_back(unary());
-        return n;
-      }
-    }
-    if (at_word("forall") || at_word("exists")) return quant();
-    return comparison();
-  }
-
-  std::unique_ptr<Syntax> comparison() {
-    auto l = sum();
-    Syntax::Kind k;
-    switch (peek().kind) {
-      case Tok::Eq: k = Syntax::Kind::Eq; break;
-      case Tok::Ne: k = Syntax::Kind::Ne; break;
-      case Tok::Lt: k = Syntax::Kind::Lt; break;
-      case Tok::Le: k = Syntax::Kind::Le; break;
-      case Tok::Gt: k = Syntax::Kind::Gt; break;
-      case Tok::Ge: k = Syntax::Kind::Ge; break;
-      default: return l;
-    }
-    take();
-    auto r = sum();
-    return binary(k, std::move(l), std::move(r));
-  }
-
-  std::unique_ptr<Syntax> sum() {
-    auto l = negation();
-    while (peek().kind == Tok::Plus || peek().kind == Tok::Minus) {
-      const bool plus = take().kind == Tok::Plus;
-      auto r = negation();
-      l = binary(plus ? Syntax::Kind::Add : Syntax::Kind::Sub, std::move(l), std::move(r));
-    }
-    return l;
-  }
-
-  std::unique_ptr<Syntax> negation() {
-    if (peek().kind == Tok::Minus) {
-      const Token t = take();
-      auto n = node(Syntax::Kind::Negate, t.offset);
-      n->kids.push_back(negation());
-      return n;
-    }
-    return primary();
-  }
-
-  std::unique_ptr<Syntax> primary() {
-    const Token& t = peek();
-    if (t.kind == Tok::Int) {
-      auto n = node(Syntax::Kind::Int, t.offset);
-      try {
-        n->value = std::stoll(t.text);
-      } catch (const std::out_of_range&) {
-        throw Failure{{t.offset, "integer '" + t.text + "' is too large"}};
-      }
-      if (n->value > 1'000'000'000) throw Failure{{t.offset, "integer '" + t.text + "' is too large"}};
-      take();
-      return n;
-    }
-    if (t.kind == Tok::LParen || t.kind == Tok::LBracket) {
-      const Tok close = t.kind == Tok::LParen ? Tok::RParen : Tok::RBracket;
-      take();
-      auto inner = formula();
-      expect(close, close == Tok::RParen ? "')'" : "']'");
-      return inner;
-    }
-    if (t.kind == Tok::Name) {
-      if (is_keyword(t.text) && t.text != "true" && t.text != "false" && t.text != "time")
-        fail(t, "a term or formula");
-      const Token name = take();
-      if (peek().kind == Tok::LParen) {
-        auto n = node(Syntax::Kind::Call, name.offset);
-        n->text = name.text;
-        take();
-        if (peek().kind == Tok::RParen) fail(peek(), "an argument");
-        for (;;) {
-          n->kids.push_back(formula());
-          if (peek().kind == Tok::Comma) {
-            take();
-            continue;
-          }
-          expect(Tok::RParen, "',' or ')'");
-          break;
-        }
-        return n;
-      }
-      auto n = node(Syntax::Kind::Name, name.offset);
-      n->text = name.text;
-      return n;
-    }
-    fail(t, "a term or formula");
-  }
-
-  SignatureSyntax signature() {
-    SignatureSyntax sig;
-    const Token& t = peek();
-    if (t.kind != Tok::Name || is_keyword(t.text)) fail(t, "a name");
-    sig.name = t.text;
-    sig.name_offset = t.offset;
-    take();
-    if (peek().kind == Tok::LParen) {
-      take();
-      for (;;) {
-        const Token& a = peek();
-        if (a.kind != Tok::Name || is_keyword(a.text)) fail(a, "a parameter");
-        SignatureSyntax::Param p;
-        p.offset = a.offset;
-        take();
-        if (peek().kind == Tok::Colon || (peek().kind == Tok::Minus)) {
-          take();
-          const Token& ty = peek();
-          if (ty.kind != Tok::Name || is_keyword(ty.text)) fail(ty, "a type name");
-          p.name = a.text;
-          p.type = ty.text;
-          take();
-        } else {
-          p.type = a.text;
-        }
-        sig.params.push_back(std::move(p));
-        if (peek().kind == Tok::Comma) {
-          take();
-          continue;
-        }
-        expect(Tok::RParen, "',' or ')'");
-        break;
-      }
-      expect_end("end of text");
+  /// Takes a binary or chain operator; returns what its right operand may be.
+  Level shift_operator(const Operator& op) {
+    const Token t = take();
+    while (!pending_.empty() && !pending_.back().barrier() && pending_.back().prec > op.prec) reduce_top();
+    Pending* top = pending_.empty() || pending_.back().barrier() ? nullptr : &pending_.back();
+    if (op.what == Pending::What::Chain && top && top->what == Pending::What::Chain && top->kind == op.kind) {
+      ++top->count;
+      if (top->node) top->node->minus.push_back(op.minus);
+    } else if (op.prec == kCmp && top && top->prec == kCmp) {
+      fail(t, expected_after_operand());  // comparisons do not chain: `a = b = c`
     } else {
-      expect_end("'(' or end of text");
-    }
-    return sig;
-  }
-
-  InstanceSyntax instance() {
-    InstanceSyntax in;
-    const Token& t = peek();
-    if (t.kind != Tok::Name || is_keyword(t.text)) fail(t, "an action name");
-    in.name = t.text;
-    take();
-    if (peek().kind == Tok::LParen) {
-      take();
-      for (;;) {
-        const Token& a = peek();
-        if (a.kind != Tok::Name && a.kind != Tok::Int) fail(a, "an object name");
-        in.args.push_back(a.text);
-        in.arg_offsets.push_back(a.offset);
-        take();
-        if (peek().kind == Tok::Comma) {
-          take();
-          continue;
-        }
-        expect(Tok::RParen, "',' or ')'");
-        break;
+      Pending p(op.what, op.kind, op.prec, t.offset);
+      p.count = 2;
+      if (op.kind == K::Sum) {
+        p.node = make_node(K::Sum, 0);
+        p.node->minus = {false, op.minus};
       }
-      expect_end("end of text");
-    } else {
-      expect_end("'(' or end of text");
+      push(std::move(p));
     }
-    return in;
+    return op.prec == kSum || op.prec == kCmp ? Level::Term : Level::Formula;
   }
 
-  std::vector<Token> toks_;
-  std::size_t pos_ = 0;
+  /// `)` or `]`: the bracket's content is finished.
+  void close_bracket() {
+    const Token& t = peek();
+    if (!reduce_to_barrier()) fail(t, "an operator or end of text");
+    Pending& b = pending_.back();
+    if (b.what == Pending::What::Group) {
+      if (b.close != t.kind) fail(t, b.close == Tok::RParen ? "')'" : "']'");
+      take();
+      pop();
+      return;
+    }
+    if (t.kind != Tok::RParen) fail(t, "',' or ')'");
+    take();
+    std::unique_ptr<Syntax> call = std::move(b.node);
+    const std::size_t args = b.count + 1;
+    pop();
+    adopt(*call, args);
+    operands_.push_back(std::move(call));
+  }
+
+  /// Reduces every operator above the innermost bracket; false when there is no open bracket.
+  bool reduce_to_barrier() {
+    while (!pending_.empty() && !pending_.back().barrier()) reduce_top();
+    return !pending_.empty();
+  }
+
+  [[nodiscard]] bool inside_brackets() const { return brackets_ > 0; }
+
+  void push(Pending p) {
+    if (p.barrier()) ++brackets_;
+    pending_.push_back(std::move(p));
+  }
+  Pending pop() {
+    Pending p = std::move(pending_.back());
+    pending_.pop_back();
+    if (p.barrier()) --brackets_;
+    return p;
+  }
+
+  /// What the innermost open bracket (or the end of the text) expects after a finished operand.
+  [[nodiscard]] const char* expected_after_operand() const {
+    for (auto it = pending_.rbegin(); it != pending_.rend(); ++it) {
+      if (it->what == Pending::What::Call) return "',' or ')'";
+      if (it->what == Pending::What::Group) return it->close == Tok::RParen ? "')'" : "']'";
+    }
+    return "an operator or end of text";
+  }
+
+  std::unique_ptr<Syntax> finish() {
+    if (reduce_to_barrier()) fail(peek(), expected_after_operand());
+    std::unique_ptr<Syntax> tree = std::move(operands_.back());
+    operands_.pop_back();
+    return tree;
+  }
+
+  /// Builds the node of the top pending operator from its operands.
+  void reduce_top() {
+    Pending p = pop();
+    const std::size_t n = p.what == Pending::What::Prefix ? 1 : p.what == Pending::What::Binary ? 2 : p.count;
+    std::unique_ptr<Syntax> node = p.node ? std::move(p.node) : make_node(p.kind, p.offset);
+    // A binary or chain node starts where its first operand does.
+    if (p.what != Pending::What::Prefix) node->offset = operands_[operands_.size() - n]->offset;
+    adopt(*node, n);
+    operands_.push_back(std::move(node));
+  }
+
+  /// Moves the top `n` operands into `node` as its children, in order, and checks its height.
+  void adopt(Syntax& node, std::size_t n) {
+    const auto first = operands_.end() - static_cast<std::ptrdiff_t>(n);
+    std::uint32_t below = 0;
+    for (auto it = first; it != operands_.end(); ++it) below = std::max(below, (*it)->height);
+    node.kids.insert(node.kids.end(), std::make_move_iterator(first), std::make_move_iterator(operands_.end()));
+    operands_.erase(first, operands_.end());
+    node.height = below + 1;
+    if (node.height > kMaxNesting)
+      throw SyntaxFailure{{node.offset, "formula nested deeper than " + std::to_string(kMaxNesting) + " levels (the limit)"}};
+  }
+
+  std::vector<std::unique_ptr<Syntax>> operands_;
+  std::vector<Pending> pending_;
+  std::size_t brackets_ = 0;  ///< open brackets and calls among pending_
 };
 
 }  // namespace
 
-bool is_keyword(std::string_view word) {
-  for (auto k : kKeywords)
-    if (k == word) return true;
-  return false;
-}
-
 ParseResult parse_expression(std::string_view text) {
   ParseResult r;
   try {
-    Parser p(text);
-    r.tree = p.formula();
-    p.expect_end();
-  } catch (const Failure& f) {
+    ExpressionParser p(text);
+    r.tree = p.expression(Level::Formula);
+  } catch (const SyntaxFailure& f) {
     r.tree.reset();
     r.error = f.error;
   }
@@ -425,43 +346,17 @@ ParseResult parse_expression(std::string_view text) {
 EffectParse parse_effect(std::string_view text) {
   EffectParse r;
   try {
-    Parser p(text);
-    r.effect.target = p.primary();
+    ExpressionParser p(text);
+    r.effect.target = p.expression(Level::Primary);
     if (r.effect.target->kind != Syntax::Kind::Name && r.effect.target->kind != Syntax::Kind::Call)
-      throw Failure{{r.effect.target->offset, "expected a state variable to assign to"}};
+      throw SyntaxFailure{{r.effect.target->offset, "expected a state variable to assign to"}};
     p.expect(Tok::Assign, "':=' after the assigned variable");
-    r.effect.value = p.formula();
-    p.expect_end();
-  } catch (const Failure& f) {
+    r.effect.value = p.expression(Level::Formula);
+  } catch (const SyntaxFailure& f) {
     r.effect = {};
     r.error = f.error;
   }
   return r;
-}
-
-namespace {
-
-/// Runs one parse; a failure becomes the result's error.
-template <typename Result, typename Fn>
-Result parse_with(std::string_view text, Fn fn) {
-  Result r;
-  try {
-    Parser p(text);
-    fn(p, r);
-  } catch (const Failure& f) {
-    r.error = f.error;
-  }
-  return r;
-}
-
-}  // namespace
-
-SignatureParse parse_signature(std::string_view text) {
-  return parse_with<SignatureParse>(text, [](Parser& p, SignatureParse& r) { r.signature = p.signature(); });
-}
-
-InstanceParse parse_instance(std::string_view text) {
-  return parse_with<InstanceParse>(text, [](Parser& p, InstanceParse& r) { r.instance = p.instance(); });
 }
 
 }  // namespace cohabit::planner

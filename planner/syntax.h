@@ -7,7 +7,7 @@
 //
 //   formula  := quant | implies
 //   quant    := ('forall' | 'exists') NAME {',' NAME} ['in' NAME] ':' formula
-//   implies  := or [('implies' | '->') implies]
+//   implies  := or [('implies' | '->') (quant | implies)]
 //   or       := and {'or' and}
 //   and      := temporal {'and' temporal}
 //   temporal := unary [('until' | 'release') temporal]
@@ -19,6 +19,12 @@
 //
 // NAME is a letter or '_' followed by letters, digits, '_' and '-' (a '-' only when a letter
 // follows it, so `dirt(r)-1` is a subtraction and `robot-in` a name).
+//
+// The parser is iterative (an operator-precedence parser with explicit stacks), so no input can
+// exhaust the call stack while it reads. Flat chains (`a and b and ...`, `a or b ...`,
+// `a implies b implies ...`, `x + y - z ...`) become one n-ary node however long they are; a
+// tree may be at most kMaxNesting nodes high, which keeps every recursive walk over a tree (the
+// binder's, the destructor's) within a small, fixed stack.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +36,12 @@
 
 namespace cohabit::planner {
 
+/// The most nodes a path from the root of a syntax tree to a leaf may have (an operator, a call or
+/// a quantifier inside another is one more; parentheses and flat chains cost nothing). Deeper
+/// text is a syntax error, `formula nested deeper than 1000 levels (the limit)`. The binder
+/// applies the same limit to a formula with its definitions expanded.
+inline constexpr std::uint32_t kMaxNesting = 1000;
+
 /// One node of a syntax tree.
 struct Syntax {
   enum class Kind : std::uint8_t {
@@ -38,8 +50,10 @@ struct Syntax {
     Call,       ///< text(args...)
     Not, Always, Eventually, Next, Negate,  ///< one child
     And, Or,    ///< two or more children
-    Implies, Until, Release,                ///< two children
-    Eq, Ne, Lt, Le, Gt, Ge, Add, Sub,       ///< two children
+    Implies,    ///< two or more children, right-associative: a implies (b implies c)
+    Until, Release,                         ///< two children
+    Eq, Ne, Lt, Le, Gt, Ge,                 ///< two children
+    Sum,        ///< two or more children, added left to right; `minus[i]`: child i is subtracted
     Forall, Exists,  ///< vars, optional type_name, one child (the body)
   };
   Kind kind = Kind::Name;
@@ -50,6 +64,8 @@ struct Syntax {
   std::vector<std::size_t> var_offsets;
   std::string type_name;              ///< Forall/Exists with `in T`; empty otherwise
   std::size_t type_offset = 0;
+  std::vector<bool> minus;            ///< Sum: per child, whether it is subtracted (never the first)
+  std::uint32_t height = 1;           ///< nodes on the longest path from here to a leaf, this one included
   std::vector<std::unique_ptr<Syntax>> kids;
 };
 

@@ -53,7 +53,10 @@ std::string describe(StopReason r, const Termination& t) {
                     static_cast<unsigned long long>(t.max_nodes));
       return text;
     case StopReason::bytes:
-      std::snprintf(text, sizeof text, "the memory budget (%.1f MiB)", static_cast<double>(t.max_bytes) / (1024.0 * 1024.0));
+      if (t.max_bytes >= std::size_t{1} << 30)
+        std::snprintf(text, sizeof text, "the memory budget (%.1f GiB)", static_cast<double>(t.max_bytes) / (1024.0 * 1024.0 * 1024.0));
+      else
+        std::snprintf(text, sizeof text, "the memory budget (%.1f MiB)", static_cast<double>(t.max_bytes) / (1024.0 * 1024.0));
       return text;
     case StopReason::seconds:
       std::snprintf(text, sizeof text, "the time budget (%g s)", t.max_seconds);

@@ -3,11 +3,10 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
-#include <GL/gl.h>
-
 #include <algorithm>
 #include <vector>
 
+#include "render/gl_api.h"
 #include "render/gl_context.h"
 
 namespace cohabit::render {
@@ -84,8 +83,9 @@ FontAtlas::FontAtlas(const std::string& path) {
 
 FontAtlas::~FontAtlas() {
   if (texture_ != 0) {
+  const GlApi& api = gl_api();
     const GLuint tex = texture_;
-    glDeleteTextures(1, &tex);
+    api.glDeleteTextures(1, &tex);
   }
   if (face_ != nullptr) FT_Done_Face(face(face_));
   if (library_ != nullptr) FT_Done_FreeType(lib(library_));
@@ -105,30 +105,31 @@ void FontAtlas::clear() {
 }
 
 void FontAtlas::upload() {
+  const GlApi& api = gl_api();
   if (texture_ == 0) {
     GLuint tex = 0;
-    glGenTextures(1, &tex);
+    api.glGenTextures(1, &tex);
     texture_ = tex;
-    glBindTexture(GL_TEXTURE_2D, tex);
+    api.glBindTexture(GL_TEXTURE_2D, tex);
     // Nearest texels: glyph quads sit on whole pixels, so each texel maps to exactly one pixel.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    api.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    api.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    api.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    api.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     upload_all_ = true;
   }
   if (!upload_all_ && dirty_.empty()) return;
-  glBindTexture(GL_TEXTURE_2D, texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  api.glBindTexture(GL_TEXTURE_2D, texture_);
+  api.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   if (upload_all_) {
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, kSize, kSize, 0, GL_ALPHA, GL_UNSIGNED_BYTE, pixels_.data());
+    api.glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, kSize, kSize, 0, GL_ALPHA, GL_UNSIGNED_BYTE, pixels_.data());
   } else {
     // Each new glyph's rectangle, read out of the whole atlas in memory.
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, kSize);
+    api.glPixelStorei(GL_UNPACK_ROW_LENGTH, kSize);
     for (const Dirty& d : dirty_)
-      glTexSubImage2D(GL_TEXTURE_2D, 0, d.x, d.y, d.width, d.height, GL_ALPHA, GL_UNSIGNED_BYTE,
+      api.glTexSubImage2D(GL_TEXTURE_2D, 0, d.x, d.y, d.width, d.height, GL_ALPHA, GL_UNSIGNED_BYTE,
                       pixels_.data() + static_cast<std::size_t>(d.y) * kSize + static_cast<std::size_t>(d.x));
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    api.glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   }
   upload_all_ = false;
   dirty_.clear();

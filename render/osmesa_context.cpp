@@ -1,14 +1,11 @@
 // The OSMesa back end of GlContext: Mesa's software rasterizer (llvmpipe) drawing into a buffer
 // in our memory, so no display, X server or GPU is needed.
-#include <GL/osmesa.h>
-
-#include <GL/gl.h>
-
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "render/gl_api.h"
 #include "render/gl_context.h"
 
 namespace cohabit::render {
@@ -17,18 +14,18 @@ namespace {
 
 class OsMesaContext final : public GlContext {
  public:
-  OsMesaContext() {
+  OsMesaContext() : api_(gl_api()) {
     // Ask for the depth buffer explicitly: OSMesa's default depends on how Mesa was built.
     // The compatibility profile keeps the fixed-function pipeline the canvas uses.
     const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS,     24,
                            OSMESA_STENCIL_BITS, 8,           OSMESA_ACCUM_BITS,     0,
                            OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE, 0};
-    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    context_ = api_.OSMesaCreateContextAttribs(attribs, nullptr);
     if (context_ == nullptr) throw RenderError("OSMesa: cannot create a GL context (OSMesaCreateContextAttribs)");
   }
 
   ~OsMesaContext() override {
-    if (context_ != nullptr) OSMesaDestroyContext(context_);
+    if (context_ != nullptr) api_.OSMesaDestroyContext(context_);
   }
 
   void bind(int width, int height) override {
@@ -40,13 +37,13 @@ class OsMesaContext final : public GlContext {
       width_ = width;
       height_ = height;
     }
-    if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_) != GL_TRUE)
+    if (api_.OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_) != GL_TRUE)
       throw RenderError("OSMesa: cannot make the context current (OSMesaMakeCurrent)");
-    glViewport(0, 0, width_, height_);
+    api_.glViewport(0, 0, width_, height_);
   }
 
   void finish_and_read(Image& out) override {
-    glFinish();
+    api_.glFinish();
     out.width = width_;
     out.height = height_;
     const std::size_t row = static_cast<std::size_t>(width_) * 4;
@@ -61,14 +58,15 @@ class OsMesaContext final : public GlContext {
   [[nodiscard]] int height() const noexcept override { return height_; }
 
   [[nodiscard]] std::string description() const override {
-    const auto text = [](GLenum name) {
-      const GLubyte* s = glGetString(name);
+    const auto text = [this](GLenum name) {
+      const GLubyte* s = api_.glGetString(name);
       return s == nullptr ? std::string("?") : std::string(reinterpret_cast<const char*>(s));
     };
     return "OSMesa: " + text(GL_VERSION) + ", " + text(GL_RENDERER);
   }
 
- private:
+private:
+  const GlApi& api_;
   OSMesaContext context_ = nullptr;
   std::vector<std::uint8_t> buffer_;
   int width_ = 0;

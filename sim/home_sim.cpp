@@ -16,6 +16,7 @@ HomeSim::HomeSim(FloorPlan plan, HomeSimDef def)
   human_ = std::make_unique<Human>(ctx, rng_, std::move(def.agenda), def.durations);
   robot_ = std::make_unique<Robot>(ctx, def.robot);
   sensors_ = std::make_unique<Sensors>(ctx, rng_, *human_, *robot_, std::move(def.sensors), def.noise);
+  faults_ = std::make_unique<Faults>(ctx, nav_, *sensors_, *robot_, *human_, std::move(def.faults), sensors_->defs());
   motion_->on_contact([this](const Contact& c) {
     log_.record(queue_.now(), "contact", "")
         .with("robot-x", c.robot.x)
@@ -38,6 +39,7 @@ void HomeSim::start() {
       .with("home", plan_.name)
       .with("seed", std::to_string(rng_.seed()));
   human_->start();
+  faults_->start();   // does nothing without faults: their runs are as they were
   sensors_->start();  // after the human, so the first sample sees it set off
 }
 

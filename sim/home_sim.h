@@ -30,6 +30,7 @@
 
 #include "sim/event_log.h"
 #include "sim/event_queue.h"
+#include "sim/faults.h"
 #include "sim/floor_plan.h"
 #include "sim/home_state.h"
 #include "sim/human.h"
@@ -53,18 +54,21 @@ struct HomeSimDef {
   std::optional<HomeState> initial_state;  ///< default: HomeState::for_plan(plan)
   std::vector<SensorDef> sensors;        ///< the home's sensors (validate_sensors() must accept them)
   double noise = 0.0;                    ///< sensor noise knob: 0 perfect, 1 the SensorNoise as given
+  std::vector<FaultDef> faults;          ///< injected faults (validate_faults() must accept them)
 };
 
 /// One simulated home run.
 class HomeSim {
  public:
   /// Builds everything for `plan` (which validate() should accept). Throws std::invalid_argument
-  /// for sensors validate_sensors() rejects or a noise knob that is negative or not finite.
+  /// for sensors validate_sensors() rejects, faults validate_faults() rejects, or a noise knob
+  /// that is negative or not finite.
   HomeSim(FloorPlan plan, HomeSimDef def);
   HomeSim(const HomeSim&) = delete;
   HomeSim& operator=(const HomeSim&) = delete;
 
-  /// Starts the human's agenda and the sensors' sampling now (logs "sim-start"). Call once.
+  /// Starts the human's agenda, the sensors' sampling and the faults' clocks now (logs
+  /// "sim-start"). Call once.
   void start();
 
   /// Runs every event up to and including time `t`, then sets the clock to t.
@@ -97,6 +101,8 @@ class HomeSim {
   [[nodiscard]] Sensors& sensors() noexcept { return *sensors_; }
   /// The sensors.
   [[nodiscard]] const Sensors& sensors() const noexcept { return *sensors_; }
+  /// The injected faults.
+  [[nodiscard]] const Faults& faults() const noexcept { return *faults_; }
 
   /// Metres the agent has moved (pushes included).
   [[nodiscard]] double distance_travelled(Agent agent) const noexcept {
@@ -126,6 +132,7 @@ class HomeSim {
   std::unique_ptr<Human> human_;
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<Sensors> sensors_;
+  std::unique_ptr<Faults> faults_;
   bool started_ = false;
   SimTime shared_ms_ = 0;
   SimTime shared_since_ = 0;  // time of the last update

@@ -11,7 +11,18 @@ namespace {
 constexpr int kMaxAttempts = 4;         // the first walk and three re-plans
 constexpr SimTime kRetryDelayMs = 1000;  // wait after being blocked
 constexpr SimTime kMinDurationMs = 1000;
+constexpr SimTime kDoorRetryMs = 10'000;  // looking again at a closed door
 }  // namespace
+
+std::optional<PlaceSpot> standing_spot(const FloorPlan& plan, std::string_view place, double radius) {
+  std::optional<PlaceSpot> spot = resolve_place(plan, place);
+  // Rooms are entered at their interior point, far from walls; an item's centre may lie closer
+  // to a wall than the human's radius (a sink on the wall).
+  if (spot && spot->room >= 0 && static_cast<std::size_t>(spot->room) < plan.rooms.size() &&
+      room_index(plan, place) < 0)
+    spot->at = clear_of_outline(plan.rooms[static_cast<std::size_t>(spot->room)].outline, spot->at, radius + kWallStandOff);
+  return spot;
+}
 
 Human::Human(SimContext ctx, RngStreams& rng, std::vector<Activity> agenda,
              DurationModel durations)
@@ -42,9 +53,10 @@ void Human::begin_next() {
     return;
   }
   attempts_ = 0;
+  extra_ms_ = 0;
   walk_start_ = ctx_.queue.now();
   const Activity& a = agenda_[index_];
-  const std::optional<PlaceSpot> spot = resolve_place(ctx_.plan, a.place);
+  const std::optional<PlaceSpot> spot = standing_spot(ctx_.plan, a.place, ctx_.world.radius(Agent::human));
   if (spot) {
     target_ = *spot;
   } else {  // unknown place: do it where the human is
@@ -63,6 +75,16 @@ void Human::walk() {
   e.with("activity", a.name).with("place", a.place).with("from", room_name_at(ctx_.plan, here));
   if (!path) {
     e.with("route", "none");
+    if (ctx_.nav.any_door_closed()) {
+      // A closed door is in the way: she waits for it rather than do the activity elsewhere.
+      --attempts_;
+      ctx_.log.record(ctx_.queue.now(), "human-blocked", "human")
+          .with("activity", a.name)
+          .with("room", room_name_at(ctx_.plan, here))
+          .with("door-closed", true);
+      ctx_.queue.schedule(kDoorRetryMs, [this] { walk(); });
+      return;
+    }
     perform(false);
     return;
   }
@@ -94,6 +116,7 @@ void Human::perform(bool reached) {
       .with("reached", reached);
   SimTime actual = drawn_[index_];
   if (a.walk_within_duration) actual = std::max<SimTime>(0, actual - (now - walk_start_));
+  actual += extra_ms_;
   performing_ = true;
   ctx_.state.human_activity = a.name;
   if (!a.appliance.empty()) ctx_.state.set_appliance(a.appliance, true);
@@ -102,7 +125,20 @@ void Human::perform(bool reached) {
   e.with("name", a.name).with("room", room_).with("duration", actual);
   if (!a.appliance.empty()) e.with("appliance", a.appliance);
   if (a.drink_request) e.with("drink-request", true);
-  ctx_.queue.schedule(actual, [this, actual] { finish(actual); });
+  actual_ms_ = actual;
+  end_ms_ = now + actual;
+  end_event_ = ctx_.queue.schedule(actual, [this, actual] { finish(actual); });
+}
+
+SimTime Human::linger(SimTime extra_ms) {
+  if (!started_ || index_ >= agenda_.size()) throw std::logic_error("Human::linger: no activity under way");
+  extra_ms_ += extra_ms;
+  if (!performing_) return -1;
+  ctx_.queue.cancel(end_event_);
+  actual_ms_ += extra_ms;
+  end_ms_ += extra_ms;
+  end_event_ = ctx_.queue.schedule_at(end_ms_, [this, actual = actual_ms_] { finish(actual); });
+  return end_ms_;
 }
 
 void Human::finish(SimTime actual) {

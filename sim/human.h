@@ -2,8 +2,9 @@
 //
 // An agenda is a list of Activities, done in order. For each one the human
 // walks (physically, through the World, along a Navigator route at the
-// human's speed) to the activity's place (an item's position or a room's
-// interior point), then performs it for its duration and applies its effects:
+// human's speed) to the activity's place (a room's interior point, or an item's
+// position moved off the walls so that she stands clear of them, sim::clear_of_outline()),
+// then performs it for its duration and applies its effects:
 //
 //   - at the start: the activity becomes HomeState::human_activity, its
 //     appliance (if any) is switched on, and a drink request, if it has one,
@@ -25,13 +26,17 @@
 //
 // If the robot blocks the way (the World reports reached == false) the human
 // waits a second and re-plans, up to three times, then performs the activity
-// where it stands. Events logged (who = "human"): human-walk-start,
+// where it stands. A door closed by an injected fault (sim/faults.h) that
+// leaves her no route makes her wait for it, looking again every 10 s
+// (human-blocked with `door-closed`); linger() makes an activity last longer. Events logged (who = "human"): human-walk-start,
 // human-blocked, human-arrive, activity-start, activity-end, agenda-done.
 #pragma once
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/event_queue.h"
@@ -70,6 +75,16 @@ struct DurationModel {
   double relative_sigma = 0.1;  ///< standard deviation as a fraction of the duration
 };
 
+/// Beyond her radius, how far from the walls the human stands at an item, metres: a wall has a
+/// thickness (0.09 m on the map) that her disc should not overlap, and she uses a sink from in
+/// front of it, not from inside the wall.
+inline constexpr double kWallStandOff = 0.15;
+
+/// Where a human of `radius` stands for an activity at `place`: resolve_place(), an item's
+/// position moved into its room until it is radius + kWallStandOff from every wall
+/// (clear_of_outline(); as it was in a room too narrow for that). nullopt for an unknown place.
+[[nodiscard]] std::optional<PlaceSpot> standing_spot(const FloorPlan& plan, std::string_view place, double radius);
+
 /// Called when an activity ends, with the queue time.
 using ActivityEndHandler = std::function<void(const Activity&, SimTime)>;
 
@@ -105,6 +120,13 @@ class Human {
   /// True while performing (not walking to) an activity.
   [[nodiscard]] bool performing() const noexcept { return performing_; }
 
+  /// The current activity (walking to it or doing it) lasts `extra_ms` longer (an injected
+  /// fault); returns when it now ends (-1 while walking: it begins later; then it is counted
+  /// from its start). Throws std::logic_error once the agenda is done.
+  SimTime linger(SimTime extra_ms);
+  /// When the activity being performed ends (meaningful while performing()).
+  [[nodiscard]] SimTime activity_end_ms() const noexcept { return end_ms_; }
+
  private:
   /// Walks to activity index_ (or finishes the agenda).
   void begin_next();
@@ -137,6 +159,10 @@ class Human {
   PlaceSpot target_;
   std::string room_;  // where the current activity happens
   SimTime walk_start_ = 0;  // when the walk to the current activity began
+  SimTime extra_ms_ = 0;    // lingering added to the current activity
+  EventHandle end_event_;   // the end of the activity being performed
+  SimTime end_ms_ = 0;      // when it is due
+  SimTime actual_ms_ = 0;   // how long it lasts
 };
 
 }  // namespace cohabit::sim

@@ -45,6 +45,7 @@ Navigator::Navigator(const FloorPlan& plan, NavigatorDef def) : def_(def) {
     rooms_.push_back(r.outline);
     convex_.push_back(is_convex(r.outline));
   }
+  closed_.assign(plan.doors.size(), 0);
   add_doors(plan);
   add_corners();
   connect_rooms();
@@ -79,8 +80,8 @@ void Navigator::add_doors(const FloorPlan& plan) {
     nodes_.push_back({pa, f->room_a});
     nodes_.push_back({pb, f->room_b});
     edges_.resize(nodes_.size());
-    edges_[ia].push_back({ia + 1, distance(pa, pb)});
-    edges_[ia + 1].push_back({ia, distance(pa, pb)});
+    edges_[ia].push_back({ia + 1, distance(pa, pb), static_cast<int>(i)});
+    edges_[ia + 1].push_back({ia, distance(pa, pb), static_cast<int>(i)});
   }
 }
 
@@ -118,8 +119,8 @@ void Navigator::connect_rooms() {
       if (nodes_[i].room != nodes_[j].room) continue;
       if (!visible(nodes_[i].room, nodes_[i].p, nodes_[j].p, true)) continue;
       const double d = distance(nodes_[i].p, nodes_[j].p);
-      edges_[i].push_back({j, d});
-      edges_[j].push_back({i, d});
+      edges_[i].push_back({j, d, -1});
+      edges_[j].push_back({i, d, -1});
     }
   }
 }
@@ -141,6 +142,14 @@ bool Navigator::visible(int room, Vec2 p, Vec2 q, bool keep_clear) const {
     }
   }
   return true;
+}
+
+void Navigator::set_door_closed(std::size_t door, bool closed) {
+  if (door >= closed_.size()) return;
+  int& n = closed_[door];
+  if (!closed && n == 0) return;
+  n += closed ? 1 : -1;
+  closed_count_ += closed ? 1 : -1;
 }
 
 std::optional<Path> Navigator::plan(Vec2 start, Vec2 goal) const {
@@ -165,16 +174,16 @@ std::optional<Path> Navigator::plan(Vec2 start, Vec2 goal) const {
   std::vector<std::vector<Edge>> extra(n + 2);
   for (std::size_t i = 0; i < n; ++i) {
     if (sees(start_rooms, nodes_[i].room, start, nodes_[i].p)) {
-      extra[s].push_back({i, distance(start, nodes_[i].p)});
+      extra[s].push_back({i, distance(start, nodes_[i].p), -1});
     }
     if (sees(goal_rooms, nodes_[i].room, nodes_[i].p, goal)) {
-      extra[i].push_back({g, distance(nodes_[i].p, goal)});
+      extra[i].push_back({g, distance(nodes_[i].p, goal), -1});
     }
   }
   for (int r : start_rooms) {
     if (std::find(goal_rooms.begin(), goal_rooms.end(), r) != goal_rooms.end() &&
         visible(r, start, goal, false)) {
-      extra[s].push_back({g, distance(start, goal)});
+      extra[s].push_back({g, distance(start, goal), -1});
       break;
     }
   }
@@ -194,6 +203,7 @@ std::optional<Path> Navigator::plan(Vec2 start, Vec2 goal) const {
     if (d > dist[u]) continue;
     if (u == g) break;
     const auto relax = [&](const Edge& e) {
+      if (e.door >= 0 && closed_[static_cast<std::size_t>(e.door)] > 0) return;
       const double nd = d + e.cost;
       if (nd < dist[e.to]) {
         dist[e.to] = nd;

@@ -67,6 +67,13 @@ class Navigator {
   /// The clearance the graph was built with.
   [[nodiscard]] double clearance() const noexcept { return def_.clearance; }
 
+  /// Closes door `door` (an index into FloorPlan::doors) to routes, or reopens it: closings
+  /// count, so two overlapping blocks of one door keep it shut until both are over. A door
+  /// without a frame or out of range is ignored.
+  void set_door_closed(std::size_t door, bool closed);
+  /// True while some closing of a door is in force.
+  [[nodiscard]] bool any_door_closed() const noexcept { return closed_count_ > 0; }
+
  private:
   struct Node {
     Vec2 p;
@@ -75,6 +82,7 @@ class Navigator {
   struct Edge {
     std::size_t to;
     double cost;
+    int door = -1;  // the door this leg passes through (-1: none)
   };
 
   /// Adds the door approach points and the leg between them.
@@ -100,6 +108,8 @@ class Navigator {
   std::vector<std::vector<Vec2>> reflex_;  // reflex corners per room
   std::vector<Node> nodes_;
   std::vector<std::vector<Edge>> edges_;
+  std::vector<int> closed_;  // per door: closings in force
+  int closed_count_ = 0;
 };
 
 }  // namespace cohabit::sim

@@ -60,14 +60,43 @@ void Robot::drain_driving() {
   ctx_.state.change_battery(-d * def_.drain_per_metre);
 }
 
+void Robot::set_wheels_stalled(bool stalled) {
+  if (stalled == stalled_) return;
+  stalled_ = stalled;
+  if (stalled && driving_) {
+    ctx_.motion.stop(Agent::robot);
+    drain_driving();
+    driving_ = false;
+    finish(false, "wheels stalled");
+  } else if (stalled && clean_event_.valid() && ctx_.queue.cancel(clean_event_)) {
+    clean_left_ms_ = clean_due_ms_ - ctx_.queue.now();
+    clean_event_ = {};
+  } else if (!stalled && clean_end_ && !clean_event_.valid()) {
+    schedule_clean_end(clean_left_ms_);
+  }
+}
+
+void Robot::schedule_clean_end(SimTime after) {
+  clean_due_ms_ = ctx_.queue.now() + after;
+  clean_event_ = ctx_.queue.schedule(after, [this] {
+    clean_event_ = {};
+    std::function<void()> end = std::move(clean_end_);
+    clean_end_ = {};
+    end();
+  });
+}
+
 void Robot::drive_to(Vec2 goal, std::function<void()> then) {
+  if (stalled_) return finish(false, "wheels stalled");
   if (ctx_.state.battery_empty()) return finish(false, "battery empty");
   const std::optional<Path> path = ctx_.nav.plan(ctx_.world.position(Agent::robot), goal);
   if (!path) return finish(false, "no route");
   mark_ = ctx_.world.distance_travelled(Agent::robot);
+  driving_ = true;
   ctx_.motion.move(
       Agent::robot, path->waypoints,
       [this, then = std::move(then)](const Arrival& a) {
+        driving_ = false;
         drain_driving();
         if (!a.reached) return finish(false, "blocked");
         then();
@@ -76,6 +105,7 @@ void Robot::drive_to(Vec2 goal, std::function<void()> then) {
         drain_driving();
         if (ctx_.state.battery_empty()) {
           ctx_.motion.stop(Agent::robot);
+          driving_ = false;
           finish(false, "battery empty");
         }
       });
@@ -104,14 +134,19 @@ void Robot::clean(const std::string& room, CommandDone done) {
         std::floor(ctx_.state.battery / def_.drain_per_clean_minute * kMsPerMinute));
     ok = false;
   }
-  ctx_.queue.schedule(duration, [this, room, duration, ok, full] {
+  clean_end_ = [this, room, duration, ok, full] {
     const double share = full > 0 ? static_cast<double>(duration) / full : 1.0;
     ctx_.state.add_dirt(room, -def_.dirt_per_clean * share);
     ctx_.state.change_battery(ok ? -def_.drain_per_clean_minute *
                                        static_cast<double>(duration) / kMsPerMinute
                                  : -1.0);
     finish(ok, ok ? std::string() : "battery empty");
-  });
+  };
+  if (stalled_) {
+    clean_left_ms_ = duration;  // starts once the wheels turn again
+    return;
+  }
+  schedule_clean_end(duration);
 }
 
 void Robot::wait(SimTime duration, CommandDone done) {

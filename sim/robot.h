@@ -24,9 +24,11 @@
 // (the World reports reached == false: a wall or the human in the way),
 // a precondition not met ("not in room r2", "not at the fridge", "no drink
 // in the fridge", "not carrying the drink", "not in the human's room"),
-// and "battery empty" (at the start of a command, or when the battery runs
+// "battery empty" (at the start of a command, or when the battery runs
 // out while driving or cleaning: the robot stops where it is; a clean cut
-// short removes a proportional share of a unit).
+// short removes a proportional share of a unit), and "wheels stalled" (an
+// injected fault, sim/faults.h: a drive under way stops where it is, a new one
+// fails at once; a clean under way pauses until the wheels turn again).
 #pragma once
 
 #include <functional>
@@ -76,6 +78,11 @@ class Robot {
   /// Hands the drink to the human (same room, drink carried).
   void deliver(CommandDone done = {});
 
+  /// Stalls the wheels (an injected fault) or frees them again.
+  void set_wheels_stalled(bool stalled);
+  /// True while the wheels are stalled.
+  [[nodiscard]] bool wheels_stalled() const noexcept { return stalled_; }
+
   /// True while a command runs.
   [[nodiscard]] bool busy() const noexcept { return busy_; }
 
@@ -106,6 +113,9 @@ class Robot {
   /// Drains the battery for the distance moved since the last call.
   void drain_driving();
 
+  /// Schedules the end of the clean under way `after` ms from now.
+  void schedule_clean_end(SimTime after);
+
   /// Finishes the command `after` ms from now.
   void finish_in(SimTime after, bool ok, std::string why = {});
 
@@ -118,6 +128,12 @@ class Robot {
   double driven_m_ = 0.0;
   int succeeded_ = 0;
   int failed_ = 0;
+  bool stalled_ = false;
+  bool driving_ = false;             // a drive_to() is under way
+  std::function<void()> clean_end_;  // the end of the clean under way
+  EventHandle clean_event_;          // when it is due (invalid while paused)
+  SimTime clean_due_ms_ = 0;         // when it ends, while it runs
+  SimTime clean_left_ms_ = 0;        // paused: how much of it is left
 };
 
 }  // namespace cohabit::sim

@@ -227,7 +227,15 @@ void Sensors::sample(std::size_t i) {
   }
 }
 
+void Sensors::set_dead(int sensor, bool dead) {
+  (void)at(sensor);  // throws for a sensor out of range
+  Live& l = live_[static_cast<std::size_t>(sensor)];
+  l.dead = dead;
+  if (!dead && l.sampled != l.reported) report(static_cast<std::size_t>(sensor), l.sampled);
+}
+
 void Sensors::report(std::size_t i, bool on) {
+  if (live_[i].dead) return;  // a change while dead is lost, as a dead sensor's message would be
   const SimTime now = ctx_.queue.now();
   live_[i].reported = on;
   readings_.push_back(SensorReading{now, static_cast<int>(i), on});

@@ -158,6 +158,13 @@ class Sensors {
   /// step; it schedules nothing).
   void observe_step();
 
+  /// Kills sensor `sensor` (an injected fault: it goes on sampling, drawing what it always
+  /// draws, but reports nothing, so its last report stands) or brings it back, reporting its
+  /// state at once if it differs from that last report.
+  void set_dead(int sensor, bool dead);
+  /// True while sensor `sensor` is dead.
+  [[nodiscard]] bool dead(int sensor) const { return at(sensor).dead; }
+
   /// The sensors, as given.
   [[nodiscard]] const std::vector<SensorDef>& defs() const noexcept { return defs_; }
   /// Number of sensors.
@@ -200,6 +207,7 @@ class Sensors {
     bool truth = false;           // at the last sample
     bool sampled = false;         // noisy value at the last sample (reported latency later)
     bool reported = false;
+    bool dead = false;            // an injected fault: reports nothing
   };
   Vec2 cached_here_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   int cached_room_ = -1;

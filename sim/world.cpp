@@ -37,6 +37,17 @@ constexpr int kPositionIterations = 3;
 b2Vec2 to_b2(Vec2 v) noexcept { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
 Vec2 from_b2(const b2Vec2& v) noexcept { return {v.x, v.y}; }
 
+/// Adds wall segment `s` to the static `body`.
+void add_wall(b2Body* body, const Segment& s) {
+  b2EdgeShape edge;
+  edge.SetTwoSided(to_b2(s.a), to_b2(s.b));
+  b2FixtureDef fd;
+  fd.shape = &edge;
+  fd.friction = 0.0f;
+  fd.filter.categoryBits = kWallBits;
+  body->CreateFixture(&fd);
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("World: " + what);
 }
@@ -84,15 +95,7 @@ World::World(const FloorPlan& plan, const WorldDef& def)
   world_->SetContactListener(listener_.get());
   b2BodyDef ground_def;
   b2Body* ground = world_->CreateBody(&ground_def);
-  for (const Segment& s : walls_) {
-    b2EdgeShape edge;
-    edge.SetTwoSided(to_b2(s.a), to_b2(s.b));
-    b2FixtureDef fd;
-    fd.shape = &edge;
-    fd.friction = 0.0f;
-    fd.filter.categoryBits = kWallBits;
-    ground->CreateFixture(&fd);
-  }
+  for (const Segment& s : walls_) add_wall(ground, s);
   for (Agent a : {Agent::robot, Agent::human}) {
     Mover& m = mover(a);
     m.body = make_body(a);
@@ -140,6 +143,22 @@ b2Body* World::make_body(Agent agent) {
     body->CreateFixture(&sensor);
   }
   return body;
+}
+
+int World::close_passage(Segment opening) {
+  b2BodyDef bd;
+  b2Body* body = world_->CreateBody(&bd);
+  add_wall(body, opening);
+  passages_.push_back(body);
+  return static_cast<int>(passages_.size()) - 1;
+}
+
+void World::open_passage(int id) {
+  if (id < 0 || static_cast<std::size_t>(id) >= passages_.size()) return;
+  b2Body*& body = passages_[static_cast<std::size_t>(id)];
+  if (body == nullptr) return;
+  world_->DestroyBody(body);
+  body = nullptr;
 }
 
 void World::move_along(Agent agent, std::vector<Vec2> waypoints, std::optional<double> speed) {

@@ -154,6 +154,12 @@ class World {
     return agent == Agent::robot ? def_.robot : def_.human;
   }
 
+  /// Puts a wall across `opening` (a door's opening: an injected fault closes it) and returns its
+  /// id for open_passage(); an agent already going through is stopped there and stalls.
+  int close_passage(Segment opening);
+  /// Takes away the wall close_passage() returned `id` for (an unknown id is ignored).
+  void open_passage(int id);
+
   /// The wall segments the world was built from.
   [[nodiscard]] const std::vector<Segment>& walls() const noexcept { return walls_; }
 
@@ -195,6 +201,7 @@ class World {
   std::vector<Arrival> arrivals_;
   std::vector<Contact> contacts_;
   std::size_t contact_count_ = 0;
+  std::vector<b2Body*> passages_;  // by close_passage() id; nullptr once opened
 };
 
 }  // namespace cohabit::sim

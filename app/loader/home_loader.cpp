@@ -18,7 +18,7 @@ using yaml::FileReader;
 /// Reads the sections of a home file.
 class HomeReader {
  public:
-  HomeReader(FileReader& reader, Diagnostics& diags) : r_(reader), diags_(diags) {}
+  explicit HomeReader(FileReader& reader) : r_(reader) {}
 
   void read(const YAML::Node& root, sim::FloorPlan& plan) {
     const SourceLoc top{r_.path(), 1, 1};
@@ -157,7 +157,6 @@ class HomeReader {
   }
 
   FileReader& r_;
-  Diagnostics& diags_;
 };
 
 }  // namespace
@@ -168,13 +167,17 @@ std::optional<sim::FloorPlan> load_home_file(const std::string& path, Diagnostic
     diags.error({path, 0, 0}, "cannot open file '" + path + "'");
     return std::nullopt;
   }
+  return load_home_text(path, *source, diags);
+}
+
+std::optional<sim::FloorPlan> load_home_text(const std::string& path, const std::string& source, Diagnostics& diags) {
   const std::size_t before = diags.items().size();
-  FileReader reader(path, *source, diags);
+  FileReader reader(path, source, diags);
   sim::FloorPlan plan;
-  const std::optional<YAML::Node> root = yaml::load_document(reader, *source, "a home: rooms, doors, items, dock");
+  const std::optional<YAML::Node> root = yaml::load_document(reader, source, "a home: rooms, doors, items, dock");
   if (!root) return std::nullopt;
   try {
-    HomeReader(reader, diags).read(*root, plan);
+    HomeReader(reader).read(*root, plan);
   } catch (const YAML::Exception& e) {
     diags.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
                 "cannot read yaml: " + e.msg);
@@ -190,9 +193,13 @@ std::optional<sim::FloorPlan> load_home_file(const std::string& path, Diagnostic
 FileKind sniff_file(const std::string& path) {
   const auto source = yaml::read_file(path);
   if (!source) return FileKind::Unreadable;
+  if (source->size() > yaml::kMaxFileBytes) return FileKind::Problem;  // refused there, at 1:1
   try {
     const YAML::Node root = YAML::Load(*source);
     if (root.IsMap() && root["rooms"]) return FileKind::Home;
+    // A problem has `problem:` too (its name), but never `home:` or `human:`.
+    if (root.IsMap() && (root["home"] || root["human"])) return FileKind::Scenario;
+    if (root.IsMap() && root["domain"] && !root["problem"]) return FileKind::Domain;
   } catch (const YAML::Exception&) {
   }
   return FileKind::Problem;

@@ -1,15 +1,19 @@
 #include "app/loader/scenario_loader.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 #include <tuple>
 
 #include "app/loader/home_loader.h"
+#include "app/loader/scenario_expect.h"
+#include "app/loader/scenario_faults.h"
 #include "app/loader/scenario_recognizer.h"
 #include "app/loader/scenario_sensors.h"
 #include "app/loader/yaml_loader.h"
 #include "app/loader/yaml_reader.h"
 #include "executor/episode.h"
+#include "planner/suggest.h"
 
 namespace cohabit::app {
 
@@ -50,21 +54,30 @@ void read_human(FileReader& r, const Entry& e, ScenarioFile& out) {
   }
   if (auto s = f.optional_in("sigma", 0.0, sim::kMaxRelativeSigma, true)) out.def.durations.relative_sigma = s->value;
   const Entry* acts = f.require("activities");
+  if (acts) out.activities_loc = acts->key.loc;
   if (!acts || !r.at_most(acts->value, "activities", acts->key.loc, kMaxActivities, "activities")) return;
   for (const Entry& a : yaml::named_entries(r, acts->value, "activities", acts->key.loc)) {
     if (!r.expect_map(a.value, "an activity", a.key.loc, false)) continue;
     Fields af(r, a.value, "in activity '" + a.key.text + "'", {"place", "dirt", "drink-request", "appliance"});
     executor::ActivityPlace place;
+    executor::ActivitySources& locs = out.activity_locs[a.key.text];
+    locs.key = a.key.loc;
     if (auto p = af.required_text("place")) {
       place.place = p->text;
-      out.place_locs[a.key.text] = p->loc;
+      locs.place = p->loc;
     }
-    if (auto n = af.optional_in("dirt", 0.0, kMaxDirt)) place.dirt = n->value;
+    if (auto n = af.optional_in("dirt", 0.0, kMaxDirt)) {
+      place.dirt = n->value;
+      locs.dirt = n->loc;
+    }
     if (auto d = af.optional_text("drink-request")) {
       if (d->text == "true" || d->text == "false") place.drink_request = d->text == "true";
       else r.error(d->loc, "expected true or false for 'drink-request', got '" + d->text + "'");
     }
-    if (auto ap = af.optional_text("appliance")) place.appliance = ap->text;
+    if (auto ap = af.optional_text("appliance")) {
+      place.appliance = ap->text;
+      locs.appliance = ap->loc;
+    }
     out.def.places[a.key.text] = place;
   }
 }
@@ -77,16 +90,21 @@ std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnost
     diags.error({path, 0, 0}, "cannot open file '" + path + "'");
     return std::nullopt;
   }
+  return load_scenario_text(path, *source, diags);
+}
+
+std::optional<ScenarioFile> load_scenario_text(const std::string& path, const std::string& source, Diagnostics& diags) {
   const std::size_t before = diags.items().size();
-  FileReader r(path, *source, diags);
+  FileReader r(path, source, diags);
   ScenarioFile out;
   out.loc = {path, 1, 1};
-  const std::optional<YAML::Node> doc = yaml::load_document(r, *source, "a scenario: home, problem, human");
+  const std::optional<YAML::Node> doc = yaml::load_document(r, source, "a scenario: home, problem, human");
   if (!doc) return std::nullopt;
   try {
     const YAML::Node& root = *doc;
     if (!r.expect_map(root, "the scenario file", out.loc, false)) return std::nullopt;
-    Fields f(r, root, "in the scenario file", {"scenario", "home", "problem", "seed", "until", "clock", "human", "sensors", "recognizer"});
+    Fields f(r, root, "in the scenario file", {"scenario", "home", "problem", "seed", "until", "clock", "human", "sensors", "recognizer", "faults",
+                                                    "expect"});
     if (auto n = f.optional_text("scenario")) out.name = n->text;
     if (auto h = f.required_text("home")) {
       out.home = relative_to(path, h->text);
@@ -115,12 +133,36 @@ std::optional<ScenarioFile> load_scenario_file(const std::string& path, Diagnost
     if (const Entry* h = f.require("human")) read_human(r, *h, out);
     if (const Entry* s = f.find("sensors")) read_scenario_sensors(r, *s, out.def);
     if (const Entry* rec = f.find("recognizer")) read_scenario_recognizer(r, *rec, out.def);
+    if (const Entry* faults = f.find("faults")) read_scenario_faults(r, *faults, out.def, out.until_minutes);
+    if (const Entry* e = f.find("expect")) read_scenario_expect(r, *e, out.expect);
   } catch (const YAML::Exception& e) {
     diags.error(e.mark.is_null() ? SourceLoc{path, 1, 1} : SourceLoc{path, e.mark.line + 1, e.mark.column + 1},
                 "cannot read yaml: " + e.msg);
   }
   if (diags.items().size() != before) return std::nullopt;
   return out;
+}
+
+bool check_scenario_faults(const ScenarioFile& scenario, const sim::FloorPlan& home, const planner::Problem& problem,
+                           planner::Diagnostics& diags) {
+  bool ok = true;
+  const auto at = [&](const sim::FaultDef& f) {
+    return f.line > 0 ? SourceLoc{scenario.loc.file, f.line, f.col} : scenario.loc;
+  };
+  for (const sim::PlanError& e : sim::validate_faults(home, scenario.def.sensors, scenario.def.faults)) {
+    diags.error(e.line > 0 ? SourceLoc{scenario.loc.file, e.line, e.col} : scenario.loc, e.message);
+    ok = false;
+  }
+  std::vector<std::string> activities;
+  for (const planner::Action& a : problem.human_actions) activities.push_back(a.name);
+  for (const sim::FaultDef& f : scenario.def.faults) {
+    if (f.kind != sim::FaultKind::human_lingers || f.target.empty()) continue;
+    if (std::find(activities.begin(), activities.end(), f.target) != activities.end()) continue;
+    diags.error(at(f), "human-lingers: the problem has no human action '" + f.target + "'" +
+                           planner::did_you_mean(f.target, activities) + " (or write 'current')");
+    ok = false;
+  }
+  return ok;
 }
 
 bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& diags) {
@@ -132,6 +174,20 @@ bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& di
     ok = false;
   }
   return ok;
+}
+
+executor::ScenarioSources scenario_sources(const ScenarioFile& scenario) {
+  executor::ScenarioSources out;
+  out.file = scenario.loc;
+  const auto or_file = [&](const SourceLoc& at) { return at.line > 0 ? at : scenario.loc; };
+  out.home = or_file(scenario.home_loc);
+  out.problem = or_file(scenario.problem_loc);
+  out.agenda = or_file(scenario.agenda_loc);
+  out.activities = or_file(scenario.activities_loc);
+  out.home_file = scenario.home;
+  out.problem_file = scenario.problem;
+  out.per_activity = scenario.activity_locs;
+  return out;
 }
 
 std::optional<ScenarioBundle> load_scenario_bundle(const std::string& path, planner::Diagnostics& diags) {

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include "executor/expectation.h"
+#include "executor/scenario_check.h"
 #include "executor/scenario_setup.h"
 #include "planner/problem.h"
 #include "planner/spec.h"
@@ -24,10 +26,14 @@ struct ScenarioFile {
   std::optional<int> clock_minutes;  ///< `clock: "08:00"`: the time of day at minute 0, in minutes
   executor::ScenarioDef def;
   planner::SourceLoc agenda_loc;  ///< for errors about the true agenda
-  std::map<std::string, planner::SourceLoc> place_locs;  ///< per activity: where its place is written
+  /// Per activity: where its name, place, dirt and appliance are written (for the bundle's
+  /// consistency checks, executor/scenario_check.h).
+  std::map<std::string, executor::ActivitySources> activity_locs;
+  planner::SourceLoc activities_loc;  ///< where `human: activities:` is written
   planner::SourceLoc loc;         ///< the file's start
   planner::SourceLoc home_loc;    ///< where `home:` names the home file
   planner::SourceLoc problem_loc; ///< where `problem:` names the problem file
+  std::vector<executor::ExpectCase> expect;  ///< the `expect:` section (app/loader/scenario_expect.h)
 };
 
 /// Reports, at the `home:` and `problem:` entries that name them, the files of `scenario` that
@@ -37,9 +43,23 @@ bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& di
 /// Loads a scenario file (not the files it names). nullopt after errors, all in `diags`.
 std::optional<ScenarioFile> load_scenario_file(const std::string& path, planner::Diagnostics& diags);
 
+/// load_scenario_file() on `source` as the contents of `path` (which is not read; the paths the
+/// scenario names are resolved relative to it). For callers that hold the text already (fuzz/).
+std::optional<ScenarioFile> load_scenario_text(const std::string& path, const std::string& source,
+                                               planner::Diagnostics& diags);
+
 /// Checks the scenario's sensors against the home (sim::validate_sensors()), each problem reported
 /// at the line:col where its sensor's target is written. True when there is none.
 bool check_scenario_sensors(const ScenarioFile& scenario, const sim::FloorPlan& home, planner::Diagnostics& diags);
+
+/// Checks the scenario's faults against the home and the problem (sim::validate_faults(): the
+/// doors; a human-lingers activity must be one of the problem's human actions), each problem at
+/// the line:col where its fault names the door or activity. True when there is none.
+bool check_scenario_faults(const ScenarioFile& scenario, const sim::FloorPlan& home, const planner::Problem& problem,
+                           planner::Diagnostics& diags);
+
+/// Where the parts of `scenario` are written, as executor::check_scenario() reports at them.
+[[nodiscard]] executor::ScenarioSources scenario_sources(const ScenarioFile& scenario);
 
 /// A scenario with the home and the grounded problem it names.
 struct ScenarioBundle {

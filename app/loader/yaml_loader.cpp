@@ -44,8 +44,10 @@ class Loader {
  public:
   explicit Loader(Diagnostics& diags) : diags_(diags) {}
 
-  /// Loads `path`; `from` is the include entry naming it (nullptr for the top-level file).
-  void load(const std::string& path, const SourceLoc* from, ProblemSpec& spec);
+  /// Loads `path`; `from` is the include entry naming it (nullptr for the top-level file). With
+  /// `given`, that text stands for the file's contents (the top-level file of load_problem_text).
+  void load(const std::string& path, const SourceLoc* from, ProblemSpec& spec,
+            const std::string* given = nullptr);
 
  private:
   void read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& spec);
@@ -58,7 +60,7 @@ class Loader {
   std::set<std::string> done_;
 };
 
-void Loader::load(const std::string& path, const SourceLoc* from, ProblemSpec& spec) {
+void Loader::load(const std::string& path, const SourceLoc* from, ProblemSpec& spec, const std::string* given) {
   const SourceLoc at = from ? *from : SourceLoc{path, 0, 0};
   const std::string id = identity(path);
   for (std::size_t i = 0; i < stack_.size(); ++i) {
@@ -71,7 +73,7 @@ void Loader::load(const std::string& path, const SourceLoc* from, ProblemSpec& s
   if (done_.contains(id)) return;  // already merged through another include
   done_.insert(id);
 
-  const std::optional<std::string> source = yaml::read_file(path);
+  const std::optional<std::string> source = given ? std::optional<std::string>(*given) : yaml::read_file(path);
   if (!source) {
     diags_.error(at, "cannot open file '" + path + "'");
     return;
@@ -170,11 +172,13 @@ void Loader::read_scalars(FileReader& reader, Fields& f, ProblemSpec& spec) {
 
 }  // namespace
 
-std::optional<ProblemSpec> load_problem_file(const std::string& path, Diagnostics& diags) {
+namespace {
+
+std::optional<ProblemSpec> load_problem(const std::string& path, const std::string* source, Diagnostics& diags) {
   const std::size_t before = diags.items().size();
   ProblemSpec spec;
   try {
-    Loader(diags).load(path, nullptr, spec);
+    Loader(diags).load(path, nullptr, spec, source);
   } catch (const std::exception& e) {
     diags.error(SourceLoc{path, 0, 0}, std::string("cannot read file: ") + e.what());
   }
@@ -182,9 +186,25 @@ std::optional<ProblemSpec> load_problem_file(const std::string& path, Diagnostic
   return spec;
 }
 
-std::unique_ptr<planner::Problem> load_grounded_problem(const std::string& path, Diagnostics& diags) {
+}  // namespace
+
+std::optional<ProblemSpec> load_problem_file(const std::string& path, Diagnostics& diags) {
+  return load_problem(path, nullptr, diags);
+}
+
+std::optional<ProblemSpec> load_problem_text(const std::string& path, const std::string& source,
+                                             Diagnostics& diags) {
+  return load_problem(path, &source, diags);
+}
+
+std::unique_ptr<planner::Problem> load_grounded_problem_within(const std::string& path, Diagnostics& diags,
+                                                               const planner::Termination& budget) {
   const std::optional<ProblemSpec> spec = load_problem_file(path, diags);
-  return spec ? planner::ground(*spec, diags) : nullptr;
+  return spec ? planner::ground(*spec, diags, budget) : nullptr;
+}
+
+std::unique_ptr<planner::Problem> load_grounded_problem(const std::string& path, Diagnostics& diags) {
+  return load_grounded_problem_within(path, diags, {});
 }
 
 }  // namespace cohabit::app

@@ -28,8 +28,17 @@ namespace cohabit::app {
 /// files relative to their includer). Never throws on bad input.
 std::optional<planner::ProblemSpec> load_problem_file(const std::string& path, planner::Diagnostics& diags);
 
-/// load_problem_file() then planner::ground(): the grounded problem, or nullptr with the errors in
-/// `diags`. The experiments' ProblemLoader (experiments/hooks.h).
+/// load_problem_file() on `source` as the contents of `path` (which need not exist): the file is
+/// not read, its includes are, relative to `path`. For callers that hold the text already (the
+/// fuzz harnesses, fuzz/).
+std::optional<planner::ProblemSpec> load_problem_text(const std::string& path, const std::string& source,
+                                                      planner::Diagnostics& diags);
+
+/// load_problem_file() then planner::ground() within `budget`: the grounded problem, or nullptr
+/// with the errors (or the budget that stopped it) in `diags`.
+std::unique_ptr<planner::Problem> load_grounded_problem_within(const std::string& path, planner::Diagnostics& diags,
+                                                               const planner::Termination& budget);
+/// The same within planner::Termination's defaults: an experiments' ProblemLoader (experiments/hooks.h).
 std::unique_ptr<planner::Problem> load_grounded_problem(const std::string& path, planner::Diagnostics& diags);
 
 }  // namespace cohabit::app

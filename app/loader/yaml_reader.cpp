@@ -1,6 +1,8 @@
 // Checked access to YAML nodes: locations, scalars, numbers, lists and keyed maps.
 #include "app/loader/yaml_reader.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -22,10 +24,13 @@ std::optional<std::string> read_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::ostringstream out;
-  out << in.rdbuf();
+  // No more than one byte past the largest file a loader parses: enough for it to say so.
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  std::string text(ec ? kMaxFileBytes + 1 : std::min<std::uintmax_t>(size, kMaxFileBytes) + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) return std::nullopt;
-  return out.str();
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
 }
 
 std::string describe_node(const YAML::Node& node) {
@@ -164,29 +169,103 @@ bool FileReader::at_most(const YAML::Node& node, std::string_view what, const So
   return false;
 }
 
+namespace {
+
+/// Records, per document of a YAML stream, whether it is empty (a lone null) and where its content
+/// starts, without building nodes.
+class DocumentShapes : public YAML::EventHandler {
+ public:
+  struct Document {
+    bool empty = true;
+    YAML::Mark start = YAML::Mark::null_mark();
+  };
+  [[nodiscard]] const std::vector<Document>& documents() const { return docs_; }
+
+  void OnDocumentStart(const YAML::Mark&) override { docs_.emplace_back(); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, false); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, true); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    node(mark, true);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark, true);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark, true);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  // The first node event of a document is its root's (its start stays set after that).
+  void node(const YAML::Mark& mark, bool content) {
+    if (docs_.empty()) return;
+    Document& d = docs_.back();
+    if (!d.start.is_null()) return;
+    d.start = mark;
+    d.empty = !content;
+  }
+  std::vector<Document> docs_;
+};
+
+}  // namespace
+
 std::optional<YAML::Node> load_document(FileReader& reader, const std::string& source, std::string_view what) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(source);
-  } catch (const YAML::Exception& e) {
+  if (source.size() > kMaxFileBytes) {
+    reader.error({reader.path(), 1, 1}, "the file is larger than " + std::to_string(kMaxFileBytes >> 20) +
+                                            " MiB, the most cohabit reads");
+    return std::nullopt;
+  }
+  const auto syntax_error = [&](const YAML::Exception& e) {
     std::string msg = "yaml syntax error: " + e.msg;
     if (e.msg == "illegal map value") msg += " (quote text that contains ': ')";
     reader.error(e.mark.is_null() ? SourceLoc{reader.path(), 1, 1}
                                   : SourceLoc{reader.path(), e.mark.line + 1, e.mark.column + 1},
                  std::move(msg));
+  };
+  // The documents are counted first, at most three of them, instead of YAML::LoadAll: yaml-cpp
+  // 0.7 (Debian 12) loops forever in LoadAll, allocating, on a ',' at the root of a document
+  // (`, x`, `--- ,`): its parser reports the same empty document again and again without
+  // consuming the ',' (yaml-cpp issue 1040; fixed upstream after 0.8). Found by fuzz/fuzz_home.
+  DocumentShapes shapes;
+  try {
+    std::istringstream in(source);
+    YAML::Parser parser(in);
+    while (shapes.documents().size() < 3 && parser.HandleNextDocument(shapes)) {
+    }
+  } catch (const YAML::Exception& e) {
+    syntax_error(e);
     return std::nullopt;
   }
+  const auto& docs = shapes.documents();
   const SourceLoc start{reader.path(), 1, 1};
-  if (docs.empty() || !docs.front().IsDefined() || docs.front().IsNull()) {
+  for (std::size_t i = 1; i < docs.size(); ++i) {
+    // The parser went nowhere between two empty documents: the stuck ',' above (`!x ,` first
+    // gives the tag's empty document, then the stuck ones).
+    const YAML::Mark& m = docs[i].start;
+    if (!docs[i - 1].empty || !docs[i].empty || m.is_null() || docs[i - 1].start.pos != m.pos) continue;
+    reader.error(SourceLoc{reader.path(), m.line + 1, m.column + 1},
+                 "yaml syntax error: unexpected ',' (a ',' separates the entries of [ ] or { } only)");
+    return std::nullopt;
+  }
+  if (docs.empty() || docs.front().empty) {
     // Nothing but comments, blank lines or a bare `~`: the mistake is the whole file, at its start.
     reader.error(start, "the file is empty (expected " + std::string(what) + ")");
     return std::nullopt;
   }
   if (docs.size() > 1) {
-    reader.error(reader.loc(docs[1], start), "a second YAML document ('---'): a file holds one " + std::string(what));
+    const YAML::Mark& m = docs[1].start;
+    const SourceLoc at = docs[1].empty || m.is_null() ? start : SourceLoc{reader.path(), m.line + 1, m.column + 1};
+    reader.error(at, "a second YAML document ('---'): a file holds one " + std::string(what));
     return std::nullopt;
   }
-  return docs.front();
+  try {
+    return YAML::Load(source);  // the one document, now known to end
+  } catch (const YAML::Exception& e) {
+    syntax_error(e);
+    return std::nullopt;
+  }
 }
 
 std::optional<Number> FileReader::minutes(const YAML::Node& node, std::string_view what, const SourceLoc& where,
@@ -263,6 +342,9 @@ Fields::Fields(FileReader& reader, const YAML::Node& map, std::string context,
       const std::string hint = planner::did_you_mean(key->text, known);
       if (!hint.empty()) {
         msg += hint;
+        // The key it most likely meant is then not reported missing as well.
+        for (const std::string& k : known)
+          if (planner::did_you_mean(key->text, {k}) == hint) suggested_.insert(k);
       } else {
         msg += " (expected one of:";
         for (std::size_t i = 0; i < known.size(); ++i) msg += (i ? ", " : " ") + known[i];
@@ -287,7 +369,8 @@ const Entry* Fields::find(std::string_view key) const {
 
 const Entry* Fields::require(std::string_view key) {
   const Entry* e = find(key);
-  if (e == nullptr) reader_.error(loc_, "missing key " + quote(key) + " " + context_);
+  if (e == nullptr && suggested_.find(key) == suggested_.end())
+    reader_.error(loc_, "missing key " + quote(key) + " " + context_);
   return e;
 }
 

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,7 +22,8 @@
 
 namespace cohabit::app::yaml {
 
-/// A whole file's contents; nullopt when it cannot be opened or is not a regular file.
+/// A whole file's contents (of a file larger than kMaxFileBytes, one byte more than that); nullopt
+/// when it cannot be opened or is not a regular file.
 [[nodiscard]] std::optional<std::string> read_file(const std::string& path);
 
 /// How a node is named in a "got ..." message: `a map`, `a sequence`, `nothing`, `'abc'`.
@@ -94,6 +96,11 @@ class FileReader {
 /// loader reads its file through it, so none accepts an empty file as an empty home or problem.
 std::optional<YAML::Node> load_document(FileReader& reader, const std::string& source, std::string_view what);
 
+/// The largest file a loader parses. yaml-cpp holds about a hundred times a file's size while it
+/// reads it (a 0.8 MB list of 100 000 objects took 80 MB), so this keeps reading one file under
+/// 2 GB; the shipped files are under 20 KB, a problem of 100 000 objects under 1 MB.
+inline constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;
+
 /// One entry of a YAML map: its key (as Text) and its value.
 struct Entry {
   planner::Text key;
@@ -130,6 +137,7 @@ class Fields {
   std::string context_;
   planner::SourceLoc loc_;
   std::vector<Entry> entries_;
+  std::set<std::string, std::less<>> suggested_;  ///< known keys an unknown one was said to mean
 };
 
 /// The entries of a map whose keys are names (types, objects, functions, definitions,

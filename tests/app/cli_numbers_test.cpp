@@ -33,6 +33,32 @@ TEST(CliNumbers, NumbersAreReadWholeAndInRange) {
   EXPECT_FALSE(parse_number("100.5", ranges::noise(), nullptr));
 }
 
+TEST(CliNumbers, UntilTakesMinutesWithOrWithoutUnits) {
+  const NumberRange until = ranges::until_minutes();
+  EXPECT_EQ(parse_minutes("90", until, nullptr), 90.0);
+  EXPECT_EQ(parse_minutes("7.5", until, nullptr), 7.5);
+  EXPECT_EQ(parse_minutes("90m", until, nullptr), 90.0);
+  EXPECT_EQ(parse_minutes("5h", until, nullptr), 300.0);
+  EXPECT_EQ(parse_minutes("1h30m", until, nullptr), 90.0);
+  EXPECT_EQ(parse_minutes("1h30m30s", until, nullptr), 90.5);
+  EXPECT_EQ(parse_minutes("45s", until, nullptr), 0.75);
+  EXPECT_EQ(parse_minutes("168h", until, nullptr), 10080.0);
+  std::string why;
+  for (const char* bad : {"0", "-5", "abc", "0m", "169h", "10081", "30m1h", "1h1h", "5d", "1.5h", "h", "90 m", "m5",
+                          "1000000000h", ""}) {
+    EXPECT_FALSE(parse_minutes(bad, until, &why)) << bad;
+    EXPECT_EQ(why, "expected simulated time greater than 0 minutes and at most 10080 minutes (168h), as minutes (90) or "
+                   "with units (90m, 5h, 1h30m, 45s), got '" + std::string(bad) + "'");
+  }
+}
+
+TEST(CliNumbers, UntilWithUnitsRunsAsLongAsInMinutes) {
+  const std::string out = testing::fresh_dir("cli-numbers", "until");
+  const CliResult r = run_cohabit("run scenarios/three-rooms/afternoon.yaml --no-frames --until 20m30s --out " + out);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("after 20.5 simulated minutes"), std::string::npos) << r.output;
+}
+
 TEST(CliNumbers, WholeNumbersAreDecimalDigitsOnly) {
   const WholeRange seed = ranges::seed();
   EXPECT_EQ(parse_whole("0", seed, nullptr), 0u);
@@ -76,10 +102,16 @@ TEST(CliNumbers, EveryNumericOptionOfEveryCommandRefusesBadValuesBeforeRunning) 
   const std::string bench = "bench --setup vacuum-1 --out " + out + " ";
   const std::string generate = "generate --setup vacuum-1 --out " + out + " ";
   const std::vector<Refused> cases = {
-      {run + "--until 2e14", "--until: expected minutes of simulated time greater than 0 and at most 10080, got '2e14'"},
-      {run + "--until 1e300", "--until: expected minutes"},
+      {run + "--until 2e14", "--until: expected simulated time greater than 0 minutes and at most 10080 minutes (168h), "
+                             "as minutes (90) or with units (90m, 5h, 1h30m, 45s), got '2e14'"},
+      {run + "--until 1e300", "--until: expected simulated time"},
+      {run + "--until 169h", "got '169h'"},
+      {run + "--until 30m1h", "got '30m1h'"},
+      {run + "--until 5d", "got '5d'"},
+      {run + "--until abc", "got 'abc'"},
       {run + "--until nan", "got 'nan'"},
-      {run + "--until 0", "--until: expected minutes"},
+      {run + "--until 0", "--until: expected simulated time"},
+      {run + "--until -5", "--until: expected simulated time"},
       {run + "--seed -1", "--seed: expected a seed: a whole number from 0 to 18446744073709551615 (decimal digits only), got '-1'"},
       {run + "--seed 1e23", "--seed: expected a seed"},
       {run + "--seed 18446744073709551616", "--seed: expected a seed"},

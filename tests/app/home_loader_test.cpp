@@ -42,6 +42,8 @@ TEST(HomeLoader, SniffsHomesAndProblems) {
   EXPECT_EQ(sniff_file(std::string(COHABIT_SOURCE_DIR) + "/scenarios/homes/peis-home.yaml"), FileKind::Home);
   EXPECT_EQ(sniff_file(std::string(COHABIT_SOURCE_DIR) + "/scenarios/vacuum/example.yaml"), FileKind::Problem);
   EXPECT_EQ(sniff_file("/nonexistent.yaml"), FileKind::Unreadable);
+  EXPECT_EQ(sniff_file(std::string(COHABIT_SOURCE_DIR) + "/scenarios/vacuum/domain.yaml"), FileKind::Domain);
+  EXPECT_EQ(sniff_file(std::string(COHABIT_SOURCE_DIR) + "/scenarios/moving-table/domain.yaml"), FileKind::Domain);
 }
 
 TEST(HomeLoader, YamlMistakesAreAllReported) {

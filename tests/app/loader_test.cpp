@@ -83,8 +83,8 @@ TEST_F(LoaderTest, UnknownKeyWithSuggestion) {
                               "  - name: clean\n"
                               "    formula: \"x = 0\"\n"
                               "    wieght: 0.5\n");
-  EXPECT_EQ(errors_of(p), (Errors{"4:5: unknown key 'wieght' in goal (did you mean 'weight'?)",
-                                  "2:5: missing key 'weight' in goal"}));
+  // Once: the key it meant is not reported missing as well.
+  EXPECT_EQ(errors_of(p), (Errors{"4:5: unknown key 'wieght' in goal (did you mean 'weight'?)"}));
 }
 
 TEST_F(LoaderTest, UnknownTopLevelKeyByPrefixAndWithoutSuggestion) {

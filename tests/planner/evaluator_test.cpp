@@ -3,7 +3,8 @@
 // optimal, stopped by a budget or satisfied by a success threshold, and it
 // catches policies tampered with: a wrong value, cost or probability, a missing or extra edge, a
 // wrong belief, an action whose precondition fails, one that violates the interaction constraint,
-// one that search control prunes, a terminal node with edges, an unreachable node, bad JSON.
+// one that search control prunes, a terminal node with edges, an unreachable node, bad JSON; and
+// that it walks a policy as deep as a long horizon makes it without recursion.
 #include "planner/evaluator.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "tests/planner/problems.h"
+#include "tests/planner/spec_builder.h"
 
 namespace cohabit::planner {
 namespace {
@@ -240,6 +242,28 @@ TEST_F(TamperTest, WrongProblemOrTime) {
   const PolicyCheck c = check();
   EXPECT_TRUE(found(c, "the policy is for problem 'other'")) << all(c);
   EXPECT_TRUE(found(c, "node 1 (robot-clean(livingroom)): time 3, but the robot's time is 2")) << all(c);
+}
+
+TEST(EvaluatorDepth, APolicyTwentyThousandActionsDeepChecks) {
+  // A counter the robot ticks up one minute at a time: the only policy that reaches the goal is
+  // 20 000 ticks long. The checker walked it with three frames per node and overflowed the stack.
+  constexpr int kTicks = 20000;
+  test::SpecBuilder b;
+  b.function("count", "int 0..20000");
+  test::SpecBuilder::effects(b.robot_action("tick", "1"), {"count := count + 1"});
+  b.goal("done", "count = 20000", 1.0);
+  b.spec.horizon = test::N(kTicks, 7, 10);
+  const auto p = test::ground_ok(b);
+  ASSERT_TRUE(p);
+  Search s(*p, SearchOptions{});
+  s.solve();
+  const Policy policy = extract_policy(s);
+  ASSERT_EQ(policy.nodes.size(), static_cast<std::size_t>(kTicks) + 1);
+  const PolicyCheck c = check_policy(policy, s);
+  EXPECT_TRUE(c.ok) << all(c);
+  EXPECT_NEAR(c.value, 1.0, kCheckEps);
+  EXPECT_NEAR(c.cost, 0.0, kCheckEps);
+  EXPECT_EQ(c.visits, static_cast<std::size_t>(kTicks) + 1);
 }
 
 }  // namespace

@@ -15,31 +15,14 @@
 namespace cohabit::planner {
 namespace {
 
+using test::errors_of;
+using test::ground_ok;
 using test::household;
 using test::L;
 using test::N;
 using test::SpecBuilder;
 using test::T;
 using Errors = std::vector<std::string>;
-
-/// Grounds a spec that must fail; returns its errors as `line:col: message`, in the order found.
-Errors errors_of(const SpecBuilder& b) {
-  Diagnostics d;
-  auto p = b.ground(d);
-  EXPECT_FALSE(p) << "grounded without errors";
-  EXPECT_FALSE(d.ok());
-  for (const Diagnostic& x : d.items()) EXPECT_EQ(x.loc.file, "t.yaml") << x.message;
-  return test::messages(d);
-}
-
-/// Grounds a spec that must succeed.
-std::unique_ptr<Problem> ground_ok(const SpecBuilder& b) {
-  Diagnostics d;
-  auto p = b.ground(d);
-  EXPECT_TRUE(d.ok()) << d.format();
-  EXPECT_TRUE(p);
-  return p;
-}
 
 /// The household with `move(to: location)` (5 minutes, moves the human) as a human action.
 SpecBuilder with_move() {
@@ -149,7 +132,7 @@ TEST(GroundingErrors, Definitions) {
   b.constraint("c", T("at(robot-in)", 11, 1));
   EXPECT_EQ(errors_of(b), (Errors{
                               "8:8: definition parameters need a name and a type: 'x: room'",
-                              "7:20: definition 'loop' refers to itself",
+                              "7:20: definition 'loop' refers to itself (loop -> loop)",
                               "10:4: type mismatch: argument 1 of 'at' must be a room, 'dock' is not",
                               "11:4: argument 1 of 'at' must be an object or a quantified variable",
                           }));

@@ -13,9 +13,11 @@
 #include <valijson/schema_parser.hpp>
 #include <valijson/validator.hpp>
 
+#include "planner/explain.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "tests/planner/problems.h"
+#include "tests/planner/yaml_problem.h"
 
 namespace cohabit::planner {
 namespace {
@@ -118,6 +120,33 @@ TEST_F(PolicySchemaTest, RejectsWhatThePlannerNeverWrites) {
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["edges"][0]["observed"].push_back(""); }));
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0]["value"] = -0.5; }));
   EXPECT_TRUE(broken([](json& d) { d["nodes"][0].erase("cost"); }));
+}
+
+TEST_F(PolicySchemaTest, ExplanationsConform) {
+  // Each kind of cause (planner/explain.h): the initial situation, a dead end, and none at the best value.
+  for (const char* file : {"tests/data/explain/initial-violation.yaml", "tests/data/explain/dead-end.yaml"}) {
+    SCOPED_TRACE(file);
+    std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/" + file);
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto p = testing::problem_from_yaml(text.str());
+    ASSERT_TRUE(p);
+    Search s(*p, {});
+    s.solve();
+    const Explanation why = explain(s);
+    const json doc = json::parse(policy_json(extract_policy(s), s, &why));
+    EXPECT_EQ(errors(doc), "");
+    ASSERT_TRUE(doc.contains("explanation"));
+    EXPECT_FALSE(doc["explanation"]["summary"].empty());
+    json broken = doc;
+    broken["explanation"]["summary"] = json::array();
+    EXPECT_NE(errors(broken), "");
+  }
+  const auto p = fixtures::ground_or_throw(fixtures::vacuum_example().spec);
+  Search s(*p, {});
+  s.solve();
+  const Explanation why = explain(s);
+  EXPECT_FALSE(json::parse(policy_json(extract_policy(s), s, &why)).contains("explanation"));
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 // at a small line number that cannot collide.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <memory>
 #include <optional>
 #include <string>
@@ -171,6 +173,25 @@ inline std::vector<std::string> messages(const Diagnostics& d) {
   for (const Diagnostic& x : d.items())
     out.push_back(std::to_string(x.loc.line) + ":" + std::to_string(x.loc.col) + ": " + x.message);
   return out;
+}
+
+/// Grounds a spec that must fail; returns its errors as `line:col: message`, in the order found.
+inline std::vector<std::string> errors_of(const SpecBuilder& b) {
+  Diagnostics d;
+  auto p = b.ground(d);
+  EXPECT_FALSE(p) << "grounded without errors";
+  EXPECT_FALSE(d.ok());
+  for (const Diagnostic& x : d.items()) EXPECT_EQ(x.loc.file, kFile) << x.message;
+  return messages(d);
+}
+
+/// Grounds a spec that must succeed.
+inline std::unique_ptr<Problem> ground_ok(const SpecBuilder& b) {
+  Diagnostics d;
+  auto p = b.ground(d);
+  EXPECT_TRUE(d.ok()) << d.format();
+  EXPECT_TRUE(p);
+  return p;
 }
 
 }  // namespace cohabit::planner::test

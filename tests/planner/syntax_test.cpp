@@ -31,8 +31,6 @@ const char* op_name(K k) {
     case K::Le: return "<=";
     case K::Gt: return ">";
     case K::Ge: return ">=";
-    case K::Add: return "+";
-    case K::Sub: return "-";
     case K::Forall: return "forall";
     case K::Exists: return "exists";
     default: return "?";
@@ -50,6 +48,12 @@ std::string sexpr(const Syntax& s) {
         if (i) out += ",";
         out += sexpr(*s.kids[i]);
       }
+      return out + ")";
+    }
+    case K::Sum: {
+      // `(sum a + b - c)`: one node for the whole chain.
+      std::string out = "(sum " + sexpr(*s.kids[0]);
+      for (std::size_t i = 1; i < s.kids.size(); ++i) out.append(s.minus[i] ? " - " : " + ").append(sexpr(*s.kids[i]));
       return out + ")";
     }
     case K::Forall:
@@ -114,8 +118,8 @@ TEST(SyntaxPrecedence, AndOrAreNary) {
 TEST(SyntaxPrecedence, ImpliesIsLowestAndRightAssociative) {
   EXPECT_EQ(parse("a implies b"), "(implies a b)");
   EXPECT_EQ(parse("a -> b"), "(implies a b)");
-  EXPECT_EQ(parse("a implies b implies c"), "(implies a (implies b c))");
-  EXPECT_EQ(parse("a -> b -> c"), "(implies a (implies b c))");
+  EXPECT_EQ(parse("a implies b implies c"), "(implies a b c)");
+  EXPECT_EQ(parse("a -> b -> c"), "(implies a b c)");
   EXPECT_EQ(parse("a or b implies c and d"), "(implies (or a b) (and c d))");
   EXPECT_EQ(parse("not a implies b"), "(implies (not a) b)");
 }
@@ -140,12 +144,12 @@ TEST(SyntaxPrecedence, UnaryTemporalOperatorsBindTighterThanUntil) {
 }
 
 TEST(SyntaxPrecedence, ArithmeticIsLeftAssociativeAndBindsTighterThanComparison) {
-  EXPECT_EQ(parse("a + b = c - d"), "(= (+ a b) (- c d))");
-  EXPECT_EQ(parse("a - b - c"), "(- (- a b) c)");
-  EXPECT_EQ(parse("a - b + c"), "(+ (- a b) c)");
-  EXPECT_EQ(parse("a - (b - c)"), "(- a (- b c))");
+  EXPECT_EQ(parse("a + b = c - d"), "(= (sum a + b) (sum c - d))");
+  EXPECT_EQ(parse("a - b - c"), "(sum a - b - c)");
+  EXPECT_EQ(parse("a - b + c"), "(sum a - b + c)");
+  EXPECT_EQ(parse("a - (b - c)"), "(sum a - (sum b - c))");
   EXPECT_EQ(parse("-a < - -1"), "(< (neg a) (neg (neg 1)))");
-  EXPECT_EQ(parse("a - -1"), "(- a (neg 1))");
+  EXPECT_EQ(parse("a - -1"), "(sum a - (neg 1))");
 }
 
 TEST(SyntaxPrecedence, EveryComparisonOperator) {
@@ -192,7 +196,7 @@ TEST(SyntaxBrackets, SquareBracketsGroupLikeParentheses) {
   EXPECT_EQ(parse("[a or b] and c"), "(and (or a b) c)");
   EXPECT_EQ(parse("(a or b) and c"), "(and (or a b) c)");
   EXPECT_EQ(parse("[(a)] and [[b]]"), "(and a b)");
-  EXPECT_EQ(parse("a - [b + c]"), "(- a (+ b c))");
+  EXPECT_EQ(parse("a - [b + c]"), "(sum a - (sum b + c))");
   EXPECT_EQ(parse("not [a = b]"), "(not (= a b))");
 }
 
@@ -206,12 +210,12 @@ TEST(SyntaxBrackets, MismatchedKindsAreErrors) {
 TEST(SyntaxNames, HyphensJoinLettersOnly) {
   EXPECT_EQ(parse("robot-in = r1"), "(= robot-in r1)");
   EXPECT_EQ(parse("time-elapsed-since-request <= 10"), "(<= time-elapsed-since-request 10)");
-  EXPECT_EQ(parse("dirt(r)-1"), "(- dirt(r) 1)");
-  EXPECT_EQ(parse("x-1"), "(- x 1)");
-  EXPECT_EQ(parse("a - b"), "(- a b)");
+  EXPECT_EQ(parse("dirt(r)-1"), "(sum dirt(r) - 1)");
+  EXPECT_EQ(parse("x-1"), "(sum x - 1)");
+  EXPECT_EQ(parse("a - b"), "(sum a - b)");
   EXPECT_EQ(parse("a-b"), "a-b");
-  EXPECT_EQ(parse("room-2"), "(- room 2)");
-  EXPECT_EQ(parse("a--b"), "(- a (neg b))");
+  EXPECT_EQ(parse("room-2"), "(sum room - 2)");
+  EXPECT_EQ(parse("a--b"), "(sum a - (neg b))");
   EXPECT_EQ(parse("_x1_y-z"), "_x1_y-z");
   // A hyphenated name that starts with a keyword is a name, not the keyword.
   EXPECT_EQ(parse("not-here and time-left > 0"), "(and not-here (> time-left 0))");
@@ -219,7 +223,7 @@ TEST(SyntaxNames, HyphensJoinLettersOnly) {
 
 TEST(SyntaxNames, CallsTakeFormulasAsArguments) {
   EXPECT_EQ(parse("dirt(r1)"), "dirt(r1)");
-  EXPECT_EQ(parse("dist(a, b) + 1"), "(+ dist(a,b) 1)");
+  EXPECT_EQ(parse("dist(a, b) + 1"), "(sum dist(a,b) + 1)");
   EXPECT_EQ(parse("dirt(human-in) > 0"), "(> dirt(human-in) 0)");
   EXPECT_EQ(parse("f(a = b, g(c))"), "f((= a b),g(c))");
 }
@@ -360,7 +364,7 @@ TEST(SyntaxEffect, Assignment) {
   EffectParse e = parse_effect("dirt(r) := dirt(r) - 1");
   ASSERT_FALSE(e.error) << e.error->message;
   EXPECT_EQ(sexpr(*e.effect.target), "dirt(r)");
-  EXPECT_EQ(sexpr(*e.effect.value), "(- dirt(r) 1)");
+  EXPECT_EQ(sexpr(*e.effect.value), "(sum dirt(r) - 1)");
   EXPECT_EQ(e.effect.value->offset, 11u);
 
   EffectParse f = parse_effect("robot-in:=to");

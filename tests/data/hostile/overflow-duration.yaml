@@ -1,0 +1,14 @@
+# A duration whose sum leaves 32 bits (it wrapped to 15 minutes once): exit 2 at the sum.
+include: ../../../scenarios/vacuum/domain.yaml
+problem: hostile
+horizon: 60
+objects:
+  room: [kitchen, bedroom]
+  location: [dock]
+human-actions:
+  - {action: read, duration: "1000000000+1000000000+1000000000+1000000000+294967311"}
+agendas:
+  - {name: a, probability: 1, actions: [read]}
+initial-state: {robot-in: dock, human-in: bedroom, dirt(kitchen): 1}
+goals:
+  - {name: g, weight: 1, formula: "dirt(kitchen) = 0"}

@@ -1,0 +1,36 @@
+# The PEIS morning with the hall's PIR dead from the start until minute 120: the human crosses the
+# hall to the bathroom at minute 32 unseen, so the recognizer keeps her in the living room.
+scenario: fault-kill-sensor
+home: ../../../scenarios/homes/peis-home.yaml
+problem: ../../../scenarios/peis-home/problem.yaml
+seed: 1
+human:
+  agenda: A1
+  activities:
+    sleep: {place: bed}
+    go(livingroom): {place: livingroom}
+    go(hall): {place: hall}
+    go(bathroom): {place: bathroom}
+    go(kitchen): {place: kitchen}
+    go(bedroom): {place: bedroom}
+    bathe: {place: sink, dirt: 1}
+    breakfast: {place: kitchen-table, dirt: 1}
+    relax: {place: couch, appliance: tv}
+    read: {place: bed}
+    cook: {place: stove, dirt: 1, appliance: stove}
+    lunch: {place: kitchen-table}
+sensors:
+  motion: [livingroom, bedroom, bathroom, kitchen, hall]
+  pressure: [bed, couch, chair-1]
+  contact: [fridge, wardrobe, bedroom-door, living-door, bathroom-door, kitchen-door]
+  appliance: [tv, stove]
+recognizer:
+  kind: hmm
+  rules:
+    - {action: watching-tv, all: [appliance-tv, mat-couch], place: livingroom}
+    - {action: lying-in-bed, all: [mat-bed], place: bedroom}
+    - {action: at-the-fridge, all: [contact-fridge], place: kitchen}
+    - {action: cooking, all: [appliance-stove], place: kitchen}
+    - {action: at-the-table, all: [not appliance-stove], place: kitchen}
+faults:
+  - {kind: kill-sensor, sensor: pir-hall, at: 0, until: 120}
