@@ -2,6 +2,7 @@
 // search's figures; optionally write the policy as JSON, DOT, or an SVG/PNG picture (Graphviz).
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/budgets.h"
 #include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/output_folder.h"
@@ -17,6 +19,7 @@
 #include "experiments/file_io.h"
 #include "app/policy_picture.h"
 #include "app/loader/yaml_loader.h"
+#include "planner/explain.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 
@@ -36,29 +39,27 @@ struct PlanArgs {
   double max_seconds = 0;
   double max_memory_mb = 0;
   bool brute_force = false;
+  bool explain = false;
 };
 
 
 int run_plan(const PlanArgs& args) {
+  // One set of budgets for grounding and search: memory counts the grounded problem and the
+  // search's tables together, time runs from the start of grounding.
+  const planner::Termination budget = command_budget(args.max_nodes, args.max_seconds, args.max_memory_mb);
+  const auto start = std::chrono::steady_clock::now();
   planner::Diagnostics diags;
-  const std::unique_ptr<planner::Problem> problem = load_grounded_problem(args.file, diags);
-  if (!problem || !diags.ok()) {
-    diags.sort();
-    std::cerr << diags.format();
-    return kExitBadInput;
-  }
+  const std::unique_ptr<planner::Problem> problem = load_grounded_problem_within(args.file, diags, budget);
+  if (!problem || !diags.ok()) return report_load_failure("cohabit plan", diags);
   planner::SearchOptions opt;
   opt.use_control = args.control == "domain";
   opt.prune = !args.brute_force;
   if (args.succ >= 0) opt.success_threshold = args.succ;
   else opt.success_threshold = problem->success_threshold;
-  planner::Termination budget;
-  if (args.max_nodes > 0) budget.max_nodes = args.max_nodes;
-  if (args.max_seconds > 0) budget.max_seconds = args.max_seconds;
-  if (args.max_memory_mb > 0) budget.max_bytes = mib_to_bytes(args.max_memory_mb);
-
   planner::Search search(*problem, opt);
-  const planner::SearchStatus status = search.solve(budget);
+  const double grounding_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const planner::SearchStatus status =
+      search.solve(remaining_budget(budget, problem->bytes_estimate(), grounding_seconds));
   const planner::Policy policy = planner::extract_policy(search);
 
   std::cout << planner::format_plan(policy, search.space());
@@ -68,10 +69,14 @@ int run_plan(const PlanArgs& args) {
                 static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
                 planner::to_string(status));
   std::cout << line;
+  // Why the value is below the best conceivable, always (silent at the best value).
+  const planner::Explanation why = planner::explain(search);
+  for (const std::string& reason : planner::explanation_summary(why)) std::cout << "why: " << reason << '\n';
+  if (args.explain) std::cout << planner::explanation_detail(why);
   // The files are written under temporary names and renamed together at the end
   // (app/output_folder.h): a failure leaves none of them, not the first half.
   StagedFiles files;
-  if (!args.json.empty() && !experiments::write_file_atomically(files.stage(args.json), planner::policy_json(policy, search))) {
+  if (!args.json.empty() && !experiments::write_file_atomically(files.stage(args.json), planner::policy_json(policy, search, &why))) {
     std::cerr << args.json << ": error: cannot write the policy\n";
     return kExitOutputError;
   }
@@ -103,8 +108,8 @@ int run_plan(const PlanArgs& args) {
   }
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
   if (status != planner::SearchStatus::Budget) return kExitDone;
-  std::cerr << "cohabit plan: " << planner::describe(search.stats().stop_reason, budget)
-            << " ran out: the policy above is the best found so far\n";
+  std::cerr << "cohabit plan: budget ran out: " << budget_text(search.stats().stop_reason, budget)
+            << " while searching: the policy above is the best found so far\n";
   return kExitBudgetExhausted;
 }
 
@@ -127,8 +132,11 @@ void register_plan(CLI::App& app, int& exit_code) {
       ->check(whole_check(ranges::max_nodes()));
   cmd->add_option("--max-seconds", args->max_seconds, "budget: wall-clock seconds")
       ->check(number_check(ranges::max_seconds()));
-  cmd->add_option("--max-memory", args->max_memory_mb, "budget: search memory in MiB")
+  cmd->add_option("--max-memory", args->max_memory_mb,
+                  "budget: memory of grounding and search in MiB (default: half the memory available, docs/planner.md)")
       ->check(number_check(ranges::max_memory_mib()));
+  cmd->add_flag("--explain", args->explain,
+               "when the value is below the best conceivable, say per agenda and per dead end why (docs/planner.md)");
   cmd->add_flag("--brute-force", args->brute_force, "no pruning at all (the paper's exhaustive search)");
   cmd->footer("Exit status: 0 solved, 2 bad input, 3 a budget ran out (the best policy found so far is printed).");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });

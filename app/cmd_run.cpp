@@ -14,10 +14,12 @@
 #include <string>
 #include <tuple>
 
+#include "app/budgets.h"
 #include "app/cli_numbers.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "experiments/file_io.h"
+#include "experiments/progress.h"
 #include "app/frames.h"
 #include "app/output_folder.h"
 #include "app/loader/home_loader.h"
@@ -55,9 +57,7 @@ struct RunArgs {
 };
 
 int bad(planner::Diagnostics& diags) {
-  diags.sort();
-  std::cerr << diags.format();
-  return kExitBadInput;
+  return report_load_failure("cohabit run", diags);
 }
 
 
@@ -90,8 +90,9 @@ std::vector<std::string> write_run_policies(const executor::Episode& episode, co
 }
 
 int run_scenario(const RunArgs& args) {
+  const planner::Termination budget = command_budget(args.max_nodes, args.max_seconds, args.max_memory_mb);
   planner::Diagnostics diags;
-  auto loaded = load_runnable_scenario(args.scenario, diags);
+  auto loaded = load_runnable_scenario(args.scenario, diags, budget);
   if (!loaded) return bad(diags);
   executor::EpisodeOptions options;
   options.controller = *executor::controller_from_string(args.controller);  // checked by the parser
@@ -105,9 +106,7 @@ int run_scenario(const RunArgs& args) {
   if (args.recognizer == "oracle") options.recognizer = executor::RecognizerConfig::Kind::oracle;
   if (args.no_monitor) options.monitor = false;
   options.until_minutes = args.until;
-  if (args.max_nodes > 0) options.budget.max_nodes = args.max_nodes;
-  if (args.max_seconds > 0) options.budget.max_seconds = args.max_seconds;
-  if (args.max_memory_mb > 0) options.budget.max_bytes = mib_to_bytes(args.max_memory_mb);
+  options.budget = remaining_budget(budget, loaded->scenario.problem.bytes_estimate(), 0);
   const planner::Problem& problem = loaded->scenario.problem;
   if (!args.agenda.empty() &&
       std::none_of(problem.agendas.begin(), problem.agendas.end(),
@@ -158,12 +157,17 @@ int run_scenario(const RunArgs& args) {
     }
     return true;
   };
+  // Progress in simulated minutes, on a terminal only: piped output stays the run's story.
+  experiments::ProgressBar progress(static_cast<std::size_t>(episode->end_ms() / 60'000),
+                                    {"cohabit run", "simulated min", true});
   episode->start();
   if (!capture()) return kExitOutputError;
   while (!episode->finished()) {
     episode->step();
+    progress.advance_to(static_cast<std::size_t>(episode->sim().now() / 60'000));
     if (!capture()) return kExitOutputError;
   }
+  progress.finish();
   const executor::EpisodeResult result = episode->result();
   sim::HomeSim& sim = episode->sim();
 
@@ -178,7 +182,7 @@ int run_scenario(const RunArgs& args) {
       !experiments::write_file_atomically((dir / "summary.json").string(), executor::summary_json(result)) ||
       (recognition && !experiments::write_file_atomically((dir / "recognition.csv").string(), recognition->csv())) ||
       !experiments::write_file_atomically((dir / "timeline.png").string(), render::encode_png(renderer->draw_timeline(timeline))) ||
-      (frames && !frames->finish())) {
+      (frames && !frames->finish(timeline))) {
     std::cerr << args.out << ": error: cannot write the run's files\n";
     return kExitOutputError;
   }
@@ -193,18 +197,19 @@ int run_scenario(const RunArgs& args) {
   char planned_text[32];
   std::snprintf(planned_text, sizeof planned_text, "%.3f", result.planned_value);
   const std::string planned = result.planning_status ? planned_text : "nothing";
-  char line[512];
+  std::cout << run.name << " (" << executor::to_string(result.controller) << "): " << executor::verdict(result);
+  char line[512];  // the verdict goes out on its own: a retreat's reason may be long
   std::snprintf(line, sizeof line,
-                "%s (%s): %s, after %.1f simulated minutes\nsuccess degree %.3f (planned %s), robot cost %.1f\n"
+                ", after %.1f simulated minutes\nsuccess degree %.3f (planned %s), robot cost %.1f\n"
                 "shared-room minutes %.2f, constraint violations %lld s, contacts %zu, battery %.2f\n"
                 "planning %.3f s (%s); wrote %s/events.jsonl and %s/summary.json\n",
-                run.name.c_str(), std::string(executor::to_string(result.controller)).c_str(),
-                executor::verdict(result).c_str(), result.simulated_minutes,
+                result.simulated_minutes,
                 result.success_degree, planned.c_str(), result.robot_cost, result.shared_room_minutes,
                 static_cast<long long>(result.constraint_violation_seconds), result.contacts, result.battery,
                 result.planning_seconds, result.planning_status ? planner::to_string(*result.planning_status) : "no planner",
                 args.out.c_str(), args.out.c_str());
   std::cout << line;
+  for (const std::string& why : result.planning_why) std::cout << "why: " << why << '\n';
   if (frames && !frames->frames().empty()) {
     const auto& list = frames->frames();
     char timing[96];
@@ -217,6 +222,7 @@ int run_scenario(const RunArgs& args) {
               << "index: " << (final_dir / "frames" / "index.html").string() << '\n';
   }
   for (const std::string& step : executor::story(result, sim.log())) std::cout << "  " << step << '\n';
+  for (const executor::FaultOutcome& fault : result.faults) std::cout << "fault: " << executor::fault_line(fault) << '\n';
   for (const std::string& line : policies) std::cout << line << '\n';
   std::cout << "timeline: " << (final_dir / "timeline.png").string() << '\n';
   if (recognition) std::cout << executor::recognition_line(result) << '\n'
@@ -231,8 +237,8 @@ int run_scenario(const RunArgs& args) {
       std::cerr << "cohabit run: warning: " << video.message << '\n';
   }
   if (!result.planning_budget.empty()) {
-    std::cerr << "cohabit run: " << result.planning_budget
-              << " ran out while planning: the run followed the best policy found so far\n";
+    std::cerr << "cohabit run: " << result.planning_budget << " ran out while planning ("
+              << raise_option(result.planning_stop) << " to raise it): the run followed the best policy found so far\n";
     return kExitBudgetExhausted;
   }
   return kExitDone;
@@ -246,8 +252,9 @@ void register_run(CLI::App& app, int& exit_code) {
   cmd->add_option("SCENARIO", args->scenario, "scenario file (YAML)")->required();
   cmd->add_option("--out", args->out, "folder for events.jsonl, summary.json, timeline.png and frames/")->required();
   cmd->add_option("--seed", args->seed, "override the scenario's seed")->check(whole_check(ranges::seed()));
-  cmd->add_option("--until", args->until, "stop after this many simulated minutes (at most a week)")
-      ->check(number_check(ranges::until_minutes()));
+  cmd->add_option("--until", args->until,
+                  "stop after this much simulated time: minutes (90) or with units (90m, 5h, 1h30m); at most a week")
+      ->transform(minutes_transform(ranges::until_minutes()));
   cmd->add_option("--noise", args->noise, "sensor noise knob: 0 perfect, 1 the scenario's model (default: the scenario's)")
       ->check(number_check(ranges::noise()));
   cmd->add_option("--agenda", args->agenda, "the agenda the human really follows (default: the scenario's)");
@@ -268,7 +275,9 @@ void register_run(CLI::App& app, int& exit_code) {
       ->check(whole_check(ranges::max_nodes()));
   cmd->add_option("--max-seconds", args->max_seconds, "planning budget: wall-clock seconds (exit 3 when it runs out)")
       ->check(number_check(ranges::max_seconds()));
-  cmd->add_option("--max-memory", args->max_memory_mb, "planning budget: search memory in MiB (exit 3 when it runs out)")
+  cmd->add_option("--max-memory", args->max_memory_mb,
+                  "planning budget: memory of grounding and search in MiB (exit 3 when it runs out; default: half "
+                  "the memory available)")
       ->check(number_check(ranges::max_memory_mib()));
   cmd->add_flag("--no-monitor", args->no_monitor, "with hmm: never replan (the first policy to the end; --controller no-monitor)");
   // Frame options are checked by the parser, so bad ones exit 2 before anything runs.

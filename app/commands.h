@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "planner/termination.h"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -36,11 +38,17 @@ void register_run(CLI::App& app, int& exit_code);
 /// spreads and runs (experiments/sweep.h); `cohabit sweep-merge DIR... --out DIR` joins shards.
 void register_sweep(CLI::App& app, int& exit_code);
 
+/// `cohabit test PATH...`: run the scenarios under PATH against their expect: sections
+/// (experiments/scenario_tests.h); exit 5 when an expectation fails.
+void register_test(CLI::App& app, int& exit_code);
+
 /// `cohabit recognize kasteren DIR`: measure the activity HMM on the van Kasteren House A data set
 /// (leave one day out) and print its accuracies and confusion matrix.
 void register_recognize(CLI::App& app, int& exit_code);
 
 /// The result of `cohabit check` on `path`: prints to stdout/stderr and returns an exit code.
 int run_check(const std::string& path);
+/// The same, grounding within `budget` (exit 3 when it runs out).
+int run_check(const std::string& path, const planner::Termination& budget);
 
 }  // namespace cohabit::app

@@ -174,11 +174,11 @@ bool FrameRecorder::capture_due(sim::HomeSim& sim, const executor::RobotControll
   return true;
 }
 
-bool FrameRecorder::finish() {
+bool FrameRecorder::finish(const render::Timeline& timeline) {
   if (failed_) return false;
   if (!frames_.empty() &&
       !experiments::write_file_atomically((std::filesystem::path(dir_) / "index.html").string(),
-                             frames_index_html(source_.title, frames_, options_)))
+                             frames_index_html(source_.title, frames_, options_, renderer_.timeline_layout(timeline))))
     return false;
   return true;
 }

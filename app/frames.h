@@ -63,9 +63,11 @@ struct FrameFile {
 };
 
 /// The self-contained page that flips through `frames` (in DIR/frames/, next to it): play and
-/// pause, a slider, previous and next, the arrow keys; the run's timeline.png below.
+/// pause, a slider, previous and next, the arrow keys; the run's timeline.png below with a
+/// playhead at the frame's time, clicked to go to a time. `timeline` is the layout timeline.png
+/// was drawn with (its minute -> pixel mapping).
 [[nodiscard]] std::string frames_index_html(const std::string& title, const std::vector<FrameFile>& frames,
-                                            const FrameOptions& options);
+                                            const FrameOptions& options, const render::TimelineLayout& timeline);
 
 /// How making the video went.
 struct VideoResult {
@@ -90,9 +92,10 @@ class FrameRecorder {
   /// (and stops recording) if a file cannot be written.
   bool capture_due(sim::HomeSim& sim, const executor::RobotController& controller);
 
-  /// Writes index.html (if any frame was taken). False if it cannot be written. The video is
-  /// made by the caller (encode_video()) once the run's folder is in place.
-  bool finish();
+  /// Writes index.html (if any frame was taken) for the run whose timeline.png shows
+  /// `timeline`. False if it cannot be written. The video is made by the caller
+  /// (encode_video()) once the run's folder is in place.
+  bool finish(const render::Timeline& timeline);
 
   /// The frames written, in order.
   [[nodiscard]] const std::vector<FrameFile>& frames() const noexcept { return frames_; }

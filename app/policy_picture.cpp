@@ -7,8 +7,10 @@
 #include <set>
 #include <utility>
 
+#include "app/policy_agendas.h"
 #include "app/process.h"
 #include "experiments/file_io.h"
+#include "render/kind_colors.h"
 
 namespace cohabit::app {
 
@@ -30,20 +32,8 @@ std::string dot_string(const std::string& s) {
   return out;
 }
 
-/// `s` inside a DOT HTML-like label.
-std::string html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
-  }
-  return out;
-}
-
-/// An edge in the human's terms: the human actions seen to end, else what the robot saw, else
-/// nothing (the literals go underneath, in small print).
+/// An edge in the human's terms: the human actions its observation reports ended, else what the
+/// robot saw, else nothing (the literals themselves are only the edge's tooltip).
 std::string headline(const planner::PolicyNode& from, const planner::PolicyEdge& e, const planner::Space& space) {
   std::string out;
   for (const std::string& who : e.observed) out += (out.empty() ? "" : ", ") + who + " ended";
@@ -51,6 +41,16 @@ std::string headline(const planner::PolicyNode& from, const planner::PolicyEdge&
   if (!seq.empty() && !seq.back().empty()) out += (out.empty() ? "" : ", ") + action_name(from, space) + " saw";
   return out.empty() ? "nothing observed" : out;
 }
+
+/// Fill and text colour of a node of action kind `kind`: the kind's colour in the timeline too.
+std::string kind_style(const std::string& kind) {
+  const render::Color c = render::kind_color(kind);
+  return "fillcolor=\"" + render::hex_color(c) + "\", fontcolor=\"" + (render::is_dark(c) ? "#ffffff" : "#1e2329") + "\"";
+}
+
+// Terminals are small: they end a path, they are not steps of it (the time goes beside them).
+constexpr const char* kSuccess = "shape=doublecircle, fixedsize=true, width=0.22, height=0.22, fillcolor=\"#5cb85c\"";
+constexpr const char* kFailure = "shape=octagon, fixedsize=true, width=0.3, height=0.3, fillcolor=\"#e06666\"";
 
 // Figure 8 of the paper draws the path taken darker; the rest stays readable but recedes.
 constexpr const char* kExecuted = "class=\"executed\", penwidth=3, color=\"#202020\"";
@@ -63,16 +63,13 @@ std::string policy_dot(const planner::Policy& policy, const planner::Search& sea
   using planner::PolicyEdge;
   using planner::PolicyNode;
   const planner::Space& space = search.space();
-  // An action's kind is its schema name (`robot-clean(r1)` -> `robot-clean`); each kind gets the
-  // next colour of a fixed palette in the order kinds first appear, so a picture is reproducible.
-  static constexpr const char* kPalette[] = {"#dbe9f6", "#fff2b3", "#e3dcf5", "#fde0c5", "#d7f0ee",
-                                             "#f3d9e8", "#e8eccf", "#e0e0e0"};
+  // An action's kind is its schema name (`robot-clean(r1)` -> `robot-clean`), coloured by
+  // render::kind_color() as the timeline colours it; the legend lists the kinds in order of use.
   std::vector<std::string> kinds;
-  auto kind_colour = [&](const std::string& name) {
+  auto kind_of = [&](const std::string& name) {
     const std::string kind = name.substr(0, name.find('('));
-    auto it = std::find(kinds.begin(), kinds.end(), kind);
-    if (it == kinds.end()) it = kinds.insert(kinds.end(), kind);
-    return kPalette[static_cast<std::size_t>(it - kinds.begin()) % std::size(kPalette)];
+    if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) kinds.push_back(kind);
+    return kind;
   };
   const bool run = !options.executed.empty();
   const std::set<std::int32_t> visited(options.executed.begin(), options.executed.end());
@@ -108,27 +105,36 @@ std::string policy_dot(const planner::Policy& policy, const planner::Search& sea
       executed = executed || visited.count(m->id) > 0;
     }
     const std::string name = action_name(n, space);
-    std::string label = dot_string(name) + (repeats > 1 ? " x" + std::to_string(repeats) : "") +
-                        "\\nt=" + std::to_string(space.robot_time(n.belief));
-    if (repeats > 1) label += ".." + std::to_string(space.robot_time(tail->belief));
-    label += " v=" + fixed3(n.value);
-    out += "  n" + std::to_string(n.id) + " [label=\"" + label + "\", ";
-    if (n.terminal())
-      out += n.success() ? "shape=doublecircle, fillcolor=\"#9fdf9f\"" : "shape=octagon, fillcolor=\"#f4a3a3\"";
-    else
-      out += std::string("fillcolor=\"") + kind_colour(name) + "\"";
+    const std::string t = std::to_string(space.robot_time(n.belief));
+    out += "  n" + std::to_string(n.id) + " [";
+    if (n.terminal()) {
+      // No text inside: the outcome and time go beside the small shape, and into its tooltip.
+      out += std::string(n.success() ? kSuccess : kFailure) + ", label=\"\", xlabel=<<FONT POINT-SIZE=\"9\">" +
+             (n.success() ? "" : "failure ") + "t=" + t + "</FONT>>, tooltip=\"" + name + " t=" + t + " v=" +
+             fixed3(n.value) + "\"";
+    } else {
+      std::string label = dot_string(name) + (repeats > 1 ? " x" + std::to_string(repeats) : "") + "\\nt=" + t;
+      if (repeats > 1) label += ".." + std::to_string(space.robot_time(tail->belief));
+      label += " v=" + fixed3(n.value);
+      out += "label=\"" + label + "\", " + kind_style(kind_of(name));
+    }
     if (run) out += std::string(", ") + (executed ? kExecuted : kFadedNode);
     out += "];\n";
     for (const PolicyEdge& e : tail->edges) {
       const bool branch = tail->edges.size() > 1;
       const std::string literals = space.observation_text(e.obs);
       std::string attrs;
-      if (branch || literals != "[]") {  // nothing observed on a lone edge: nothing to say
-        attrs = "label=<" + html(headline(*tail, e, space)) + (branch ? ", p=" + fixed3(e.probability) : "") +
-                "<BR/><FONT POINT-SIZE=\"8\">" + html(literals) + "</FONT>>";
+      if (branch) {
+        // A padded table: the labels of two branches between the same nodes would touch.
+        attrs = "label=<<TABLE BORDER=\"0\" CELLPADDING=\"1\" CELLSPACING=\"0\"><TR><TD CELLPADDING=\"1\">" +
+                dot_html(headline(*tail, e, space)) + "</TD><TD WIDTH=\"10\"></TD></TR><TR><TD>p=" + fixed3(e.probability) +
+                "</TD><TD></TD></TR></TABLE>>";
+      } else if (literals != "[]") {  // a lone edge: what was seen, in small print
+        attrs = "label=<<FONT POINT-SIZE=\"8\">" + dot_html(headline(*tail, e, space)) + "</FONT>>, fontcolor=\"#6b7480\"";
       } else {
-        attrs = "label=\"\"";
+        attrs = "label=\"\"";  // nothing observed on a lone edge: nothing to say
       }
+      if (literals != "[]") attrs += ", tooltip=\"" + dot_string(literals) + "\", labeltooltip=\"" + dot_string(literals) + "\"";
       if (branch) attrs += ", color=\"#3060a0\", fontcolor=\"#3060a0\", penwidth=1.5";
       if (run) attrs += std::string(", ") + (taken.count({tail->id, e.target}) ? kExecuted : kFadedEdge);
       out += "  n" + std::to_string(n.id) + " -> n" + std::to_string(e.target) + " [" + attrs + "];\n";
@@ -137,10 +143,12 @@ std::string policy_dot(const planner::Policy& policy, const planner::Search& sea
   // A legend: one swatch per action kind, then the two terminal shapes.
   out += "  subgraph cluster_legend {\n    label=\"action kinds\"; fontname=\"DejaVu Sans\"; style=dashed;\n";
   for (std::size_t i = 0; i < kinds.size(); ++i)
-    out += "    k" + std::to_string(i) + " [label=\"" + dot_string(kinds[i]) + "\", fillcolor=\"" +
-           kPalette[i % std::size(kPalette)] + "\"];\n";
-  out += "    ksuccess [label=\"success\", shape=doublecircle, fillcolor=\"#9fdf9f\"];\n"
-         "    kfailure [label=\"failure\", shape=octagon, fillcolor=\"#f4a3a3\"];\n  }\n}\n";
+    out += "    k" + std::to_string(i) + " [label=\"" + dot_string(kinds[i]) + "\", " + kind_style(kinds[i]) + "];\n";
+  // Each terminal shape with its name in a plain node after it (an xlabel would land anywhere).
+  out += std::string("    ksuccess [") + kSuccess + ", label=\"\"];\n    ksuccess_name [shape=plaintext, style=solid, label=\"success\"];\n" +
+         "    kfailure [" + kFailure + ", label=\"\"];\n    kfailure_name [shape=plaintext, style=solid, label=\"failure\"];\n  }\n";
+  // The agendas below the policy, as the lower half of Figure 8 shows them.
+  out += "  subgraph agenda_row {\n    rank=sink;\n  " + agenda_panel_dot(space.problem()) + "  }\n}\n";
   return out;
 }
 

@@ -23,8 +23,7 @@ void append_merged(std::vector<render::TimelineBar>& bars, render::TimelineBar b
 
 std::string robot_action_kind(const std::string& action) {
   if (action.find("wait") != std::string::npos) return "wait";
-  std::string kind = action.substr(0, action.find('('));
-  if (kind.rfind("robot-", 0) == 0) kind.erase(0, 6);
+  const std::string kind = action.substr(0, action.find('('));
   return kind.empty() ? action : kind;
 }
 
@@ -79,6 +78,10 @@ render::Timeline run_timeline(const sim::EventLog& log, const std::string& title
     } else if (e.kind == "replan") {
       close_action(e.time);
       timeline.markers.push_back({e.time, "replanned (" + e.detail("reason") + ")"});
+    } else if (e.kind == "fault-start") {
+      timeline.markers.push_back({e.time, "fault: " + e.detail("fault") + " " + e.detail(e.details.size() > 1 ? e.details[1].first : "")});
+    } else if (e.kind == "controller-retreat") {
+      timeline.markers.push_back({e.time, "retreat to " + e.detail("to")});
     } else if (e.kind == "controller-end" || e.kind == "unexpected-observation" ||
                e.kind == "controller-command-failed") {
       close_action(e.time);

@@ -24,8 +24,9 @@ namespace cohabit::app {
 [[nodiscard]] render::Timeline run_timeline(const sim::EventLog& log, const std::string& title,
                                             const std::string& human_lane, sim::SimTime end_ms);
 
-/// The kind (colour) of a robot action's bar: "wait" for any waiting action, "move", "clean",
-/// ... (the action's name without "robot-" and without its arguments), or the name itself.
+/// The kind (colour, render::kind_color()) of a robot action's bar: "wait" for any waiting
+/// action, else its schema name ("robot-move", "robot-clean": the action without its
+/// arguments), the same kind the policy pictures colour its nodes by.
 [[nodiscard]] std::string robot_action_kind(const std::string& action);
 
 /// An observation sequence as the event log writes it ("[human-in = livingroom][]") in words:

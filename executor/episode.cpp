@@ -1,5 +1,7 @@
 #include "executor/episode.h"
 
+#include "planner/explain.h"
+
 #include <algorithm>
 #include <chrono>
 
@@ -77,9 +79,13 @@ FirstPlan solve_first(std::shared_ptr<const planner::Problem> problem, const pla
   auto search = std::make_shared<planner::Search>(*problem, options);
   const auto t0 = std::chrono::steady_clock::now();
   plan.status = search->solve(budget);
-  if (plan.status == planner::SearchStatus::Budget) plan.budget_text = planner::describe(search->stats().stop_reason, budget);
+  if (plan.status == planner::SearchStatus::Budget) {
+    plan.budget_text = planner::describe(search->stats().stop_reason, budget);
+    plan.stop_reason = search->stats().stop_reason;
+  }
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   plan.policy = planner::extract_policy(*search);
+  plan.why = planner::explanation_summary(planner::explain(*search));
   plan.problem = std::move(problem);
   plan.search = std::move(search);
   return plan;
@@ -107,6 +113,8 @@ void Episode::plan(const planner::SearchOptions& options, const planner::Termina
   search_ = plan->search;
   status_ = plan->status;
   budget_text_ = plan->budget_text;
+  why_ = plan->why;
+  budget_stop_ = plan->stop_reason;
   planning_s_ = plan->seconds;
   policy_ = plan->policy;
 }
@@ -268,6 +276,8 @@ EpisodeResult Episode::result() {
   r.planning_seconds = planning_s_;
   r.planning_status = status_;
   r.planning_budget = budget_text_;
+  r.planning_why = why_;
+  r.planning_stop = budget_stop_;
   r.policy_nodes_visited = controller_->decisions();
   r.replan_count = policy_controller_ != nullptr ? policy_controller_->replans() : 0;
   r.seed = def_.seed;
@@ -277,6 +287,8 @@ EpisodeResult Episode::result() {
   r.monitor = monitor_ != nullptr;
   if (recognition_) r.recognition = recognition_->score();
   if (monitor_) r.replans = monitor_->history();
+  r.faults = fault_outcomes(*sim_);
+  if (policy_controller_ != nullptr) r.retreat = policy_controller_->retreat();
   return r;
 }
 

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "executor/episode_meter.h"
+#include "executor/fault_report.h"
 #include "executor/monitor.h"
 #include "executor/policy_controller.h"
 #include "executor/recognition_run.h"
@@ -42,7 +43,10 @@ struct FirstPlan {
     planner::Policy policy;
     planner::SearchStatus status = planner::SearchStatus::Optimal;
     std::string budget_text;  ///< which budget cut it short ("" : none)
+    planner::StopReason stop_reason = planner::StopReason::none;  ///< and which it was
     double seconds = 0;       ///< how long planning took (wall clock, the first time)
+    /// Why its value is below the best conceivable (planner/explain.h), a line each; empty at the best.
+    std::vector<std::string> why;
 };
 
 /// The first plans of a scenario's episodes, made once per controller and budget and shared
@@ -122,6 +126,10 @@ struct EpisodeResult {
   /// Which budget cut the first plan short, in words ("the node budget (500 belief
   /// situations)"); "" when none did.
   std::string planning_budget;
+  /// Why the first plan's value is below the best conceivable (planner/explain.h's short
+  /// reason, a line each); empty when it is the best.
+  std::vector<std::string> planning_why;
+  planner::StopReason planning_stop = planner::StopReason::none;  ///< that budget (none: none did)
   std::size_t policy_nodes_visited = 0;  ///< policy nodes entered (reactive: commands chosen)
   std::size_t replan_count = 0;          ///< plans switched to after the first
   std::uint64_t seed = 0;
@@ -131,6 +139,8 @@ struct EpisodeResult {
   bool monitor = false;                      ///< a monitor was asked at decision points
   std::optional<RecognitionScore> recognition;  ///< when the home has sensors
   std::vector<ReplanRecord> replans;            ///< every replan the monitor made
+  std::vector<FaultOutcome> faults;             ///< the injected faults and how the robot coped
+  std::optional<Retreat> retreat;               ///< how the robot left the human's room at the end
 };
 
 class Episode;
@@ -162,6 +172,9 @@ class Episode {
   [[nodiscard]] bool finished() const;
   /// The figures so far (final once finished()).
   [[nodiscard]] EpisodeResult result();
+  /// The simulated time at which the run stops at the latest, in ms (a replan that moves the
+  /// horizon may move it later): what a progress bar counts towards.
+  [[nodiscard]] sim::SimTime end_ms() const noexcept { return limit_; }
 
   /// The scenario as run (options applied).
   [[nodiscard]] const ScenarioDef& def() const noexcept { return def_; }
@@ -194,6 +207,8 @@ class Episode {
   std::optional<planner::SearchStatus> status_;
   double planning_s_ = 0;
   std::string budget_text_;  // which budget cut the first plan short ("" : none)
+  std::vector<std::string> why_;  // why the first plan is below the best value
+  planner::StopReason budget_stop_ = planner::StopReason::none;
   planner::Policy policy_;
   std::unique_ptr<sim::HomeSim> sim_;
   std::unique_ptr<RobotController> controller_;

@@ -306,21 +306,24 @@ void PolicyController::command_done(bool ok, const std::string& why) {
         .with("node", node_)
         .with("action", cmd.action_name)
         .with("why", why);
-    // The world is not where the plan thought it would be: a new plan from here, if any.
-    if (replanner_)
+    // The world is not where the plan thought it would be: a new plan from here, if any (once
+    // per moment: a new plan whose first command fails at once waits like the old one).
+    if (replanner_ && last_failed_replan_ms_ != sim_.now()) {
+      last_failed_replan_ms_ = sim_.now();
       if (const auto plan = replanner_(ReplanReason::command_failed)) {
         adopt(*plan, ReplanReason::command_failed);
         return;
       }
+    }
     // The human usually moves on: with the guard, wait a minute and try the command afresh
     // (asking for a plan again on the next failure) a few times before giving up.
     if (replanner_ && options_.guard && stuck_waits_ < kMaxStuckWaits && why != "battery empty") {
       ++stuck_waits_;
       const std::int32_t id = node_;
-      sim_.robot().wait(kHoldMs, [this, id](bool wait_ok, std::string) {
+      sim_.robot().wait(kHoldMs, [this, id, action = cmd.action_name](bool wait_ok, std::string wait_why) {
         if (finished() || node_ != id) return;
         if (!wait_ok) {
-          end(RunOutcome::command_failed);
+          give_up(action, wait_why);
           return;
         }
         retries_ = 0;
@@ -328,7 +331,7 @@ void PolicyController::command_done(bool ok, const std::string& why) {
       });
       return;
     }
-    end(RunOutcome::command_failed);
+    give_up(cmd.action_name, why);
     return;
   }
   const sim::SimTime remaining = node_start_ + cmd.nominal * kMsPerMinute - sim_.now();
@@ -511,6 +514,109 @@ void PolicyController::log_edge(const planner::PolicyNode& node, std::size_t ind
   std::string observed;
   for (const std::string& name : edge.observed) observed += (observed.empty() ? "" : ", ") + name;
   if (!observed.empty()) e.with("observed", observed);
+}
+
+void PolicyController::give_up(const std::string& action, const std::string& why, int attempt) {
+  // Standing where she is believed to be breaks a constraint already: rather than end there,
+  // leave for the nearest room (by the route the robot would drive) that keeps every constraint.
+  const std::string human = human_place_ ? human_place_() : std::string();
+  const std::string here = sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot));
+  if (human.empty() || !unsafe_here(nullptr)) {
+    if (!retreat_) {
+      end(RunOutcome::command_failed);
+      return;
+    }
+    // A retreat held up by her: she has left the robot's room meanwhile, so it is where it
+    // wanted to be.
+    retreat_->to = here;
+    retreat_->reached = true;
+    sim_.log().record(sim_.now(), "controller-retreat-done", kWho).with("room", here).with("human_room", human);
+    keep_away();
+    return;
+  }
+  const RobotCommand* nearest = nearest_safe_move();
+  if (nearest == nullptr) {
+    if (retreat_) sim_.log().record(sim_.now(), "controller-retreat-failed", kWho).with("why", "no safe room in reach");
+    end(RunOutcome::command_failed);
+    return;
+  }
+  Retreat r;
+  r.from = here;
+  r.to = sim::room_name_at(sim_.plan(), sim::resolve_place(sim_.plan(), nearest->argument)->at);
+  r.reason = action + " failed (" + why + ") and " +
+             (replanner_ ? "no plan from here keeps the interaction constraints"
+                         : "the policy has no other way on (no replanner)") +
+             ", with the human believed in the " + human;
+  if (retreat_) r.from = retreat_->from;
+  sim_.log()
+      .record(sim_.now(), "controller-retreat", kWho)
+      .with("node", node_)
+      .with("action", nearest->action_name)
+      .with("from", r.from)
+      .with("to", r.to)
+      .with("reason", r.reason)
+      .with("attempt", attempt);
+  retreat_ = r;
+  sim_.robot().go_to(nearest->argument, [this, action, why, attempt](bool ok, std::string drive_why) {
+    if (finished()) return;
+    if (ok) {
+      retreat_->reached = true;
+      keep_away();
+      return;
+    }
+    sim_.log().record(sim_.now(), "controller-retreat-failed", kWho).with("why", drive_why);
+    if (drive_why != "blocked" || attempt > kMaxDriveRetries) {
+      end(RunOutcome::command_failed);
+      return;
+    }
+    // Her again, most likely, on her way through: wait, then look where she is and go on.
+    sim_.robot().wait(kRetryWaitMs, [this, action, why, attempt](bool, std::string) {
+      if (!finished()) give_up(action, why, attempt + 1);
+    });
+  });
+}
+
+const RobotCommand* PolicyController::nearest_safe_move() {
+  const std::string here = sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot));
+  const std::vector<planner::Value> state = mapped_state();
+  const planner::Time t = planner_now();
+  const RobotCommand* nearest = nullptr;
+  double shortest = 0;
+  for (std::size_t a = 0; a < commands_.size(); ++a) {
+    const RobotCommand& move = commands_[a];
+    if (move.kind != CommandKind::go_to) continue;
+    if (!problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_)) continue;
+    if (unsafe_here(&move)) continue;
+    const auto spot = sim::resolve_place(sim_.plan(), move.argument);
+    if (!spot || sim::room_name_at(sim_.plan(), spot->at) == here) continue;
+    const auto path = sim_.navigator().plan(sim_.world().position(sim::Agent::robot), spot->at);
+    if (!path) continue;
+    if (nearest == nullptr || path->length < shortest) {
+      nearest = &move;
+      shortest = path->length;
+    }
+  }
+  return nearest;
+}
+
+void PolicyController::keep_away() {
+  if (finished()) return;
+  // Retreated, the robot has given up its goals, not the human: until the end of the morning it
+  // leaves every room she is believed to come into.
+  if (planner_now() >= problem_->horizon) {
+    end(RunOutcome::retreated);
+    return;
+  }
+  if (unsafe_here(nullptr))
+    if (const RobotCommand* move = nearest_safe_move()) {
+      sim_.log()
+          .record(sim_.now(), "controller-keep-away", kWho)
+          .with("action", move->action_name)
+          .with("human_room", human_place_ ? human_place_() : std::string());
+      sim_.robot().go_to(move->argument, [this](bool, std::string) { keep_away(); });
+      return;
+    }
+  sim_.robot().wait(kRetryWaitMs, [this](bool, std::string) { keep_away(); });
 }
 
 void PolicyController::end(RunOutcome outcome) {

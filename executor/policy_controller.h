@@ -21,13 +21,17 @@
 // `unexpected-observation`, unless a replanner (executor/monitor.h) gives a new plan or
 // declines (then the most probable edge is followed). A drive blocked by the human is retried
 // after 10 s, up to three times per node (logged `controller-retry`); a failed command asks the
-// replanner, and ends the run with `command-failed` when there is none or it has no plan. Log events (who = "controller"): policy-node (with `terminal` and `plan`, the
+// replanner, and ends the run with `command-failed` when there is none or it has no plan, unless
+// the robot stands where the human is believed to be: then it retreats to the nearest room that
+// keeps the interaction constraints (`controller-retreat`, with the reason) and the run ends
+// `retreated`. Log events (who = "controller"): policy-node (with `terminal` and `plan`, the
 // number of replans before it), policy-edge (with `branch`: the node had several edges),
 // controller-late, controller-retry, controller-command-failed, unexpected-observation,
 // late-observation, replan, controller-hold (a guarded move waits: the human is believed where it
 // goes), human-elsewhere (the human is believed where the plan does not allow for),
 // controller-wait-for-plan (the policy can only fail: waiting for the recognizer to narrow),
-// controller-end. The log says enough to draw the run without the policies themselves.
+// controller-retreat (with `reason`), controller-retreat-failed, controller-retreat-done (she left
+// its room first), controller-keep-away, controller-end. The log says enough to draw the run without the policies themselves.
 //
 // The controller owns the Human's activity-end callback while it exists.
 #pragma once
@@ -102,6 +106,14 @@ struct Visit {
   std::int32_t node = 0;   ///< its id in that plan's policy
 };
 
+/// How a run that could not go on ended gracefully: the robot left the human's room.
+struct Retreat {
+  std::string from;    ///< the room it left (where the human was believed to be)
+  std::string to;      ///< the room it went to
+  std::string reason;  ///< why: the command that failed and why no plan went on
+  bool reached = false;  ///< the drive there ended where it should
+};
+
 /// Runs one policy on one HomeSim.
 class PolicyController : public RobotController {
  public:
@@ -147,6 +159,8 @@ class PolicyController : public RobotController {
   /// Sets the monitor asked at decision points (executor/monitor.h). Without one an unexpected
   /// observation ends the run.
   void set_replanner(Replanner replanner) { replanner_ = std::move(replanner); }
+  /// The retreat that ended the run, if it ended so.
+  [[nodiscard]] const std::optional<Retreat>& retreat() const noexcept { return retreat_; }
   /// How many times the controller switched to a new plan.
   [[nodiscard]] std::size_t replans() const noexcept { return replans_; }
   /// The search, problem and policy being followed now.
@@ -216,6 +230,17 @@ class PolicyController : public RobotController {
   /// Adds the observation of human action `name` ending now to the current action's.
   void human_action_ended(const std::string& name, bool late);
   void end(RunOutcome outcome);
+  /// The run cannot go on after `action` failed (`why`): retreats from the human's room when the
+  /// robot stands where she is believed to be and a safe room is in reach, else ends
+  /// `command-failed`. A retreat blocked by her is tried again after 10 s (`attempt` counts),
+  /// up to three times, from wherever she is then.
+  void give_up(const std::string& action, const std::string& why, int attempt = 1);
+  /// The admissible move to the nearest other room (by route length) that keeps every
+  /// constraint with the human where she is believed to be; nullptr when there is none.
+  [[nodiscard]] const RobotCommand* nearest_safe_move();
+  /// After a retreat: every 10 s until the horizon, leave the room if she is believed in it;
+  /// then the run ends `retreated`.
+  void keep_away();
   /// Logs `policy-edge` for edge `index` of `node`, taken after `seen`.
   void log_edge(const planner::PolicyNode& node, std::size_t index, const planner::ObservationSequence& seen);
   /// Switches to `plan` and enters its root.
@@ -255,6 +280,8 @@ class PolicyController : public RobotController {
   Replanner replanner_;
   std::size_t replans_ = 0;
   std::vector<planner::ObservationSequence> observed_;
+  std::optional<Retreat> retreat_;
+  sim::SimTime last_failed_replan_ms_ = -1;  // a command-failed replan once per moment
 };
 
 }  // namespace cohabit::executor

@@ -22,6 +22,7 @@ std::string_view to_string(RunOutcome outcome) noexcept {
     case RunOutcome::failure: return "failure";
     case RunOutcome::unexpected_observation: return "unexpected-observation";
     case RunOutcome::command_failed: return "command-failed";
+    case RunOutcome::retreated: return "retreated";
   }
   return "?";
 }

@@ -15,9 +15,9 @@
 namespace cohabit::executor {
 
 /// How a run ended (or that it has not).
-enum class RunOutcome { running, success, failure, unexpected_observation, command_failed };
+enum class RunOutcome { running, success, failure, unexpected_observation, command_failed, retreated };
 
-/// "running", "success", "failure", "unexpected-observation", "command-failed".
+/// "running", "success", "failure", "unexpected-observation", "command-failed", "retreated".
 [[nodiscard]] std::string_view to_string(RunOutcome outcome) noexcept;
 
 /// The robot brains an episode can compare (docs/executor.md, "Controllers").

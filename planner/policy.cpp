@@ -1,5 +1,7 @@
 #include "planner/policy.h"
 
+#include "planner/explain.h"
+
 #include <deque>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -60,23 +62,28 @@ std::string fixed(double v, int digits = 4) {
   return o.str();
 }
 
-void print_from(const Policy& p, const Space& space, std::int32_t id, int indent, std::vector<bool>& printed,
-                std::string& out);
+/// Something format_plan() still has to write: a line, or the chain of actions from a node.
+struct Block {
+  std::int32_t id = -1;  ///< the chain's first node, or -1 for a line
+  int indent = 0;
+  std::string line;
+};
 
-void print_branches(const Policy& p, const Space& space, const PolicyNode& n, int indent, std::vector<bool>& printed,
-                    std::string& out) {
+/// Queues one indented block per observation sequence of branch node `n`, in order.
+void queue_branches(const Space& space, const PolicyNode& n, int indent, std::vector<Block>& todo) {
   const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
-  for (const PolicyEdge& e : n.edges) {
+  for (auto e = n.edges.rbegin(); e != n.edges.rend(); ++e) {
     std::string seen;
-    for (const std::string& who : e.observed) seen += (seen.empty() ? "; " : ", ") + who + " ended";
-    out += pad + "  if " + space.observation_text(e.obs) + "  (p=" + fixed(e.probability) + seen + "):\n";
-    print_from(p, space, e.target, indent + 2, printed, out);
+    for (const std::string& who : e->observed) seen += (seen.empty() ? "; " : ", ") + who + " ended";
+    todo.push_back({e->target, indent + 2, {}});
+    todo.push_back({-1, 0, pad + "  if " + space.observation_text(e->obs) + "  (p=" + fixed(e->probability) + seen + "):\n"});
   }
 }
 
-/// Prints a chain of actions from `id`; at a branch, one indented block per observation sequence.
-void print_from(const Policy& p, const Space& space, std::int32_t id, int indent, std::vector<bool>& printed,
-                std::string& out) {
+/// Prints a chain of actions from `id`; at a branch, queues the blocks of its observation
+/// sequences (a stack, not recursion: a policy may branch as often as it is deep).
+void print_chain(const Policy& p, const Space& space, std::int32_t id, int indent, std::vector<bool>& printed,
+                 std::string& out, std::vector<Block>& todo) {
   const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
   for (;;) {
     const PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
@@ -112,11 +119,7 @@ void print_from(const Policy& p, const Space& space, std::int32_t id, int indent
       id = tail.edges[0].target;
       continue;
     }
-    if (last != id) {
-      print_branches(p, space, tail, indent, printed, out);
-      return;
-    }
-    print_branches(p, space, n, indent, printed, out);
+    queue_branches(space, tail, indent, todo);
     return;
   }
 }
@@ -126,11 +129,17 @@ void print_from(const Policy& p, const Space& space, std::int32_t id, int indent
 std::string format_plan(const Policy& policy, const Space& space) {
   std::string out;
   std::vector<bool> printed(policy.nodes.size(), false);
-  print_from(policy, space, 0, 0, printed, out);
+  std::vector<Block> todo{{0, 0, {}}};
+  while (!todo.empty()) {
+    Block b = std::move(todo.back());
+    todo.pop_back();
+    if (b.id < 0) out += b.line;
+    else print_chain(policy, space, b.id, b.indent, printed, out, todo);
+  }
   return out;
 }
 
-std::string policy_json(const Policy& policy, const Search& search) {
+std::string policy_json(const Policy& policy, const Search& search, const Explanation* explanation) {
   using nlohmann::json;
   const Space& space = search.space();
   const Problem& prob = space.problem();
@@ -192,6 +201,7 @@ std::string policy_json(const Policy& policy, const Search& search) {
     nodes.push_back(jn);
   }
   doc["nodes"] = nodes;
+  if (explanation && !explanation->silent()) doc["explanation"] = explanation_json(*explanation);
   return doc.dump(2) + "\n";
 }
 

@@ -49,8 +49,11 @@ Policy extract_policy(Search& search);
 /// ended`), `goto n` where branches join again.
 std::string format_plan(const Policy& policy, const Space& space);
 
-/// The JSON document described in docs/planner.md.
-std::string policy_json(const Policy& policy, const Search& search);
+struct Explanation;
+
+/// The JSON document described in docs/planner.md; with `explanation` (planner/explain.h) not
+/// silent, its "explanation" member says why the value is below the best conceivable.
+std::string policy_json(const Policy& policy, const Search& search, const Explanation* explanation = nullptr);
 
 /// The name of a policy node's action: the robot action, `success` or `failure`.
 std::string action_name(const PolicyNode& node, const Space& space);

@@ -1,13 +1,10 @@
 #include "render/canvas.h"
 
-// glBlendFuncSeparate is GL 1.4: declared by glext.h, exported by libOSMesa.
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "render/gl_api.h"
 
 namespace cohabit::render {
 
@@ -26,46 +23,48 @@ Canvas::Canvas(FontAtlas& font) : font_(font) {
 }
 
 void Canvas::begin(int width, int height, Color background) {
+  const GlApi& api = gl_api();
   width_ = width;
   height_ = height;
   vertices_.clear();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_DITHER);  // dithering would make colours depend on the pixel position
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0.0, width, height, 0.0, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glEnable(GL_BLEND);
+  api.glDisable(GL_DEPTH_TEST);
+  api.glDisable(GL_CULL_FACE);
+  api.glDisable(GL_LIGHTING);
+  api.glDisable(GL_DITHER);  // dithering would make colours depend on the pixel position
+  api.glMatrixMode(GL_PROJECTION);
+  api.glLoadIdentity();
+  api.glOrtho(0.0, width, height, 0.0, -1.0, 1.0);
+  api.glMatrixMode(GL_MODELVIEW);
+  api.glLoadIdentity();
+  api.glEnable(GL_BLEND);
   // Colour blends over what is there; alpha accumulates so an opaque background stays opaque.
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glEnable(GL_TEXTURE_2D);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  glClearColor(background.r / 255.0F, background.g / 255.0F, background.b / 255.0F, background.a / 255.0F);
+  api.glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  api.glEnable(GL_TEXTURE_2D);
+  api.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  api.glClearColor(background.r / 255.0F, background.g / 255.0F, background.b / 255.0F, background.a / 255.0F);
   // Only colour: 2-D drawing does not test depth (the depth buffer is there for a later 3-D view).
-  glClear(GL_COLOR_BUFFER_BIT);
+  api.glClear(GL_COLOR_BUFFER_BIT);
 }
 
 void Canvas::end() { flush(); }
 
 void Canvas::flush() {
   if (vertices_.empty()) return;
+  const GlApi& api = gl_api();
   // Glyphs met since the last draw go to the texture first (the context is current here).
   font_.upload();
-  glBindTexture(GL_TEXTURE_2D, font_.texture());
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
+  api.glBindTexture(GL_TEXTURE_2D, font_.texture());
+  api.glEnableClientState(GL_VERTEX_ARRAY);
+  api.glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  api.glEnableClientState(GL_COLOR_ARRAY);
   const auto stride = static_cast<GLsizei>(sizeof(Vertex));
-  glVertexPointer(2, GL_FLOAT, stride, &vertices_[0].x);
-  glTexCoordPointer(2, GL_FLOAT, stride, &vertices_[0].u);
-  glColorPointer(4, GL_UNSIGNED_BYTE, stride, &vertices_[0].r);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  api.glVertexPointer(2, GL_FLOAT, stride, &vertices_[0].x);
+  api.glTexCoordPointer(2, GL_FLOAT, stride, &vertices_[0].u);
+  api.glColorPointer(4, GL_UNSIGNED_BYTE, stride, &vertices_[0].r);
+  api.glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+  api.glDisableClientState(GL_COLOR_ARRAY);
+  api.glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  api.glDisableClientState(GL_VERTEX_ARRAY);
   vertices_.clear();
 }
 

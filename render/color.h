@@ -1,8 +1,7 @@
 // Colours the renderer paints with: one struct, a few named constants, soft floor colours for
 // rooms and a palette of well-separated colours for kinds of things (activities, actions).
 //
-// Kinds get palette colours in the order they first appear (render/timeline_view.h), so that
-// neighbours differ; the same timeline always gets the same colours.
+// Kinds of activities and actions get their colours from render/kind_colors.h, by name.
 #pragma once
 
 #include <array>

@@ -3,14 +3,20 @@
 // A frame is a header strip (title, clock) across the top, the map of the home on the left and
 // the side panel (robot, human, policy, recognized agendas, legend) on the right. Sizes scale
 // with the picture (the reference is 960 x 640), so a small test frame shows the same layout.
-// Renderer::draw_frame() (render/renderer.h) computes a FrameLayout and calls the three
-// draw_* functions in order; they only read the Scene.
+// Renderer::draw_frame() (render/renderer.h) computes a FrameLayout and the map's layout
+// (render/map_layout.h: bodies and labels placed) and calls the three draw_* functions in order;
+// they only read the Scene and the layouts.
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include "render/canvas.h"
 #include "render/scene.h"
 
 namespace cohabit::render {
+
+struct MapLayout;
 
 /// The geometry of one frame, pixels.
 struct FrameLayout {
@@ -55,11 +61,14 @@ struct MapTransform {
 /// The title and the clock.
 void draw_header(Canvas& canvas, const Scene& scene, const FrameLayout& layout);
 
-/// The home: rooms, dirt, walls, doors, furniture, appliances, sensors, dock, human and robot.
-void draw_map(Canvas& canvas, const Scene& scene, const FrameLayout& layout);
+/// The home: rooms, dirt, walls, doors, furniture, appliances, sensors, dock, human and robot,
+/// and their labels where `map` (layout_map() of the same scene and layout) placed them.
+void draw_map(Canvas& canvas, const Scene& scene, const FrameLayout& layout, const MapLayout& map);
 
-/// The side panel: robot, human, policy node, recognized agendas, extra lines and the legend.
-void draw_panel(Canvas& canvas, const Scene& scene, const FrameLayout& layout);
+/// The side panel: robot, human, policy node, recognized agendas, extra lines, the map's labels
+/// that found no room on the map (`hidden_labels`, MapLayout::hidden()) and the legend.
+void draw_panel(Canvas& canvas, const Scene& scene, const FrameLayout& layout,
+                const std::vector<std::string>& hidden_labels = {});
 
 /// "h:mm:ss" for a clock reading in milliseconds (negative times clamp to 0).
 [[nodiscard]] std::string clock_text(sim::SimTime ms);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/frame_layout.h"
+#include "render/map_layout.h"
 
 namespace cohabit::render {
 
@@ -49,21 +50,6 @@ Color item_color(sim::ItemKind kind) {
   return rgb(0xBFC6CE);
 }
 
-/// Text on a rounded box centred at x, with its top at `top`; kept inside [x_min, x_max].
-void label_box(Canvas& c, const FrameLayout& l, float x, float top, const std::string& text, int px, Color fg,
-               Color bg, Color border, float x_min, float x_max) {
-  const LineMetrics m = c.metrics(px);
-  const float pad = l.px(4);
-  const float w = static_cast<float>(c.text_width(text, px)) + 2 * pad;
-  const float h = static_cast<float>(m.ascender + m.descender) + pad;
-  float x0 = std::clamp(x - w / 2, x_min, std::max(x_min, x_max - w));
-  x0 = std::round(x0);
-  top = std::round(top);
-  c.fill_rounded_rect(x0 - 1, top - 1, x0 + w + 1, top + h + 1, l.px(4) + 1, border);
-  c.fill_rounded_rect(x0, top, x0 + w, top + h, l.px(4), bg);
-  c.text(x0 + pad, top + pad / 2 + static_cast<float>(m.ascender), text, px, fg);
-}
-
 /// A small deterministic generator for the dirt specks (the same room, the same specks).
 struct Specks {
   std::uint64_t s;
@@ -100,32 +86,9 @@ void draw_room_floors(Canvas& c, const Scene& scene, const FrameLayout& l, const
   }
 }
 
-void draw_room_names(Canvas& c, const Scene& scene, const FrameLayout& l, const MapTransform& t) {
-  for (std::size_t i = 0; i < scene.plan->rooms.size(); ++i) {
-    const sim::Room& room = scene.plan->rooms[i];
-    const Color floor = kRoomFloors[i % kRoomFloors.size()];
-    if (room.outline.vertices.empty()) continue;
-    // The top-left-most vertex is always a convex corner, so the name sits inside the room.
-    Point corner = t(room.outline.vertices.front());
-    for (const sim::Vec2 v : room.outline.vertices) {
-      const Point p = t(v);
-      if (p.x + p.y < corner.x + corner.y) corner = p;
-    }
-    const float x = corner.x + l.px(8), y = corner.y + l.px(8) + static_cast<float>(c.metrics(l.text_large).ascender);
-    // A plate of the floor's colour keeps the name readable over furniture.
-    const float name_w = static_cast<float>(c.text_width(room.name, l.text_large));
-    c.fill_rounded_rect(x - l.px(3), y - static_cast<float>(c.metrics(l.text_large).ascender) - l.px(1), x + name_w + l.px(3),
-                        y + static_cast<float>(c.metrics(l.text_large).descender) + l.px(1), l.px(3), floor.with_alpha(210));
-    c.text(x, y, room.name, l.text_large, colors::kText);
-    const double dirt = scene.dirt.count(room.name) ? scene.dirt.at(room.name) : 0.0;
-    const std::string d = dirt > 0.0 ? "dirt " + sim::format_number(std::round(dirt * 100) / 100) : "clean";
-    c.text(x, y + static_cast<float>(c.metrics(l.text_small).height) + l.px(2), d, l.text_small,
-           dirt > 0.0 ? colors::kDirt : colors::kMuted);
-  }
-}
-
-void draw_walls_and_doors(Canvas& c, const Scene& scene, const FrameLayout& l, const MapTransform& t) {
-  const float wall = std::max(3.0F, std::round(t.len(0.09)));
+void draw_walls_and_doors(Canvas& c, const Scene& scene, const FrameLayout& l, const MapLayout& map) {
+  const MapTransform& t = map.transform;
+  const float wall = map.wall_width;
   for (const sim::Segment& s : sim::walls(*scene.plan)) c.line(t(s.a), t(s.b), wall, colors::kWall, true);
   for (std::size_t i = 0; i < scene.plan->doors.size(); ++i) {
     const auto frame = sim::door_frame(*scene.plan, i);
@@ -139,47 +102,30 @@ void draw_walls_and_doors(Canvas& c, const Scene& scene, const FrameLayout& l, c
   }
 }
 
-void draw_items(Canvas& c, const Scene& scene, const FrameLayout& l, const MapTransform& t) {
-  for (const sim::Item& item : scene.plan->items) {
-    const sim::Vec2 size = item.size.value_or(sim::Vec2{0.3, 0.3});
-    const Point a = t(item.position + sim::Vec2{-size.x / 2, size.y / 2});
-    const Point b = t(item.position + sim::Vec2{size.x / 2, -size.y / 2});
-    const bool on = scene.appliances_on.count(item.name) > 0;
-    const Color fill = on ? colors::kApplianceOn : item_color(item.kind);
+void draw_items(Canvas& c, const Scene& scene, const FrameLayout& l, const MapLayout& map) {
+  for (const MapBody& body : map.bodies) {
+    if (body.kind != BodyKind::item) continue;
+    const sim::Item* item = nullptr;
+    for (const sim::Item& i : scene.plan->items)
+      if (i.name == body.name) item = &i;
+    if (item == nullptr) continue;
+    const Box& a = body.box;
+    const bool on = scene.appliances_on.count(item->name) > 0;
+    const Color fill = on ? colors::kApplianceOn : item_color(item->kind);
     if (on) {  // a glow around a switched-on appliance
-      c.fill_rounded_rect(a.x - l.px(7), a.y - l.px(7), b.x + l.px(7), b.y + l.px(7), l.px(9),
+      c.fill_rounded_rect(a.x0 - l.px(7), a.y0 - l.px(7), a.x1 + l.px(7), a.y1 + l.px(7), l.px(9),
                           colors::kApplianceOn.with_alpha(90));
     }
-    c.fill_rect(a.x, a.y, b.x, b.y, on ? rgb(0xC98A00) : fill.mix(rgb(0x000000), 0.35));
+    c.fill_rect(a.x0, a.y0, a.x1, a.y1, on ? rgb(0xC98A00) : fill.mix(rgb(0x000000), 0.35));
     const float border = on ? l.px(2.5F) : 1.0F;
-    c.fill_rect(a.x + border, a.y + border, b.x - border, b.y - border, fill);
-    const Point mid{(a.x + b.x) / 2, (a.y + b.y) / 2};
-    const std::string name = on ? item.name + " ON" : item.name;
-    const int px = l.text_tiny;
-    const LineMetrics m = c.metrics(px);
-    const float text_h = static_cast<float>(m.ascender + m.descender);
-    const bool dark = item.kind == sim::ItemKind::tv || item.kind == sim::ItemKind::stove;
-    const Color ink = dark && !on ? colors::kWhite : colors::kText;
-    const int w = c.text_width(name, px);
-    const bool over = static_cast<float>(w) > b.x - a.x - l.px(2);  // runs over the item's ends
-    if (b.y - a.y >= 2.5F * text_h) {
-      // A tall item: the name along its top edge, leaving the middle to a sensor drawn there.
-      c.text(mid.x, a.y + l.px(3) + static_cast<float>(m.ascender), c.fit(name, px, static_cast<int>(b.x - a.x + l.px(26))),
-             px, over ? colors::kText : ink, Align::center);
-    } else if (text_h <= b.y - a.y + l.px(2)) {
-      // A flat item: the name across its middle.
-      c.text(mid.x, mid.y + static_cast<float>(m.ascender - m.descender) / 2, name, px, over ? colors::kText : ink,
-             Align::center);
-    } else {  // too small to hold its name: write it just below
-      c.text(mid.x, b.y + static_cast<float>(m.ascender) + l.px(1), name, px, colors::kMuted, Align::center);
-    }
+    c.fill_rect(a.x0 + border, a.y0 + border, a.x1 - border, a.y1 - border, fill);
   }
 }
 
-void draw_sensors(Canvas& c, const Scene& scene, const FrameLayout& l, const MapTransform& t) {
-  const float r = l.px(5);
+void draw_sensors(Canvas& c, const Scene& scene, const MapSizes& sizes, const MapLayout& map) {
+  const float r = sizes.sensor;
   for (const SensorView& s : scene.sensors) {
-    const Point p = t(s.position);
+    const Point p = map.transform(s.position);
     const Color fill = s.lit ? colors::kSensorLit : colors::kSensorOff;
     const Color edge = s.lit ? rgb(0x8B0000) : rgb(0x4A525A);
     if (s.lit) c.disc(p, r * 2.4F, colors::kSensorLit.with_alpha(70));
@@ -200,36 +146,27 @@ void draw_sensors(Canvas& c, const Scene& scene, const FrameLayout& l, const Map
       c.disc(p, r + 1, edge);
       c.disc(p, r, fill);
     }
-    if (s.lit) c.text(p.x + r * 1.8F, p.y - r * 1.2F, s.name, l.text_small, rgb(0x8B0000));
   }
 }
 
-void draw_dock(Canvas& c, const Scene& scene, const FrameLayout& l, const MapTransform& t) {
+void draw_dock(Canvas& c, const Scene& scene, const FrameLayout& l, const MapSizes& sizes, const MapLayout& map) {
   if (!scene.dock) return;
-  const Point p = t(*scene.dock);
-  const float h = std::max(l.px(8), t.len(0.22));
+  const Point p = map.transform(*scene.dock);
+  const float h = sizes.dock;
   c.fill_rounded_rect(p.x - h, p.y - h, p.x + h, p.y + h, l.px(3), colors::kDock);
   c.fill_rounded_rect(p.x - h + l.px(2), p.y - h + l.px(2), p.x + h - l.px(2), p.y + h - l.px(2), l.px(2),
                       colors::kDock.mix(colors::kWhite, 0.55));
-  c.text(p.x, p.y - h - l.px(3), "dock", l.text_small, colors::kDock, Align::center);
 }
 
-void draw_agents(Canvas& c, const Scene& scene, const FrameLayout& l, const MapTransform& t) {
-  const float map_x0 = l.px(4), map_x1 = l.panel_x - l.px(4);
-  // The human, with the current activity in a box above.
-  const Point h = t(scene.human.position);
-  const float hr = std::max(l.px(7), t.len(scene.human.radius));
-  c.disc(h, hr + l.px(1.5F), colors::kWhite);
-  c.disc(h, hr, colors::kHuman);
-  const std::string activity = scene.human.activity.empty() ? "idle" : scene.human.activity;
-  const float box_h = static_cast<float>(c.metrics(l.text_normal).ascender + c.metrics(l.text_normal).descender) + l.px(4);
-  label_box(c, l, h.x, h.y - hr - l.px(6) - box_h, activity, l.text_normal, colors::kWhite, colors::kHuman,
-            colors::kHuman.mix(rgb(0x000000), 0.3), map_x0, map_x1);
+void draw_agents(Canvas& c, const Scene& scene, const FrameLayout& l, const MapSizes& sizes, const MapLayout& map) {
+  const Point h = map.transform(scene.human.position);
+  c.disc(h, sizes.human + sizes.ring, colors::kWhite);
+  c.disc(h, sizes.human, colors::kHuman);
 
-  // The robot: disc, heading, battery gauge at its side, the action in a box below.
-  const Point r = t(scene.robot.position);
-  const float rr = std::max(l.px(6), t.len(scene.robot.radius));
-  c.disc(r, rr + l.px(1.5F), rgb(0x5A2A0A));
+  // The robot: disc, heading, battery gauge at its side.
+  const Point r = map.transform(scene.robot.position);
+  const float rr = sizes.robot;
+  c.disc(r, rr + sizes.ring, rgb(0x5A2A0A));
   c.disc(r, rr, colors::kRobot);
   const float hx = static_cast<float>(std::cos(scene.robot.heading)), hy = -static_cast<float>(std::sin(scene.robot.heading));
   const Point tip{r.x + hx * rr * 0.95F, r.y + hy * rr * 0.95F};
@@ -242,9 +179,73 @@ void draw_agents(Canvas& c, const Scene& scene, const FrameLayout& l, const MapT
   c.fill_rect(gx, r.y - gh / 2, gx + gw, r.y + gh / 2, colors::kWhite);
   const Color level = battery > 0.5F ? rgb(0x3BA55C) : battery > 0.2F ? rgb(0xE0A800) : rgb(0xD93025);
   c.fill_rect(gx, r.y + gh / 2 - gh * battery, gx + gw, r.y + gh / 2, level);
-  const std::string action = scene.robot.action.empty() ? "idle" : scene.robot.action;
-  label_box(c, l, r.x, r.y + rr + l.px(6), action, l.text_normal, colors::kText, rgb(0xFFE6D5), colors::kRobot,
-            map_x0, map_x1);
+}
+
+/// The point of `box` nearest to `p`.
+Point nearest_on(const Box& box, Point p) { return {std::clamp(p.x, box.x0, box.x1), std::clamp(p.y, box.y0, box.y1)}; }
+
+/// Leader lines first, so that no line is drawn over a label.
+void draw_leaders(Canvas& c, const FrameLayout& l, const MapLayout& map) {
+  for (const MapLabel& label : map.labels) {
+    if (!label.where.placed || !label.where.leader) continue;
+    if (label.kind == MapLabelKind::room || label.kind == MapLabelKind::dirt) continue;  // named by where it is
+    const Point to = label.anchor.center();
+    const Point from = nearest_on(label.where.box, to);
+    const Point end = nearest_on(label.anchor, from);
+    c.disc(end, l.px(1.8F), colors::kMuted);
+    c.line(from, end, std::max(1.0F, l.px(1)), colors::kMuted);
+  }
+}
+
+void draw_labels(Canvas& c, const Scene& scene, const FrameLayout& l, const MapSizes& sizes, const MapLayout& map) {
+  for (const MapLabel& label : map.labels) {
+    if (!label.where.placed) continue;
+    const Box& b = label.where.box;
+    const LineMetrics m = c.metrics(label.px);
+    const float asc = static_cast<float>(m.ascender);
+    const float mid_baseline = std::round(b.center().y + static_cast<float>(m.ascender - m.descender) / 2);
+    switch (label.kind) {
+      case MapLabelKind::activity:
+      case MapLabelKind::action: {
+        const bool human = label.kind == MapLabelKind::activity;
+        const Color border = human ? colors::kHuman.mix(rgb(0x000000), 0.3) : colors::kRobot;
+        c.fill_rounded_rect(b.x0, b.y0, b.x1, b.y1, sizes.pad + 1, border);
+        c.fill_rounded_rect(b.x0 + 1, b.y0 + 1, b.x1 - 1, b.y1 - 1, sizes.pad, human ? colors::kHuman : rgb(0xFFE6D5));
+        c.text(b.center().x, mid_baseline, label.text, label.px, human ? colors::kWhite : colors::kText, Align::center);
+        break;
+      }
+      case MapLabelKind::room: {
+        // A plate of the floor's colour keeps the name readable over dirt specks.
+        const Color floor = kRoomFloors[static_cast<std::size_t>(std::max(0, label.room)) % kRoomFloors.size()];
+        c.fill_rounded_rect(b.x0, b.y0, b.x1, b.y1, l.px(3), floor.with_alpha(210));
+        c.text(b.x0 + l.px(3), mid_baseline, label.text, label.px, colors::kText);
+        break;
+      }
+      case MapLabelKind::dirt:
+        c.text(b.x0 + 1, b.y0 + 1 + asc, label.text, label.px, label.text == "clean" ? colors::kMuted : colors::kDirt);
+        break;
+      case MapLabelKind::sensor:
+        c.fill_rounded_rect(b.x0, b.y0, b.x1, b.y1, l.px(2), colors::kWhite.with_alpha(170));
+        c.text(b.x0 + 2, b.y0 + 1 + asc, label.text, label.px, rgb(0x8B0000));
+        break;
+      case MapLabelKind::dock:
+        c.text(b.x0 + 1, b.y0 + 1 + asc, label.text, label.px, colors::kDock);
+        break;
+      case MapLabelKind::item: {
+        const Box& item = map.bodies[static_cast<std::size_t>(label.owner)].box;
+        const bool on_item = b.inside({item.x0 - 1, item.y0 - 1, item.x1 + 1, item.y1 + 1});
+        // On its own item the name takes the item's ink (white on the dark stove and tv while
+        // they are off); partly over it, dark; beside it, muted.
+        const bool dark = std::any_of(scene.plan->items.begin(), scene.plan->items.end(), [&](const sim::Item& i) {
+          return i.name == label.names && (i.kind == sim::ItemKind::tv || i.kind == sim::ItemKind::stove) &&
+                 scene.appliances_on.count(i.name) == 0;
+        });
+        const Color ink = on_item && dark ? colors::kWhite : on_item || b.intersects(item) ? colors::kText : colors::kMuted;
+        c.text(b.center().x, b.y0 + 1 + asc, label.text, label.px, ink, Align::center);
+        break;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -256,20 +257,22 @@ MapTransform map_transform(const sim::FloorPlan& plan, const FrameLayout& layout
                   static_cast<float>(layout.height) - margin);
 }
 
-void draw_map(Canvas& canvas, const Scene& scene, const FrameLayout& layout) {
-  if (scene.plan == nullptr || scene.plan->rooms.empty()) {
+void draw_map(Canvas& canvas, const Scene& scene, const FrameLayout& layout, const MapLayout& map) {
+  if (!map.has_map) {
     canvas.text(layout.panel_x / 2, layout.header + (static_cast<float>(layout.height) - layout.header) / 2,
                 "no floor plan", layout.text_large, colors::kMuted, Align::center);
     return;
   }
-  const MapTransform t = map_transform(*scene.plan, layout);
+  const MapTransform& t = map.transform;
+  const MapSizes sizes = map_sizes(scene, layout, t);
   draw_room_floors(canvas, scene, layout, t);
-  draw_walls_and_doors(canvas, scene, layout, t);
-  draw_items(canvas, scene, layout, t);
-  draw_room_names(canvas, scene, layout, t);
-  draw_dock(canvas, scene, layout, t);
-  draw_sensors(canvas, scene, layout, t);
-  draw_agents(canvas, scene, layout, t);
+  draw_walls_and_doors(canvas, scene, layout, map);
+  draw_items(canvas, scene, layout, map);
+  draw_dock(canvas, scene, layout, sizes, map);
+  draw_sensors(canvas, scene, sizes, map);
+  draw_agents(canvas, scene, layout, sizes, map);
+  draw_leaders(canvas, layout, map);
+  draw_labels(canvas, scene, layout, sizes, map);
 }
 
 }  // namespace cohabit::render

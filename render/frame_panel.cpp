@@ -153,7 +153,7 @@ void draw_header(Canvas& c, const Scene& scene, const FrameLayout& l) {
   c.text(l.px(16), baseline, c.fit(scene.title, l.text_large, title_room), l.text_large, colors::kHeaderText);
 }
 
-void draw_panel(Canvas& c, const Scene& scene, const FrameLayout& l) {
+void draw_panel(Canvas& c, const Scene& scene, const FrameLayout& l, const std::vector<std::string>& hidden_labels) {
   c.fill_rect(l.panel_x, l.header, static_cast<float>(l.width), static_cast<float>(l.height), colors::kPanel);
   c.fill_rect(l.panel_x, l.header, l.panel_x + 1, static_cast<float>(l.height), colors::kMuted.with_alpha(120));
   const float legend_top = draw_legend(c, l);
@@ -184,9 +184,16 @@ void draw_panel(Canvas& c, const Scene& scene, const FrameLayout& l) {
       w.bar(p, colors::kHuman, "");
     }
   }
-  if (!scene.panel.extra_lines.empty()) {
+  std::vector<std::string> notes = scene.panel.extra_lines;
+  // Labels the map had no free spot for are named here rather than drawn over something.
+  if (!hidden_labels.empty()) {
+    std::string line = "not on the map:";
+    for (const std::string& h : hidden_labels) line += " " + h + (&h == &hidden_labels.back() ? "" : ",");
+    notes.push_back(line);
+  }
+  if (!notes.empty()) {
     w.section("NOTES");
-    for (const std::string& line : scene.panel.extra_lines) {
+    for (const std::string& line : notes) {
       if (w.y() + static_cast<float>(c.metrics(l.text_normal).height) > legend_top - l.px(8)) break;
       w.text(line, colors::kText, 2);
     }

@@ -24,12 +24,17 @@ Renderer::~Renderer() {
 void Renderer::draw_frame(const Scene& scene, int width, int height, Image& out) {
   context_->bind(width, height);
   const FrameLayout layout = frame_layout(width, height);
+  const MapLayout map = layout_map(*canvas_, scene, layout);
   canvas_->begin(width, height, colors::kBackground);
-  draw_map(*canvas_, scene, layout);
-  draw_panel(*canvas_, scene, layout);
+  draw_map(*canvas_, scene, layout, map);
+  draw_panel(*canvas_, scene, layout, map.hidden());
   draw_header(*canvas_, scene, layout);
   canvas_->end();
   context_->finish_and_read(out);
+}
+
+MapLayout Renderer::map_layout(const Scene& scene, int width, int height) {
+  return layout_map(*canvas_, scene, frame_layout(width, height));
 }
 
 Image Renderer::draw_frame(const Scene& scene, int width, int height) {

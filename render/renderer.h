@@ -20,6 +20,7 @@
 #include "render/font.h"
 #include "render/gl_context.h"
 #include "render/image.h"
+#include "render/map_layout.h"
 #include "render/scene.h"
 #include "render/timeline.h"
 #include "render/timeline_view.h"
@@ -48,6 +49,11 @@ class Renderer {
 
   /// Draws `scene` as a `width` x `height` frame.
   [[nodiscard]] Image draw_frame(const Scene& scene, int width = kDefaultFrameWidth, int height = kDefaultFrameHeight);
+
+  /// Where draw_frame() puts the map's bodies and labels in a `width` x `height` frame of
+  /// `scene` (for tests: the very boxes drawn). Measures text only; needs no GL.
+  [[nodiscard]] MapLayout map_layout(const Scene& scene, int width = kDefaultFrameWidth,
+                                     int height = kDefaultFrameHeight);
 
   /// Draws `timeline` `width` pixels wide and as tall as its lanes and labels need.
   [[nodiscard]] Image draw_timeline(const Timeline& timeline, int width = kTimelineWidth);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "render/frame_layout.h"  // clock_text()
+#include "render/kind_colors.h"
 
 namespace cohabit::render {
 
@@ -50,8 +51,6 @@ class RowPacker {
   std::vector<std::vector<std::pair<float, float>>> rows_;
 };
 
-bool is_dark(Color c) { return 0.299 * c.r + 0.587 * c.g + 0.114 * c.b < 140.0; }
-
 /// Minutes between two ticks: a round step giving at most `max_ticks` ticks over the span.
 double tick_minutes(double span_minutes, int max_ticks) {
   static constexpr std::array<double, 12> kSteps = {1, 2, 5, 10, 15, 20, 30, 60, 120, 180, 360, 720};
@@ -63,11 +62,9 @@ double tick_minutes(double span_minutes, int max_ticks) {
 }  // namespace
 
 std::map<std::string, Color> timeline_colors(const Timeline& timeline) {
-  std::map<std::string, Color> out{{"wait", rgb(0xD5D9DF)}, {"idle", rgb(0xD5D9DF)}, {"walk", rgb(0xB8C7D9)}};
-  std::size_t next = 0;
+  std::map<std::string, Color> out{{"wait", kind_color("wait")}, {"idle", kind_color("idle")}, {"walk", kind_color("walk")}};
   for (const TimelineLane& lane : timeline.lanes)
-    for (const TimelineBar& bar : lane.bars)
-      if (out.emplace(bar.kind, palette(next)).second) ++next;
+    for (const TimelineBar& bar : lane.bars) out.emplace(bar.kind, kind_color(bar.kind));
   return out;
 }
 

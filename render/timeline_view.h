@@ -49,8 +49,8 @@ struct TimelineLayout {
   }
 };
 
-/// The colour of every bar kind of `timeline`: "wait" and "idle" light grey, "walk" grey-blue,
-/// every other kind the next palette colour in order of first appearance (lane by lane).
+/// The colour of every bar kind of `timeline` (and of "wait", "idle" and "walk"): kind_color()
+/// of each (render/kind_colors.h), so a kind looks the same in every run.
 [[nodiscard]] std::map<std::string, Color> timeline_colors(const Timeline& timeline);
 
 /// Lays out `timeline` `width` pixels wide (measuring text with `canvas`'s font; needs a current

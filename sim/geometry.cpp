@@ -15,13 +15,14 @@ std::string format_number(double v) {
 
 std::string to_string(Vec2 a) { return "(" + format_number(a.x) + ", " + format_number(a.y) + ")"; }
 
-double distance_to_segment(Vec2 p, const Segment& s) noexcept {
+Vec2 closest_point_on_segment(Vec2 p, const Segment& s) noexcept {
   const Vec2 d = s.b - s.a;
   const double len2 = dot(d, d);
-  if (len2 <= 0.0) return distance(p, s.a);
-  const double t = std::clamp(dot(p - s.a, d) / len2, 0.0, 1.0);
-  return distance(p, s.a + d * t);
+  if (len2 <= 0.0) return s.a;
+  return s.a + d * std::clamp(dot(p - s.a, d) / len2, 0.0, 1.0);
 }
+
+double distance_to_segment(Vec2 p, const Segment& s) noexcept { return distance(p, closest_point_on_segment(p, s)); }
 
 bool segments_cross(const Segment& s, const Segment& t) noexcept {
   const Vec2 ds = s.b - s.a;
@@ -155,6 +156,30 @@ double distance_to_boundary(const Polygon& p, Vec2 q) noexcept {
   return best;
 }
 
+Vec2 clear_of_outline(const Polygon& p, Vec2 q, double clearance) {
+  const std::size_t n = p.vertices.size();
+  if (n < 3 || !(clearance > 0.0) || !contains_strictly(p, q)) return q;
+  // Pushed a hair farther than asked, so that rounding leaves it clear rather than on the line.
+  const double want = clearance * (1.0 + 1e-9);
+  Vec2 at = q;
+  for (int pass = 0; pass < kClearPasses; ++pass) {
+    if (contains_strictly(p, at, clearance)) return at;
+    // The nearest point of the outline, and the first edge giving it (a fixed order).
+    Vec2 nearest = p.vertices[0];
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 c = closest_point_on_segment(at, {p.vertices[i], p.vertices[(i + 1) % n]});
+      const double dist = distance(at, c);
+      if (dist < best) best = dist, nearest = c;
+    }
+    const Vec2 away = normalized(at - nearest);
+    if (away == Vec2{}) return q;  // on the outline: no side to push to
+    at = nearest + away * want;
+    if (!contains_strictly(p, at)) return q;
+  }
+  return contains_strictly(p, at, clearance) ? at : q;
+}
+
 namespace {
 
 /// Crossing-number test; the answer for points on the outline is arbitrary.
@@ -181,11 +206,7 @@ bool near_boundary(const Polygon& p, Vec2 q, double tol) noexcept {
   const std::size_t n = p.vertices.size();
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = p.vertices[i];
-    const Vec2 d = p.vertices[(i + 1) % n] - a;
-    const double len2 = dot(d, d);
-    const Vec2 c = len2 <= 0.0 ? a : a + d * std::clamp(dot(q - a, d) / len2, 0.0, 1.0);
-    const Vec2 e = q - c;
+    const Vec2 e = q - closest_point_on_segment(q, {p.vertices[i], p.vertices[(i + 1) % n]});
     best = std::min(best, dot(e, e));
   }
   // hypot and sqrt(x^2 + y^2) agree to a few ulps, far inside this margin.

@@ -80,6 +80,9 @@ struct Segment {
 /// Length of a segment.
 [[nodiscard]] inline double length(const Segment& s) noexcept { return distance(s.a, s.b); }
 
+/// The point of segment `s` closest to `p` (`s.a` when the segment is a point).
+[[nodiscard]] Vec2 closest_point_on_segment(Vec2 p, const Segment& s) noexcept;
+
 /// Distance from `p` to the closest point of segment `s`.
 [[nodiscard]] double distance_to_segment(Vec2 p, const Segment& s) noexcept;
 
@@ -139,6 +142,15 @@ struct Polygon {
 
 /// Distance from `q` to the nearest point of the polygon's outline.
 [[nodiscard]] double distance_to_boundary(const Polygon& p, Vec2 q) noexcept;
+
+/// `q` moved inside the polygon until it is at least `clearance` from its outline: pushed
+/// straight away from the nearest point of the outline, at most kClearPasses times (a corner
+/// needs two pushes, one per wall). `q` itself when it already is that far in, or when no such
+/// point is found (a room narrower than twice the clearance, or `q` outside the polygon).
+[[nodiscard]] Vec2 clear_of_outline(const Polygon& p, Vec2 q, double clearance);
+
+/// The most pushes clear_of_outline() makes.
+inline constexpr int kClearPasses = 8;
 
 /// True if `q` is inside the polygon or within `tol` of its outline.
 [[nodiscard]] bool contains(const Polygon& p, Vec2 q, double tol = kGeometryEps) noexcept;

@@ -29,14 +29,19 @@ foreach(suite IN LISTS COHABIT_TEST_SUITES)
     COHABIT_BINARY="$<TARGET_FILE:cohabit>")
   # Tests may run the command line, so make sure it is built first.
   add_dependencies(${target} cohabit)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  # Labelled by folder, so a subset can be chosen by library (`ctest -L planner`; scripts/asan).
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endforeach()
 
 # app/ is no library, but its policy pictures, option numbers and output folders are tested as
 # functions: compile them into test_app.
 target_sources(test_app PRIVATE ${PROJECT_SOURCE_DIR}/app/policy_picture.cpp ${PROJECT_SOURCE_DIR}/app/process.cpp
+                               ${PROJECT_SOURCE_DIR}/app/policy_agendas.cpp ${PROJECT_SOURCE_DIR}/app/run_timeline.cpp
                                ${PROJECT_SOURCE_DIR}/app/cli_numbers.cpp ${PROJECT_SOURCE_DIR}/app/output_folder.cpp)
-target_link_libraries(test_app PRIVATE cohabit_experiments CLI11::CLI11)
+# ... and the frames' scenes of a run (tests/app/frame_labels_test.cpp).
+target_sources(test_app PRIVATE ${PROJECT_SOURCE_DIR}/app/frames.cpp ${PROJECT_SOURCE_DIR}/app/frames_html.cpp
+                               ${PROJECT_SOURCE_DIR}/app/runnable_scenario.cpp)
+target_link_libraries(test_app PRIVATE cohabit_experiments cohabit_render CLI11::CLI11)
 
 # Include-layering rules (cmake/check_layering.cmake).
 add_test(NAME layering
@@ -62,3 +67,14 @@ add_test(NAME layering_experiments_rules
           -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering_experiments_rules PROPERTIES
   PASS_REGULAR_EXPRESSION "2 layering violation.*executor/bad\\.h:[0-9]+: executor/ must not include experiments/.*experiments/bad\\.cpp:[0-9]+: experiments/ must not include app/")
+
+# Hostile inputs run through the real command line under ulimit -v and a timeout (issue 14).
+include(${CMAKE_CURRENT_SOURCE_DIR}/data/hostile/hostile.cmake)
+
+# `cohabit test` on the shipped scenarios and on one that fails (issue 15).
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenarios/cohabit_test.cmake)
+# The player page (frames/index.html) in headless Chromium, driven by Node over the DevTools pipe
+# (tests/app/player/); skipped, with a message, where Chromium or Node is missing.
+add_test(NAME Player.ChromiumPlaysSeeksAndLogsNoErrors
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/player/run.sh $<TARGET_FILE:cohabit> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Player.ChromiumPlaysSeeksAndLogsNoErrors PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 150)

@@ -55,3 +55,15 @@ recognizer:
     - {action: at-the-fridge, all: [contact-fridge], place: kitchen}
     - {action: cooking, all: [appliance-stove], place: kitchen}
     - {action: at-the-table, all: [not appliance-stove], place: kitchen}
+
+# What `cohabit test` checks (docs/simulator.md, "Expectations and `cohabit test`"): Figure 8's
+# morning ends clean whichever agenda the human follows, after the monitor's replan.
+expect:
+  - agenda: [A1, A2]
+    outcome: success
+    success-degree: ">= 0.999"
+    shared-room-minutes: "== 0"
+    constraint-violation-seconds: "== 0"
+    contacts: "== 0"
+    replans: ">= 1"
+    activity-accuracy: ">= 0.9"      # measured 1.000

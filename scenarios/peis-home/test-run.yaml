@@ -60,3 +60,18 @@ recognizer:
     - {action: at-the-fridge, all: [contact-fridge], place: kitchen}
     - {action: cooking, all: [appliance-stove], place: kitchen}
     - {action: at-the-table, all: [not appliance-stove], place: kitchen}
+
+# What `cohabit test` checks (docs/simulator.md, "Expectations and `cohabit test`"), as measured
+# above: both agendas end clean after the monitor's replans; only A1's news is seen to end.
+expect:
+  - agenda: [A1, A2]
+    outcome: success
+    success-degree: ">= 0.999"
+    shared-room-minutes: "== 0"
+    constraint-violation-seconds: "== 0"
+    replans: ">= 1"
+    activity-accuracy: ">= 0.8"      # measured 0.865 (A1), 0.917 (A2)
+  - agenda: A1
+    branch-taken: relax-complete     # branch b: relax, go(hall) observed complete
+  - agenda: A2
+    branch-taken: "!= relax-complete"

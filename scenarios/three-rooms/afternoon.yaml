@@ -25,3 +25,20 @@ sensors:                # docs/simulator.md, "Sensors"
   noise: 0              # perfect sensors; the kinds' default noise at noise 1
   motion: [r1, r2, r3]  # a PIR per room: pir-r1, pir-r2, pir-r3
   contact: [d12, d23]   # door contacts: contact-d12, contact-d23
+
+# What `cohabit test` checks (docs/simulator.md, "Expectations and `cohabit test`"): clean with
+# every agenda, also with noisy sensors; the robot waits on the human's moves only in A1.
+expect:
+  - agenda: [A1, A2, A3]
+    outcome: success
+    success-degree: ">= 0.999"
+    shared-room-minutes: "== 0"
+    contacts: "== 0"
+  - noise: 1                         # the kinds' default noise
+    seed: [1, 2, 3]
+    success-degree: ">= 0.999"
+    shared-room-minutes: "== 0"
+  - agenda: A1
+    branch-taken: go(r2)-complete    # she was seen entering r2 during the clean
+  - agenda: A2
+    branch-taken: nothing-observed

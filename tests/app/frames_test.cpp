@@ -79,6 +79,28 @@ TEST(Frames, EveryFiveMinutesWithIndexAndTimeline) {
   ASSERT_TRUE(timeline.has_value());
   EXPECT_EQ(timeline->first, 1600);
   EXPECT_GT(timeline->second, 100);
+  // The page knows the picture it shows: its size, and the axis within it (time 0 right of the
+  // lane names, the end left of the right edge; the 42 minutes; the playhead's rows inside).
+  const std::size_t m = index.find("const timeline = {");
+  ASSERT_NE(m, std::string::npos) << index;
+  const auto field = [&](const std::string& name) {
+    std::size_t at = index.find(name + ": ", m);
+    while (at != std::string::npos && index[at - 1] != ' ' && index[at - 1] != '{') at = index.find(name + ": ", at + 1);
+    return at == std::string::npos ? -1.0 : std::stod(index.substr(at + name.size() + 2));
+  };
+  EXPECT_EQ(field("width"), timeline->first);
+  EXPECT_EQ(field("height"), timeline->second);
+  EXPECT_GT(field("x0"), 50.0);
+  EXPECT_LT(field("x0"), field("x1"));
+  EXPECT_LT(field("x1"), 1600.0);
+  EXPECT_EQ(field("span"), 42 * 60'000.0);
+  EXPECT_GT(field("top"), 0.0);
+  EXPECT_LT(field("top"), field("bottom"));
+  EXPECT_LT(field("bottom"), timeline->second);
+  // The icons are drawn, not characters a font may lack (U+23EE, U+23ED).
+  EXPECT_EQ(index.find("\u23EE"), std::string::npos);
+  EXPECT_EQ(index.find("\u23ED"), std::string::npos);
+  EXPECT_NE(index.find("<svg class=\"icon first\""), std::string::npos);
   EXPECT_NE(r.output.find("frames: " + frame(out, 0)), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("index: " + out + "/frames/index.html"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("timeline: " + out + "/timeline.png"), std::string::npos) << r.output;

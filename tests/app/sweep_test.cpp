@@ -52,6 +52,8 @@ std::vector<std::string> rows_of(const std::string& dir) {
     EXPECT_TRUE(row.has_value()) << line;
     if (!row) continue;
     row->planning_seconds = 0;
+    row->replan_seconds = 0;
+    row->cpu_seconds = 0;
     out.push_back(experiments::format_row(*row));
   }
   return out;

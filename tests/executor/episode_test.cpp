@@ -322,6 +322,13 @@ TEST(Episode, TheVerdictNamesWhatWasSharedNeverABareSuccess) {
   partial.success_degree = 0.5;
   partial.outcome = RunOutcome::command_failed;
   EXPECT_EQ(verdict(partial), "command-failed: 1 of 2 goals achieved (degree 0.50), nothing shared with the human");
+  // A success short of a goal is partial, in degrees of the best conceivable (issue 15).
+  partial.outcome = RunOutcome::success;
+  EXPECT_EQ(verdict(partial), "partial (0.5 of 1): 1 of 2 goals achieved (degree 0.50), nothing shared with the human");
+  EXPECT_EQ(summary_json(partial).find("planning_why"), std::string::npos);
+  partial.planning_why = {"the initial situation violates c in agenda A (x=1 at minute 0)"};
+  EXPECT_NE(summary_json(partial).find("\"planning_why\": [\n    \"the initial situation violates c"), std::string::npos)
+      << summary_json(partial);
 }
 
 TEST(Episode, TheStoryNamesReplansAndBranches) {

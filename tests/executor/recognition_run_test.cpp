@@ -3,6 +3,7 @@
 #include "executor/recognition_run.h"
 
 #include "executor/episode.h"
+#include "executor/episode_report.h"
 #include "executor/monitor.h"
 #include "executor/state_mapping.h"
 
@@ -43,6 +44,8 @@ struct Outcome {
   std::size_t holds = 0;    ///< guarded moves held: the human was believed where they go
   std::size_t elsewhere = 0;  ///< decisions where the human was believed where the plan did not allow
   double shared_minutes = 0;
+  std::optional<Retreat> retreat = std::nullopt;  ///< how the robot left her room, when the run ended so
+  std::string verdict = {};
 };
 
 /// The executor's scenario of the loaded morning (the problem copied: episodes read it).
@@ -85,6 +88,8 @@ Outcome live(Morning& m, RecognizerConfig::Kind kind, double noise, std::uint64_
     out.elsewhere += e.kind == "human-elsewhere";
   }
   out.shared_minutes = r.shared_room_minutes;
+  out.retreat = r.retreat;
+  out.verdict = verdict(r);
   return out;
 }
 
@@ -147,15 +152,26 @@ TEST(RecognitionRun, TheMonitorRescuesRunsWhoseObservationsThePolicyDidNotForese
   }
 }
 
-TEST(RecognitionRun, ABlockedDriveIsRetriedThenGivenUpWithoutTheGuard) {
+TEST(RecognitionRun, ABlockedDriveIsRetriedThenTheRobotRetreatsFromTheHumansRoom) {
   Morning m = load_morning();
   ASSERT_TRUE(m.problem);
   // Seed 6: the human oversleeps and stands in the living room the robot is driving into. The
   // first policy alone (no monitor, no guard) drives, is blocked, retries three times, 10 s apart,
-  // and with no replanner ends command-failed.
+  // and with no replanner has no way on, in her room. It used to end there, command-failed; now
+  // it retreats to the nearest room that keeps the constraints (the hall first: she comes out
+  // into it, so it waits and goes on to the kitchen) and keeps away from her until the horizon.
   const Outcome o = live(m, RecognizerConfig::Kind::hmm, 0.2, 6, "A1", false, true, ControllerKind::no_monitor);
   EXPECT_EQ(o.retries, 3u);
-  EXPECT_EQ(o.outcome, RunOutcome::command_failed);
+  EXPECT_EQ(o.outcome, RunOutcome::retreated);
+  ASSERT_TRUE(o.retreat.has_value());
+  EXPECT_EQ(o.retreat->from, "livingroom");
+  EXPECT_NE(o.retreat->to, "livingroom");
+  EXPECT_TRUE(o.retreat->reached);
+  EXPECT_EQ(o.retreat->reason.rfind("robot-move(livingroom) failed (blocked) and the policy has no other way on", 0), 0u)
+      << o.retreat->reason;
+  EXPECT_EQ(o.verdict.rfind("retreated from the livingroom to the ", 0), 0u) << o.verdict;
+  // Ending in her room shared 4.2 minutes with her; the retreat and keeping away share less.
+  EXPECT_LT(o.shared_minutes, 4.2);
 }
 
 TEST(RecognitionRun, TheGuardHoldsInsteadOfDrivingIntoTheHumansRoom) {

@@ -80,6 +80,8 @@ TEST(SweepRows, ALineReadsBackAsWritten) {
   r.contacts = 1;
   r.replans = 7;
   r.planning_seconds = 0.125;
+  r.replan_seconds = 2.5;
+  r.cpu_seconds = 3.0625;
   r.activity_accuracy = 0.9;
   r.robot_cost = 21.5;
   r.command = "cohabit run 'my home.yaml' --seed 1";
@@ -91,6 +93,8 @@ TEST(SweepRows, ALineReadsBackAsWritten) {
   EXPECT_EQ(back->cell.agenda, r.cell.agenda);
   EXPECT_FALSE(back->agenda_delay.has_value());
   EXPECT_DOUBLE_EQ(back->shared_minutes, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(back->replan_seconds, 2.5);
+  EXPECT_DOUBLE_EQ(back->cpu_seconds, 3.0625);
   EXPECT_FALSE(parse_row("0,0,A1,1").has_value());
   EXPECT_FALSE(parse_row(line.substr(0, line.size() / 2)).has_value());
 }

@@ -20,8 +20,10 @@ inline const sim::FloorPlan& peis_plan() {
 inline constexpr sim::Vec2 kLitSensor{11.0, 4.0};
 /// The quiet sensor.
 inline constexpr sim::Vec2 kQuietSensor{0.8, 4.6};
-/// A bare floor spot in the bedroom: no furniture, label, dirt or agent near it.
-inline constexpr sim::Vec2 kBedroomFloor{1.0, 5.2};
+/// A bare floor spot in the bedroom: no furniture, label, dirt or agent near it (the labels are
+/// laid out around the furniture, render/map_layout.h: the room's name sits low on the left,
+/// beside the bed, so the spot is right of it, below the bed and left of the wardrobe).
+inline constexpr sim::Vec2 kBedroomFloor{2.6, 4.5};
 /// Where the robot is (heading +x, so its heading line runs to the right of the centre).
 inline constexpr sim::Vec2 kRobotAt{7.5, 2.5};
 /// Where the human is.

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "render/color.h"
+#include "render/kind_colors.h"
 #include "render/png.h"
 #include "render/renderer.h"
 
@@ -29,9 +30,9 @@ Timeline morning() {
                       {31 * kMin, 131 * kMin, "relax", "relax"},
                       {131 * kMin, 300 * kMin, "cook", "cook"}}});
   t.lanes.push_back({"robot",
-                     {{0, 2 * kMin, "move(hall)", "move"},
-                      {2 * kMin, 4 * kMin, "move(kitchen)", "move"},
-                      {4 * kMin, 14 * kMin, "clean(kitchen)", "clean"},
+                     {{0, 2 * kMin, "move(hall)", "robot-move"},
+                      {2 * kMin, 4 * kMin, "move(kitchen)", "robot-move"},
+                      {4 * kMin, 14 * kMin, "clean(kitchen)", "robot-clean"},
                       {14 * kMin, 300 * kMin, "wait", "wait"}}});
   t.markers.push_back({131 * kMin, "branch at node 79: observed human-in = livingroom"});
   return t;
@@ -55,7 +56,7 @@ TEST(RenderTimeline, BarsAreWhereTheirTimesAreInTheirKindsColour) {
   const auto colors = timeline_colors(t);
   EXPECT_TRUE(near(at(0, 80), colors.at("relax")));
   EXPECT_TRUE(near(at(0, 200), colors.at("cook")));
-  EXPECT_TRUE(near(at(1, 9), colors.at("clean")));
+  EXPECT_TRUE(near(at(1, 9), colors.at("robot-clean")));
   EXPECT_TRUE(near(at(1, 200), colors.at("wait")));
   // After the span: no bar.
   EXPECT_TRUE(near(image.at(kTimelineWidth - 5, static_cast<int>(l.lane_top[0] + 3)), colors::kWhite));
@@ -63,15 +64,38 @@ TEST(RenderTimeline, BarsAreWhereTheirTimesAreInTheirKindsColour) {
 
 TEST(RenderTimeline, EveryKindHasAColourOfItsOwn) {
   const auto colors = timeline_colors(morning());
-  // sleep, relax, cook, move, clean: five palette colours, all different; walks and waits grey.
+  // sleep, relax, cook, move, clean: five colours, all different; walks and waits grey.
   std::set<std::uint32_t> seen;
-  for (const char* kind : {"sleep", "relax", "cook", "move", "clean"}) {
+  for (const char* kind : {"sleep", "relax", "cook", "robot-move", "robot-clean"}) {
     const Color c = colors.at(kind);
     seen.insert(static_cast<std::uint32_t>(c.r) << 16 | c.g << 8 | c.b);
   }
   EXPECT_EQ(seen.size(), 5u);
   EXPECT_EQ(colors.at("wait"), colors.at("idle"));
   EXPECT_NE(colors.at("walk"), colors.at("wait"));
+}
+
+TEST(RenderTimeline, AKindHasItsColourWhateverComesFirst) {
+  // The same kinds in another order of first appearance (the robot cleans before it moves, the
+  // human cooks before relaxing) and with a kind the morning lacks: every shared kind keeps its
+  // colour, in the colour table and in the pixels.
+  Timeline other;
+  other.span_ms = 60 * kMin;
+  other.lanes.push_back({"human", {{0, 20 * kMin, "cook", "cook"}, {20 * kMin, 40 * kMin, "tea", "tea"},
+                                   {40 * kMin, 60 * kMin, "relax", "relax"}}});
+  other.lanes.push_back({"robot", {{0, 30 * kMin, "clean(r1)", "robot-clean"}, {30 * kMin, 60 * kMin, "move(r2)", "robot-move"}}});
+  const auto a = timeline_colors(morning());
+  const auto b = timeline_colors(other);
+  for (const char* kind : {"cook", "relax", "robot-clean", "robot-move", "wait", "walk"}) EXPECT_EQ(a.at(kind), b.at(kind)) << kind;
+  EXPECT_EQ(b.at("robot-clean"), kind_color("robot-clean"));
+  const TimelineLayout l = renderer().timeline_layout(other);
+  const Image image = renderer().draw_timeline(other);
+  const auto at = [&](std::size_t lane, double minute) {
+    return image.at(static_cast<int>(l.x_of(minute * kMin)), static_cast<int>(l.lane_top[lane] + 3));
+  };
+  EXPECT_TRUE(near(at(1, 15), a.at("robot-clean")));
+  EXPECT_TRUE(near(at(1, 45), a.at("robot-move")));
+  EXPECT_TRUE(near(at(0, 10), a.at("cook")));
 }
 
 TEST(RenderTimeline, LabelsThatDoNotFitGoBelowTheirBar) {
