@@ -17,6 +17,7 @@ std::optional<RunnableScenario> load_runnable_scenario(const std::string& path, 
   if (!plan || !problem) return std::nullopt;
   check_scenario_sensors(*file, *plan, diags);
   check_scenario_faults(*file, *plan, *problem, diags);
+  check_scenario_recognizer_model(*file, *plan, *problem, diags);
   executor::ScenarioCheck check = executor::check_scenario(*problem, *plan, file->def, scenario_sources(*file), diags);
   if (!diags.ok()) return std::nullopt;
   RunnableScenario out{{file->name, std::move(*problem), std::move(*plan), std::move(file->def), file->until_minutes,

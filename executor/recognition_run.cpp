@@ -37,10 +37,14 @@ RecognitionRun::RecognitionRun(const planner::Problem& problem, const sim::Floor
     recognition::BernoulliHmm model = train_activity_hmm(problem, plan, scenario, layout_, &report);
     return TrainedRecognizer{std::move(model), report};
   };
-  const std::shared_ptr<const TrainedRecognizer> trained =
-      training != nullptr ? training->get(training_key(scenario), train) : std::make_shared<const TrainedRecognizer>(train());
-  score_.training = trained->report;
-  recognition::BernoulliHmm model = trained->model;
+  const GivenActivityModel& given = scenario.recognizer.model;
+  std::shared_ptr<const TrainedRecognizer> trained;
+  if (needs_training(given, layout_))
+    trained = training != nullptr ? training->get(training_key(scenario), train) : std::make_shared<const TrainedRecognizer>(train());
+  if (trained) score_.training = trained->report;
+  // The parts the scenario gives replace the learned ones (a model given whole trains nothing).
+  recognition::BernoulliHmm model = given.any() ? apply_given_model(given, layout_, trained ? &trained->model : nullptr)
+                                                : trained->model;
   recognition::AgendaOptions options;
   options.completion_threshold = scenario.recognizer.completion_threshold;
   recognizer_ = std::make_unique<HomeRecognizer>(layout_, std::move(model), options,

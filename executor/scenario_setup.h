@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "executor/given_model.h"
 #include "executor/state_mapping.h"
 #include "planner/problem.h"
 #include "recognition/rules.h"
@@ -48,6 +49,9 @@ struct RecognizerConfig {
   double training_sigma = 0.15;          ///< relative spread of the training days' durations
   double completion_threshold = 0.9;     ///< P(step over) that counts as "the activity ended"
   bool monitor = true;                   ///< with hmm: replan when the recognized agendas change
+  /// Layer-2 parameters written in the scenario; each part given replaces the learned one, and
+  /// nothing is trained when all is given (executor/given_model.h).
+  GivenActivityModel model;
 };
 
 /// "oracle" or "hmm".

@@ -13,6 +13,7 @@
 #include "app/loader/yaml_loader.h"
 #include "app/loader/yaml_reader.h"
 #include "executor/episode.h"
+#include "executor/home_recognizer.h"
 #include "planner/suggest.h"
 
 namespace cohabit::app {
@@ -141,6 +142,26 @@ std::optional<ScenarioFile> load_scenario_text(const std::string& path, const st
   }
   if (diags.items().size() != before) return std::nullopt;
   return out;
+}
+
+bool check_scenario_recognizer_model(const ScenarioFile& scenario, const sim::FloorPlan& home,
+                                     const planner::Problem& problem, planner::Diagnostics& diags) {
+  const executor::GivenActivityModel& given = scenario.def.recognizer.model;
+  if (!given.any()) return true;
+  std::vector<std::string> rooms;
+  for (const sim::Room& room : home.rooms) rooms.push_back(room.name);
+  executor::RecognizerLayout layout;
+  try {
+    layout = executor::make_layout(problem, scenario.def.sensors, rooms, scenario.def.recognizer.rules);
+  } catch (const std::invalid_argument&) {
+    return true;  // the rules are reported where they are read
+  }
+  bool ok = true;
+  for (const executor::GivenModelError& e : executor::check_given_model(given, layout)) {
+    diags.error(e.line > 0 ? SourceLoc{scenario.loc.file, e.line, e.col} : scenario.loc, "recognizer model: " + e.message);
+    ok = false;
+  }
+  return ok;
 }
 
 bool check_scenario_faults(const ScenarioFile& scenario, const sim::FloorPlan& home, const planner::Problem& problem,

@@ -52,6 +52,12 @@ std::optional<ScenarioFile> load_scenario_text(const std::string& path, const st
 /// at the line:col where its sensor's target is written. True when there is none.
 bool check_scenario_sensors(const ScenarioFile& scenario, const sim::FloorPlan& home, planner::Diagnostics& diags);
 
+/// Checks the recognizer's written layer-2 model (`recognizer: model:`) against the activities of
+/// the problem's agendas and the feature names of the home's sensors, rooms and rules
+/// (executor::check_given_model), each problem at the line:col where it is written. True when
+/// there is none.
+bool check_scenario_recognizer_model(const ScenarioFile& scenario, const sim::FloorPlan& home,
+                                     const planner::Problem& problem, planner::Diagnostics& diags);
 /// Checks the scenario's faults against the home and the problem (sim::validate_faults(): the
 /// doors; a human-lingers activity must be one of the problem's human actions), each problem at
 /// the line:col where its fault names the door or activity. True when there is none.

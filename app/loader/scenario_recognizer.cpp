@@ -44,11 +44,63 @@ void read_rule(FileReader& r, const YAML::Node& node, const std::vector<std::str
   out.rules.push_back(std::move(rule));
 }
 
+/// The most names one map of the layer-2 model may hold (activities, or features of one row).
+constexpr std::size_t kMaxModelEntries = 10000;
+
+/// A map of names to probabilities, e.g. `{sleep: 0.9, bathe: 0.1}`; `what` names it in errors.
+std::vector<executor::GivenValue> read_values(FileReader& r, const YAML::Node& node, const std::string& what,
+                                              const planner::SourceLoc& where) {
+  std::vector<executor::GivenValue> out;
+  if (!r.expect_map(node, what, where, false) || !r.at_most(node, what, where, kMaxModelEntries, "entries")) return out;
+  for (const auto& kv : node) {
+    const std::optional<planner::Text> key = r.text(kv.first, "a name in " + what, r.loc(node, where));
+    if (!key) continue;
+    if (auto n = r.number_in(kv.second, key->text, key->loc, 0.0, 1.0))
+      out.push_back({key->text, n->value, key->loc.line, key->loc.col});
+  }
+  return out;
+}
+
+// `model:` - layer 2 given (executor/given_model.h); names are checked against the problem and
+// the home later (check_scenario_recognizer_model), where they are known.
+void read_model(FileReader& r, const Entry& entry, executor::GivenActivityModel& out) {
+  if (!r.expect_map(entry.value, "model", entry.key.loc, false)) return;
+  Fields f(r, entry.value, "in recognizer model", {"initial", "stay", "otherwise", "emissions"});
+  if (const Entry* i = f.find("initial")) out.initial = read_values(r, i->value, "initial", i->key.loc);
+  if (const Entry* s = f.find("stay")) {
+    if (s->value.IsScalar()) {
+      if (auto n = r.number_in(s->value, "stay", s->key.loc, 0.0, 1.0)) out.stay_all = n->value;
+    } else {
+      out.stay = read_values(r, s->value, "stay", s->key.loc);
+    }
+  }
+  if (const Entry* o = f.find("otherwise"))
+    if (auto n = r.number_in(o->value, "otherwise", o->key.loc, 0.0, 1.0, true)) {
+      if (n->value >= 1.0) r.error(r.loc(o->value, o->key.loc), "'otherwise' must be below 1, got 1");
+      else out.otherwise = n->value;
+    }
+  if (const Entry* e = f.find("emissions")) {
+    if (!r.expect_map(e->value, "emissions", e->key.loc, false) ||
+        !r.at_most(e->value, "emissions", e->key.loc, kMaxModelEntries, "activities"))
+      return;
+    for (const auto& kv : e->value) {
+      const std::optional<planner::Text> name = r.text(kv.first, "an activity in emissions", r.loc(e->value, e->key.loc));
+      if (!name) continue;
+      executor::GivenEmission row;
+      row.activity = name->text;
+      row.line = name->loc.line;
+      row.col = name->loc.col;
+      row.on = read_values(r, kv.second, "the emissions of '" + name->text + "'", name->loc);
+      out.emissions.push_back(std::move(row));
+    }
+  }
+}
+
 }  // namespace
 
 void read_scenario_recognizer(FileReader& r, const Entry& entry, executor::ScenarioDef& def) {
   if (!r.expect_map(entry.value, "recognizer", entry.key.loc)) return;
-  Fields f(r, entry.value, "in recognizer", {"kind", "training-days", "training-sigma", "completion-threshold", "monitor", "rules"});
+  Fields f(r, entry.value, "in recognizer", {"kind", "training-days", "training-sigma", "completion-threshold", "monitor", "rules", "model"});
   executor::RecognizerConfig& out = def.recognizer;
   if (auto k = f.optional_text("kind")) {
     if (k->text == "hmm") out.kind = executor::RecognizerConfig::Kind::hmm;
@@ -82,6 +134,7 @@ void read_scenario_recognizer(FileReader& r, const Entry& entry, executor::Scena
         r.at_most(rules->value, "rules", rules->key.loc, executor::kMaxRules, "rules"))
       for (const YAML::Node& rule : rules->value) read_rule(r, rule, sensors, out, rules->key.loc);
   }
+  if (const Entry* m = f.find("model")) read_model(r, *m, out.model);
   if (out.kind == executor::RecognizerConfig::Kind::hmm && def.sensors.empty())
     r.error(entry.key.loc, "the hmm recognizer needs sensors: add a 'sensors' section");
 }
