@@ -56,6 +56,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)   # liblbfgs (recognition/), osmesa (render/)
 
 if(COHABIT_FUZZ)
   enable_testing()
@@ -75,7 +76,6 @@ find_package(TBB REQUIRED)
 # Boost.Math (header-only): the Student-t quantiles of the sweep's confidence intervals.
 find_package(Boost 1.74 REQUIRED)
 find_package(benchmark REQUIRED)
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 enable_testing()

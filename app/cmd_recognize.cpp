@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <tuple>
 #include <utility>
 #include <cmath>
 #include <cstdio>
@@ -29,8 +30,11 @@
 #include "app/recognize_report.h"
 #include "experiments/file_io.h"
 #include "recognition/kasteren.h"
+#include "recognition/kasteren_crf.h"
+#include "recognition/kasteren_discriminative.h"
 #include "recognition/kasteren_published.h"
 #include "recognition/kasteren_selection.h"
+#include "recognition/kasteren_semisupervised.h"
 
 namespace cohabit::app {
 
@@ -46,7 +50,14 @@ struct RecognizeArgs {
   std::string select = "nested";
   std::string protocol = "strict";
   std::string json;
+  std::vector<std::string> models{"hmm"};  ///< hmm, softmax, crf (or all)
+  int labelled_days = 0;                   ///< > 0: the semi-supervised (Baum-Welch) rows
 };
+
+bool wants(const RecognizeArgs& args, const std::string& model) {
+  return std::find(args.models.begin(), args.models.end(), model) != args.models.end() ||
+         std::find(args.models.begin(), args.models.end(), "all") != args.models.end();
+}
 
 nlohmann::json to_json(const ka::Evaluation& ev, const ka::Slices& slices) {
   nlohmann::json j;
@@ -90,6 +101,12 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     slices = ka::discretise(data, protocol);
   } catch (const std::invalid_argument& e) {  // data that parsed but cannot be sliced (e.g. no activity)
     std::cerr << args.dir << ": error: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+
+  if (args.labelled_days > slices.days - 1) {
+    std::cerr << "cohabit recognize: error: --labelled-days must be at most " << slices.days - 1
+              << " (the training days of a fold), got " << args.labelled_days << '\n';
     return kExitBadInput;
   }
 
@@ -186,6 +203,71 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       nlohmann::json j = to_json(ev, slices);
       j["variant"] = "explicit durations";
       results.push_back(j);
+    }
+  }
+  // The discriminative models (opt-in: the CRF costs about a minute per configuration and
+  // inference), fixed in advance; their rows carry the published CRF where Tables 3 and 6 give one.
+  std::map<ka::Inference, ka::Evaluation> crf_plain, crf_silence;
+  if (extras && (wants(args, "softmax") || wants(args, "crf"))) {
+    std::cout << "discriminative models (fixed in advance, not tuned; L-BFGS):\n";
+    if (wants(args, "softmax")) {
+      // The softmax emission with the counted chain (recognition/kasteren_discriminative.h).
+      for (const auto& [l2, balance, power] : std::vector<std::tuple<double, double, double>>{{1e-5, 0.0, 1.0}, {1e-4, 0.5, 0.5}})
+        for (const ka::Inference inf : infs) {
+          ka::DiscriminativeOptions o;
+          o.features = {ka::Representation::ChangePointLast, inf, counting};
+          o.features.silence = true;
+          o.l2 = l2;
+          o.class_balance = balance;
+          o.prior_power = power;
+          const ka::Evaluation ev = ka::leave_one_day_out(slices, o, inf);
+          row(ka::describe(o), inf, ev);
+          nlohmann::json j = to_json(ev, slices);
+          j["variant"] = "softmax emission";
+          j["configuration"] = ka::describe(o);
+          results.push_back(j);
+        }
+    }
+    if (wants(args, "crf")) {
+      for (const bool silence : {false, true})
+        for (const ka::Inference inf : infs) {
+          ka::CrfOptions o;
+          o.features.features = {ka::Representation::ChangePointLast, inf, counting};
+          o.features.features.silence = silence;
+          o.l2 = 1e-4;
+          const ka::Evaluation ev = ka::crf_leave_one_day_out(slices, o, inf);
+          std::cout << pad(ka::describe(o) + " ", 34) << pad(std::string(ka::to_string(inf)) + " ", 10)
+                    << pad(percent(ev.timeslice_accuracy), 11, true) << pad(percent(ev.class_accuracy), 8, true) << "   ("
+                    << percent(ev.fold_mean_timeslice) << ", " << percent(ev.fold_mean_class) << ")";
+          const auto pub = silence ? std::nullopt : ka::published("CRF", ka::Representation::ChangePointLast, inf);
+          if (pub) std::cout << "        " << percent(pub->timeslice / 100.0) << " " << percent(pub->class_accuracy / 100.0) << " (CRF)";
+          std::cout << '\n';
+          (silence ? crf_silence : crf_plain)[inf] = ev;
+          nlohmann::json j = to_json(ev, slices);
+          j["variant"] = "crf";
+          j["configuration"] = ka::describe(o);
+          results.push_back(j);
+        }
+    }
+  }
+  // Where Baum-Welch helps: counted on a few annotated days, refined on all training days' features.
+  if (args.labelled_days > 0) {
+    std::cout << "semi-supervised (each fold counts on its next " << args.labelled_days
+              << " days' labels, then 10 Baum-Welch iterations on all its training days' features):\n";
+    for (const ka::Inference inf : infs) {
+      ka::SemiSupervisedOptions o;
+      o.features = {ka::Representation::ChangePointLast, inf, counting};
+      o.inference = inf;
+      o.labelled_days = args.labelled_days;
+      const ka::SemiSupervisedEvaluation ev = ka::semi_supervised_leave_one_day_out(slices, o);
+      row("counted on " + std::to_string(args.labelled_days) + " annotated days", inf, ev.counted);
+      row("  + Baum-Welch", inf, ev.refined);
+      for (const auto* e : {&ev.counted, &ev.refined}) {
+        nlohmann::json j = to_json(*e, slices);
+        j["variant"] = e == &ev.counted ? "semi-supervised: counted" : "semi-supervised: + Baum-Welch";
+        j["labelled_days"] = args.labelled_days;
+        results.push_back(j);
+      }
     }
   }
   const bool nested = extras && args.select == "nested";
@@ -296,6 +378,11 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     compared.push_back({"nested selection, timeslice score", find(nested_timeslice, ka::Inference::Viterbi),
                         find(nested_timeslice, ka::Inference::Forward)});
   if (nested_hsmm != nullptr) compared.push_back({"nested selection +hsmm", nested_hsmm, nullptr});
+  if (!crf_plain.empty())
+    compared.push_back({"CRF change point + last", find(crf_plain, ka::Inference::Viterbi), find(crf_plain, ka::Inference::Forward)});
+  if (!crf_silence.empty())
+    compared.push_back({"CRF change point + last + silence", find(crf_silence, ka::Inference::Viterbi),
+                        find(crf_silence, ka::Inference::Forward)});
   if (!compared.empty()) {
     print_published_comparison(std::cout, compared);
     print_recall_table(std::cout, compared);
@@ -360,6 +447,17 @@ void register_recognize(CLI::App& app, int& exit_code) {
                         "strict: whole days from midnight, our slicing (the default); paper: the authors' slicing, as "
                         "the data's README describes it, for a like-for-like comparison with the published figures")
       ->check(CLI::IsMember({"strict", "paper"}))
+      ->capture_default_str();
+  kasteren->add_option("--models", args->models,
+                        "also the discriminative models, fixed in advance: softmax (a softmax emission with the "
+                        "counted chain), crf (a linear-chain CRF; about a minute per row), all")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"hmm", "softmax", "crf", "all"}))
+      ->capture_default_str();
+  kasteren->add_option("--labelled-days", args->labelled_days,
+                        "N > 0: also count each fold on N annotated training days only and refine by Baum-Welch "
+                        "on all its training days' features (where Baum-Welch helps)")
+      ->check(whole_check(WholeRange{0, 1000, "annotated days"}))
       ->capture_default_str();
   kasteren->add_option("--json", args->json, "write every configuration's figures, confusion matrix and folds as JSON");
   kasteren->footer("Exit status: 0 done, 2 bad input (a missing folder or file, or a malformed row as file:line:col).");

@@ -4,6 +4,7 @@
 //     --check_given_model(layout)--> errors naming the file position of each unknown name
 //     --needs_training--> train the rest by counting (executor/recognizer_training.h), or not at all
 //     --apply_given_model(layout, learned?)--> the BernoulliHmm layer 2 runs
+//     --(refine > 0) Baum-Welch on the training mornings' readings, labels unused--> refined
 //
 // Each part given replaces the learned one: the initial distribution, the chain (P(the same
 // activity the next minute), the rest of the row spread evenly over the other activities) and the
@@ -50,10 +51,19 @@ struct GivenActivityModel {
   /// P(on) of a feature an emission row does not list.
   double otherwise = 0.05;
   std::vector<GivenEmission> emissions;
+  /// Baum-Welch iterations after the parts are put in, on the sensor readings of the training
+  /// mornings with their labels unused (0: none): the written model adapted to the home as a robot
+  /// could adapt it where nobody annotates anything.
+  int refine = 0;
 
   /// Whether the scenario gives any part.
-  [[nodiscard]] bool any() const { return !initial.empty() || stay_all || !stay.empty() || !emissions.empty(); }
+  [[nodiscard]] bool any() const {
+    return !initial.empty() || stay_all || !stay.empty() || !emissions.empty() || refine > 0;
+  }
 };
+
+/// The most Baum-Welch iterations `refine` may ask for.
+inline constexpr int kMaxRefineIterations = 1000;
 
 /// The names of the layout's feature columns, in column order (`instantaneous` = the rule layer's
 /// action names, recognition::RuleLayer::names()).

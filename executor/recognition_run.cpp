@@ -45,6 +45,23 @@ RecognitionRun::RecognitionRun(const planner::Problem& problem, const sim::Floor
   // The parts the scenario gives replace the learned ones (a model given whole trains nothing).
   recognition::BernoulliHmm model = given.any() ? apply_given_model(given, layout_, trained ? &trained->model : nullptr)
                                                 : trained->model;
+  if (given.refine > 0) {
+    // Baum-Welch on the training mornings' readings alone; shared like a trained model, since it
+    // depends on the same seed and noise level (and on the scenario's written model, one per sweep).
+    const auto refine = [&] {
+      const TrainingDays days = simulate_training_days(problem, plan, scenario, layout_);
+      recognition::BernoulliHmm refined = model;
+      recognition::BaumWelchOptions options;
+      options.max_iterations = given.refine;
+      if (!days.features.empty()) recognition::baum_welch(refined.hmm, refined.emission, days.features, options);
+      return TrainedRecognizer{std::move(refined), TrainingReport{days.labels.size(), days.slices}};
+    };
+    const std::string key = training_key(scenario) + "/refined";
+    const std::shared_ptr<const TrainedRecognizer> refined =
+        training != nullptr ? training->get(key, refine) : std::make_shared<const TrainedRecognizer>(refine());
+    model = refined->model;
+    score_.training = refined->report;
+  }
   recognition::AgendaOptions options;
   options.completion_threshold = scenario.recognizer.completion_threshold;
   recognizer_ = std::make_unique<HomeRecognizer>(layout_, std::move(model), options,

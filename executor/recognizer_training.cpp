@@ -46,14 +46,11 @@ std::vector<std::vector<std::size_t>> sensed_alike(const RecognizerLayout& layou
   return groups;
 }
 
-recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, const sim::FloorPlan& plan,
-                                             const ScenarioDef& scenario, const RecognizerLayout& layout,
-                                             TrainingReport* report) {
+TrainingDays simulate_training_days(const planner::Problem& problem, const sim::FloorPlan& plan,
+                                    const ScenarioDef& scenario, const RecognizerLayout& layout) {
   constexpr sim::SimTime kSlice = 60'000;
   constexpr sim::SimTime kStep = 1'000;  // how finely the label's truth is sampled
-  std::vector<std::vector<int>> labels;
-  std::vector<recognition::FeatureMatrix> features;
-  std::size_t slices = 0;
+  TrainingDays out;
   for (const planner::Agenda& agenda : problem.agendas) {
     for (int day = 0; day < scenario.recognizer.training_days; ++day) {
       ScenarioDef training = scenario;
@@ -87,11 +84,21 @@ recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, co
       if (rows.empty()) continue;
       recognition::FeatureMatrix m(static_cast<Eigen::Index>(rows.size()), rows.front().size());
       for (std::size_t i = 0; i < rows.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = rows[i];
-      slices += rows.size();
-      labels.push_back(std::move(day_labels));
-      features.push_back(std::move(m));
+      out.slices += rows.size();
+      out.labels.push_back(std::move(day_labels));
+      out.features.push_back(std::move(m));
     }
   }
+  return out;
+}
+
+recognition::BernoulliHmm train_activity_hmm(const planner::Problem& problem, const sim::FloorPlan& plan,
+                                             const ScenarioDef& scenario, const RecognizerLayout& layout,
+                                             TrainingReport* report) {
+  const TrainingDays days = simulate_training_days(problem, plan, scenario, layout);
+  const std::vector<std::vector<int>>& labels = days.labels;
+  const std::vector<recognition::FeatureMatrix>& features = days.features;
+  const std::size_t slices = days.slices;
   const std::size_t n = layout.activities.size();
   const auto d = static_cast<std::size_t>(features.empty() ? 0 : features.front().cols());
   recognition::BernoulliCounts counts(n, d);

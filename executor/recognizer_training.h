@@ -51,6 +51,19 @@ struct TrainingReport {
 /// sensor readings the simulator draws from the same distribution. Training ties their emissions.
 std::vector<std::vector<std::size_t>> sensed_alike(const RecognizerLayout& layout, const ScenarioDef& scenario);
 
+/// The simulated training mornings: per day, the label and the features of each minute.
+struct TrainingDays {
+  std::vector<std::vector<int>> labels;              ///< per day, layout activity indices
+  std::vector<recognition::FeatureMatrix> features;  ///< per day, SliceFeatures rows
+  std::size_t slices = 0;
+};
+
+/// Simulates config.training_days mornings per agenda of `problem` (the human alone, durations
+/// drawn around the nominal ones, seeds from scenario.training_seed, else scenario.seed) and
+/// labels each minute with the activity the human spent most of it at.
+TrainingDays simulate_training_days(const planner::Problem& problem, const sim::FloorPlan& plan,
+                                    const ScenarioDef& scenario, const RecognizerLayout& layout);
+
 /// Learns the activity HMM of `layout` for `scenario` in `plan` from config.training_days
 /// simulated mornings per agenda of `problem`, the emissions of activities sensed_alike() tied.
 /// Deterministic: seeds derive from scenario.training_seed (else scenario.seed).

@@ -65,7 +65,10 @@ std::vector<executor::GivenValue> read_values(FileReader& r, const YAML::Node& n
 // the home later (check_scenario_recognizer_model), where they are known.
 void read_model(FileReader& r, const Entry& entry, executor::GivenActivityModel& out) {
   if (!r.expect_map(entry.value, "model", entry.key.loc, false)) return;
-  Fields f(r, entry.value, "in recognizer model", {"initial", "stay", "otherwise", "emissions"});
+  Fields f(r, entry.value, "in recognizer model", {"initial", "stay", "otherwise", "emissions", "refine"});
+  if (const Entry* b = f.find("refine"))
+    if (auto n = r.whole(b->value, "refine", b->key.loc, 0, executor::kMaxRefineIterations))
+      out.refine = static_cast<int>(*n);
   if (const Entry* i = f.find("initial")) out.initial = read_values(r, i->value, "initial", i->key.loc);
   if (const Entry* s = f.find("stay")) {
     if (s->value.IsScalar()) {

@@ -18,6 +18,7 @@ namespace {
 
 using testing::CliResult;
 using testing::run_cohabit;
+using testing::slurp;
 namespace kd = recognition::testing;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -119,6 +120,41 @@ TEST(RecognizeCommand, SelectNoneKeepsTheFixedConfigurations) {
   EXPECT_FALSE(contains(r.output, "nested")) << r.output;
   EXPECT_TRUE(contains(r.output, "changepoint+last+silence          hsmm-viterbi")) << r.output;
   EXPECT_EQ(run_cohabit("recognize kasteren . --select best").code, 2);
+}
+
+TEST(RecognizeCommand, TheSoftmaxAndTheSemiSupervisedRowsOnRequest) {
+  if (!kd::kasteren_present()) GTEST_SKIP() << kd::kasteren_missing();
+  const std::string json = temp_dir("softmax") + "/results.json";
+  const CliResult r = run_cohabit("recognize kasteren '" + kd::kasteren_dir() +
+                                  "' --protocol paper --select none --inference forward --models softmax --labelled-days 2"
+                                  " --json '" + json + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "discriminative models (fixed in advance")) << r.output;
+  EXPECT_TRUE(contains(r.output, "softmax changepoint+last+silence l2=1e-05 b=0 k=1 forward")) << r.output;
+  EXPECT_FALSE(contains(r.output, "crf ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "counted on 2 annotated days       forward")) << r.output;
+  EXPECT_TRUE(contains(r.output, "  + Baum-Welch                    forward")) << r.output;
+  const nlohmann::json doc = nlohmann::json::parse(slurp(json));
+  int softmax = 0, semi = 0;
+  for (const auto& res : doc["results"]) {
+    if (res["variant"] == "softmax emission") ++softmax;
+    if (res["variant"].get<std::string>().rfind("semi-supervised", 0) == 0) {
+      ++semi;
+      EXPECT_EQ(res["labelled_days"], 2);
+    }
+  }
+  EXPECT_EQ(softmax, 2);
+  EXPECT_EQ(semi, 2);
+}
+
+TEST(RecognizeCommand, BadModelOrLabelledDaysAreBadInput) {
+  EXPECT_EQ(run_cohabit("recognize kasteren . --models svm").code, 2);
+  EXPECT_EQ(run_cohabit("recognize kasteren . --labelled-days -1").code, 2);
+  EXPECT_EQ(run_cohabit("recognize kasteren . --labelled-days 2.5").code, 2);
+  if (!kd::kasteren_present()) GTEST_SKIP() << kd::kasteren_missing();
+  const CliResult r = run_cohabit("recognize kasteren '" + kd::kasteren_dir() + "' --labelled-days 28");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "--labelled-days must be at most 27 (the training days of a fold), got 28")) << r.output;
 }
 
 TEST(RecognizeCommand, ThePaperProtocolPrintsBothFiguresBesideThePublishedOnes) {

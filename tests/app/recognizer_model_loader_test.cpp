@@ -70,6 +70,7 @@ TEST_F(RecognizerModelLoader, ReadsEveryPart) {
                                                                  "    initial: {sleep: 1}\n"
                                                                  "    stay: {sleep: 0.9, bathe: 0.8}\n"
                                                                  "    otherwise: 0.01\n"
+                                                                 "    refine: 3\n"
                                                                  "    emissions:\n"
                                                                  "      sleep: {on:mat-bed: 0.9, action:lying: 0.8}\n"),
                                                            diags);
@@ -85,7 +86,8 @@ TEST_F(RecognizerModelLoader, ReadsEveryPart) {
   ASSERT_EQ(m.emissions.size(), 1u);
   ASSERT_EQ(m.emissions[0].on.size(), 2u);
   EXPECT_EQ(m.emissions[0].on[0].name, "on:mat-bed");
-  EXPECT_EQ(m.emissions[0].on[1].line, 19);
+  EXPECT_EQ(m.emissions[0].on[1].line, 20);
+  EXPECT_EQ(m.refine, 3);
 }
 
 TEST_F(RecognizerModelLoader, MistakesInTheSectionAtTheirPlace) {
@@ -94,10 +96,12 @@ TEST_F(RecognizerModelLoader, MistakesInTheSectionAtTheirPlace) {
                                         "    stay: 1.5\n"
                                         "    otherwise: 0\n"
                                         "    emisions: {}\n"
-                                        "    initial: [sleep]\n"),
+                                        "    initial: [sleep]\n"
+                                        "    refine: 1001\n"),
                                   diags)
                    .has_value());
   EXPECT_EQ(format(diags), (Errors{"17:5: unknown key 'emisions' in recognizer model (did you mean 'emissions'?)",
+                                   "19:13: expected a whole number from 0 to 1000 for 'refine' (decimal digits only), got '1001'",
                                    "18:14: expected a map for 'initial', got a sequence",
                                    "15:11: 'stay' must be a number from 0 to 1, got 1.5",
                                    "16:16: 'otherwise' must be a number greater than 0 and at most 1, got 0"}));
@@ -128,6 +132,25 @@ TEST_F(RecognizerModelLoader, TheShippedExampleRunsWithoutTrainingAndRecognizes)
   const std::string summary = testing::slurp(out + "/summary.json");
   EXPECT_NE(summary.find("\"training_days\": 0"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"kind\": \"hmm\""), std::string::npos) << summary;
+}
+
+TEST_F(RecognizerModelLoader, RefineRunsBaumWelchOnTheTrainingMorningsReadings) {
+  // The shipped example with `refine: 2`, written next to it so its relative paths hold.
+  std::string text = testing::slurp(std::string(COHABIT_SOURCE_DIR) + "/scenarios/peis-home/morning-given-model.yaml");
+  const std::string anchor = "    initial: {sleep: 1}\n";
+  ASSERT_NE(text.find(anchor), std::string::npos);
+  text.replace(text.find(anchor), anchor.size(), anchor + "    refine: 2\n");
+  text.replace(text.find("home: ../homes/"), 15, "home: " + std::string(COHABIT_SOURCE_DIR) + "/scenarios/homes/");
+  text.replace(text.find("problem: problem.yaml"), 21,
+               "problem: " + std::string(COHABIT_SOURCE_DIR) + "/scenarios/peis-home/problem.yaml");
+  const fs::path p = dir_ / "refine.yaml";
+  std::ofstream(p) << text;
+  const std::string out = (dir_ / "out").string();
+  const testing::CliResult r = testing::run_cohabit("run " + p.string() + " --no-frames --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string summary = testing::slurp(out + "/summary.json");
+  // Eight mornings simulated (four per agenda), their labels unused.
+  EXPECT_NE(summary.find("\"training_days\": 8"), std::string::npos) << summary;
 }
 
 }  // namespace
