@@ -73,9 +73,11 @@ std::vector<GivenModelError> check_given_model(const GivenActivityModel& given, 
       error("expected a probability in [0, 1] for '" + v.name + "' in stay", v.line, v.col);
   }
   unique(given.stay, "stay");
-  if (layout.activities.size() == 1)
+  if (layout.activities.size() == 1) {
     for (const GivenValue& v : given.stay)
       if (v.value != 1.0) error("with one activity, its stay can only be 1", v.line, v.col);
+    if (given.stay_all && *given.stay_all != 1.0) error("with one activity, 'stay' can only be 1", 0, 0);
+  }
 
   if (!probability(given.otherwise))
     error("expected a probability strictly between 0 and 1 for 'otherwise' (a feature impossible in an activity "

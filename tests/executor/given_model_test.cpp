@@ -99,6 +99,19 @@ TEST(GivenModel, UnknownNamesAndBadNumbersAreReportedWhereWritten) {
   EXPECT_THROW((void)apply_given_model(g, layout, nullptr), std::invalid_argument);
 }
 
+TEST(GivenModel, OneActivityCanOnlyStay) {
+  RecognizerLayout layout = small_layout();
+  layout.activities = {"sleep"};
+  GivenActivityModel g;
+  g.stay_all = 0.9;
+  EXPECT_EQ(check_given_model(g, layout).size(), 1u);
+  EXPECT_THROW((void)apply_given_model(g, layout, nullptr), std::invalid_argument);
+  g.stay_all = 1.0;
+  g.emissions = {{"sleep", 0, 0, {}}};
+  EXPECT_TRUE(check_given_model(g, layout).empty());
+  EXPECT_DOUBLE_EQ(apply_given_model(g, layout, nullptr).hmm.transition(0, 0), 1.0);
+}
+
 TEST(GivenModel, TheShippedExampleLoadsAndChecksClean) {
   planner::Diagnostics diags;
   const auto bundle = app::load_scenario_bundle(
