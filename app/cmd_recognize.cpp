@@ -20,6 +20,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -140,13 +141,16 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   counting.initial_pseudocount = counting.transition_pseudocount = counting.emission_pseudocount = args.pseudocount;
   nlohmann::json results = nlohmann::json::array();
   ka::Evaluation shown;
-  const auto row = [](const std::string& name, ka::Inference inf, const ka::Evaluation& ev, bool plain = false) {
+  // `plain`: the row has a published counterpart, of `model` (Tables 3 and 6), printed beside it.
+  const auto row = [](const std::string& name, ka::Inference inf, const ka::Evaluation& ev, bool plain = false,
+                      std::string_view model = "HMM") {
     std::cout << pad(name + " ", 34) << pad(std::string(ka::to_string(inf)) + " ", 10) << pad(percent(ev.timeslice_accuracy), 11, true)
               << pad(percent(ev.class_accuracy), 8, true) << "   (" << percent(ev.fold_mean_timeslice) << ", "
               << percent(ev.fold_mean_class) << ")";
     // Only the plain representations have a published counterpart (Tables 3 and 6).
-    const auto pub = plain ? ka::published("HMM", ev.options.representation, inf) : std::nullopt;
+    const auto pub = plain ? ka::published(model, ev.options.representation, inf) : std::nullopt;
     if (pub) std::cout << "        " << percent(pub->timeslice / 100.0) << " " << percent(pub->class_accuracy / 100.0);
+    if (pub && model != "HMM") std::cout << " (" << model << ")";
     std::cout << '\n';
   };
   // The models both printed comparisons show: the paper's own, and nested selection.
@@ -236,12 +240,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
           o.features.features.silence = silence;
           o.l2 = 1e-4;
           const ka::Evaluation ev = ka::crf_leave_one_day_out(slices, o, inf);
-          std::cout << pad(ka::describe(o) + " ", 34) << pad(std::string(ka::to_string(inf)) + " ", 10)
-                    << pad(percent(ev.timeslice_accuracy), 11, true) << pad(percent(ev.class_accuracy), 8, true) << "   ("
-                    << percent(ev.fold_mean_timeslice) << ", " << percent(ev.fold_mean_class) << ")";
-          const auto pub = silence ? std::nullopt : ka::published("CRF", ka::Representation::ChangePointLast, inf);
-          if (pub) std::cout << "        " << percent(pub->timeslice / 100.0) << " " << percent(pub->class_accuracy / 100.0) << " (CRF)";
-          std::cout << '\n';
+          row(ka::describe(o), inf, ev, !silence, "CRF");
           (silence ? crf_silence : crf_plain)[inf] = ev;
           nlohmann::json j = to_json(ev, slices);
           j["variant"] = "crf";

@@ -166,7 +166,7 @@ std::string describe(const CrfOptions& o) {
 }
 
 CrfModel train_crf(const Slices& slices, const SparseRows& x, const std::vector<int>& training_days,
-                   const CrfOptions& options, const CrfModel* warm) {
+                   const CrfOptions& options) {
   check_training_days(slices, training_days);
   if (!(options.l2 >= 0.0 && std::isfinite(options.l2))) throw std::invalid_argument("l2 must be finite and >= 0");
   if (x.size() != slices.size()) throw std::invalid_argument("the features do not cover the slices");
@@ -189,8 +189,7 @@ CrfModel train_crf(const Slices& slices, const SparseRows& x, const std::vector<
   const int n = o.layout.size();
   std::unique_ptr<lbfgsfloatval_t, LbfgsFree> w(lbfgs_malloc(n));
   if (!w) throw std::bad_alloc();
-  const std::vector<double> start = warm ? flatten(*warm, o.layout) : std::vector<double>(static_cast<std::size_t>(n), 0.0);
-  std::copy(start.begin(), start.end(), w.get());
+  std::fill(w.get(), w.get() + n, 0.0);
   lbfgs_parameter_t param;
   lbfgs_parameter_init(&param);
   param.max_iterations = iterations;
@@ -308,9 +307,7 @@ Evaluation crf_leave_one_day_out(const Slices& slices, const CrfOptions& options
   ev.options.inference = inference;
   std::vector<Eigen::MatrixXi> confusions;
   for (int day = 0; day < slices.days; ++day) {
-    std::vector<int> train;
-    for (int d = 0; d < slices.days; ++d)
-      if (d != day) train.push_back(d);
+    const std::vector<int> train = all_days_but(slices, day);
     // Every fold starts from zero: a start trained on other folds would have seen this test day.
     const CrfModel m = train_crf(slices, x, train, options);
     confusions.push_back(day_confusion(slices, day, crf_infer(slices, x, m, day, inference, options.bias_power)));

@@ -44,10 +44,10 @@ struct CrfModel {
   int iterations = 0;
 };
 
-/// Fits the CRF on `training_days` (each day one sequence) from `warm` (zeros if empty or of
-/// another size). Throws std::invalid_argument for a bad day or option.
+/// Fits the CRF on `training_days` (each day one sequence) from zero weights. Throws
+/// std::invalid_argument for a bad day or option.
 [[nodiscard]] CrfModel train_crf(const Slices& slices, const SparseRows& x, const std::vector<int>& training_days,
-                                 const CrfOptions& options, const CrfModel* warm = nullptr);
+                                 const CrfOptions& options);
 
 /// The classes of day `d` by Viterbi or by forward filtering (argmax of the normalised forward
 /// message at each slice: what is known up to it).

@@ -99,6 +99,13 @@ void check_training_days(const Slices& slices, const std::vector<int>& days) {
   }
 }
 
+std::vector<int> all_days_but(const Slices& slices, int left_out) {
+  std::vector<int> days;
+  for (int d = 0; d < slices.days; ++d)
+    if (d != left_out) days.push_back(d);
+  return days;
+}
+
 std::string describe(const DiscriminativeOptions& o) {
   EvaluationOptions f = o.features;
   f.counting = {};
@@ -134,7 +141,7 @@ SparseRows discriminative_features(const Slices& slices, const DiscriminativeOpt
 }
 
 SoftmaxModel train_softmax(const Slices& slices, const SparseRows& x, const std::vector<int>& training_days,
-                           const DiscriminativeOptions& options, const Eigen::MatrixXd& start) {
+                           const DiscriminativeOptions& options) {
   check_options(options);
   check_training_days(slices, training_days);
   if (x.size() != slices.size()) throw std::invalid_argument("the features do not cover the slices");
@@ -167,9 +174,7 @@ SoftmaxModel train_softmax(const Slices& slices, const SparseRows& x, const std:
   const int n = kClasses * o.stride;
   std::unique_ptr<lbfgsfloatval_t, LbfgsFree> w(lbfgs_malloc(n));
   if (!w) throw std::bad_alloc();
-  const bool warm = start.rows() == kClasses && start.cols() == o.stride;
-  for (int c = 0; c < kClasses; ++c)
-    for (int k = 0; k < o.stride; ++k) w.get()[c * o.stride + k] = warm ? start(c, k) : 0.0;
+  std::fill(w.get(), w.get() + n, 0.0);
   lbfgs_parameter_t param;
   lbfgs_parameter_init(&param);
   param.max_iterations = options.max_iterations;
@@ -177,14 +182,12 @@ SoftmaxModel train_softmax(const Slices& slices, const SparseRows& x, const std:
   param.past = 5;
   param.delta = 1e-7;
   lbfgsfloatval_t fx = 0.0;
-  int iterations = 0;
   const auto progress = [](void* instance, const lbfgsfloatval_t*, const lbfgsfloatval_t*, const lbfgsfloatval_t,
                            const lbfgsfloatval_t, const lbfgsfloatval_t, const lbfgsfloatval_t, int, int k, int) -> int {
     static_cast<Objective*>(instance)->iterations = k;
     return 0;
   };
   const int ret = lbfgs(n, w.get(), &fx, evaluate, progress, &o, &param);
-  iterations = o.iterations;
   // Running out of iterations, or a line search that cannot improve near the optimum, leaves the
   // best weights found; only errors before any progress (bad parameters, memory) are fatal.
   if (ret <= LBFGSERR_INVALID_ORTHANTWISE_END || ret == LBFGSERR_OUTOFMEMORY || !std::isfinite(fx))
@@ -198,7 +201,7 @@ SoftmaxModel train_softmax(const Slices& slices, const SparseRows& x, const std:
   for (std::size_t c = 0; c < count.size(); ++c) wsum += class_weight[c] * count[c];
   for (std::size_t c = 0; c < count.size(); ++c)
     m.class_prior(static_cast<Eigen::Index>(c)) = class_weight[c] * count[c] / wsum;  // 0: never seen
-  m.iterations = iterations;
+  m.iterations = o.iterations;
   return m;
 }
 
@@ -241,9 +244,7 @@ Evaluation leave_one_day_out(const Slices& slices, const DiscriminativeOptions& 
   ev.options.inference = inference;
   std::vector<Eigen::MatrixXi> confusions;
   for (int day = 0; day < slices.days; ++day) {
-    std::vector<int> train;
-    for (int d = 0; d < slices.days; ++d)
-      if (d != day) train.push_back(d);
+    const std::vector<int> train = all_days_but(slices, day);
     // Every fold starts from zero: a start trained on other folds would have seen this test day.
     const SoftmaxModel m = train_softmax(slices, x, train, options);
     const BernoulliHmm chain = chain_counts.model(train, options.features.counting);
@@ -294,9 +295,7 @@ DiscriminativeNestedEvaluation nested_discriminative(const Slices& slices, const
   std::vector<Eigen::MatrixXi> confusions;
   std::vector<int> times_chosen(options.grid.size(), 0);
   for (int outer = 0; outer < slices.days; ++outer) {
-    std::vector<int> pool;
-    for (int d = 0; d < slices.days; ++d)
-      if (d != outer) pool.push_back(d);
+    const std::vector<int> pool = all_days_but(slices, outer);
     // Blocks of consecutive training days, as even as the count allows.
     std::vector<std::vector<int>> blocks(static_cast<std::size_t>(options.inner_folds));
     for (std::size_t i = 0; i < pool.size(); ++i)

@@ -34,6 +34,8 @@ namespace cohabit::recognition::kasteren {
 [[nodiscard]] Eigen::MatrixXi day_confusion(const Slices& slices, int d, const std::vector<int>& inferred);
 /// Throws std::invalid_argument unless `days` are distinct days of `slices`, at least one.
 void check_training_days(const Slices& slices, const std::vector<int>& days);
+/// Every day of `slices` but `left_out`, in order: a leave-one-day-out fold's training days.
+[[nodiscard]] std::vector<int> all_days_but(const Slices& slices, int left_out);
 
 /// The settings of one discriminative configuration.
 struct DiscriminativeOptions {
@@ -78,11 +80,11 @@ struct SoftmaxModel {
   int iterations = 0;  ///< L-BFGS iterations used
 };
 
-/// Fits the softmax on the slices of `training_days` by L-BFGS from `start` (zeros if empty).
+/// Fits the softmax on the slices of `training_days` by L-BFGS from zero weights.
 /// Throws std::invalid_argument for a bad day or option, std::runtime_error if L-BFGS fails
 /// before making progress.
 [[nodiscard]] SoftmaxModel train_softmax(const Slices& slices, const SparseRows& x, const std::vector<int>& training_days,
-                                         const DiscriminativeOptions& options, const Eigen::MatrixXd& start = {});
+                                         const DiscriminativeOptions& options);
 
 /// Day `d`'s T x kClasses hybrid scores (see the header comment).
 [[nodiscard]] Eigen::MatrixXd hybrid_scores(const Slices& slices, const SparseRows& x, const SoftmaxModel& model,

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "recognition/kasteren_discriminative.h"
 #include "recognition/kasteren_selection.h"
 
 namespace cohabit::recognition::kasteren {
@@ -28,12 +29,8 @@ SemiSupervisedEvaluation semi_supervised_leave_one_day_out(const Slices& slices,
       sequences.push_back(counts.day(d));  // every training day, its label unused by EM
     }
     BernoulliHmm model = counts.model(labelled, options.features.counting);
-    const std::vector<int> truth = counts.labels(test);
     const auto confusion = [&](const BernoulliHmm& m) {
-      const std::vector<int> inferred = counts.infer(m, test, options.inference);
-      Eigen::MatrixXi c = Eigen::MatrixXi::Zero(kClasses, kClasses);
-      for (std::size_t t = 0; t < truth.size(); ++t) ++c(truth[t], inferred[t]);
-      return c;
+      return day_confusion(slices, test, counts.infer(m, test, options.inference));
     };
     counted.push_back(confusion(model));
     if (options.iterations > 0 && options.labelled_days < slices.days - 1) {
