@@ -42,6 +42,13 @@ void Search::push(BeliefId b) {
   }
   Frame f;
   f.belief = b;
+  // Edge lists of finished frames, memory and all, so that the loop allocates nothing once warm.
+  for (std::vector<Edge>* list : {&f.edges, &f.best_edges}) {
+    if (spare_.empty()) break;
+    *list = std::move(spare_.back());
+    spare_.pop_back();
+    list->clear();
+  }
   // Stopping is always possible; it is the first option and wins every tie.
   f.best_value = space_.stop_value(b);
   f.best_cost = 0;
@@ -65,14 +72,15 @@ void Search::finish_top(bool exact) {
   edges_.insert(edges_.end(), f.best_edges.begin(), f.best_edges.end());
   n.solved = true;
   n.exact = exact;
-  frame_edge_bytes_ -= (f.edges.capacity() + f.best_edges.capacity()) * sizeof(Edge);
+  for (std::vector<Edge>* list : {&f.edges, &f.best_edges})
+    if (list->capacity() > 0) spare_.push_back(std::move(*list));
   stack_.pop_back();
 }
 
 std::size_t Search::bytes() const {
   // The stack counts too: with a far horizon the depth-first search goes millions of frames deep.
   return space_.bytes() + nodes_.capacity() * sizeof(NodeInfo) + edges_.capacity() * sizeof(Edge) +
-         stack_.capacity() * sizeof(Frame) + frame_edge_bytes_;
+         stack_.capacity() * sizeof(Frame) + edge_list_bytes_ + spare_.capacity() * sizeof(std::vector<Edge>);
 }
 
 double Search::elapsed() const {
@@ -157,8 +165,7 @@ SearchStatus Search::step() {
       f.best_value = f.value;
       f.best_cost = f.cost;
       f.best_action = f.action;
-      frame_edge_bytes_ -= f.best_edges.capacity() * sizeof(Edge);  // freed; f.edges' list stays counted
-      f.best_edges = std::move(f.edges);
+      f.best_edges.swap(f.edges);  // the old best's memory is reused for the next action
     }
     f.action = -1;
     return status_;
@@ -168,7 +175,10 @@ SearchStatus Search::step() {
   const auto n_actions = static_cast<std::int32_t>(problem_.robot_actions.size());
   while (!cut && f.next_action < n_actions) {
     const std::int32_t a = f.next_action++;
-    Expansion ex = space_.expand(f.belief, a);
+    Expansion& ex = scratch_;
+    const std::size_t had = ex.edges.capacity();
+    space_.expand(f.belief, a, ex);
+    edge_list_bytes_ += (ex.edges.capacity() - had) * sizeof(Edge);
     ++stats_.generated;
     if (ex.status == ExpandStatus::Horizon) {
       f.next_action = n_actions;
@@ -189,9 +199,7 @@ SearchStatus Search::step() {
       }
     }
     f.action = a;
-    frame_edge_bytes_ -= f.edges.capacity() * sizeof(Edge);
-    frame_edge_bytes_ += ex.edges.capacity() * sizeof(Edge);
-    f.edges = std::move(ex.edges);
+    f.edges.swap(ex.edges);  // the frame's previous list becomes the next expansion's
     f.child = 0;
     f.value = 0;
     f.cost = ex.cost;

@@ -132,8 +132,12 @@ class Search {
   std::vector<NodeInfo> nodes_;
   std::vector<Edge> edges_;  // every solved node's chosen edges, back to back
   std::vector<Frame> stack_;
-  /// The heap bytes of the stack's edge lists: a search as deep as its horizon holds millions.
-  std::size_t frame_edge_bytes_ = 0;
+  /// The heap bytes of every edge list the search holds (the frames', the spares', the scratch
+  /// expansion's): a search as deep as its horizon holds millions. Lists change hands by swapping,
+  /// so only an expansion that outgrows its list changes the sum.
+  std::size_t edge_list_bytes_ = 0;
+  Expansion scratch_;                    ///< every expansion is computed into this one
+  std::vector<std::vector<Edge>> spare_; ///< edge lists of finished frames, for the next ones
   /// A budget push() found spent (growing the stack would pass it); the next step stops on it.
   StopReason pending_stop_ = StopReason::none;
   BeliefId root_ = BeliefId::none();

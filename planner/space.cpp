@@ -16,6 +16,7 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
   belief_offsets_.push_back(0);
   analyse_goals();
+  analyse_steps();
   key_states_on_fluents();
 }
 
@@ -135,9 +136,19 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
 
 SituationId Space::intern_situation(const Situation& s) {
   const std::int32_t row[7] = {s.state.value(), s.rt, s.ht, s.rest, s.ic, s.sc, s.since};
-  const std::size_t before = situation_rows_.size();
-  const SituationId id{situation_rows_.intern(row)};
-  if (situation_rows_.size() != before) situations_.push_back(s);
+  std::uint64_t h = 0x9E3779B97F4A7C15ull ^ 7u;
+  for (const std::int32_t v : row) {
+    h ^= static_cast<std::uint32_t>(v) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+  }
+  h ^= h >> 32;
+  const auto fresh = static_cast<std::int32_t>(situations_.size());
+  const SituationId id{situation_index_.find_or_add(h, fresh, [&](std::int32_t other) {
+    const Situation& o = situations_[static_cast<std::size_t>(other)];
+    return o.state == s.state && o.rt == s.rt && o.ht == s.ht && o.rest == s.rest && o.ic == s.ic && o.sc == s.sc &&
+           o.since == s.since;
+  })};
+  if (id.value() == fresh) situations_.push_back(s);
   return id;
 }
 
@@ -201,12 +212,14 @@ std::span<const Weighted> Space::belief(BeliefId b) const {
 Time Space::robot_time(BeliefId b) const { return situation(belief(b).front().situation).rt; }
 
 std::size_t Space::bytes() const {
-  std::size_t n = states_.bytes() + situation_rows_.bytes() + belief_rows_.bytes() + obs_rows_.bytes();
+  std::size_t n = states_.bytes() + situation_index_.bytes() + belief_rows_.bytes() + obs_rows_.bytes();
   for (const std::vector<Source>& s : obs_sources_) n += sizeof(s) + s.capacity() * sizeof(Source);
   n += situations_.capacity() * sizeof(Situation);
   n += belief_entries_.capacity() * sizeof(Weighted) + belief_offsets_.capacity() * 4;
   n += progress_memo_.size() * 32 + progress_memo_.bucket_count() * 8;
   n += problem_.pool.formula_count() * 64;
+  n += step_index_.bytes() + step_entries_.capacity() * sizeof(StepEntry) +
+       step_outcomes_.capacity() * sizeof(OutcomeRecord) + step_obs_.capacity() * sizeof(std::int32_t);
   return n;
 }
 
@@ -299,7 +312,13 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
   out.clear();
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   const FormulaPool& pool = problem_.pool;
-  if (!pool.holds(a.precondition, state(from.state), from.rt, problem_)) return ExpandStatus::Inapplicable;
+  if (step_memoisable(action, true)) {
+    StepEntry& e = step_entries_[step_entry(action, true, from.state)];
+    if (e.applicable < 0) e.applicable = pool.holds(a.precondition, state(from.state), from.rt, problem_) ? 1 : 0;
+    if (e.applicable == 0) return ExpandStatus::Inapplicable;
+  } else if (!pool.holds(a.precondition, state(from.state), from.rt, problem_)) {
+    return ExpandStatus::Inapplicable;
+  }
   const Time end = from.rt + a.duration;
 
   cur_.clear();
@@ -322,26 +341,40 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
         violation_ = {t, pt.state, index, robot, true};
         return false;
       }
+      const bool memo = step_memoisable(index, robot);
+      const std::uint32_t entry = memo ? step_entry(index, robot, pt.state) : 0;
       const FormulaId after = progress(pt.ic, pt.state, pt.since);
       if (after == FormulaPool::kFalse) {
         violation_ = {pt.since, pt.state, index, robot, true};
         return false;
       }
-      for (const Outcome& o : act.outcomes) {
+      for (std::size_t k = 0; k < act.outcomes.size(); ++k) {
+        const Outcome& o = act.outcomes[k];
         if (o.probability <= 0) continue;
-        apply(o, state(pt.state), t, scratch_state_);
-        const StateId ns{states_.intern(scratch_state_)};
+        StateId ns;
+        const OutcomeRecord* known = nullptr;
+        if (memo) {
+          known = &step_outcomes_[step_outcome(entry, act, k, pt.state, t)];
+          ns = known->next;
+        } else {
+          apply(o, state(pt.state), t, scratch_state_);
+          ns = StateId{states_.intern(scratch_state_)};
+        }
         if (progress(after, ns, t) == FormulaPool::kFalse) {
           violation_ = {t, ns, index, robot, false};
           return false;
         }
         // This timeline's observations so far, then the new one (a human's only when non-empty).
         const auto begin = static_cast<std::uint32_t>(obs_arena_.size());
-        for (std::uint32_t k = pt.obs_begin; k < pt.obs_end; ++k) obs_arena_.push_back(obs_arena_[k]);
+        for (std::uint32_t j = pt.obs_begin; j < pt.obs_end; ++j) obs_arena_.push_back(obs_arena_[j]);
         const std::size_t mark = obs_arena_.size();
-        observe(act, state(ns), t, obs_arena_);
+        if (known != nullptr)
+          obs_arena_.insert(obs_arena_.end(), step_obs_.begin() + known->obs_begin,
+                            step_obs_.begin() + known->obs_begin + known->obs_size);
+        else
+          observe(act, state(ns), t, obs_arena_);
         const auto src_begin = static_cast<std::uint32_t>(src_arena_.size());
-        for (std::uint32_t k = pt.src_begin; k < pt.src_end; ++k) src_arena_.push_back(src_arena_[k]);
+        for (std::uint32_t j = pt.src_begin; j < pt.src_end; ++j) src_arena_.push_back(src_arena_[j]);
         if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
         else src_arena_.push_back(index);
         next_.push_back({pt.p * o.probability, ns, after, timed ? t : 0, begin,
@@ -384,9 +417,17 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
 
 Expansion Space::expand(BeliefId b, std::int32_t action) {
   Expansion ex;
+  expand(b, action, ex);
+  return ex;
+}
+
+void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
+  ex.status = ExpandStatus::Ok;
+  ex.cost = 0;
+  ex.edges.clear();
   if (robot_time(b) >= problem_.horizon) {
     ex.status = ExpandStatus::Horizon;
-    return ex;
+    return;
   }
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   pending_.clear();
@@ -400,9 +441,9 @@ Expansion Space::expand(BeliefId b, std::int32_t action) {
     const ExpandStatus st = transition(from, action, branches_);
     if (st != ExpandStatus::Ok) {
       ex.status = st;
-      return ex;
+      return;
     }
-    ex.cost += w.probability * std::max<Value>(0, problem_.pool.eval(a.cost, state(from.state), from.rt, problem_));
+    ex.cost += w.probability * action_cost(action, from);
     for (const Branch& br : branches_) {
       const double p = w.probability * br.probability;
       if (p <= 0) continue;
@@ -418,7 +459,6 @@ Expansion Space::expand(BeliefId b, std::int32_t action) {
   for (std::uint32_t g = 0; g < order_.size(); ++g) order_[g] = g;
   std::sort(order_.begin(), order_.end(),
             [&](std::uint32_t x, std::uint32_t y) { return groups_[x].first < groups_[y].first; });
-  ex.edges.reserve(order_.size());
   for (const std::uint32_t g : order_) {
     entries_.clear();
     const double total = groups_[g].second;
@@ -426,7 +466,6 @@ Expansion Space::expand(BeliefId b, std::int32_t action) {
       if (pe.group == g) entries_.push_back({pe.entry.situation, pe.entry.probability / total});
     ex.edges.push_back({groups_[g].first, total, intern_belief(entries_)});
   }
-  return ex;
 }
 
 double Space::stop_value(BeliefId b) {

@@ -8,6 +8,12 @@
 // situations by observation sequence and returns one successor belief per sequence with its
 // probability. Stop values (success degrees) come from Space::stop_value(b).
 //
+// The search asks the same questions of the same states from many situations (15 million
+// admissible expansions reach 3 million distinct beliefs in the table benchmark), so the space
+// memoises: progression per (formula, state, time), and per (action, state) for the actions that
+// read no clock, the precondition, the cost and each outcome's next state and observation
+// (space_steps.cpp). Situations are indexed over their own array (IdIndex), not copied into rows.
+//
 // Beside each interned observation sequence the space keeps which actions emitted its
 // observations (observation_sources), so that a policy can say "relax ended" where the sequence
 // only says `[human-in = livingroom]`. This is metadata: successors are still grouped by what is
@@ -21,6 +27,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planner/flat_index.h"
 #include "planner/id.h"
 #include "planner/interner.h"
 #include "planner/problem.h"
@@ -118,6 +125,8 @@ class Space {
   BeliefId initial_belief(std::string* why = nullptr);
   /// Applies robot action `action` (index into Problem::robot_actions) in `b`.
   Expansion expand(BeliefId b, std::int32_t action);
+  /// The same into `out`, reusing its edge list's memory (the search's loop allocates nothing).
+  void expand(BeliefId b, std::int32_t action, Expansion& out);
   /// The success degree of stopping in `b`: sum_g P(g|b) V(g), 0 when the agenda requirement or a
   /// constraint's pending obligation fails.
   double stop_value(BeliefId b);
@@ -199,7 +208,7 @@ class Space {
   ViolationPoint violation_;
   bool ic_timed_ = false;
   RowInterner<Value> states_;
-  RowInterner<std::int32_t> situation_rows_;
+  IdIndex situation_index_;  // over situations_ itself
   std::vector<Situation> situations_;
   RowInterner<std::int64_t> belief_rows_;
   std::vector<Weighted> belief_entries_;       // every belief's entries, back to back
@@ -245,6 +254,42 @@ class Space {
   void analyse_goals();
   /// Per situation: (unreachable goal weight, cost lower bound).
   std::pair<double, double> situation_bounds(const Situation& s);
+
+  // --- The step memo (space_steps.cpp) -------------------------------------------------------
+  // What an action does to a state depends on the state alone when none of its effects,
+  // observations, precondition or cost reads the clock, and the search asks the same (action,
+  // state) again and again from different situations: the memo keeps, per (action, state), the
+  // precondition, the cost and per outcome the next state and the observation literals, each
+  // filled the first time it is needed (so states are interned in the order they were without it).
+  struct StepEntry {
+    std::uint32_t first_outcome = 0;  // into step_outcomes_, one record per outcome of the action
+    std::int8_t applicable = -1;      // robot actions: -1 not yet evaluated, 0 or 1
+    bool cost_known = false;
+    double cost = 0;
+  };
+  struct OutcomeRecord {
+    StateId next;  // none(): not computed yet
+    std::uint32_t obs_begin = 0;  // its observation, as observe() writes it: step_obs_[obs_begin, +size)
+    std::uint32_t obs_size = 0;
+  };
+  /// Whether (action, state) may be memoised: the action reads no clock.
+  [[nodiscard]] bool step_memoisable(std::int32_t index, bool robot) const {
+    return step_time_free_[static_cast<std::size_t>(robot ? index : index + robot_count_)] != 0;
+  }
+  void analyse_steps();
+  /// The memo entry of (action, state), created empty when new (only for memoisable actions).
+  std::uint32_t step_entry(std::int32_t index, bool robot, StateId state);
+  /// The cost of robot action `action` started in `from` (at least 0), from the memo when it may be.
+  double action_cost(std::int32_t action, const Situation& from);
+  /// The index in step_outcomes_ of the entry's record for outcome k, computed (apply, intern,
+  /// observe at time t) when missing.
+  std::uint32_t step_outcome(std::uint32_t entry, const Action& act, std::size_t k, StateId state, Time t);
+  std::int32_t robot_count_ = 0;
+  std::vector<std::uint8_t> step_time_free_;  // per action: robot actions, then human actions
+  FlatMap64 step_index_;
+  std::vector<StepEntry> step_entries_;
+  std::vector<OutcomeRecord> step_outcomes_;
+  std::vector<std::int32_t> step_obs_;
 
   // Scratch space reused by every expansion, so expanding allocates nothing in the steady state.
   struct Partial {

@@ -71,7 +71,7 @@ cohabit_hostile(horizon-1e9 3 "^cohabit plan: budget ran out: the memory budget 
 cohabit_hostile(human-time-1e9 3 "^cohabit plan: budget ran out: the memory budget \\(64.0 MiB; --max-memory to raise it\\) while searching" "^status: budget$"
   plan ${H}/human-time-1e9.yaml --max-memory 64)
 cohabit_hostile(small-memory-budget 3 "^cohabit plan: budget ran out: the memory budget \\(1.0 MiB; --max-memory to raise it\\) while searching" "^status: budget$"
-  plan scenarios/vacuum/mid.yaml --max-memory 1)
+  plan scenarios/peis-home/test-run-problem.yaml --max-memory 1)
 
 # --- Homes and scenarios ------------------------------------------------------------------------
 cohabit_hostile(home-huge-room 2 "^${H}/home-huge-room.yaml:3:29: error: 'rect' must be a number from -10000 to 10000, got 1e300" ""
