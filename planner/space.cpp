@@ -312,8 +312,10 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
   out.clear();
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   const FormulaPool& pool = problem_.pool;
+  from_entry_ = kNoEntry;
   if (step_memoisable(action, true)) {
-    StepEntry& e = step_entries_[step_entry(action, true, from.state)];
+    from_entry_ = step_entry(action, true, from.state);
+    StepEntry& e = step_entries_[from_entry_];
     if (e.applicable < 0) e.applicable = pool.holds(a.precondition, state(from.state), from.rt, problem_) ? 1 : 0;
     if (e.applicable == 0) return ExpandStatus::Inapplicable;
   } else if (!pool.holds(a.precondition, state(from.state), from.rt, problem_)) {
@@ -342,7 +344,10 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
         return false;
       }
       const bool memo = step_memoisable(index, robot);
-      const std::uint32_t entry = memo ? step_entry(index, robot, pt.state) : 0;
+      // The robot's entry for the start state is known already (transition looked it up).
+      const std::uint32_t entry = !memo                                ? 0
+                                  : robot && pt.state == from.state ? from_entry_
+                                                                    : step_entry(index, robot, pt.state);
       const FormulaId after = progress(pt.ic, pt.state, pt.since);
       if (after == FormulaPool::kFalse) {
         violation_ = {pt.since, pt.state, index, robot, true};
@@ -429,7 +434,6 @@ void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
     ex.status = ExpandStatus::Horizon;
     return;
   }
-  const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   pending_.clear();
   groups_.clear();
   const std::uint32_t begin = belief_offsets_[b.index()];
@@ -443,7 +447,7 @@ void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
       ex.status = st;
       return;
     }
-    ex.cost += w.probability * action_cost(action, from);
+    ex.cost += w.probability * action_cost(action, from, from_entry_);
     for (const Branch& br : branches_) {
       const double p = w.probability * br.probability;
       if (p <= 0) continue;

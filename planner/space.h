@@ -279,8 +279,13 @@ class Space {
   void analyse_steps();
   /// The memo entry of (action, state), created empty when new (only for memoisable actions).
   std::uint32_t step_entry(std::int32_t index, bool robot, StateId state);
-  /// The cost of robot action `action` started in `from` (at least 0), from the memo when it may be.
-  double action_cost(std::int32_t action, const Situation& from);
+  /// The cost of robot action `action` started in `from` (at least 0), from memo entry `entry`
+  /// of (action, from.state) when the action is memoisable, computed when `entry` is kNoEntry.
+  double action_cost(std::int32_t action, const Situation& from, std::uint32_t entry);
+  static constexpr std::uint32_t kNoEntry = 0xffffffffU;
+  /// The entry of (robot action, start state) the last transition() looked up, or kNoEntry: the
+  /// cost and the robot's own step read it instead of looking it up again.
+  std::uint32_t from_entry_ = kNoEntry;
   /// The index in step_outcomes_ of the entry's record for outcome k, computed (apply, intern,
   /// observe at time t) when missing.
   std::uint32_t step_outcome(std::uint32_t entry, const Action& act, std::size_t k, StateId state, Time t);

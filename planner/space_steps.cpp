@@ -39,11 +39,11 @@ std::uint32_t Space::step_entry(std::int32_t index, bool robot, StateId state) {
   return found;
 }
 
-double Space::action_cost(std::int32_t action, const Situation& from) {
+double Space::action_cost(std::int32_t action, const Situation& from, std::uint32_t entry) {
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   auto cost = [&] { return static_cast<double>(std::max<Value>(0, problem_.pool.eval(a.cost, state(from.state), from.rt, problem_))); };
-  if (!step_memoisable(action, true)) return cost();
-  StepEntry& e = step_entries_[step_entry(action, true, from.state)];
+  if (entry == kNoEntry) return cost();
+  StepEntry& e = step_entries_[entry];
   if (!e.cost_known) {
     e.cost = cost();
     e.cost_known = true;

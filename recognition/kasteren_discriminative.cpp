@@ -338,9 +338,7 @@ DiscriminativeNestedEvaluation nested_discriminative(const Slices& slices, const
     out.inner_score.push_back(best_score);
     ++times_chosen[best];
   }
-  std::size_t mode = 0;
-  for (std::size_t k = 1; k < times_chosen.size(); ++k)
-    if (times_chosen[k] > times_chosen[mode]) mode = k;
+  const std::size_t mode = most_chosen(times_chosen);
   out.evaluation.options = options.grid[mode].features;
   out.evaluation.options.inference = options.inference;
   summarise(out.evaluation, confusions);

@@ -134,6 +134,13 @@ double selection_score(const Eigen::MatrixXi& confusion, double timeslice_weight
   return timeslice_weight * timeslice + (1.0 - timeslice_weight) * class_accuracy(confusion);
 }
 
+std::size_t most_chosen(const std::vector<int>& times_chosen) {
+  std::size_t mode = 0;
+  for (std::size_t k = 1; k < times_chosen.size(); ++k)
+    if (times_chosen[k] > times_chosen[mode]) mode = k;
+  return mode;
+}
+
 NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOptions& options) {
   if (slices.days < 3) throw std::invalid_argument("nested leave-one-day-out needs at least three days");
   if (options.grid.empty()) throw std::invalid_argument("nested selection needs at least one candidate");
@@ -198,9 +205,7 @@ NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOpti
     out.inner_score.push_back(best_score);
     ++times_chosen[best];
   }
-  std::size_t mode = 0;
-  for (std::size_t k = 1; k < times_chosen.size(); ++k)
-    if (times_chosen[k] > times_chosen[mode]) mode = k;
+  const std::size_t mode = most_chosen(times_chosen);
   out.evaluation.options = options.grid[mode];
   if (out.evaluation.options.inference != Inference::HsmmViterbi) out.evaluation.options.inference = options.inference;
   summarise(out.evaluation, confusions);

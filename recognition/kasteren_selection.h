@@ -84,6 +84,10 @@ using FoldObserver = std::function<void(int outer, int evaluated, const std::vec
 /// (1 - w) * class instead (w in [0, 1]).
 [[nodiscard]] double selection_score(const Eigen::MatrixXi& confusion, double timeslice_weight = 0.5);
 
+/// The candidate chosen by the most outer folds (the first of those tied): what nested selection
+/// reports as "the" configuration, though each fold used its own choice.
+[[nodiscard]] std::size_t most_chosen(const std::vector<int>& times_chosen);
+
 /// Nested selection's settings.
 struct NestedOptions {
   Inference inference = Inference::Viterbi;              ///< used inside and outside
