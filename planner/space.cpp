@@ -165,6 +165,13 @@ BeliefId Space::intern_belief(std::vector<Weighted>& entries) {
     }
   }
   entries.resize(w);
+  // A belief that is one sure situation (most, once observations have told the agendas apart) is
+  // found by the situation's id alone, without hashing its row.
+  const bool sure = w == 1 && std::llround(entries[0].probability * kQuantum) == std::llround(kQuantum);
+  if (sure && entries[0].situation.index() < sure_belief_.size()) {
+    const BeliefId known = sure_belief_[entries[0].situation.index()];
+    if (known.valid()) return known;
+  }
   belief_row_.clear();
   for (const Weighted& e : entries) {
     belief_row_.push_back(e.situation.value());
@@ -176,6 +183,10 @@ BeliefId Space::intern_belief(std::vector<Weighted>& entries) {
     belief_entries_.insert(belief_entries_.end(), entries.begin(), entries.end());
     belief_offsets_.push_back(static_cast<std::uint32_t>(belief_entries_.size()));
     stop_cache_.push_back(-1.0);
+  }
+  if (sure) {
+    if (sure_belief_.size() <= entries[0].situation.index()) sure_belief_.resize(situations_.size());
+    sure_belief_[entries[0].situation.index()] = id;
   }
   return id;
 }
@@ -215,10 +226,12 @@ std::size_t Space::bytes() const {
   std::size_t n = states_.bytes() + situation_index_.bytes() + belief_rows_.bytes() + obs_rows_.bytes();
   for (const std::vector<Source>& s : obs_sources_) n += sizeof(s) + s.capacity() * sizeof(Source);
   n += situations_.capacity() * sizeof(Situation);
-  n += belief_entries_.capacity() * sizeof(Weighted) + belief_offsets_.capacity() * 4;
-  n += progress_memo_.size() * 32 + progress_memo_.bucket_count() * 8;
+  n += belief_entries_.capacity() * sizeof(Weighted) + belief_offsets_.capacity() * 4 +
+       sure_belief_.capacity() * sizeof(BeliefId);
+  n += progress_memo_.size() * 32 + progress_memo_.bucket_count() * 8 + entry_progress_.capacity() * sizeof(FormulaId);
   n += problem_.pool.formula_count() * 64;
-  n += step_index_.bytes() + step_entries_.capacity() * sizeof(StepEntry) +
+  n += step_index_.bytes() + (step_rows_.capacity() + step_slots_.capacity()) * sizeof(std::uint32_t) +
+       step_entries_.capacity() * sizeof(StepEntry) +
        step_outcomes_.capacity() * sizeof(OutcomeRecord) + step_obs_.capacity() * sizeof(std::int32_t);
   return n;
 }
@@ -233,6 +246,14 @@ FormulaId Space::progress(FormulaId f, StateId state, Time t) {
   const FormulaId r = problem_.pool.progress(f, states_.get(state.value()), t, problem_);
   progress_memo_.emplace(key, r);
   return r;
+}
+
+FormulaId Space::entry_progress(const Situation& from, SituationId id) {
+  if (!id.valid()) return progress(from.ic, from.state, from.since);
+  if (entry_progress_.size() <= id.index()) entry_progress_.resize(situations_.size(), kUnknownFormula);
+  FormulaId& f = entry_progress_[id.index()];
+  if (f == kUnknownFormula) f = progress(from.ic, from.state, from.since);
+  return f;
 }
 
 SlotId Space::resolve_slot(TermId target, std::span<const Value> state, Time t) const {
@@ -309,6 +330,11 @@ BeliefId Space::initial_belief(std::string* why) {
 }
 
 ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::vector<Branch>& out) {
+  return transition(from, SituationId{}, action, out);
+}
+
+ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::int32_t action,
+                               std::vector<Branch>& out) {
   out.clear();
   const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   const FormulaPool& pool = problem_.pool;
@@ -326,13 +352,14 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
   cur_.clear();
   obs_arena_.clear();
   src_arena_.clear();
-  cur_.push_back({1.0, from.state, from.ic, from.since, 0, 0, 0, 0});
+  cur_.push_back({1.0, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry});
   Time ht = from.ht;
   SuffixId rest = from.rest;
   const bool timed = ic_timed_;
 
   // Moves every partial timeline to the states `act`'s outcomes produce at time t; false when a
   // constraint fails on the way.
+  bool first_step = true;
   auto step = [&](std::int32_t index, Time t, bool robot) -> bool {
     const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
                               : problem_.human_actions[static_cast<std::size_t>(index)];
@@ -348,7 +375,8 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
       const std::uint32_t entry = !memo                                ? 0
                                   : robot && pt.state == from.state ? from_entry_
                                                                     : step_entry(index, robot, pt.state);
-      const FormulaId after = progress(pt.ic, pt.state, pt.since);
+      // The first step starts from `from` itself, whose progression every action shares.
+      const FormulaId after = first_step ? entry_progress(from, from_id) : progress(pt.ic, pt.state, pt.since);
       if (after == FormulaPool::kFalse) {
         violation_ = {pt.since, pt.state, index, robot, true};
         return false;
@@ -358,8 +386,10 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
         if (o.probability <= 0) continue;
         StateId ns;
         const OutcomeRecord* known = nullptr;
+        std::uint32_t at = kNoEntry;
         if (memo) {
-          known = &step_outcomes_[step_outcome(entry, act, k, pt.state, t)];
+          at = step_outcome(entry, act, k, pt.state, t);
+          known = &step_outcomes_[at];
           ns = known->next;
         } else {
           apply(o, state(pt.state), t, scratch_state_);
@@ -382,9 +412,11 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
         for (std::uint32_t j = pt.src_begin; j < pt.src_end; ++j) src_arena_.push_back(src_arena_[j]);
         if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
         else src_arena_.push_back(index);
+        // A robot outcome seen after no human observation: the whole sequence is the record's.
+        const std::uint32_t alone = robot && pt.src_begin == pt.src_end ? at : kNoEntry;
         next_.push_back({pt.p * o.probability, ns, after, timed ? t : 0, begin,
                          static_cast<std::uint32_t>(obs_arena_.size()), src_begin,
-                         static_cast<std::uint32_t>(src_arena_.size())});
+                         static_cast<std::uint32_t>(src_arena_.size()), alone});
       }
     }
     cur_.swap(next_);
@@ -398,6 +430,7 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
     if (std::int64_t{ht} + h.duration > end) break;  // ht may be near 2e9: no Time overflow
     ht += h.duration;
     if (!step(first, ht, false)) return ExpandStatus::Violates;
+    first_step = false;
     rest = tail;
   }
   if (!step(action, end, true)) return ExpandStatus::Violates;
@@ -412,9 +445,13 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
     s.since = pt.since;
     s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
     if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
-    const std::span<const std::int32_t> row(obs_arena_.data() + pt.obs_begin, pt.obs_end - pt.obs_begin);
-    const ObservationId obs{obs_rows_.intern(row)};
-    note_sources(obs, std::span<const std::int32_t>(src_arena_.data() + pt.src_begin, pt.src_end - pt.src_begin));
+    ObservationId obs = pt.record != kNoEntry ? step_outcomes_[pt.record].alone : ObservationId{};
+    if (!obs.valid()) {
+      const std::span<const std::int32_t> row(obs_arena_.data() + pt.obs_begin, pt.obs_end - pt.obs_begin);
+      obs = ObservationId{obs_rows_.intern(row)};
+      note_sources(obs, std::span<const std::int32_t>(src_arena_.data() + pt.src_begin, pt.src_end - pt.src_begin));
+      if (pt.record != kNoEntry) step_outcomes_[pt.record].alone = obs;
+    }
     out.push_back({pt.p, s, obs});
   }
   return ExpandStatus::Ok;
@@ -442,7 +479,7 @@ void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
     // By index: interning below may grow belief_entries_.
     const Weighted w = belief_entries_[i];
     const Situation from = situation(w.situation);
-    const ExpandStatus st = transition(from, action, branches_);
+    const ExpandStatus st = transition(from, w.situation, action, branches_);
     if (st != ExpandStatus::Ok) {
       ex.status = st;
       return;

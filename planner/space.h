@@ -181,6 +181,8 @@ class Space {
   /// The paper's Res_a and Obs_a for one situation: every (probability, successor, observation
   /// sequence), or a status saying why the action is not admissible there.
   ExpandStatus transition(const Situation& from, std::int32_t action, std::vector<Branch>& out);
+  /// transition() of the interned situation `from_id` (none() when `from` is not interned).
+  ExpandStatus transition(const Situation& from, SituationId from_id, std::int32_t action, std::vector<Branch>& out);
   /// Where the last transition() or expand() that found a violation found it.
   [[nodiscard]] const ViolationPoint& last_violation() const { return violation_; }
 
@@ -238,6 +240,13 @@ class Space {
     }
   };
   std::unordered_map<ProgressKey, FormulaId, ProgressHash> progress_memo_;
+  /// Per situation, its constraint progressed through its own state from `since` (filled when
+  /// first needed): the first step of every action tried there starts with it.
+  static constexpr FormulaId kUnknownFormula = -1;
+  std::vector<FormulaId> entry_progress_;
+  /// Per situation, the belief that is that situation with probability 1, once interned.
+  std::vector<BeliefId> sure_belief_;
+  FormulaId entry_progress(const Situation& from, SituationId id);
   std::vector<double> stop_cache_;
   std::vector<double> value_bound_cache_;
   std::vector<double> cost_bound_cache_;
@@ -271,6 +280,9 @@ class Space {
     StateId next;  // none(): not computed yet
     std::uint32_t obs_begin = 0;  // its observation, as observe() writes it: step_obs_[obs_begin, +size)
     std::uint32_t obs_size = 0;
+    /// The interned observation sequence that is this observation alone (a robot outcome after
+    /// no human observation), once interned: none() until then.
+    ObservationId alone;
   };
   /// Whether (action, state) may be memoised: the action reads no clock.
   [[nodiscard]] bool step_memoisable(std::int32_t index, bool robot) const {
@@ -291,7 +303,9 @@ class Space {
   std::uint32_t step_outcome(std::uint32_t entry, const Action& act, std::size_t k, StateId state, Time t);
   std::int32_t robot_count_ = 0;
   std::vector<std::uint8_t> step_time_free_;  // per action: robot actions, then human actions
-  FlatMap64 step_index_;
+  FlatMap64 step_index_;                  // human actions: (action, state) -> entry
+  std::vector<std::uint32_t> step_rows_;  // robot actions: per state, its row in step_slots_ or kNoEntry
+  std::vector<std::uint32_t> step_slots_; // per row, one entry index (or kNoEntry) per robot action
   std::vector<StepEntry> step_entries_;
   std::vector<OutcomeRecord> step_outcomes_;
   std::vector<std::int32_t> step_obs_;
@@ -306,6 +320,7 @@ class Space {
     std::uint32_t obs_end;
     std::uint32_t src_begin;  // the action that emitted each: src_arena_[src_begin, src_end)
     std::uint32_t src_end;
+    std::uint32_t record;  // the robot's outcome record when it alone is the observation, else kNoEntry
   };
   std::vector<Partial> cur_, next_;
   std::vector<std::int32_t> obs_arena_;

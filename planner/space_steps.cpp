@@ -25,18 +25,35 @@ void Space::analyse_steps() {
 }
 
 std::uint32_t Space::step_entry(std::int32_t index, bool robot, StateId state) {
-  const auto code = static_cast<std::uint64_t>(robot ? index : index + robot_count_);
-  const std::uint64_t key = code << 32 | static_cast<std::uint32_t>(state.value());
-  const auto [found, added] = step_index_.try_emplace(key, static_cast<std::uint32_t>(step_entries_.size()));
-  if (added) {
-    const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
-                              : problem_.human_actions[static_cast<std::size_t>(index)];
-    StepEntry e;
-    e.first_outcome = static_cast<std::uint32_t>(step_outcomes_.size());
-    step_entries_.push_back(e);
-    step_outcomes_.resize(step_outcomes_.size() + act.outcomes.size());
+  std::uint32_t* slot = nullptr;
+  if (robot) {
+    // Robot actions: a dense row per state, since every robot action is tried in every state the
+    // search expands (a hash probe per try was the cost).
+    if (state.index() >= step_rows_.size()) step_rows_.resize(state.index() + 1, kNoEntry);
+    std::uint32_t& row = step_rows_[state.index()];
+    if (row == kNoEntry) {
+      row = static_cast<std::uint32_t>(step_slots_.size());
+      step_slots_.resize(step_slots_.size() + static_cast<std::size_t>(robot_count_), kNoEntry);
+    }
+    slot = &step_slots_[row + static_cast<std::uint32_t>(index)];
+  } else {
+    // Human actions: few of them in any one state, so a sparse table.
+    const auto code = static_cast<std::uint64_t>(index);
+    const std::uint64_t key = code << 32 | static_cast<std::uint32_t>(state.value());
+    const auto [found, added] = step_index_.try_emplace(key, static_cast<std::uint32_t>(step_entries_.size()));
+    if (!added) return found;
+    slot = nullptr;
   }
-  return found;
+  if (slot != nullptr && *slot != kNoEntry) return *slot;
+  const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
+                            : problem_.human_actions[static_cast<std::size_t>(index)];
+  const auto fresh = static_cast<std::uint32_t>(step_entries_.size());
+  StepEntry e;
+  e.first_outcome = static_cast<std::uint32_t>(step_outcomes_.size());
+  step_entries_.push_back(e);
+  step_outcomes_.resize(step_outcomes_.size() + act.outcomes.size());
+  if (slot != nullptr) *slot = fresh;
+  return fresh;
 }
 
 double Space::action_cost(std::int32_t action, const Situation& from, std::uint32_t entry) {
