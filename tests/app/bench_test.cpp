@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::CliResult;
 using testing::run_cohabit;
+using testing::read_csv;
 using testing::slurp;
 
 /// A fresh folder under the temporary directory, removed at the end of the test.
@@ -37,25 +38,6 @@ class TempDir {
  private:
   fs::path path_;
 };
-
-/// The rows of a CSV file as column name -> cell maps.
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::map<std::string, std::string>> rows;
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::map<std::string, std::string> row;
-    std::size_t i = 0;
-    for (std::string cell; std::getline(ss, cell, ',') && i < header.size(); ++i) row[header[i]] = cell;
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
 
 class BenchSetup : public ::testing::TestWithParam<const char*> {};
 
