@@ -42,9 +42,9 @@ std::uint32_t Space::step_entry(std::int32_t index, bool robot, StateId state) {
     const std::uint64_t key = code << 32 | static_cast<std::uint32_t>(state.value());
     const auto [found, added] = step_index_.try_emplace(key, static_cast<std::uint32_t>(step_entries_.size()));
     if (!added) return found;
-    slot = nullptr;
   }
   if (slot != nullptr && *slot != kNoEntry) return *slot;
+  // A new entry (its slot, for a robot action, filled below; a human action's index has it already).
   const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
                             : problem_.human_actions[static_cast<std::size_t>(index)];
   const auto fresh = static_cast<std::uint32_t>(step_entries_.size());
