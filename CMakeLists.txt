@@ -57,6 +57,10 @@ find_package(box2d REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)   # liblbfgs (recognition/), osmesa (render/)
+# Boost.Math (header-only): the normal quantile of the planner's discretised durations, the
+# Student-t quantiles of the sweep's confidence intervals. Before the fuzz branch: the planner
+# needs it there too.
+find_package(Boost 1.74 REQUIRED)
 
 if(COHABIT_FUZZ)
   enable_testing()
@@ -73,8 +77,6 @@ find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(TBB REQUIRED)
-# Boost.Math (header-only): the Student-t quantiles of the sweep's confidence intervals.
-find_package(Boost 1.74 REQUIRED)
 find_package(benchmark REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
