@@ -135,6 +135,7 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
 // --- Interning ---------------------------------------------------------------------------------
 
 SituationId Space::intern_situation(const Situation& s) {
+  // Every field of Situation, as its operator== compares them.
   const std::int32_t row[7] = {s.state.value(), s.rt, s.ht, s.rest, s.ic, s.sc, s.since};
   std::uint64_t h = 0x9E3779B97F4A7C15ull ^ 7u;
   for (const std::int32_t v : row) {
@@ -143,11 +144,8 @@ SituationId Space::intern_situation(const Situation& s) {
   }
   h ^= h >> 32;
   const auto fresh = static_cast<std::int32_t>(situations_.size());
-  const SituationId id{situation_index_.find_or_add(h, fresh, [&](std::int32_t other) {
-    const Situation& o = situations_[static_cast<std::size_t>(other)];
-    return o.state == s.state && o.rt == s.rt && o.ht == s.ht && o.rest == s.rest && o.ic == s.ic && o.sc == s.sc &&
-           o.since == s.since;
-  })};
+  const SituationId id{situation_index_.find_or_add(
+      h, fresh, [&](std::int32_t other) { return situations_[static_cast<std::size_t>(other)] == s; })};
   if (id.value() == fresh) situations_.push_back(s);
   return id;
 }

@@ -49,6 +49,8 @@ struct Situation {
   FormulaId ic = FormulaPool::kTrue;
   FormulaId sc = FormulaPool::kTrue;
   Time since = 0;
+  /// Field by field, so the situation index compares every field a situation gains.
+  friend bool operator==(const Situation&, const Situation&) = default;
 };
 
 /// One literal of an observation: a state variable and the value seen.
