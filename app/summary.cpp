@@ -79,7 +79,14 @@ std::string value_text(const Problem& p, TermId target, TermId value) {
 void describe_action(std::ostringstream& out, const Problem& p, const Action& a) {
   out << "  " << a.name << '\n';
   Table t;
-  t.row("duration", std::to_string(a.duration));
+  if (a.durations.empty()) {
+    t.row("duration", std::to_string(a.duration));
+  } else {
+    std::string points;
+    for (const planner::DurationPoint& dp : a.durations)
+      points += (points.empty() ? "{" : ", ") + std::to_string(dp.minutes) + ": " + num(dp.probability);
+    t.row("duration", points + "} (at most " + std::to_string(a.duration) + ")");
+  }
   t.row("cost", p.pool.term_to_string(a.cost, p));
   if (a.precondition != FormulaPool::kTrue) t.row("precondition", p.formula_text(a.precondition));
   for (const planner::Outcome& o : a.outcomes) {

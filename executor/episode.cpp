@@ -36,7 +36,7 @@ std::unique_ptr<planner::Problem> human_unaware_problem(const planner::Problem& 
   auto p = std::make_unique<planner::Problem>(original);
   p->constraints.clear();
   p->constraint = planner::FormulaPool::kTrue;
-  p->agendas = {{"nobody", 1.0, {}, std::nullopt}};
+  p->agendas = {{"nobody", 1.0, {}, std::nullopt, {}}};
   return p;
 }
 

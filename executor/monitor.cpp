@@ -80,7 +80,7 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
   for (const recognition::AgendaForecast& f : agendas.forecasts(options_.possible)) {
     const planner::Agenda& from = original_.agendas[f.index];
     if (f.done || f.current_step >= from.actions.size()) {
-      p->agendas.push_back({from.name, f.probability, {}, std::nullopt});
+      p->agendas.push_back({from.name, f.probability, {}, std::nullopt, {}});
       continue;
     }
     std::vector<std::int32_t> rest(from.actions.begin() + static_cast<std::ptrdiff_t>(f.current_step), from.actions.end());
@@ -113,7 +113,7 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
     double total = 0;
     for (const auto& s : starts) total += s.second;
     for (std::size_t i = 0; i < starts.size(); ++i) {
-      planner::Agenda a{from.name, f.probability * starts[i].second / total, rest, starts[i].first};
+      planner::Agenda a{from.name, f.probability * starts[i].second / total, rest, starts[i].first, {}};
       if (starts.size() > 1) a.name += "@" + std::to_string(starts[i].first);
       p->agendas.push_back(std::move(a));
     }

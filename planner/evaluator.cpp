@@ -37,7 +37,11 @@ bool differ(double a, double b) { return !(std::fabs(a - b) <= kCheckEps); }
 class Checker {
  public:
   Checker(const Problem& problem, const json& doc, bool use_control, PolicyCheck& out)
-      : problem_(problem), doc_(doc), model_(problem, use_control), out_(out) {}
+      : problem_(problem),
+        doc_(doc),
+        model_(problem, use_control),
+        out_(out),
+        with_d_(has_uncertain_durations(problem.human_actions, problem.agendas)) {}
 
   void run() {
     for (std::size_t i = 0; i < problem_.robot_actions.size(); ++i)
@@ -84,11 +88,14 @@ class Checker {
     }
     std::string out = "{";
     out += problem_.state_to_string(s.state);
-    out += " rt=" + std::to_string(s.rt) + " ht=" + std::to_string(s.ht) + " agenda=[" + agenda + "]}";
+    out += " rt=" + std::to_string(s.rt) + " ht=" + std::to_string(s.ht);
+    if (with_d_) out += " d=" + std::to_string(s.d);
+    out += " agenda=[" + agenda + "]}";
     return out;
   }
 
-  /// The part of a situation policy JSON shows, as a canonical string.
+  /// The part of a situation policy JSON shows, as a canonical string: the drawn duration `d`
+  /// only when durations are uncertain, as policy_json() writes it only then.
   std::string visible(const RefSituation& s) const {
     json vars = json::object();
     for (std::size_t i = 0; i < problem_.slots.size(); ++i) {
@@ -100,15 +107,26 @@ class Checker {
     }
     json agenda = json::array();
     for (std::int32_t a : s.agenda) agenda.push_back(problem_.human_actions[static_cast<std::size_t>(a)].name);
-    return json{{"state", vars}, {"rt", s.rt}, {"ht", s.ht}, {"agenda", agenda}}.dump();
+    json k{{"state", vars}, {"rt", s.rt}, {"ht", s.ht}, {"agenda", agenda}};
+    if (with_d_) k["d"] = s.d;
+    return k.dump();
   }
 
   void compare_belief(const json& node, const Belief& b, const std::string& where) {
     std::map<std::string, double> stated, derived;
+    std::size_t without_d = 0;
     for (const json& e : node.at("belief")) {
-      const json k{{"state", e.at("state")}, {"rt", e.at("rt")}, {"ht", e.at("ht")}, {"agenda", e.at("agenda")}};
+      json k{{"state", e.at("state")}, {"rt", e.at("rt")}, {"ht", e.at("ht")}, {"agenda", e.at("agenda")}};
+      if (with_d_) {
+        // Without its d a situation matches none recomputed (their keys all have one, a number).
+        if (e.contains("d")) k["d"] = e.at("d");
+        else ++without_d;
+      }
       stated[k.dump()] += e.at("probability").get<double>();
     }
+    if (without_d > 0)
+      report(where + ": " + std::to_string(without_d) +
+             " situation(s) without the drawn duration \"d\", which uncertain human durations require");
     for (const auto& [s, p] : b) derived[visible(s)] += p;
     std::size_t wrong = 0;
     std::string first;
@@ -304,6 +322,8 @@ class Checker {
   std::map<std::string, std::int32_t> actions_;
   std::set<int> reached_;
   std::map<std::pair<int, Belief>, std::pair<double, double>> memo_;
+  /// Some human duration has several points: situations differ in `d`, and the JSON shows it.
+  bool with_d_;
 };
 
 }  // namespace

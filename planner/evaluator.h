@@ -5,7 +5,9 @@
 // Search): starting from b0 it recomputes the belief situation of every node from its parent's
 // belief and action, and checks that
 //   - the node's stated belief is the recomputed one (states, rt, ht, remaining agendas,
-//     probabilities within kCheckEps) and its time is the robot's time there;
+//     probabilities within kCheckEps; and, when some human duration has several points, the drawn
+//     duration `d` of every situation, which the JSON must then give: docs/planner.md D2) and its
+//     time is the robot's time there;
 //   - a non-terminal node's action is a robot action, starts before the horizon, has its
 //     precondition in every situation, violates no interaction constraint in any outcome and, with
 //     search control on, is not pruned by it;

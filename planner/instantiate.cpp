@@ -3,6 +3,11 @@
 // parameters bound, and every error is reported; the instance is dropped when there was one.
 #include "planner/grounding_phases.h"
 
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/duration.h"
+
 namespace cohabit::planner {
 namespace {
 
@@ -28,6 +33,72 @@ class Instantiator {
       return p_.pool.term(d->id).a;
     }
     return std::nullopt;
+  }
+
+  /// A distribution (D1), its points checked where they are written. Robot actions take one
+  /// point only: uncertain robot durations (D3) are not built.
+  std::optional<DurationDistribution> distribution(const DurationSpec& d, bool robot) {
+    DurationDistribution points;
+    try {
+      if (d.normal) {
+        if (!d.sigma || !d.count) {
+          diags_.error(d.loc, "a normal duration needs 'normal', 'sigma' and 'points'");
+          return std::nullopt;
+        }
+        const double k = d.count->value;
+        if (k != std::floor(k) || k < 1 || k > kMaxDurationPoints) {
+          diags_.error(d.count->loc, "'points' must be a whole number from 1 to " + std::to_string(kMaxDurationPoints) +
+                                         ", got " + format_number(k));
+          return std::nullopt;
+        }
+        if (!(d.sigma->value >= 0) || !std::isfinite(d.sigma->value)) {
+          diags_.error(d.sigma->loc, "'sigma' must be a number of minutes >= 0, got " + format_number(d.sigma->value));
+          return std::nullopt;
+        }
+        points = normal_duration(d.normal->value, d.sigma->value, static_cast<int>(k));
+      } else {
+        if (d.points.empty()) {
+          diags_.error(d.loc, "a duration distribution needs at least one point (`{minutes: probability}`)");
+          return std::nullopt;
+        }
+        std::vector<DurationPoint> raw;
+        double sum = 0;
+        for (std::size_t i = 0; i < d.points.size(); ++i) {
+          const auto& [m, pr] = d.points[i];
+          if (m.value != std::floor(m.value) || m.value < 1 || m.value > kMaxMinutes) {
+            diags_.error(m.loc, "a duration point must be a whole number of minutes from 1 to " +
+                                    std::to_string(kMaxMinutes) + ", got " + format_number(m.value));
+            return std::nullopt;
+          }
+          if (!(pr.value > 0 && pr.value <= 1)) {
+            diags_.error(pr.loc, "a duration point's probability must be greater than 0 and at most 1, got " +
+                                     format_number(pr.value));
+            return std::nullopt;
+          }
+          for (std::size_t j = 0; j < i; ++j)
+            if (d.points[j].first.value == m.value) {
+              diags_.error(m.loc, "duration point " + format_number(m.value) + " is given twice");
+              return std::nullopt;
+            }
+          raw.push_back({static_cast<Time>(m.value), pr.value});
+          sum += pr.value;
+        }
+        if (std::fabs(sum - 1.0) > kSumTolerance) {
+          diags_.error(d.loc, "the probabilities of a duration must sum to 1, got " + format_number(sum));
+          return std::nullopt;
+        }
+        points = finite_duration(std::move(raw));
+      }
+    } catch (const std::invalid_argument& e) {
+      diags_.error(d.loc, e.what());
+      return std::nullopt;
+    }
+    if (robot && points.size() > 1) {
+      diags_.error(d.loc, "a robot action's duration must be one number of minutes: uncertain robot durations "
+                          "(docs/planner.md, D3) are not built yet");
+      return std::nullopt;
+    }
+    return points;
   }
 
   /// A number, not negative when it is known without the state.
@@ -141,7 +212,15 @@ std::optional<Action> instantiate(const Schema& s, const std::vector<ObjectId>& 
   if (robot && a.precondition) {
     if (auto f = parts.precondition(*a.precondition)) out.precondition = *f;
   }
-  if (auto d = parts.duration(a.duration)) out.duration = *d;
+  if (a.distribution) {
+    if (auto d = parts.distribution(*a.distribution, robot)) {
+      out.duration = max_duration(*d);
+      // One point is the fixed model exactly: nothing downstream tells them apart.
+      if (d->size() > 1) out.durations = std::move(*d);
+    }
+  } else if (auto d = parts.duration(a.duration)) {
+    out.duration = *d;
+  }
   if (!a.cost) out.cost = p.pool.constant(0);
   else if (auto c = parts.cost(*a.cost)) out.cost = *c;
   if (a.outcomes.empty()) {

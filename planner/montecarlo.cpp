@@ -87,6 +87,7 @@ MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& p
     [[nodiscard]] double stderr_of_mean() const { return n < 2 ? 0.0 : std::sqrt(std::max(0.0, m2 / (n - 1)) / n); }
   } value, cost_stats;
   for (int run = 0; run < runs; ++run) {
+    // b0 lists every (state, agenda, first duration) with its probability: one draw picks all three.
     RefSituation truth = b0[draw(weights, rng)].first;
     int id = root;
     double cost = 0;
@@ -100,6 +101,7 @@ MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& p
       if (!model.applicable(truth, n.action))
         throw std::runtime_error(where + ": the precondition fails in " + problem.state_to_string(truth.state));
       cost += model.cost(truth, n.action);
+      // Samples the outcomes and the durations of the human actions that start during the action.
       RefBranch b = model.sample(truth, n.action, rng);
       if (b.violates) throw std::runtime_error(where + ": an interaction constraint is violated");
       const ObservationKey key = model.key(b.observations);

@@ -1,12 +1,14 @@
 // Monte Carlo execution of a policy, as a check of its value by sampling.
 //
 // simulate_policy() plays a policy (the JSON of policy_json()) against sampled true situations:
-// each run draws an initial state and an agenda from b0, then repeatedly takes the current node's
-// action in the true situation (human actions with their nominal durations, probabilistic outcomes
-// sampled), computes the observation sequence that actually occurs and follows the edge marked with
-// it, until a terminal node. The run's success is the success degree of its final true situation
-// (the sum of the weights of the goals holding there; 0 when the agenda requirement fails or a
-// constraint's obligation is still pending), its cost the sum of the costs of the actions taken.
+// each run draws an initial state, an agenda and the duration of its first action from b0, then
+// repeatedly takes the current node's action in the true situation (probabilistic outcomes
+// sampled, and the duration of each human action that starts drawn from its distribution,
+// docs/planner.md D2), computes the observation sequence that actually occurs and follows the edge
+// marked with it, until a terminal node. The run's success is the success degree of its final true
+// situation (the sum of the weights of the goals holding there; 0 when the agenda requirement fails
+// or a constraint's obligation is still pending), its cost the sum of the costs of the actions
+// taken.
 // Uses the reference semantics of planner/reference.h, not the planner's Space.
 //
 // The mean success is an unbiased estimate of the policy's value, except where a terminal belief

@@ -150,6 +150,8 @@ std::string policy_json(const Policy& policy, const Search& search, const Explan
   doc["value"] = policy.root().value;
   doc["cost"] = policy.root().cost;
   doc["expanded"] = search.stats().expanded;
+  // The drawn duration is written only when it can differ: fixed problems keep today's JSON.
+  const bool show_d = has_uncertain_durations(prob.human_actions, prob.agendas);
   json nodes = json::array();
   for (const PolicyNode& n : policy.nodes) {
     json jn;
@@ -174,6 +176,7 @@ std::string policy_json(const Policy& policy, const Search& search, const Explan
       js["state"] = vars;
       js["rt"] = s.rt;
       js["ht"] = s.ht;
+      if (show_d) js["d"] = s.d;
       json agenda = json::array();
       for (std::int32_t a : space.remaining(s.rest)) agenda.push_back(prob.human_actions[static_cast<std::size_t>(a)].name);
       js["agenda"] = agenda;

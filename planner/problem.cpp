@@ -15,8 +15,22 @@ bool Range::contains(Value v, const std::vector<Type>& types) const {
 
 std::int64_t Agenda::duration(const std::vector<Action>& human) const {
   std::int64_t t = 0;
-  for (std::int32_t a : actions) t += human[a].duration;
+  for (std::size_t i = 0; i < actions.size(); ++i)
+    t += i == 0 && !first_durations.empty() ? max_duration(first_durations) : human[actions[i]].duration;
   return t;
+}
+
+DurationDistribution duration_points(const Action& a) {
+  if (a.durations.empty()) return {DurationPoint{a.duration, 1.0}};
+  return a.durations;
+}
+
+bool has_uncertain_durations(const std::vector<Action>& human, const std::vector<Agenda>& agendas) {
+  for (const Action& a : human)
+    if (a.durations.size() > 1) return true;
+  for (const Agenda& ag : agendas)
+    if (ag.first_durations.size() > 1) return true;
+  return false;
 }
 
 SlotId Problem::slot_of(std::int32_t fn, std::span<const Value> args) const {

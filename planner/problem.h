@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/duration.h"
 #include "planner/formula.h"
 #include "planner/spec.h"
 #include "planner/types.h"
@@ -74,7 +75,12 @@ struct ObservationRule {
 struct Action {
   std::string name;  ///< `robot-clean(r1)`
   FormulaId precondition = FormulaPool::kTrue;
+  /// The longest it can last (the only duration when it has one): what horizons and overflow
+  /// checks add up.
   Time duration = 1;
+  /// Its duration distribution (docs/planner.md D1); empty means the one point `duration`.
+  /// Sorted by minutes; its largest point is `duration`.
+  DurationDistribution durations;
   TermId cost = 0;  ///< a term evaluated in the start state
   std::vector<Outcome> outcomes;
   std::vector<ObservationRule> observations;
@@ -89,9 +95,20 @@ struct Agenda {
   /// that many minutes ago according to the recognizer.
   std::optional<Time> start;
   [[nodiscard]] Time start_or(Time human_time) const { return start.value_or(human_time); }
-  /// The sum of its actions' durations (in 64 bits: many durations of up to kMaxMinutes).
+  /// The distribution of the first action's duration, when it differs from that action's own:
+  /// the monitor's forecast for the activity under way, conditioned on how long it has lasted
+  /// (D2). Empty: the action's own distribution.
+  DurationDistribution first_durations;
+  /// The sum of its actions' longest durations (in 64 bits: many durations of up to kMaxMinutes);
+  /// the first action's counts from `first_durations` when given.
   [[nodiscard]] std::int64_t duration(const std::vector<Action>& human) const;
 };
+
+/// The points of `a`'s duration: `a.durations`, or the one point `a.duration` when it has none.
+[[nodiscard]] DurationDistribution duration_points(const Action& a);
+/// Whether some human action or agenda has a duration of more than one point (then situations
+/// differ in the drawn duration `d`, and outputs show it).
+[[nodiscard]] bool has_uncertain_durations(const std::vector<Action>& human, const std::vector<Agenda>& agendas);
 
 struct InitialState {
   double probability = 1.0;

@@ -11,21 +11,33 @@ std::vector<std::pair<RefSituation, double>> ReferenceModel::initial() const {
   std::vector<std::pair<RefSituation, double>> out;
   for (const InitialState& is : problem_.initial_states) {
     for (const Agenda& ag : problem_.agendas) {
-      const double p = is.probability * ag.probability;
-      if (p <= 0) continue;
-      RefSituation s;
-      s.state = is.values;
-      s.rt = problem_.robot_time;
-      s.ht = ag.start_or(problem_.human_time);
-      s.agenda = ag.actions;
-      s.ic = problem_.constraint;
-      // The initial state is taken to have begun when the earlier of the two agents' clocks starts.
-      s.since = timed_ ? std::min(s.rt, s.ht) : 0;
-      s.sc = use_control_ ? problem_.pool.progress(problem_.control, s.state, s.rt, problem_) : FormulaPool::kTrue;
-      out.emplace_back(std::move(s), p);
+      // The first action's duration: the monitor's forecast for an activity under way when it gave
+      // one, else the action's own distribution; a finished agenda has d = 0.
+      DurationDistribution first{DurationPoint{0, 1.0}};
+      if (!ag.actions.empty())
+        first = ag.first_durations.empty() ? duration_points(human(ag.actions.front())) : ag.first_durations;
+      for (const DurationPoint& point : first) {
+        const double p = is.probability * ag.probability * point.probability;
+        if (p <= 0) continue;
+        RefSituation s;
+        s.state = is.values;
+        s.rt = problem_.robot_time;
+        s.ht = ag.start_or(problem_.human_time);
+        s.d = point.minutes;
+        s.agenda = ag.actions;
+        s.ic = problem_.constraint;
+        // The initial state is taken to have begun when the earlier of the two agents' clocks starts.
+        s.since = timed_ ? std::min(s.rt, s.ht) : 0;
+        s.sc = use_control_ ? problem_.pool.progress(problem_.control, s.state, s.rt, problem_) : FormulaPool::kTrue;
+        out.emplace_back(std::move(s), p);
+      }
     }
   }
   return out;
+}
+
+const Action& ReferenceModel::human(std::int32_t action) const {
+  return problem_.human_actions.at(static_cast<std::size_t>(action));
 }
 
 bool ReferenceModel::applicable(const RefSituation& s, std::int32_t action) const {
@@ -125,22 +137,15 @@ bool ReferenceModel::advance(RefSituation& s, std::vector<Value> next, Time t) c
   return ok;
 }
 
-std::size_t ReferenceModel::completing(const RefSituation& s, Time end) const {
-  std::size_t n = 0;
-  Time t = s.ht;
-  while (n < s.agenda.size()) {
-    // In 64 bits: t may be near 2e9 (planner/types.h), one more duration is not a Time.
-    const std::int64_t done = std::int64_t{t} + problem_.human_actions[static_cast<std::size_t>(s.agenda[n])].duration;
-    if (done > end) break;
-    t = static_cast<Time>(done);
-    ++n;
-  }
-  return n;
+bool ReferenceModel::completing(const RefSituation& s, Time end) const {
+  // In 64 bits: ht may be near 2e9 (planner/types.h), one more duration is not a Time.
+  return !s.agenda.empty() && std::int64_t{s.ht} + s.d <= end;
 }
 
 namespace {
 
-/// One step of a timeline: `act` ends at `t` with `outcome`.
+/// One step of a timeline: `act` ends at `t` with `outcome`. A human action leaves the agenda; the
+/// caller then draws the duration of the one that follows.
 struct Stepper {
   const ReferenceModel& model;
   void operator()(RefBranch& b, const Action& act, const Outcome& outcome, Time t, bool robot) const {
@@ -169,30 +174,56 @@ void ReferenceModel::finish(RefBranch& b, Time end) const {
 std::vector<RefBranch> ReferenceModel::branches(const RefSituation& s, std::int32_t action) const {
   const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
   const Time end = s.rt + a.duration;
-  const std::size_t n = completing(s, end);
   const Stepper step{*this};
   std::vector<RefBranch> cur{RefBranch{1.0, s, {}, false, false}};
-  auto all_outcomes = [&](const Action& act, Time t, bool robot) {
+  // One round per human completion: every branch whose first remaining action ends by `end`
+  // completes it, once per outcome, and then branches over the duration of the action that
+  // follows; a branch whose human is still busy at `end` is carried over as it is. Branches differ
+  // in d, so a round may touch some of them only. Every round shortens the agenda of every branch
+  // it touches, so there are at most as many rounds as the agenda has actions.
+  for (bool more = true; more;) {
+    more = false;
     std::vector<RefBranch> next;
-    for (const RefBranch& b : cur) {
-      for (const Outcome& o : act.outcomes) {
+    for (RefBranch& b : cur) {
+      if (!completing(b.next, end)) {
+        next.push_back(std::move(b));
+        continue;
+      }
+      more = true;
+      const Action& h = human(b.next.agenda.front());
+      const Time t = static_cast<Time>(std::int64_t{b.next.ht} + b.next.d);  // <= end
+      for (const Outcome& o : h.outcomes) {
         if (o.probability <= 0) continue;
-        RefBranch nb = b;
-        step(nb, act, o, t, robot);
-        next.push_back(std::move(nb));
+        RefBranch done = b;
+        step(done, h, o, t, false);
+        if (done.next.agenda.empty()) {
+          done.next.d = 0;
+          next.push_back(std::move(done));
+          continue;
+        }
+        // The successor starts at its predecessor's end, with its own distribution.
+        for (const DurationPoint& point : duration_points(human(done.next.agenda.front()))) {
+          if (point.probability <= 0) continue;
+          RefBranch nb = done;
+          nb.probability *= point.probability;
+          nb.next.d = point.minutes;
+          next.push_back(std::move(nb));
+        }
       }
     }
     cur = std::move(next);
-  };
-  Time t = s.ht;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Action& h = problem_.human_actions[static_cast<std::size_t>(s.agenda[i])];
-    t += h.duration;
-    all_outcomes(h, t, false);
   }
-  all_outcomes(a, end, true);
-  for (RefBranch& b : cur) finish(b, end);
-  return cur;
+  std::vector<RefBranch> out;
+  for (const RefBranch& b : cur) {
+    for (const Outcome& o : a.outcomes) {
+      if (o.probability <= 0) continue;
+      RefBranch nb = b;
+      step(nb, a, o, end, true);
+      finish(nb, end);
+      out.push_back(std::move(nb));
+    }
+  }
+  return out;
 }
 
 namespace {
@@ -211,19 +242,43 @@ const Outcome& pick(const Action& act, std::mt19937_64& rng) {
   return *last;  // rounding at the top end
 }
 
+/// A point of `points` drawn with its probability. One point draws nothing from `rng`, so that
+/// runs of a problem with fixed durations see the same random numbers as before durations were
+/// uncertain.
+DurationPoint pick(const DurationDistribution& points, std::mt19937_64& rng) {
+  if (points.size() == 1) return points.front();
+  double total = 0;
+  for (const DurationPoint& p : points) total += std::max(0.0, p.probability);
+  double u = std::uniform_real_distribution<double>(0.0, total)(rng);
+  DurationPoint last = points.front();
+  for (const DurationPoint& p : points) {
+    if (p.probability <= 0) continue;
+    last = p;
+    if (u < p.probability) return p;
+    u -= p.probability;
+  }
+  return last;  // rounding at the top end
+}
+
 }  // namespace
 
 RefBranch ReferenceModel::sample(const RefSituation& s, std::int32_t action, std::mt19937_64& rng) const {
   const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
   const Time end = s.rt + a.duration;
-  const std::size_t n = completing(s, end);
   const Stepper step{*this};
   RefBranch b{1.0, s, {}, false, false};
-  Time t = s.ht;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Action& h = problem_.human_actions[static_cast<std::size_t>(s.agenda[i])];
-    t += h.duration;
+  // Each pass completes one human action: at most as many passes as the agenda has actions.
+  while (completing(b.next, end)) {
+    const Action& h = human(b.next.agenda.front());
+    const Time t = static_cast<Time>(std::int64_t{b.next.ht} + b.next.d);  // <= end
     step(b, h, pick(h, rng), t, false);
+    if (b.next.agenda.empty()) {
+      b.next.d = 0;
+    } else {
+      const DurationPoint point = pick(duration_points(human(b.next.agenda.front())), rng);
+      b.probability *= point.probability;
+      b.next.d = point.minutes;
+    }
   }
   step(b, a, pick(a, rng), end, true);
   finish(b, end);

@@ -1,17 +1,29 @@
 // A plain, slow reference implementation of the planner's semantics, for checking the planner.
 //
 // Written from the semantics (the paper's "States, situations and actions", "Partial
-// observability" and "Planning problem and policy", as this project reads them) and sharing no code
-// with planner/space.h: states are plain value vectors, remaining agendas plain index vectors, and
-// every successor is enumerated outcome by outcome. Only the grounded Problem and its FormulaPool
-// (holds / progress / eval) are used. planner/evaluator.h checks a policy with it and
-// planner/montecarlo.h executes one with it.
+// observability" and "Planning problem and policy", and docs/planner.md's D2 for uncertain human
+// durations, as this project reads them) and sharing no code with planner/space.h: states are
+// plain value vectors, remaining agendas plain index vectors, and every successor is enumerated
+// outcome by outcome and duration point by duration point. Only the grounded Problem (with
+// duration_points) and its FormulaPool (holds / progress / eval) are used. planner/evaluator.h
+// checks a policy with it and planner/montecarlo.h executes one with it.
 //
-// What a robot action `a` started in <s, rt, ht, agenda> does: every next human action a' with
-// ht + t_a' <= rt + t_a completes first, in agenda order (a tie counts as the human first), applying
-// one of its outcomes and emitting its observation; then a's outcome is applied to the state they
-// left, a's own observation is taken and rt' = rt + t_a. Each of these state changes is one step of
-// the situation's timeline, along which the interaction constraints are progressed.
+// A situation is <s, rt, ht, d, agenda>: d is the drawn duration of the first remaining human
+// action, which started at ht (0 when the agenda is finished), so that action ends at ht + d
+// (docs/planner.md, D2). b0 holds every initial state with every agenda and every point of its
+// first action's duration (the agenda's `first_durations` when given, the monitor's conditioned
+// forecast, else the action's own), with the product of their probabilities.
+//
+// What a robot action `a` started in <s, rt, ht, d, agenda> does (end e = rt + t_a): while the
+// agenda is not finished and ht + d <= e (a tie counts as the human first), its first action
+// completes at ht + d, applying one of its outcomes and emitting its observation; ht becomes
+// ht + d, the action leaves the agenda and, when another remains, the timeline branches over that
+// one's duration points (its own distribution: `first_durations` is only ever the first action's).
+// Then a's outcome is applied to the state they left, a's own observation is taken and rt' = e.
+// Outcome and duration probabilities multiply. Each of these state changes is one step of the
+// situation's timeline, along which the interaction constraints are progressed. With every
+// duration a single point this is the paper's model, d being the first remaining action's
+// duration. Robot actions have one duration (Action::duration).
 //
 // Conventions the semantics leave open, taken as the planner takes them: the initial state began
 // at min(rt0, ht0); `time` in an effect or observation is the time the action ends; an assignment
@@ -40,7 +52,7 @@ using RefObservations = std::vector<RefObservation>;
 /// per observation, each list sorted. Equal sequences have equal keys.
 using ObservationKey = std::vector<std::vector<std::pair<std::string, std::string>>>;
 
-/// A situation <state, rt, ht, remaining agenda>, with its constraint and search-control
+/// A situation <state, rt, ht, d, remaining agenda>, with its constraint and search-control
 /// bookkeeping: `ic` is what the interaction constraints demand of the timeline from `state` on,
 /// `state` having begun at `since` (0 when no constraint reads the clock); `sc` is search control
 /// progressed through the state of every node so far.
@@ -48,6 +60,8 @@ struct RefSituation {
   std::vector<Value> state;
   Time rt = 0;
   Time ht = 0;
+  /// The drawn duration of agenda.front(), begun at ht; 0 when the agenda is finished.
+  Time d = 0;
   std::vector<std::int32_t> agenda;  ///< indices into Problem::human_actions
   FormulaId ic = FormulaPool::kTrue;
   Time since = 0;
@@ -73,15 +87,19 @@ class ReferenceModel {
 
   [[nodiscard]] const Problem& problem() const { return problem_; }
 
-  /// The situations of b0 (every initial state with every agenda, probability > 0), unmerged.
+  /// The situations of b0 (every initial state with every agenda and every duration point of its
+  /// first action, probability > 0), unmerged.
   [[nodiscard]] std::vector<std::pair<RefSituation, double>> initial() const;
   /// Whether robot action `action`'s precondition holds where the robot would start it.
   [[nodiscard]] bool applicable(const RefSituation& s, std::int32_t action) const;
   /// The action's cost in the state where it starts (never below 0).
   [[nodiscard]] double cost(const RefSituation& s, std::int32_t action) const;
-  /// Every outcome of robot action `action` from `s`, with its probability (> 0).
+  /// Every way robot action `action` can play out from `s` (each combination of the outcomes of
+  /// the actions that end and the durations of the human actions that start), with its
+  /// probability (> 0).
   [[nodiscard]] std::vector<RefBranch> branches(const RefSituation& s, std::int32_t action) const;
-  /// One outcome of robot action `action` from `s`, sampled with `rng`.
+  /// One way robot action `action` plays out from `s`, its outcomes and the durations of the human
+  /// actions that start sampled with `rng` (a one-point duration draws nothing).
   [[nodiscard]] RefBranch sample(const RefSituation& s, std::int32_t action, std::mt19937_64& rng) const;
 
   /// Sum of the weights of the goals holding in `s`'s state.
@@ -103,8 +121,11 @@ class ReferenceModel {
   bool advance(RefSituation& s, std::vector<Value> next, Time t) const;
 
  private:
-  /// The human actions that complete while a robot action ending at `end` runs from `s`.
-  [[nodiscard]] std::size_t completing(const RefSituation& s, Time end) const;
+  /// Whether the first remaining human action of `s` completes (at s.ht + s.d) while a robot
+  /// action ending at `end` runs: a tie counts as the human first.
+  [[nodiscard]] bool completing(const RefSituation& s, Time end) const;
+  /// Human action `action` (an agenda entry).
+  [[nodiscard]] const Action& human(std::int32_t action) const;
   SlotId target_slot(TermId target, const std::vector<Value>& state, Time t) const;
   void finish(RefBranch& b, Time end) const;
 

@@ -180,7 +180,7 @@ void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSc
   }
   if (spec.agendas.empty()) {
     // No forecast: the human does nothing the robot must account for.
-    p.agendas.push_back(Agenda{"none", 1.0, {}, std::nullopt});
+    p.agendas.push_back(Agenda{"none", 1.0, {}, std::nullopt, {}});
   } else if (std::fabs(sum - 1.0) > kSumTolerance) {
     diags.error(spec.agendas.front().probability.loc, "agenda probabilities sum to " + format_number(sum) + ", not 1");
   }

@@ -15,6 +15,7 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
   ic_timed_ = problem_.pool.node(constraint_).mentions_time;
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
   belief_offsets_.push_back(0);
+  for (const Action& a : problem_.human_actions) human_points_.push_back(duration_points(a));
   analyse_goals();
   analyse_steps();
   key_states_on_fluents();
@@ -136,8 +137,8 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
 
 SituationId Space::intern_situation(const Situation& s) {
   // Every field of Situation, as its operator== compares them.
-  const std::int32_t row[7] = {s.state.value(), s.rt, s.ht, s.rest, s.ic, s.sc, s.since};
-  std::uint64_t h = 0x9E3779B97F4A7C15ull ^ 7u;
+  const std::int32_t row[8] = {s.state.value(), s.rt, s.ht, s.d, s.rest, s.ic, s.sc, s.since};
+  std::uint64_t h = 0x9E3779B97F4A7C15ull ^ 8u;
   for (const std::int32_t v : row) {
     h ^= static_cast<std::uint32_t>(v) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     h *= 0xff51afd7ed558ccdull;
@@ -308,19 +309,26 @@ BeliefId Space::initial_belief(std::string* why) {
   for (const InitialState& is : problem_.initial_states) {
     const StateId s{states_.intern(is.values)};
     for (const Agenda& ag : problem_.agendas) {
-      const double p = is.probability * ag.probability;
-      if (p <= 0) continue;
-      Situation sit;
-      sit.state = s;
-      sit.rt = problem_.robot_time;
-      sit.ht = ag.start_or(problem_.human_time);
-      sit.rest = suffix(ag.actions);
-      sit.ic = constraint_;
-      sit.since = ic_timed_ ? std::min(sit.rt, sit.ht) : 0;
-      if (why && progress(sit.ic, s, sit.since) == FormulaPool::kFalse)
-        *why = "the initial state violates an interaction constraint: " + problem_.state_to_string(is.values);
-      sit.sc = options_.use_control ? progress(problem_.control, s, sit.rt) : FormulaPool::kTrue;
-      entries.push_back({intern_situation(sit), p});
+      // The first action's duration is drawn when it starts (D2): one situation per point.
+      const DurationDistribution& points = !ag.first_durations.empty() ? ag.first_durations
+                                           : ag.actions.empty()        ? no_points_
+                                                                       : human_points_[static_cast<std::size_t>(ag.actions.front())];
+      for (const DurationPoint& dp : points) {
+        const double p = is.probability * ag.probability * dp.probability;
+        if (p <= 0) continue;
+        Situation sit;
+        sit.state = s;
+        sit.rt = problem_.robot_time;
+        sit.ht = ag.start_or(problem_.human_time);
+        sit.d = dp.minutes;
+        sit.rest = suffix(ag.actions);
+        sit.ic = constraint_;
+        sit.since = ic_timed_ ? std::min(sit.rt, sit.ht) : 0;
+        if (why && progress(sit.ic, s, sit.since) == FormulaPool::kFalse)
+          *why = "the initial state violates an interaction constraint: " + problem_.state_to_string(is.values);
+        sit.sc = options_.use_control ? progress(problem_.control, s, sit.rt) : FormulaPool::kTrue;
+        entries.push_back({intern_situation(sit), p});
+      }
     }
   }
   (void)pool;
@@ -350,95 +358,107 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
   cur_.clear();
   obs_arena_.clear();
   src_arena_.clear();
-  cur_.push_back({1.0, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry});
-  Time ht = from.ht;
-  SuffixId rest = from.rest;
+  cur_.push_back({1.0, from.ht, from.d, from.rest, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry});
   const bool timed = ic_timed_;
 
-  // Moves every partial timeline to the states `act`'s outcomes produce at time t; false when a
-  // constraint fails on the way.
+  // Moves partial timeline `pt` to the states `act`'s outcomes produce at time t, appending them
+  // to next_; false when a constraint fails on the way. A human action's successors branch over
+  // the duration of the agenda's next action, which starts at t (D2).
   bool first_step = true;
-  auto step = [&](std::int32_t index, Time t, bool robot) -> bool {
+  auto step = [&](const Partial& pt, std::int32_t index, Time t, bool robot) -> bool {
     const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
                               : problem_.human_actions[static_cast<std::size_t>(index)];
-    next_.clear();
-    for (const Partial& pt : cur_) {
-      // The current state held until t: check its end when a constraint reads the clock.
-      if (timed && progress(pt.ic, pt.state, t) == FormulaPool::kFalse) {
-        violation_ = {t, pt.state, index, robot, true};
-        return false;
-      }
-      const bool memo = step_memoisable(index, robot);
-      // The robot's entry for the start state is known already (transition looked it up).
-      const std::uint32_t entry = !memo                                ? 0
-                                  : robot && pt.state == from.state ? from_entry_
-                                                                    : step_entry(index, robot, pt.state);
-      // The first step starts from `from` itself, whose progression every action shares.
-      const FormulaId after = first_step ? entry_progress(from, from_id) : progress(pt.ic, pt.state, pt.since);
-      if (after == FormulaPool::kFalse) {
-        violation_ = {pt.since, pt.state, index, robot, true};
-        return false;
-      }
-      for (std::size_t k = 0; k < act.outcomes.size(); ++k) {
-        const Outcome& o = act.outcomes[k];
-        if (o.probability <= 0) continue;
-        StateId ns;
-        const OutcomeRecord* known = nullptr;
-        std::uint32_t at = kNoEntry;
-        if (memo) {
-          at = step_outcome(entry, act, k, pt.state, t);
-          known = &step_outcomes_[at];
-          ns = known->next;
-        } else {
-          apply(o, state(pt.state), t, scratch_state_);
-          ns = StateId{states_.intern(scratch_state_)};
-        }
-        if (progress(after, ns, t) == FormulaPool::kFalse) {
-          violation_ = {t, ns, index, robot, false};
-          return false;
-        }
-        // This timeline's observations so far, then the new one (a human's only when non-empty).
-        const auto begin = static_cast<std::uint32_t>(obs_arena_.size());
-        for (std::uint32_t j = pt.obs_begin; j < pt.obs_end; ++j) obs_arena_.push_back(obs_arena_[j]);
-        const std::size_t mark = obs_arena_.size();
-        if (known != nullptr)
-          obs_arena_.insert(obs_arena_.end(), step_obs_.begin() + known->obs_begin,
-                            step_obs_.begin() + known->obs_begin + known->obs_size);
-        else
-          observe(act, state(ns), t, obs_arena_);
-        const auto src_begin = static_cast<std::uint32_t>(src_arena_.size());
-        for (std::uint32_t j = pt.src_begin; j < pt.src_end; ++j) src_arena_.push_back(src_arena_[j]);
-        if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
-        else src_arena_.push_back(index);
-        // A robot outcome seen after no human observation: the whole sequence is the record's.
-        const std::uint32_t alone = robot && pt.src_begin == pt.src_end ? at : kNoEntry;
-        next_.push_back({pt.p * o.probability, ns, after, timed ? t : 0, begin,
-                         static_cast<std::uint32_t>(obs_arena_.size()), src_begin,
-                         static_cast<std::uint32_t>(src_arena_.size()), alone});
-      }
+    const SuffixId rest = robot ? pt.rest : suffixes_[static_cast<std::size_t>(pt.rest)].second;
+    const DurationDistribution& points = robot || rest == 0 ? no_points_
+                                         : human_points_[static_cast<std::size_t>(suffixes_[static_cast<std::size_t>(rest)].first)];
+    // The current state held until t: check its end when a constraint reads the clock.
+    if (timed && progress(pt.ic, pt.state, t) == FormulaPool::kFalse) {
+      violation_ = {t, pt.state, index, robot, true};
+      return false;
     }
-    cur_.swap(next_);
+    const bool memo = step_memoisable(index, robot);
+    // The robot's entry for the start state is known already (transition looked it up).
+    const std::uint32_t entry = !memo                                ? 0
+                                : robot && pt.state == from.state ? from_entry_
+                                                                  : step_entry(index, robot, pt.state);
+    // The first step starts from `from` itself, whose progression every action shares.
+    const FormulaId after = first_step ? entry_progress(from, from_id) : progress(pt.ic, pt.state, pt.since);
+    if (after == FormulaPool::kFalse) {
+      violation_ = {pt.since, pt.state, index, robot, true};
+      return false;
+    }
+    for (std::size_t k = 0; k < act.outcomes.size(); ++k) {
+      const Outcome& o = act.outcomes[k];
+      if (o.probability <= 0) continue;
+      StateId ns;
+      const OutcomeRecord* known = nullptr;
+      std::uint32_t at = kNoEntry;
+      if (memo) {
+        at = step_outcome(entry, act, k, pt.state, t);
+        known = &step_outcomes_[at];
+        ns = known->next;
+      } else {
+        apply(o, state(pt.state), t, scratch_state_);
+        ns = StateId{states_.intern(scratch_state_)};
+      }
+      if (progress(after, ns, t) == FormulaPool::kFalse) {
+        violation_ = {t, ns, index, robot, false};
+        return false;
+      }
+      // This timeline's observations so far, then the new one (a human's only when non-empty).
+      const auto begin = static_cast<std::uint32_t>(obs_arena_.size());
+      for (std::uint32_t j = pt.obs_begin; j < pt.obs_end; ++j) obs_arena_.push_back(obs_arena_[j]);
+      const std::size_t mark = obs_arena_.size();
+      if (known != nullptr)
+        obs_arena_.insert(obs_arena_.end(), step_obs_.begin() + known->obs_begin,
+                          step_obs_.begin() + known->obs_begin + known->obs_size);
+      else
+        observe(act, state(ns), t, obs_arena_);
+      const auto src_begin = static_cast<std::uint32_t>(src_arena_.size());
+      for (std::uint32_t j = pt.src_begin; j < pt.src_end; ++j) src_arena_.push_back(src_arena_[j]);
+      if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
+      else src_arena_.push_back(index);
+      // A robot outcome seen after no human observation: the whole sequence is the record's.
+      const std::uint32_t alone = robot && pt.src_begin == pt.src_end ? at : kNoEntry;
+      for (const DurationPoint& dp : points)
+        next_.push_back({pt.p * o.probability * dp.probability, robot ? pt.ht : t, robot ? pt.d : dp.minutes, rest,
+                         ns, after, timed ? t : 0, begin, static_cast<std::uint32_t>(obs_arena_.size()),
+                         src_begin, static_cast<std::uint32_t>(src_arena_.size()), alone});
+    }
     return true;
   };
+  // Whether the human of `pt` completes an action no later than the robot's end (a tie counts as
+  // the human first). In 64 bits: ht may be near 2e9 (planner/types.h).
+  auto completes = [&](const Partial& pt) { return pt.rest != 0 && std::int64_t{pt.ht} + pt.d <= end; };
 
-  // Human actions that complete no later than the robot's (a tie counts as the human first).
-  while (rest != 0) {
-    const auto [first, tail] = suffixes_[static_cast<std::size_t>(rest)];
-    const Action& h = problem_.human_actions[static_cast<std::size_t>(first)];
-    if (std::int64_t{ht} + h.duration > end) break;  // ht may be near 2e9: no Time overflow
-    ht += h.duration;
-    if (!step(first, ht, false)) return ExpandStatus::Violates;
+  // Human actions complete in rounds: each round moves every timeline whose human completes an
+  // action before the robot's end by one action. With fixed durations all timelines move
+  // together, as one sequence of steps.
+  while (std::any_of(cur_.begin(), cur_.end(), completes)) {
+    next_.clear();
+    for (const Partial& pt : cur_) {
+      if (!completes(pt)) {
+        next_.push_back(pt);
+        continue;
+      }
+      if (!step(pt, suffixes_[static_cast<std::size_t>(pt.rest)].first, pt.ht + pt.d, false))
+        return ExpandStatus::Violates;
+    }
+    cur_.swap(next_);
     first_step = false;
-    rest = tail;
   }
-  if (!step(action, end, true)) return ExpandStatus::Violates;
+  next_.clear();
+  for (const Partial& pt : cur_)
+    if (!step(pt, action, end, true)) return ExpandStatus::Violates;
+  cur_.swap(next_);
 
   for (const Partial& pt : cur_) {
     Situation s;
     s.state = pt.state;
     s.rt = end;
-    s.ht = ht;
-    s.rest = rest;
+    s.ht = pt.ht;
+    s.d = pt.d;
+    s.rest = pt.rest;
     s.ic = pt.ic;
     s.since = pt.since;
     s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;

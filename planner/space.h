@@ -37,14 +37,17 @@ namespace cohabit::planner {
 /// A remaining human agenda, interned as a suffix: 0 is the empty agenda.
 using SuffixId = std::int32_t;
 
-/// <state, rt, ht, remaining agenda>, plus what the constraints and search control still demand.
-/// `ic` must hold of the timeline from the current state on; that state began at `since` (kept
-/// only when a constraint mentions time, 0 otherwise). `sc` is search control already progressed
-/// through the current state.
+/// <state, rt, ht, d, remaining agenda>, plus what the constraints and search control still
+/// demand. `d` is the drawn duration of the first remaining human action, begun at `ht` (0 when
+/// the agenda is finished; with fixed durations always that action's one duration). `ic` must
+/// hold of the timeline from the current state on; that state began at `since` (kept only when a
+/// constraint mentions time, 0 otherwise). `sc` is search control already progressed through the
+/// current state.
 struct Situation {
   StateId state{0};
   Time rt = 0;
   Time ht = 0;
+  Time d = 0;
   SuffixId rest = 0;
   FormulaId ic = FormulaPool::kTrue;
   FormulaId sc = FormulaPool::kTrue;
@@ -315,6 +318,9 @@ class Space {
   // Scratch space reused by every expansion, so expanding allocates nothing in the steady state.
   struct Partial {
     double p;
+    Time ht;  // this timeline's human: its current action began at ht and lasts d; rest remains
+    Time d;
+    SuffixId rest;
     StateId state;
     FormulaId ic;
     Time since;
@@ -325,6 +331,9 @@ class Space {
     std::uint32_t record;  // the robot's outcome record when it alone is the observation, else kNoEntry
   };
   std::vector<Partial> cur_, next_;
+  /// Per human action, its duration points (one for a fixed duration); the empty agenda's is {0: 1}.
+  std::vector<DurationDistribution> human_points_;
+  const DurationDistribution no_points_{DurationPoint{0, 1.0}};
   std::vector<std::int32_t> obs_arena_;
   std::vector<std::int32_t> src_arena_;
   std::vector<Literal> literals_;

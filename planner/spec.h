@@ -126,11 +126,23 @@ struct ObservationSpec {
   std::optional<Text> when;
 };
 
+/// A duration distribution as written (docs/planner.md D1): `{20: 0.25, 30: 0.75}` gives
+/// `points`, `{normal: 30, sigma: 6, points: 5}` gives `normal`, `sigma` and `count`.
+struct DurationSpec {
+  std::vector<std::pair<Number, Number>> points;  ///< (minutes, probability), in file order
+  std::optional<Number> normal;                   ///< the mean, in minutes
+  std::optional<Number> sigma;
+  std::optional<Number> count;
+  SourceLoc loc;
+};
+
 /// A robot action schema (`robot-clean(r: room)`) or a human action (no precondition).
 struct ActionSpec {
   Text signature;
   std::optional<Text> precondition;  ///< robot actions only; absent = always applicable
   Text duration;                     ///< a term over the parameters, minutes, > 0
+  /// A distribution instead of the term `duration` (which is then unused).
+  std::optional<DurationSpec> distribution;
   std::optional<Text> cost;          ///< a term over parameters and state, >= 0; absent = 0
   std::vector<OutcomeSpec> outcomes; ///< empty = one outcome with no effects
   std::vector<ObservationSpec> observations;

@@ -2,6 +2,8 @@
 // outcomes (or the `effects:` shorthand for one certain outcome) and observations.
 #include "app/loader/yaml_sections.h"
 
+#include "planner/duration.h"
+
 namespace cohabit::app::yaml {
 
 using planner::SourceLoc;
@@ -69,6 +71,44 @@ void read_observations(FileReader& reader, const Entry& section, std::vector<pla
   }
 }
 
+/// `duration:` as a map (docs/planner.md D1): `{20: 0.25, 30: 0.75}` or `{normal: 30, sigma: 6,
+/// points: 5}`. The points' ranges and sums are checked by grounding, at the locations kept here.
+std::optional<planner::DurationSpec> read_distribution(FileReader& reader, const Entry& entry) {
+  planner::DurationSpec d;
+  d.loc = reader.loc(entry.value, entry.key.loc);
+  if (!reader.at_most(entry.value, "duration", entry.key.loc, 10000, "points")) return std::nullopt;
+  bool normal = false;
+  for (const auto& kv : entry.value)
+    if (kv.first.IsScalar() && kv.first.Scalar() == "normal") normal = true;
+  if (normal) {
+    Fields f(reader, entry.value, "in a normal duration", {"normal", "sigma", "points"});
+    const Entry* mean = f.require("normal");
+    const Entry* sigma = f.require("sigma");
+    const Entry* count = f.require("points");
+    if (mean) d.normal = reader.number(mean->value, "normal", mean->key.loc);
+    if (sigma) d.sigma = reader.number_in(sigma->value, "sigma", sigma->key.loc, 0.0, 1e9);
+    if (count) {
+      if (auto k = reader.whole(count->value, "points", count->key.loc, 1, planner::kMaxDurationPoints))
+        d.count = planner::Number{static_cast<double>(*k), reader.loc(count->value, count->key.loc)};
+    }
+    if (!d.normal || !d.sigma || !d.count) return std::nullopt;
+    return d;
+  }
+  bool ok = true;
+  for (const auto& kv : entry.value) {
+    const auto m = reader.minutes(kv.first, "duration point", d.loc, true);
+    const auto p = reader.number_in(kv.second, "probability of a duration point", reader.loc(kv.first, d.loc), 0.0, 1.0,
+                                    true);
+    if (!m || !p) {
+      ok = false;
+      continue;
+    }
+    d.points.emplace_back(*m, *p);
+  }
+  if (!ok) return std::nullopt;
+  return d;
+}
+
 /// One action map; nullopt when a required part is missing or malformed.
 std::optional<planner::ActionSpec> read_action(FileReader& reader, const YAML::Node& item, bool human) {
   Fields f(reader, item, human ? "in human action" : "in robot action",
@@ -78,8 +118,15 @@ std::optional<planner::ActionSpec> read_action(FileReader& reader, const YAML::N
   bool ok = true;
 
   std::optional<Text> signature = f.required_text("action");
-  std::optional<Text> duration = f.required_text("duration");
-  ok = signature && duration;
+  std::optional<Text> duration;
+  std::optional<planner::DurationSpec> distribution;
+  if (const Entry* d = f.find("duration"); d != nullptr && d->value.IsMap()) {
+    distribution = read_distribution(reader, *d);
+    ok = signature && distribution;
+  } else {
+    duration = f.required_text("duration");
+    ok = signature && duration;
+  }
 
   if (const Entry* pre = f.find("precondition")) {
     if (human) {
@@ -114,7 +161,8 @@ std::optional<planner::ActionSpec> read_action(FileReader& reader, const YAML::N
 
   if (!ok) return std::nullopt;
   action.signature = std::move(*signature);
-  action.duration = std::move(*duration);
+  if (duration) action.duration = std::move(*duration);
+  action.distribution = std::move(distribution);
   return action;
 }
 
