@@ -1,0 +1,103 @@
+// The shipped problems with uncertain durations (docs/planner.md D1-D2), checked as the fixed
+// ones are: the search's policy passes the independent evaluator, its JSON carries the drawn
+// duration of every situation, and Monte Carlo execution of it (which draws every duration anew)
+// agrees with its value and cost within 4 standard errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "planner/evaluator.h"
+#include "planner/montecarlo.h"
+#include "planner/policy.h"
+#include "planner/search.h"
+#include "planner/space.h"
+#include "tests/planner/yaml_problem.h"
+
+namespace cohabit::planner {
+namespace {
+
+/// The text of a file of the source tree.
+std::string source_file(const std::string& path) {
+  std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/" + path);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+std::unique_ptr<Problem> shipped(const std::string& path) { return testing::problem_from_yaml(source_file(path)); }
+
+/// Plans `p` optimally and checks the policy every way the fixed model is checked; returns the
+/// policy JSON.
+nlohmann::json plan_and_check(const Problem& p, double value, double cost) {
+  Search search(p, {});
+  EXPECT_EQ(search.solve(), SearchStatus::Optimal);
+  const Policy policy = extract_policy(search);
+  EXPECT_NEAR(policy.root().value, value, 1e-9);
+  EXPECT_NEAR(policy.root().cost, cost, 1e-9);
+  const PolicyCheck check = check_policy(policy, search);
+  std::string all;
+  for (const std::string& s : check.problems) all += s + "\n";
+  EXPECT_TRUE(check.ok) << all;
+  EXPECT_NEAR(check.value, value, 1e-9);
+  const nlohmann::json doc = nlohmann::json::parse(policy_json(policy, search));
+  const MonteCarloResult mc = simulate_policy(p, doc, 20261223, 4000);
+  EXPECT_LE(std::abs(mc.mean_value - value), 4 * mc.value_stderr + 1e-12) << mc.mean_value << " +- " << mc.value_stderr;
+  EXPECT_LE(std::abs(mc.mean_cost - cost), 4 * mc.cost_stderr + 1e-12) << mc.mean_cost << " +- " << mc.cost_stderr;
+  return doc;
+}
+
+TEST(DurationsExamples, ThreeRoomsWithEveryActivityUncertain) {
+  auto p = shipped("scenarios/three-rooms/uncertain.yaml");
+  ASSERT_TRUE(p);
+  ASSERT_TRUE(has_uncertain_durations(p->human_actions, p->agendas));
+  const nlohmann::json doc = plan_and_check(*p, 1.0, 4.0);
+  // Every situation says how long her current activity lasts, and several values occur in one
+  // belief: the policy is over the drawn durations, not their means.
+  std::size_t mixed = 0;
+  for (const auto& node : doc["nodes"]) {
+    std::set<int> drawn;
+    for (const auto& s : node["belief"]) drawn.insert(s.at("d").get<int>());
+    if (drawn.size() > 1) ++mixed;
+  }
+  EXPECT_GT(mixed, 10u);
+}
+
+TEST(DurationsExamples, TheTestRunWithRelaxAndTheFilmUncertain) {
+  auto p = shipped("scenarios/peis-home/test-run-uncertain.yaml");
+  ASSERT_TRUE(p);
+  const nlohmann::json doc = plan_and_check(*p, 1.0, 22.0);
+  // The root's two agendas; the news and the film begin at minute 92 and the policy learns
+  // their end over minutes 144-205, not at one minute: some node's belief holds 10 situations.
+  std::size_t widest = 0;
+  for (const auto& node : doc["nodes"]) widest = std::max(widest, node["belief"].size());
+  EXPECT_EQ(widest, 10u);
+}
+
+TEST(DurationsExamples, OnePointDistributionsAreTheFixedModel) {
+  // The shipped fixed problem and the same problem with every duration written as a one-point
+  // distribution plan to the same policy, expanded count included.
+  std::string text = source_file("scenarios/three-rooms/problem.yaml");
+  for (const char* d : {"duration: 10\n", "duration: 20\n", "duration: 24\n", "duration: 30\n"}) {
+    const std::string from(d);
+    const std::string minutes = from.substr(10, from.size() - 11);
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + 1))
+      text.replace(at, from.size(), "duration: {" + minutes + ": 1}\n");
+  }
+  ASSERT_NE(text.find("{10: 1}"), std::string::npos);
+  auto fixed = shipped("scenarios/three-rooms/problem.yaml");
+  auto one_point = testing::problem_from_yaml(text);
+  ASSERT_TRUE(fixed && one_point);
+  Search a(*fixed, {}), b(*one_point, {});
+  ASSERT_EQ(a.solve(), SearchStatus::Optimal);
+  ASSERT_EQ(b.solve(), SearchStatus::Optimal);
+  EXPECT_EQ(a.stats().expanded, b.stats().expanded);
+  EXPECT_EQ(policy_json(extract_policy(a), a), policy_json(extract_policy(b), b));
+}
+
+}  // namespace
+}  // namespace cohabit::planner
