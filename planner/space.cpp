@@ -562,12 +562,9 @@ double Space::value_bound(BeliefId b) {
   double value = 0, cost = 0;
   for (const Weighted& w : belief(b)) {
     const Situation& s = situation(w.situation);
-    // Agendas only advance: once one is finished, `not-completed` can never be met again.
-    if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0) {
-      value = 0;
-      cost = 0;
-      break;
-    }
+    // Agendas only advance: once this one is finished, `not-completed` can never be met again in
+    // any belief this situation is in; the others may still be split off by an observation.
+    if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0) continue;
     const auto [lost, lower] = situation_bounds(s);
     value += w.probability * (total - lost);
     cost += w.probability * lower;
