@@ -20,7 +20,11 @@ RecognizerLayout make_layout(const planner::Problem& problem, const std::vector<
       const planner::Action& act = problem.human_actions[static_cast<std::size_t>(i)];
       if (std::find(layout.activities.begin(), layout.activities.end(), act.name) == layout.activities.end())
         layout.activities.push_back(act.name);
-      model.steps.push_back({act.name, static_cast<double>(act.duration)});
+      // The recognizer's duration model is centred on the activity's mean (its one duration
+      // when fixed), not on its longest.
+      double mean = 0;
+      for (const planner::DurationPoint& dp : planner::duration_points(act)) mean += dp.probability * dp.minutes;
+      model.steps.push_back({act.name, mean});
     }
     layout.agendas.push_back(std::move(model));
   }

@@ -34,17 +34,16 @@ std::vector<double> believed_agendas(const planner::Search& search, const planne
     double prior = 0;
     std::vector<std::size_t> fits;
     for (std::size_t a = 0; a < planned.agendas.size(); ++a) {
-      // Agenda a is at this situation if it ends with the remaining actions and, durations
-      // being fixed, its done ones end exactly when the first remaining one began (sit.ht):
-      // two agendas that end alike (cook, lunch) are told apart by when they get there.
+      // Agenda a is at this situation if it ends with the remaining actions and its done ones
+      // can have ended exactly when the first remaining one began (sit.ht): two agendas that
+      // end alike (cook, lunch) are told apart by when they get there.
       const planner::Agenda& agenda = planned.agendas[a];
       const std::vector<std::int32_t>& acts = agenda.actions;
       if (acts.size() < rest.size()) continue;
       const std::size_t done = acts.size() - rest.size();
       if (!std::equal(rest.begin(), rest.end(), acts.begin() + static_cast<std::ptrdiff_t>(done))) continue;
-      planner::Time t = agenda.start_or(planned.human_time);
-      for (std::size_t k = 0; k < done; ++k) t += planned.human_actions[static_cast<std::size_t>(acts[k])].duration;
-      if (t != sit.ht) continue;
+      const std::vector<std::int64_t> starts = planner::action_starts(planned, agenda, done);
+      if (!std::binary_search(starts.begin(), starts.end(), std::int64_t{sit.ht})) continue;
       fits.push_back(a);
       prior += agenda.probability;
     }
@@ -52,6 +51,30 @@ std::vector<double> believed_agendas(const planner::Search& search, const planne
       if (prior > 0 && index_of[a] < out.size()) out[index_of[a]] += w.probability * planned.agendas[a].probability / prior;
   }
   return out;
+}
+
+planner::DurationDistribution Monitor::forecast_durations(const recognition::AgendaForecast& f, planner::Time now,
+                                                          bool latest, std::optional<planner::Time>& start) const {
+  // The activity under way began `lasted` minutes ago (the recognizer's estimate, whole minutes)
+  // and ends r minutes from now with the recognizer's probability left[r]; the planner reads it
+  // as a duration from its start, conditioned on her being at it still: at least lasted + 1
+  // (D2's decision, as planner::condition_longer_than does).
+  const planner::Time lasted =
+      std::clamp<planner::Time>(static_cast<planner::Time>(std::lround(std::max(0.0, f.elapsed))), 0, now);
+  start = now - lasted;
+  planner::DurationDistribution fine;
+  for (std::size_t r = 0; r < f.left.size(); ++r) {
+    if (f.left[r] <= 0) continue;
+    const auto minutes = static_cast<planner::Time>(
+        std::min<std::int64_t>(std::int64_t{lasted} + std::max<std::int64_t>(1, static_cast<std::int64_t>(r)), planner::kMaxMinutes));
+    if (!fine.empty() && fine.back().minutes == minutes) fine.back().probability += f.left[r];
+    else fine.push_back({minutes, f.left[r]});
+  }
+  if (fine.empty()) fine.push_back({static_cast<planner::Time>(std::min<std::int64_t>(std::int64_t{lasted} + 1, planner::kMaxMinutes)), 1.0});
+  planner::DurationDistribution points = planner::median_points(fine, options_.forecast_points);
+  // She lingers: the latest point alone (the robot gets out of her way rather than stand in it).
+  if (latest) points = {{points.back().minutes, 1.0}};
+  return points;
 }
 
 std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variants which) const {
@@ -84,39 +107,9 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
       continue;
     }
     std::vector<std::int32_t> rest(from.actions.begin() + static_cast<std::ptrdiff_t>(f.current_step), from.actions.end());
-    const planner::Time d = original_.human_actions[static_cast<std::size_t>(rest.front())].duration;
-    // How long the activity under way still lasts is uncertain, and a planner action has one
-    // duration: so the agenda goes in as variants whose current activity began at different
-    // times (remaining = expected - spread, expected, expected + spread), and the policy
-    // branches on when its end is observed.
-    const double expected = f.remaining.empty() ? 1.0 : std::max(1.0, f.remaining.front().end);
-    const double spread = options_.duration_spread * static_cast<double>(d);
-    struct Variant {
-      double remaining;
-      double weight;
-      const char* suffix;
-    };
-    const Variant variants[] = {{expected - spread, 0.25, " (early)"}, {expected, 0.5, ""}, {expected + spread, 0.25, " (late)"}};
-    std::vector<std::pair<planner::Time, double>> starts;  // distinct start times and their weights
-    for (const Variant& v : variants) {
-      if (spread < 1.0 && v.suffix[0] != '\0') continue;
-      const auto remaining = std::clamp<planner::Time>(static_cast<planner::Time>(std::lround(v.remaining)), 1, d);
-      const planner::Time start = now - (d - remaining);
-      const auto same = std::find_if(starts.begin(), starts.end(), [&](const auto& s) { return s.first == start; });
-      if (same != starts.end()) same->second += v.weight;
-      else starts.emplace_back(start, v.weight);
-    }
-    if (which == Variants::latest && starts.size() > 1) {
-      const auto latest = std::max_element(starts.begin(), starts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      starts = {*latest};
-    }
-    double total = 0;
-    for (const auto& s : starts) total += s.second;
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      planner::Agenda a{from.name, f.probability * starts[i].second / total, rest, starts[i].first, {}};
-      if (starts.size() > 1) a.name += "@" + std::to_string(starts[i].first);
-      p->agendas.push_back(std::move(a));
-    }
+    planner::Agenda a{from.name, f.probability, std::move(rest), now, {}};
+    a.first_durations = forecast_durations(f, now, which == Variants::latest, a.start);
+    p->agendas.push_back(std::move(a));
   }
   if (p->agendas.empty()) return nullptr;
   // A human running late pushes the end of the morning: the robot may act until the agendas
@@ -171,6 +164,7 @@ std::optional<PlanToFollow> Monitor::operator()(ReplanReason why) {
     const auto in_library = std::find_if(original_.agendas.begin(), original_.agendas.end(),
                                          [&](const planner::Agenda& o) { return o.name == a.name.substr(0, a.name.find('@')); });
     record.agendas.push_back({a.name, static_cast<std::size_t>(in_library - original_.agendas.begin()), a.probability});
+    record.under_way.emplace_back(a.start_or(problem->human_time), a.first_durations);
   }
   planner::SearchOptions options;
   options.conformant = options_.conformant;

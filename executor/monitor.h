@@ -15,13 +15,15 @@
 //     expectation of the room is used instead;
 //   - the agendas are the recognizer's possible ones (layer 3 forecasts) with their posterior
 //     probabilities, each from the step it is most probably at, begun as many minutes ago as
-//     the recognizer estimates (planner::Agenda::start), in three variants (the activity under
-//     way ends early, as expected, late) so that the policy branches on when it ends; an agenda
-//     the recognizer thinks over is empty; the horizon moves out to the forecast end of the
-//     agendas when the human runs late.
-//   - when no variant mix is solvable (the planner admits an action only if it is safe in every
+//     the recognizer estimates (planner::Agenda::start), the activity under way lasting what the
+//     recognizer forecasts: its distribution of the minutes left (AgendaForecast::left), as
+//     MonitorOptions::forecast_points equally likely points (planner::median_points) in
+//     planner::Agenda::first_durations, so that the policy branches on when it ends
+//     (docs/planner.md D2); an agenda the recognizer thinks over is empty; the horizon moves out
+//     to the forecast end of the agendas when the human runs late.
+//   - when that is not solvable (the planner admits an action only if it is safe in every
 //     situation, and a human about to come out of her room leaves a robot at her door none), the
-//     plan assumes the latest variant: the robot gets out of her way rather than stand in it.
+//     plan assumes the latest point: the robot gets out of her way rather than stand in it.
 // The search gets a node budget, not a time budget, so that runs stay deterministic.
 #pragma once
 
@@ -46,9 +48,10 @@ struct MonitorOptions {
   /// Search budget per replan: belief situations, so that replanning stays deterministic.
   planner::Termination budget = planner::Termination::nodes(2'000'000);
   bool conformant = false;  ///< plan policies that never branch on observations (planner::SearchOptions)
-  /// Spread of the activity under way's remaining duration, as a fraction of its nominal one
-  /// (the recognizer's default relative sigma): each agenda is planned for in three variants.
-  double duration_spread = 0.2;
+  /// How many equally likely points stand for the recognizer's forecast of the minutes the
+  /// activity under way has left (1..planner::kMaxDurationPoints): more follows the forecast
+  /// closer and multiplies the belief situations a replan searches.
+  int forecast_points = 3;
 };
 
 /// One replan.
@@ -56,20 +59,23 @@ struct ReplanRecord {
   double minute = 0;                                   ///< planner time
   ReplanReason reason = ReplanReason::decision;
   std::vector<recognition::AgendaProbability> agendas;  ///< what the plan assumes
+  /// Per entry of `agendas`: the minute its activity under way began and the distribution of
+  /// that activity's duration the plan assumed (empty when the agenda is over).
+  std::vector<std::pair<planner::Time, planner::DurationDistribution>> under_way;
   double value = 0;                                    ///< the new policy's success degree
   double cost = 0;
   bool adopted = false;   ///< false: the new plan was no better than failing, the old one was kept
   bool expected_place = false;  ///< the recognized room made the problem unsolvable: the plan's expectation was used
-  /// Every variant together made the problem unsolvable (one in which the human comes out now
-  /// leaves the robot no safe move): the plan assumes she lingers (the latest variant only).
+  /// The forecast's points together made the problem unsolvable (one in which the human comes
+  /// out now leaves the robot no safe move): the plan assumes she lingers (the latest point only).
   bool latest_only = false;
   double seconds = 0;     ///< planning time (wall clock; reported, never used to decide)
 };
 
 /// P(agenda), per agenda of `library`, as node `node` of `policy` (planned by `search`) believes
-/// it: each situation's probability is shared among the planned agendas (their `@` variants
-/// counted as the agenda) whose actions end with its remaining ones, in proportion to their
-/// priors. All zero for a node out of range.
+/// it: each situation's probability is shared among the planned agendas (a name's `@` suffix, if
+/// any, left out) whose actions end with its remaining ones and can have reached them at its ht,
+/// in proportion to their priors. All zero for a node out of range.
 std::vector<double> believed_agendas(const planner::Search& search, const planner::Policy& policy, std::int32_t node,
                                      const planner::Problem& library);
 
@@ -91,8 +97,8 @@ class Monitor {
   /// Where a new plan puts the human: the recognizer's room, or the current plan's expectation.
   enum class HumanPlace { recognized, expected };
 
-  /// Which variants of the activity under way a new plan allows for: all three (early, as
-  /// expected, late), or only the latest (the human lingers).
+  /// Which ends of the activity under way a new plan allows for: the forecast's points, or only
+  /// the latest (the human lingers).
   enum class Variants { all, latest };
 
   /// The problem of the present moment (exposed for tests); nullptr past the horizon.
@@ -105,6 +111,9 @@ class Monitor {
   const RecognitionRun& recognition_;
   MonitorOptions options_;
   std::vector<double> planned_with_;  // P(agenda) per library agenda at the last plan
+  /// The duration of the activity under way of forecast `f`, from its start, which it sets.
+  planner::DurationDistribution forecast_durations(const recognition::AgendaForecast& f, planner::Time now, bool latest,
+                                                   std::optional<planner::Time>& start) const;
   /// Frees the plans made here that the controller no longer follows.
   void release_superseded();
 

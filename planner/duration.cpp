@@ -82,6 +82,29 @@ DurationDistribution condition_longer_than(const DurationDistribution& d, Time e
   return out;
 }
 
+DurationDistribution median_points(const DurationDistribution& d, int points) {
+  if (d.empty()) throw std::invalid_argument("an empty distribution has no median points");
+  if (points < 1 || points > kMaxDurationPoints)
+    throw std::invalid_argument("points must be a whole number in 1.." + std::to_string(kMaxDurationPoints) +
+                                ", got " + std::to_string(points));
+  double total = 0;
+  for (const DurationPoint& p : d) total += p.probability;
+  if (!(total > 0)) throw std::invalid_argument("a distribution's probabilities must sum to more than 0");
+  DurationDistribution out;
+  const double share = 1.0 / points;
+  std::size_t at = 0;
+  double below = d.front().probability / total;  // P(D <= d[at])
+  for (int i = 1; i <= points; ++i) {
+    // The slice's median: the smallest point whose cumulative probability reaches its middle
+    // (a hair's tolerance, so that a middle landing on a point's exact total stays on it).
+    const double q = (2.0 * i - 1.0) / (2.0 * points);
+    while (below < q - 1e-12 && at + 1 < d.size()) below += d[++at].probability / total;
+    if (!out.empty() && out.back().minutes == d[at].minutes) out.back().probability += share;
+    else out.push_back({d[at].minutes, share});
+  }
+  return out;
+}
+
 Time max_duration(const DurationDistribution& d) { return d.empty() ? 0 : d.back().minutes; }
 
 }  // namespace cohabit::planner

@@ -47,6 +47,14 @@ inline constexpr int kMaxDurationPoints = 99;
 /// is still at it, and the next minute is the earliest she can stop). `elapsed` >= 0.
 [[nodiscard]] DurationDistribution condition_longer_than(const DurationDistribution& d, Time elapsed);
 
+/// `points` equally likely points standing for `d` (sorted by minutes, probabilities summing to
+/// more than 0, not necessarily to 1): point i (1..points) is the median of the i-th of `points`
+/// equal-probability slices, the smallest point of `d` whose cumulative probability reaches
+/// (2i - 1) / (2 points); equal points are merged. The monitor hands the planner the recognizer's
+/// minute-by-minute forecast this way, as D1 discretises a normal. Throws std::invalid_argument
+/// when `d` is empty or `points` is not in 1..kMaxDurationPoints.
+[[nodiscard]] DurationDistribution median_points(const DurationDistribution& d, int points);
+
 /// The largest point (what the default horizon adds up); 0 for an empty distribution.
 [[nodiscard]] Time max_duration(const DurationDistribution& d);
 

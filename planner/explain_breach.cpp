@@ -18,20 +18,7 @@ std::vector<std::string> agendas_of(const Space& space, const Situation& s) {
     if (ag.probability <= 0 || rest.size() > ag.actions.size()) continue;
     const std::size_t done = ag.actions.size() - rest.size();
     if (!std::equal(rest.begin(), rest.end(), ag.actions.begin() + static_cast<std::ptrdiff_t>(done))) continue;
-    // The times at which the done actions can have ended, drawing every duration (D2); one
-    // time with fixed durations. Distinct sums only, so the set stays as small as the clock allows.
-    std::vector<std::int64_t> ends{ag.start_or(p.human_time)};
-    for (std::size_t i = 0; i < done; ++i) {
-      const DurationDistribution points =
-          i == 0 && !ag.first_durations.empty() ? ag.first_durations
-                                                : duration_points(p.human_actions[static_cast<std::size_t>(ag.actions[i])]);
-      std::vector<std::int64_t> next;
-      for (const std::int64_t t : ends)
-        for (const DurationPoint& dp : points) next.push_back(t + dp.minutes);
-      std::sort(next.begin(), next.end());
-      next.erase(std::unique(next.begin(), next.end()), next.end());
-      ends = std::move(next);
-    }
+    const std::vector<std::int64_t> ends = action_starts(p, ag, done);
     if (std::binary_search(ends.begin(), ends.end(), std::int64_t{s.ht})) out.push_back(ag.name);
   }
   return out;

@@ -25,6 +25,25 @@ DurationDistribution duration_points(const Action& a) {
   return a.durations;
 }
 
+std::vector<std::int64_t> action_starts(const Problem& problem, const Agenda& agenda, std::size_t done) {
+  // Distinct sums only, so the set stays as small as the clock allows (not points^done).
+  std::vector<std::int64_t> ends{agenda.start_or(problem.human_time)};
+  std::vector<std::int64_t> next;
+  for (std::size_t i = 0; i < done && i < agenda.actions.size(); ++i) {
+    const DurationDistribution points =
+        i == 0 && !agenda.first_durations.empty()
+            ? agenda.first_durations
+            : duration_points(problem.human_actions[static_cast<std::size_t>(agenda.actions[i])]);
+    next.clear();
+    for (const std::int64_t t : ends)
+      for (const DurationPoint& dp : points) next.push_back(t + dp.minutes);
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    ends.swap(next);
+  }
+  return ends;
+}
+
 bool has_uncertain_durations(const std::vector<Action>& human, const std::vector<Agenda>& agendas) {
   for (const Action& a : human)
     if (a.durations.size() > 1) return true;

@@ -110,6 +110,13 @@ struct Agenda {
 /// differ in the drawn duration `d`, and outputs show it).
 [[nodiscard]] bool has_uncertain_durations(const std::vector<Action>& human, const std::vector<Agenda>& agendas);
 
+class Problem;
+/// The minutes at which `agenda`'s action number `done` can begin (every way of drawing the
+/// durations of the `done` actions before it, the first from `first_durations` when given),
+/// sorted, each once: one minute with fixed durations. A situation whose remaining agenda is
+/// the agenda's tail from `done` belongs to it only if its ht is one of them.
+[[nodiscard]] std::vector<std::int64_t> action_starts(const Problem& problem, const Agenda& agenda, std::size_t done);
+
 struct InitialState {
   double probability = 1.0;
   std::vector<Value> values;  ///< one per slot

@@ -350,6 +350,17 @@ AgendaForecast AgendaRecognizer::forecast(std::size_t agenda) const {
   // The current step: expected minutes spent and left, over the minutes-spent posterior.
   const StepState& s = a.steps[map];
   double elapsed = 0, left = s.mean;
+  // P(ends r minutes from now | lasted d so far) = h(d + r) * prod_{k = d}^{d + r - 1} (1 - h(k)),
+  // h(k) = hazard[k - 1]; before the first slice the step has not begun (lasted 0: P(L = r)).
+  out.left.assign(s.max_len + 1, 0.0);
+  const auto add_left = [&](std::size_t d, double weight) {
+    double survive = weight;
+    for (std::size_t k = std::max<std::size_t>(d, 1); k <= s.max_len && survive > 0; ++k) {
+      const double end = survive * s.hazard[k - 1];
+      out.left[k - d] += end;
+      survive -= end;
+    }
+  };
   if (slices_ > 0) {
     double mass = 0;
     left = 0;
@@ -359,10 +370,15 @@ AgendaForecast AgendaRecognizer::forecast(std::size_t agenda) const {
       mass += s.alpha[slot];
       elapsed += s.alpha[slot] * static_cast<double>(d);
       left += s.alpha[slot] * s.remaining[d - 1];
+      add_left(d, s.alpha[slot]);
     }
     elapsed /= mass;
     left /= mass;
+    for (double& p : out.left) p /= mass;
+  } else {
+    add_left(0, 1.0);
   }
+  while (out.left.size() > 1 && out.left.back() <= 0) out.left.pop_back();
   out.elapsed = elapsed;
   const std::vector<Step>& steps = library_[agenda].steps;
   out.remaining.push_back({map, steps[map].activity, -elapsed, left});

@@ -90,6 +90,10 @@ struct AgendaForecast {
   double step_probability = 0;    ///< P(current_step | agenda)
   double elapsed = 0;             ///< expected minutes spent in it (since the agenda ended when done)
   std::vector<ForecastStep> remaining;  ///< current step first, then the rest at their mean durations
+  /// [r]: P(the current step ends r whole minutes from now), over the minutes-spent posterior and
+  /// the step's duration model; sums to 1. Empty when done. What the monitor plans with: the
+  /// remaining duration as a distribution, not its mean (docs/planner.md D2).
+  std::vector<double> left;
 };
 
 /// "The human has completed `activity`": emitted once per step of the agendas (steps shared by

@@ -46,6 +46,7 @@ struct Outcome {
   double shared_minutes = 0;
   std::optional<Retreat> retreat = std::nullopt;  ///< how the robot left her room, when the run ended so
   std::string verdict = {};
+  std::vector<ReplanRecord> replan_records = {};
 };
 
 /// The executor's scenario of the loaded morning (the problem copied: episodes read it).
@@ -90,6 +91,7 @@ Outcome live(Morning& m, RecognizerConfig::Kind kind, double noise, std::uint64_
   out.shared_minutes = r.shared_room_minutes;
   out.retreat = r.retreat;
   out.verdict = verdict(r);
+  out.replan_records = r.replans;
   return out;
 }
 
@@ -149,6 +151,24 @@ TEST(RecognitionRun, TheMonitorRescuesRunsWhoseObservationsThePolicyDidNotForese
     EXPECT_EQ(monitored.outcome, RunOutcome::success) << seed;
     EXPECT_DOUBLE_EQ(monitored.degree, 1.0) << seed;
     EXPECT_GE(monitored.replans, 1u) << seed;
+    // Each replan planned with the recognizer's forecast of the activity under way: up to three
+    // equally likely durations from its start, every one longer than it has lasted (D2).
+    std::size_t uncertain = 0;
+    for (const ReplanRecord& rec : monitored.replan_records) {
+      ASSERT_EQ(rec.under_way.size(), rec.agendas.size());
+      for (const auto& [start, points] : rec.under_way) {
+        if (points.empty()) continue;
+        EXPECT_LE(points.size(), 3u);
+        double sum = 0;
+        for (const planner::DurationPoint& dp : points) {
+          sum += dp.probability;
+          EXPECT_GT(start + dp.minutes, static_cast<planner::Time>(rec.minute)) << "ends after now";
+        }
+        EXPECT_NEAR(sum, 1.0, 1e-12);
+        uncertain += points.size() > 1;
+      }
+    }
+    EXPECT_GT(uncertain, 0u) << seed << ": the forecast is a distribution, not a point";
   }
 }
 

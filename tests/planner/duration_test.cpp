@@ -114,5 +114,31 @@ TEST(Duration, ConditionedOnTimeAlreadySpent) {
   EXPECT_EQ(max_duration({}), 0);
 }
 
+// median_points: k equal-probability slices of a fine distribution, each by its median point.
+TEST(Duration, MedianPointsOfAFineDistribution) {
+  // Ten minutes 1..10 equally likely: three slices' medians are the points whose cumulative
+  // probability first reaches 1/6, 1/2 and 5/6: 2, 5 and 9.
+  DurationDistribution ten;
+  for (Time m = 1; m <= 10; ++m) ten.push_back({m, 0.1});
+  const DurationDistribution three = median_points(ten, 3);
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_EQ(three[0].minutes, 2);
+  EXPECT_EQ(three[1].minutes, 5);
+  EXPECT_EQ(three[2].minutes, 9);
+  for (const DurationPoint& p : three) EXPECT_NEAR(p.probability, 1.0 / 3, 1e-15);
+  // A heavy point takes several slices, merged; unnormalised input is read as its proportions.
+  const DurationDistribution lumpy = median_points({{4, 8.0}, {20, 2.0}}, 5);
+  ASSERT_EQ(lumpy.size(), 2u);
+  EXPECT_EQ(lumpy[0].minutes, 4);
+  EXPECT_NEAR(lumpy[0].probability, 0.8, 1e-15);
+  EXPECT_EQ(lumpy[1].minutes, 20);
+  // One point per slice when the input has as many equally likely points.
+  EXPECT_EQ(median_points(ten, 10), ten);
+  EXPECT_EQ(median_points(ten, 1), (DurationDistribution{{5, 1.0}}));
+  EXPECT_THROW((void)median_points({}, 3), std::invalid_argument);
+  EXPECT_THROW((void)median_points(ten, 0), std::invalid_argument);
+  EXPECT_THROW((void)median_points({{3, 0.0}}, 2), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace cohabit::planner

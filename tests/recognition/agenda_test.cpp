@@ -232,6 +232,45 @@ TEST(AgendaRecognizer, ForecastsTheRemainingActivities) {
   EXPECT_NEAR(sum, 1.0, 1e-12);
 }
 
+// The distribution of the minutes the current step has left: a distribution (sums to 1), whose
+// mean is the forecast's expected remaining duration, and which follows the step's duration
+// model: 40 minutes into a relax of nominal 100 (sigma 20, truncated at 3 sigma: 40..160) the
+// end is 0..120 minutes away, most of it within a sigma of 60.
+TEST(AgendaRecognizer, ForecastsTheMinutesLeftAsADistribution) {
+  const AgendaLibrary lib = peis_library();
+  AgendaRecognizer rec(lib, kActivities, {}, 480);
+  const Trace trace = make_trace(lib[0]);
+  const AgendaForecast before = rec.forecast(0);
+  double sum0 = 0, mean0 = 0;
+  for (std::size_t r = 0; r < before.left.size(); ++r) {
+    sum0 += before.left[r];
+    mean0 += static_cast<double>(r) * before.left[r];
+  }
+  EXPECT_NEAR(sum0, 1.0, 1e-9) << "before any slice: the first step's whole duration";
+  EXPECT_NEAR(mean0, 30.0, 0.5);
+  const auto start = static_cast<std::size_t>(trace.step_end[9]);
+  for (std::size_t t = 0; t < start + 40; ++t) rec.update(evidence(trace.slices[t]));
+  const AgendaForecast f = rec.forecast(0);
+  ASSERT_EQ(f.current_step, 10u);
+  double sum = 0, mean = 0, sooner = 0, later = 0, middle = 0;
+  for (std::size_t r = 0; r < f.left.size(); ++r) {
+    sum += f.left[r];
+    mean += static_cast<double>(r) * f.left[r];
+    if (r < 20) sooner += f.left[r];
+    if (r > 120) later += f.left[r];
+    if (r >= 40 && r <= 80) middle += f.left[r];
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  EXPECT_NEAR(mean, f.remaining[0].end, 1e-6) << "the same posterior as the expected remaining duration";
+  // What the model says of a relax known to have lasted 40 minutes, L ~ N(100, 20) in whole
+  // minutes: ends within 20 minutes, P(40 <= L < 60 | L >= 40) = 0.021; in 40..80 minutes,
+  // P(80 <= L <= 120 | L >= 40) = 0.69 (the half minutes on each side included); beyond 120 only
+  // by the doubt about when it began (truncated at 160).
+  EXPECT_NEAR(sooner, 0.021, 0.005);
+  EXPECT_LT(later, 1e-5) << "only the doubt about when relax began";
+  EXPECT_NEAR(middle, 0.69, 0.02) << "a spread, not a point";
+}
+
 TEST(AgendaRecognizer, DetectsEachCompletionOnceInOrderNearTheTruth) {
   const AgendaLibrary lib = peis_library();
   for (auto [a, seed] : {std::pair<std::size_t, int>{0, -1}, {1, -1}, {5, -1}, {0, 1}, {2, 2}, {4, 3}}) {
