@@ -1,8 +1,10 @@
 // Planner throughput: belief situations expanded per second on the shipped mid-sized vacuum
 // problem (scenarios/vacuum/mid.yaml) and on the two examples, with and without pruning and
-// search control. Run: build/bench/bench_planner_bench  (figures recorded in docs/planner.md).
+// search control; and the shipped problems with uncertain durations (docs/planner.md D1-D2), with
+// their belief situations and the search's peak memory. Run: build/bench/bench_planner_bench  (figures recorded in docs/planner.md).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -33,6 +35,7 @@ std::unique_ptr<planner::Problem> load(const std::string& rel) {
 void run(benchmark::State& state, const char* file, bool prune, bool control) {
   auto problem = load(file);
   std::uint64_t expanded = 0;
+  std::size_t peak = 0;
   for (auto _ : state) {
     planner::SearchOptions opt;
     opt.prune = prune;
@@ -40,10 +43,12 @@ void run(benchmark::State& state, const char* file, bool prune, bool control) {
     planner::Search search(*problem, opt);
     search.solve();
     expanded += search.stats().expanded;
+    peak = std::max(peak, search.stats().peak_bytes);
     benchmark::DoNotOptimize(search.node(search.root()).value);
   }
   state.counters["expanded/s"] = benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
   state.counters["expanded"] = static_cast<double>(expanded) / static_cast<double>(state.iterations());
+  state.counters["peak_MB"] = static_cast<double>(peak) / 1e6;
 }
 
 void BM_VacuumMid(benchmark::State& s) { run(s, "scenarios/vacuum/mid.yaml", true, false); }
@@ -51,12 +56,16 @@ void BM_VacuumMidBruteForce(benchmark::State& s) { run(s, "scenarios/vacuum/mid.
 void BM_VacuumMidDomain(benchmark::State& s) { run(s, "scenarios/vacuum/mid.yaml", true, true); }
 void BM_VacuumExample(benchmark::State& s) { run(s, "scenarios/vacuum/example.yaml", true, false); }
 void BM_TableExample(benchmark::State& s) { run(s, "scenarios/moving-table/example.yaml", true, false); }
+void BM_ThreeRoomsUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/uncertain.yaml", true, false); }
+void BM_TestRunUncertain(benchmark::State& s) { run(s, "scenarios/peis-home/test-run-uncertain.yaml", true, false); }
 
 BENCHMARK(BM_VacuumMid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VacuumMidBruteForce)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VacuumMidDomain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VacuumExample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TableExample)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThreeRoomsUncertain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TestRunUncertain)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

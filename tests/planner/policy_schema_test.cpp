@@ -93,6 +93,19 @@ TEST_F(PolicySchemaTest, EveryPlannedPolicyConforms) {
   EXPECT_EQ(checked, 30);
 }
 
+TEST_F(PolicySchemaTest, PoliciesWithUncertainDurationsConform) {
+  std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/uncertain.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto p = testing::problem_from_yaml(text.str());
+  ASSERT_TRUE(p);
+  json doc = plan(*p, SearchOptions{});
+  EXPECT_EQ(errors(doc), "");
+  ASSERT_TRUE(doc["nodes"][0]["belief"][0].contains("d"));
+  doc["nodes"][0]["belief"][0]["d"] = -1;
+  EXPECT_NE(errors(doc), "") << "a negative drawn duration is not what the planner writes";
+}
+
 TEST_F(PolicySchemaTest, RejectsWhatThePlannerNeverWrites) {
   const auto p = fixtures::ground_or_throw(fixtures::vacuum_example().spec);
   const json good = plan(*p, SearchOptions{});
