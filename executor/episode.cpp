@@ -53,13 +53,15 @@ std::unique_ptr<planner::Problem> oracle_problem(const planner::Problem& origina
   auto p = std::make_unique<planner::Problem>(original);
   planner::Agenda agenda = *truth;
   agenda.probability = 1.0;
+  agenda.first_durations.clear();  // the oracle knows how long each activity lasts
   for (std::size_t i = 0; i < agenda.actions.size(); ++i) {
     const planner::Action& nominal = p->human_actions[static_cast<std::size_t>(agenda.actions[i])];
     const auto minutes = std::max<planner::Time>(1, static_cast<planner::Time>((durations_ms[i] + 30'000) / 60'000));
-    if (minutes == nominal.duration) continue;
-    // Same name and observations, the true duration: a step of its own.
+    if (minutes == nominal.duration && nominal.durations.empty()) continue;
+    // Same name and observations, the true duration (one point: the oracle knows it): a step of its own.
     planner::Action step = nominal;
     step.duration = minutes;
+    step.durations.clear();
     agenda.actions[i] = static_cast<std::int32_t>(p->human_actions.size());
     p->human_actions.push_back(std::move(step));
   }

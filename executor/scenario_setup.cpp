@@ -58,6 +58,10 @@ sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::Fl
     act.name = h.name;
     act.place = it->second.place;
     act.duration = static_cast<sim::SimTime>(h.duration) * 60'000;
+    // An uncertain duration is lived as one of its points, drawn per run (the longest is what
+    // act.duration says, for whatever bounds the run).
+    for (const planner::DurationPoint& dp : h.durations)
+      act.choices.emplace_back(static_cast<sim::SimTime>(dp.minutes) * 60'000, dp.probability);
     act.dirt = it->second.dirt;
     act.drink_request = it->second.drink_request;
     act.appliance = it->second.appliance;

@@ -157,8 +157,21 @@ void Human::finish(SimTime actual) {
 }
 
 SimTime Human::draw_duration(const Activity& a) {
-  if (durations_.kind == DurationModel::Kind::exact) return a.duration;
-  const double d = static_cast<double>(a.duration);
+  SimTime planned = a.duration;
+  if (!a.choices.empty()) {
+    // One uniform draw per uncertain activity only, so runs of fixed agendas draw as before.
+    double u = uniform01(rng_);
+    planned = a.choices.back().first;  // rounding at the top end
+    for (const auto& [ms, p] : a.choices) {
+      if (u < p) {
+        planned = ms;
+        break;
+      }
+      u -= p;
+    }
+  }
+  if (durations_.kind == DurationModel::Kind::exact) return planned;
+  const double d = static_cast<double>(planned);
   const double drawn = normal(rng_, d, durations_.relative_sigma * d);
   const double ms = std::round(drawn);
   if (!(ms >= static_cast<double>(kMinDurationMs))) return kMinDurationMs;  // NaN too

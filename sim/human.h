@@ -37,6 +37,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sim/event_queue.h"
@@ -57,6 +58,10 @@ struct Activity {
   /// If true the walk to `place` counts within `duration`: the activity ends `duration` after
   /// the walk began (at once on arrival if the walk took longer), as a planner's action does.
   bool walk_within_duration = false;
+  /// When not empty, how long it is planned to last is uncertain: one of these (milliseconds,
+  /// probability), drawn once per run from the "human" stream (the planner's distribution,
+  /// docs/planner.md D1); the DurationModel then applies around the drawn one. Empty: `duration`.
+  std::vector<std::pair<SimTime, double>> choices = {};
 };
 
 /// The widest relative spread of activity durations a model may have (a scenario's `sigma:`,

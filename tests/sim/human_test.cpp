@@ -125,6 +125,30 @@ TEST(Human, NormalDurationsComeFromTheHumanStream) {
   EXPECT_NE(a[0], std::to_string(30 * kMinute)) << "drawn, not exact";
 }
 
+TEST(Human, UncertainDurationsAreDrawnAmongTheirPoints) {
+  // watch-tv lasts 20 or 40 minutes (0.25 / 0.75): over 200 seeds each point turns up about as
+  // often as planned, the same seed draws the same, and nothing else is ever drawn.
+  const FloorPlan home = test::peis_home();
+  auto tv = [&](std::uint64_t seed) {
+    HomeSimDef def = quiet_def(home);
+    def.seed = seed;
+    def.agenda[0].duration = 40 * kMinute;
+    def.agenda[0].choices = {{20 * kMinute, 0.25}, {40 * kMinute, 0.75}};
+    HomeSim sim(home, def);
+    sim.start();
+    sim.run_until(5 * 60 * kMinute);
+    return sim.log().of_kind("activity-end").at(0).detail("duration");
+  };
+  int short_ones = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const std::string d = tv(seed);
+    ASSERT_TRUE(d == std::to_string(20 * kMinute) || d == std::to_string(40 * kMinute)) << d;
+    short_ones += d == std::to_string(20 * kMinute);
+  }
+  EXPECT_NEAR(short_ones / 200.0, 0.25, 0.1);  // 4 SE of a binomial(200, 0.25) is 0.12
+  EXPECT_EQ(tv(7), tv(7));
+}
+
 TEST(Human, DurationsAreClampedToOneSecond) {
   const FloorPlan home = test::three_rooms();
   HomeSimDef def;
