@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -15,6 +16,9 @@ namespace {
 using nlohmann::json;
 /// A belief situation: situations sorted, each once, with their probabilities.
 using Belief = std::vector<std::pair<RefSituation, double>>;
+/// What tells a node's successors apart: the observation sequence and, when some robot duration
+/// has several points, the robot's time at the successor (D3); 0 otherwise.
+using EdgeKey = std::pair<ObservationKey, Time>;
 
 Belief canonical(std::vector<std::pair<RefSituation, double>> entries) {
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -41,7 +45,8 @@ class Checker {
         doc_(doc),
         model_(problem, use_control),
         out_(out),
-        with_d_(has_uncertain_durations(problem.human_actions, problem.agendas)) {}
+        with_d_(has_uncertain_durations(problem.human_actions, problem.agendas)),
+        with_end_(has_uncertain_robot_durations(problem.robot_actions)) {}
 
   void run() {
     for (std::size_t i = 0; i < problem_.robot_actions.size(); ++i)
@@ -158,9 +163,10 @@ class Checker {
     std::string where;
     double stop = 0, value = 0, cost = 0;
     bool done = false;  ///< value and cost are final
-    /// The successors by observation sequence (probability, situations), and the stated edges.
-    std::vector<std::pair<ObservationKey, std::pair<double, Belief>>> groups;
-    std::map<ObservationKey, const json*> stated;
+    /// The successors by observation sequence and end time (probability, situations), and the
+    /// stated edges.
+    std::vector<std::pair<EdgeKey, std::pair<double, Belief>>> groups;
+    std::map<EdgeKey, const json*> stated;
     std::size_t next = 0;  ///< the group to check next
     double pending = 0;    ///< the probability of the successor being visited
   };
@@ -181,7 +187,7 @@ class Checker {
         continue;
       }
       const std::pair<double, double> result{v.value, v.cost};
-      memo_.emplace(std::make_pair(v.id, std::move(v.belief)), result);
+      remember(v.id, v.belief, result);
       stack.pop_back();
       if (stack.empty()) return result;
       Visit& parent = stack.back();
@@ -232,9 +238,17 @@ class Checker {
     return v;
   }
 
-  /// Checks robot action `a` in the visit's belief and groups its outcomes by observation sequence.
+  /// An edge as the reports name it: its observation sequence, and its end time when it can vary.
+  std::string label(const EdgeKey& k) const {
+    std::string out = observation_text(k.first);
+    if (with_end_) out += " ending at t=" + std::to_string(k.second);
+    return out;
+  }
+
+  /// Checks robot action `a` in the visit's belief and groups its outcomes by observation sequence
+  /// (and end time, D3).
   void expand(std::int32_t a, Visit& v, const json& edges) {
-    std::map<ObservationKey, std::pair<double, Belief>> groups;
+    std::map<EdgeKey, std::pair<double, Belief>> groups;
     bool inapplicable = false, violates = false, pruned = false;
     for (const auto& [s, p] : v.belief) {
       if (!model_.applicable(s, a) && !inapplicable) {
@@ -253,15 +267,27 @@ class Checker {
           pruned = true;
           report(v.where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
         }
-        auto& g = groups[model_.key(br.observations)];
+        auto& g = groups[EdgeKey{model_.key(br.observations), with_end_ ? br.next.rt : 0}];
         g.first += q;
         g.second.emplace_back(std::move(br.next), q);
       }
     }
     v.groups.assign(std::make_move_iterator(groups.begin()), std::make_move_iterator(groups.end()));
     for (const json& e : edges) {
-      const ObservationKey k = observation_key(e.at("observations"));
-      if (!v.stated.emplace(k, &e).second) report(v.where + ": two edges for " + observation_text(k));
+      EdgeKey k{observation_key(e.at("observations")), 0};
+      if (with_end_) {
+        // The JSON gives an edge no end time of its own: it is its target's time.
+        const int target = e.at("target").get<int>();
+        const auto t = nodes_.find(target);
+        if (t == nodes_.end()) {
+          report(v.where + ": edge " + observation_text(k.first) + " leads to node " + std::to_string(target) +
+                 ", which does not exist");
+          continue;
+        }
+        k.second = t->second->at("time").get<Time>();
+      }
+      const std::string text = label(k);
+      if (!v.stated.emplace(std::move(k), &e).second) report(v.where + ": two edges for " + text);
     }
   }
 
@@ -271,23 +297,23 @@ class Checker {
     auto& [total, entries] = g;
     auto it = v.stated.find(k);
     if (it == v.stated.end()) {
-      report(v.where + ": no edge for the observation sequence " + observation_text(k) + " (p=" + num(total) + ")");
+      report(v.where + ": no edge for the observation sequence " + label(k) + " (p=" + num(total) + ")");
       return;
     }
     const json& e = *it->second;
     if (differ(e.at("probability").get<double>(), total))
-      report(v.where + ": edge " + observation_text(k) + " has probability " + num(e.at("probability").get<double>()) +
+      report(v.where + ": edge " + label(k) + " has probability " + num(e.at("probability").get<double>()) +
              ", recomputed " + num(total));
     const int target = e.at("target").get<int>();
     if (!nodes_.count(target)) {
-      report(v.where + ": edge " + observation_text(k) + " leads to node " + std::to_string(target) + ", which does not exist");
+      report(v.where + ": edge " + label(k) + " leads to node " + std::to_string(target) + ", which does not exist");
       return;
     }
     for (auto& entry : entries) entry.second /= total;
     Belief next = canonical(std::move(entries));
-    if (auto m = memo_.find(std::make_pair(target, next)); m != memo_.end()) {
-      v.value += total * m->second.first;
-      v.cost += total * m->second.second;
+    if (const auto m = recall(target, next)) {
+      v.value += total * m->first;
+      v.cost += total * m->second;
       return;
     }
     v.pending = total;
@@ -303,7 +329,8 @@ class Checker {
       // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
       const auto& k = stated.first;
       const bool possible = std::any_of(v.groups.begin(), v.groups.end(), [&](const auto& g) { return g.first == k; });
-      if (!possible) report(v.where + ": edge " + observation_text(k) + " is not a possible observation sequence");
+      if (!possible)
+        report(v.where + ": edge " + label(k) + " is not a possible observation sequence" + (with_end_ ? " and end time" : ""));
     }
     const std::string action = node.at("action").get<std::string>();
     if (action != "success" && action != "failure" && v.value < v.stop - kCheckEps)
@@ -321,9 +348,43 @@ class Checker {
   std::map<int, const json*> nodes_;
   std::map<std::string, std::int32_t> actions_;
   std::set<int> reached_;
-  std::map<std::pair<int, Belief>, std::pair<double, double>> memo_;
+  // Per (node, situations), the probability vectors already visited with their (value, cost).
+  // Not keyed on the probabilities themselves: the same belief reached along different orders
+  // of robot durations (D3) differs in their last bits, and an exact key re-walked every path
+  // (a 31-node policy took a million visits).
+  struct Known {
+    std::vector<double> probabilities;
+    std::pair<double, double> result;
+  };
+  std::map<std::pair<int, std::vector<RefSituation>>, std::vector<Known>> memo_;
+  static std::pair<std::pair<int, std::vector<RefSituation>>, std::vector<double>> memo_key(int id, const Belief& b) {
+    std::vector<RefSituation> sits;
+    std::vector<double> probs;
+    for (const auto& [s, p] : b) {
+      sits.push_back(s);
+      probs.push_back(p);
+    }
+    return {{id, std::move(sits)}, std::move(probs)};
+  }
+  void remember(int id, const Belief& b, std::pair<double, double> result) {
+    auto [key, probs] = memo_key(id, b);
+    memo_[std::move(key)].push_back({std::move(probs), result});
+  }
+  std::optional<std::pair<double, double>> recall(int id, const Belief& b) const {
+    const auto [key, probs] = memo_key(id, b);
+    const auto it = memo_.find(key);
+    if (it == memo_.end()) return std::nullopt;
+    for (const Known& k : it->second) {
+      bool same = true;
+      for (std::size_t i = 0; i < probs.size() && same; ++i) same = std::fabs(k.probabilities[i] - probs[i]) <= 1e-12;
+      if (same) return k.result;
+    }
+    return std::nullopt;
+  }
   /// Some human duration has several points: situations differ in `d`, and the JSON shows it.
   bool with_d_;
+  /// Some robot duration has several points: edges differ in their target's time as well (D3).
+  bool with_end_;
 };
 
 }  // namespace

@@ -13,6 +13,13 @@
 //     search control on, is not pruned by it;
 //   - its edges are exactly the recomputed observation sequences, with their probabilities (none
 //     missing, none extra), and terminal nodes (`success` / `failure`) have none;
+//   - when some robot duration has several points (docs/planner.md D3), the successors are
+//     grouped by (observation sequence, end time) instead, and an edge's end time is its target
+//     node's `time`. The robot knows when its own action ended, so two successors seen alike but
+//     ending at different minutes are different beliefs, and a policy that merged them, or sent
+//     one to a node of the wrong time, would act on a belief that mixes robot times. The JSON
+//     format is unchanged by this: with one point per robot action every successor ends at the
+//     same minute, so the grouping and every report are those of the fixed model;
 //   - the values and costs, recomputed bottom-up (Bellman backup of the policy's own choices), are
 //     the stated ones, no node that acts is worth less than stopping there, and every node is
 //     reachable from the root.

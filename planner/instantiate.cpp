@@ -35,9 +35,9 @@ class Instantiator {
     return std::nullopt;
   }
 
-  /// A distribution (D1), its points checked where they are written. Robot actions take one
-  /// point only: uncertain robot durations (D3) are not built.
-  std::optional<DurationDistribution> distribution(const DurationSpec& d, bool robot) {
+  /// A distribution (D1), its points checked where they are written; human and robot actions
+  /// take the same forms (a robot's branches the robot's end time, D3).
+  std::optional<DurationDistribution> distribution(const DurationSpec& d) {
     DurationDistribution points;
     try {
       if (d.normal) {
@@ -91,11 +91,6 @@ class Instantiator {
       }
     } catch (const std::invalid_argument& e) {
       diags_.error(d.loc, e.what());
-      return std::nullopt;
-    }
-    if (robot && points.size() > 1) {
-      diags_.error(d.loc, "a robot action's duration must be one number of minutes: uncertain robot durations "
-                          "(docs/planner.md, D3) are not built yet");
       return std::nullopt;
     }
     return points;
@@ -213,7 +208,7 @@ std::optional<Action> instantiate(const Schema& s, const std::vector<ObjectId>& 
     if (auto f = parts.precondition(*a.precondition)) out.precondition = *f;
   }
   if (a.distribution) {
-    if (auto d = parts.distribution(*a.distribution, robot)) {
+    if (auto d = parts.distribution(*a.distribution)) {
       out.duration = max_duration(*d);
       // One point is the fixed model exactly: nothing downstream tells them apart.
       if (d->size() > 1) out.durations = std::move(*d);

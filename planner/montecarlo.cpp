@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/reference.h"
@@ -15,17 +16,27 @@ namespace {
 
 using nlohmann::json;
 
+/// What picks a node's edge: the observation sequence and, when some robot duration has several
+/// points, the end time, which is the target node's `time` (D3); 0 otherwise.
+using EdgeKey = std::pair<ObservationKey, Time>;
+
 /// A policy node as the simulation needs it.
 struct SimNode {
   std::int32_t action = -1;  ///< robot action index; -1 = terminal
   std::string name;
-  std::map<ObservationKey, int> edges;  ///< observation sequence -> target node id
+  std::map<EdgeKey, int> edges;  ///< (observation sequence, end time) -> target node id
 };
 
-std::map<int, SimNode> read_policy(const Problem& problem, const json& policy) {
+/// The policy's nodes; `with_end`: key edges by their target's time too.
+std::map<int, SimNode> read_policy(const Problem& problem, const json& policy, bool with_end) {
   std::map<std::string, std::int32_t> actions;
   for (std::size_t i = 0; i < problem.robot_actions.size(); ++i)
     actions.emplace(problem.robot_actions[i].name, static_cast<std::int32_t>(i));
+  // An edge's end time is its target's time: read every node's first (fixed robot durations
+  // need no time, and the JSON of those is read as it always was).
+  std::map<int, Time> times;
+  if (with_end)
+    for (const json& n : policy.at("nodes")) times.emplace(n.at("id").get<int>(), n.at("time").get<Time>());
   std::map<int, SimNode> nodes;
   for (const json& n : policy.at("nodes")) {
     SimNode s;
@@ -35,8 +46,20 @@ std::map<int, SimNode> read_policy(const Problem& problem, const json& policy) {
       if (it == actions.end()) throw std::runtime_error("'" + s.name + "' is not a robot action");
       s.action = it->second;
     }
-    for (const json& e : n.at("edges")) s.edges.emplace(observation_key(e.at("observations")), e.at("target").get<int>());
-    nodes.emplace(n.at("id").get<int>(), std::move(s));
+    const int id = n.at("id").get<int>();
+    for (const json& e : n.at("edges")) {
+      const int target = e.at("target").get<int>();
+      Time end = 0;
+      if (with_end) {
+        const auto t = times.find(target);
+        if (t == times.end())
+          throw std::runtime_error("node " + std::to_string(id) + ": an edge leads to node " + std::to_string(target) +
+                                   ", which does not exist");
+        end = t->second;
+      }
+      s.edges.emplace(EdgeKey{observation_key(e.at("observations")), end}, target);
+    }
+    nodes.emplace(id, std::move(s));
   }
   return nodes;
 }
@@ -60,10 +83,11 @@ std::size_t draw(const std::vector<double>& weights, std::mt19937_64& rng) {
 
 MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& policy, std::uint64_t seed, int runs) {
   const ReferenceModel model(problem, false);
+  const bool with_end = has_uncertain_robot_durations(problem.robot_actions);
   std::map<int, SimNode> nodes;
   int root = 0;
   try {
-    nodes = read_policy(problem, policy);
+    nodes = read_policy(problem, policy, with_end);
     root = policy.at("root").get<int>();
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("malformed policy JSON: ") + e.what());
@@ -101,13 +125,15 @@ MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& p
       if (!model.applicable(truth, n.action))
         throw std::runtime_error(where + ": the precondition fails in " + problem.state_to_string(truth.state));
       cost += model.cost(truth, n.action);
-      // Samples the outcomes and the durations of the human actions that start during the action.
+      // Samples the robot's own duration, the outcomes and the durations of the human actions that
+      // start during the action.
       RefBranch b = model.sample(truth, n.action, rng);
       if (b.violates) throw std::runtime_error(where + ": an interaction constraint is violated");
-      const ObservationKey key = model.key(b.observations);
+      const EdgeKey key{model.key(b.observations), with_end ? b.next.rt : 0};
       auto e = n.edges.find(key);
       if (e == n.edges.end())
-        throw std::runtime_error(where + ": no edge matches the observations " + observation_text(key));
+        throw std::runtime_error(where + ": no edge matches the observations " + observation_text(key.first) +
+                                 (with_end ? " ending at t=" + std::to_string(key.second) : std::string()));
       truth = std::move(b.next);
       id = e->second;
     }

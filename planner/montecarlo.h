@@ -2,13 +2,18 @@
 //
 // simulate_policy() plays a policy (the JSON of policy_json()) against sampled true situations:
 // each run draws an initial state, an agenda and the duration of its first action from b0, then
-// repeatedly takes the current node's action in the true situation (probabilistic outcomes
-// sampled, and the duration of each human action that starts drawn from its distribution,
-// docs/planner.md D2), computes the observation sequence that actually occurs and follows the edge
-// marked with it, until a terminal node. The run's success is the success degree of its final true
-// situation (the sum of the weights of the goals holding there; 0 when the agenda requirement fails
-// or a constraint's obligation is still pending), its cost the sum of the costs of the actions
-// taken.
+// repeatedly takes the current node's action in the true situation (its own duration drawn from
+// its distribution, docs/planner.md D3, probabilistic outcomes sampled, and the duration of each
+// human action that starts drawn from its distribution, D2), computes the observation sequence
+// that actually occurs and follows the edge marked with it, until a terminal node. The run's
+// success is the success degree of its final true situation (the sum of the weights of the goals
+// holding there; 0 when the agenda requirement fails or a constraint's obligation is still
+// pending), its cost the sum of the costs of the actions taken.
+//
+// When some robot duration has several points, the edge followed must also end when the drawn
+// duration did (its target's `time`): the robot knows when its own action ended, and a policy may
+// act differently on an early and a late end seen alike. A one-point duration draws no random
+// number, so a seed gives the very runs it gave before robot durations could be uncertain.
 // Uses the reference semantics of planner/reference.h, not the planner's Space.
 //
 // The mean success is an unbiased estimate of the policy's value, except where a terminal belief
@@ -35,8 +40,9 @@ struct MonteCarloResult {
 
 /// Runs `policy` `runs` times against `problem` with a std::mt19937_64 seeded from `seed`.
 /// Throws std::runtime_error when the policy cannot be executed: no edge matches the observations
-/// that occur, a node or action is unknown, or the action is not admissible in the true situation
-/// (precondition, horizon, an interaction constraint).
+/// that occur (and, with uncertain robot durations, the end time), a node or action is unknown,
+/// or the action is not admissible in the true situation (precondition, horizon, an interaction
+/// constraint).
 MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& policy, std::uint64_t seed, int runs);
 
 }  // namespace cohabit::planner

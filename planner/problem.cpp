@@ -52,6 +52,10 @@ bool has_uncertain_durations(const std::vector<Action>& human, const std::vector
   return false;
 }
 
+bool has_uncertain_robot_durations(const std::vector<Action>& robot) {
+  return std::any_of(robot.begin(), robot.end(), [](const Action& a) { return a.durations.size() > 1; });
+}
+
 SlotId Problem::slot_of(std::int32_t fn, std::span<const Value> args) const {
   const Function& f = functions[fn];
   std::size_t idx = 0;

@@ -109,6 +109,9 @@ struct Agenda {
 /// Whether some human action or agenda has a duration of more than one point (then situations
 /// differ in the drawn duration `d`, and outputs show it).
 [[nodiscard]] bool has_uncertain_durations(const std::vector<Action>& human, const std::vector<Agenda>& agendas);
+/// Whether some robot action has a duration of more than one point (D3: then the successors of
+/// one node can differ in the robot's time, and outputs show each branch's end).
+[[nodiscard]] bool has_uncertain_robot_durations(const std::vector<Action>& robot);
 
 class Problem;
 /// The minutes at which `agenda`'s action number `done` can begin (every way of drawing the

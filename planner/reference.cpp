@@ -173,9 +173,20 @@ void ReferenceModel::finish(RefBranch& b, Time end) const {
 
 std::vector<RefBranch> ReferenceModel::branches(const RefSituation& s, std::int32_t action) const {
   const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
-  const Time end = s.rt + a.duration;
+  std::vector<RefBranch> out;
+  // Each point of the robot's duration is a timeline of its own, ending at its own minute (D3).
+  for (const DurationPoint& point : duration_points(a)) {
+    if (point.probability <= 0) continue;
+    unfold(s, a, point, out);
+  }
+  return out;
+}
+
+void ReferenceModel::unfold(const RefSituation& s, const Action& a, const DurationPoint& point,
+                            std::vector<RefBranch>& out) const {
+  const Time end = s.rt + point.minutes;  // at most a.duration, which the grounder checked fits
   const Stepper step{*this};
-  std::vector<RefBranch> cur{RefBranch{1.0, s, {}, false, false}};
+  std::vector<RefBranch> cur{RefBranch{point.probability, s, {}, false, false}};
   // One round per human completion: every branch whose first remaining action ends by `end`
   // completes it, once per outcome, and then branches over the duration of the action that
   // follows; a branch whose human is still busy at `end` is carried over as it is. Branches differ
@@ -202,18 +213,17 @@ std::vector<RefBranch> ReferenceModel::branches(const RefSituation& s, std::int3
           continue;
         }
         // The successor starts at its predecessor's end, with its own distribution.
-        for (const DurationPoint& point : duration_points(human(done.next.agenda.front()))) {
-          if (point.probability <= 0) continue;
+        for (const DurationPoint& hp : duration_points(human(done.next.agenda.front()))) {
+          if (hp.probability <= 0) continue;
           RefBranch nb = done;
-          nb.probability *= point.probability;
-          nb.next.d = point.minutes;
+          nb.probability *= hp.probability;
+          nb.next.d = hp.minutes;
           next.push_back(std::move(nb));
         }
       }
     }
     cur = std::move(next);
   }
-  std::vector<RefBranch> out;
   for (const RefBranch& b : cur) {
     for (const Outcome& o : a.outcomes) {
       if (o.probability <= 0) continue;
@@ -223,7 +233,6 @@ std::vector<RefBranch> ReferenceModel::branches(const RefSituation& s, std::int3
       out.push_back(std::move(nb));
     }
   }
-  return out;
 }
 
 namespace {
@@ -264,9 +273,12 @@ DurationPoint pick(const DurationDistribution& points, std::mt19937_64& rng) {
 
 RefBranch ReferenceModel::sample(const RefSituation& s, std::int32_t action, std::mt19937_64& rng) const {
   const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
-  const Time end = s.rt + a.duration;
+  // The robot's duration is drawn as the action starts; a one-point duration draws nothing, so a
+  // problem with fixed robot durations consumes the random numbers it did before D3.
+  const DurationPoint own = pick(duration_points(a), rng);
+  const Time end = s.rt + own.minutes;
   const Stepper step{*this};
-  RefBranch b{1.0, s, {}, false, false};
+  RefBranch b{own.probability, s, {}, false, false};
   // Each pass completes one human action: at most as many passes as the agenda has actions.
   while (completing(b.next, end)) {
     const Action& h = human(b.next.agenda.front());

@@ -1,10 +1,11 @@
 // A plain, slow reference implementation of the planner's semantics, for checking the planner.
 //
 // Written from the semantics (the paper's "States, situations and actions", "Partial
-// observability" and "Planning problem and policy", and docs/planner.md's D2 for uncertain human
-// durations, as this project reads them) and sharing no code with planner/space.h: states are
-// plain value vectors, remaining agendas plain index vectors, and every successor is enumerated
-// outcome by outcome and duration point by duration point. Only the grounded Problem (with
+// observability" and "Planning problem and policy", and docs/planner.md's D2 and D3 for uncertain
+// human and robot durations, as this project reads them) and sharing no code with
+// planner/space.h: states are plain value vectors, remaining agendas plain index vectors, and
+// every successor is enumerated outcome by outcome and duration point by duration point (the
+// robot's own first). Only the grounded Problem (with
 // duration_points) and its FormulaPool (holds / progress / eval) are used. planner/evaluator.h
 // checks a policy with it and planner/montecarlo.h executes one with it.
 //
@@ -23,7 +24,15 @@
 // Outcome and duration probabilities multiply. Each of these state changes is one step of the
 // situation's timeline, along which the interaction constraints are progressed. With every
 // duration a single point this is the paper's model, d being the first remaining action's
-// duration. Robot actions have one duration (Action::duration).
+// duration.
+//
+// A robot action's own duration t_a may have several points too (docs/planner.md D3): each point
+// is a timeline of its own, unfolded as above with its own e, its probability multiplying the
+// rest. So one situation's successors can differ in rt'. That is information, not noise: the
+// robot knows when its own action ended, so whoever groups successors into beliefs (the
+// evaluator, Monte Carlo) must group by end time as well as by observations, and every belief
+// keeps one rt. Precondition and cost stay where the action starts: the robot commits to the
+// action before it knows how long it will take.
 //
 // Conventions the semantics leave open, taken as the planner takes them: the initial state began
 // at min(rt0, ht0); `time` in an effect or observation is the time the action ends; an assignment
@@ -94,12 +103,13 @@ class ReferenceModel {
   [[nodiscard]] bool applicable(const RefSituation& s, std::int32_t action) const;
   /// The action's cost in the state where it starts (never below 0).
   [[nodiscard]] double cost(const RefSituation& s, std::int32_t action) const;
-  /// Every way robot action `action` can play out from `s` (each combination of the outcomes of
-  /// the actions that end and the durations of the human actions that start), with its
-  /// probability (> 0).
+  /// Every way robot action `action` can play out from `s` (each combination of its own duration
+  /// point, the outcomes of the actions that end and the durations of the human actions that
+  /// start), with its probability (> 0). A branch's `next.rt` is where its robot duration ended.
   [[nodiscard]] std::vector<RefBranch> branches(const RefSituation& s, std::int32_t action) const;
-  /// One way robot action `action` plays out from `s`, its outcomes and the durations of the human
-  /// actions that start sampled with `rng` (a one-point duration draws nothing).
+  /// One way robot action `action` plays out from `s`, its own duration, its outcomes and the
+  /// durations of the human actions that start sampled with `rng` (a one-point duration draws
+  /// nothing, so fixed durations consume the random numbers they always did).
   [[nodiscard]] RefBranch sample(const RefSituation& s, std::int32_t action, std::mt19937_64& rng) const;
 
   /// Sum of the weights of the goals holding in `s`'s state.
@@ -127,6 +137,8 @@ class ReferenceModel {
   /// Human action `action` (an agenda entry).
   [[nodiscard]] const Action& human(std::int32_t action) const;
   SlotId target_slot(TermId target, const std::vector<Value>& state, Time t) const;
+  /// Appends to `out` the branches of robot action `a` from `s` when it lasts `point`.
+  void unfold(const RefSituation& s, const Action& a, const DurationPoint& point, std::vector<RefBranch>& out) const;
   void finish(RefBranch& b, Time end) const;
 
   const Problem& problem_;

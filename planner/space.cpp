@@ -16,6 +16,7 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
   belief_offsets_.push_back(0);
   for (const Action& a : problem_.human_actions) human_points_.push_back(duration_points(a));
+  for (const Action& a : problem_.robot_actions) robot_points_.push_back(duration_points(a));
   analyse_goals();
   analyse_steps();
   key_states_on_fluents();
@@ -353,18 +354,18 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
   } else if (!pool.holds(a.precondition, state(from.state), from.rt, problem_)) {
     return ExpandStatus::Inapplicable;
   }
-  const Time end = from.rt + a.duration;
-
-  cur_.clear();
+  // Each point of the robot's duration is unfolded on its own, with its own end (D3); a fixed
+  // duration is the one point, and the loop runs once.
+  Time end = 0;
+  bool first_step = true;
+  const bool timed = ic_timed_;
   obs_arena_.clear();
   src_arena_.clear();
-  cur_.push_back({1.0, from.ht, from.d, from.rest, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry});
-  const bool timed = ic_timed_;
+  branch_sources_.clear();
 
   // Moves partial timeline `pt` to the states `act`'s outcomes produce at time t, appending them
   // to next_; false when a constraint fails on the way. A human action's successors branch over
   // the duration of the agenda's next action, which starts at t (D2).
-  bool first_step = true;
   auto step = [&](const Partial& pt, std::int32_t index, Time t, bool robot) -> bool {
     const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
                               : problem_.human_actions[static_cast<std::size_t>(index)];
@@ -431,46 +432,54 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
   // the human first). In 64 bits: ht may be near 2e9 (planner/types.h).
   auto completes = [&](const Partial& pt) { return pt.rest != 0 && std::int64_t{pt.ht} + pt.d <= end; };
 
-  // Human actions complete in rounds: each round moves every timeline whose human completes an
-  // action before the robot's end by one action. With fixed durations all timelines move
-  // together, as one sequence of steps.
-  while (std::any_of(cur_.begin(), cur_.end(), completes)) {
-    next_.clear();
-    for (const Partial& pt : cur_) {
-      if (!completes(pt)) {
-        next_.push_back(pt);
-        continue;
-      }
-      if (!step(pt, suffixes_[static_cast<std::size_t>(pt.rest)].first, pt.ht + pt.d, false))
-        return ExpandStatus::Violates;
-    }
-    cur_.swap(next_);
-    first_step = false;
-  }
-  next_.clear();
-  for (const Partial& pt : cur_)
-    if (!step(pt, action, end, true)) return ExpandStatus::Violates;
-  cur_.swap(next_);
+  for (const DurationPoint& rp : robot_points_[static_cast<std::size_t>(action)]) {
+    end = from.rt + rp.minutes;
+    first_step = true;
+    cur_.clear();
+    cur_.push_back({rp.probability, from.ht, from.d, from.rest, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry});
 
-  for (const Partial& pt : cur_) {
-    Situation s;
-    s.state = pt.state;
-    s.rt = end;
-    s.ht = pt.ht;
-    s.d = pt.d;
-    s.rest = pt.rest;
-    s.ic = pt.ic;
-    s.since = pt.since;
-    s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
-    if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
-    ObservationId obs = pt.record != kNoEntry ? step_outcomes_[pt.record].alone : ObservationId{};
-    if (!obs.valid()) {
-      const std::span<const std::int32_t> row(obs_arena_.data() + pt.obs_begin, pt.obs_end - pt.obs_begin);
-      obs = ObservationId{obs_rows_.intern(row)};
-      note_sources(obs, std::span<const std::int32_t>(src_arena_.data() + pt.src_begin, pt.src_end - pt.src_begin));
-      if (pt.record != kNoEntry) step_outcomes_[pt.record].alone = obs;
+    // Human actions complete in rounds: each round moves every timeline whose human completes an
+    // action before the robot's end by one action. With fixed durations all timelines move
+    // together, as one sequence of steps.
+    while (std::any_of(cur_.begin(), cur_.end(), completes)) {
+      next_.clear();
+      for (const Partial& pt : cur_) {
+        if (!completes(pt)) {
+          next_.push_back(pt);
+          continue;
+        }
+        if (!step(pt, suffixes_[static_cast<std::size_t>(pt.rest)].first, pt.ht + pt.d, false))
+          return ExpandStatus::Violates;
+      }
+      cur_.swap(next_);
+      first_step = false;
     }
-    out.push_back({pt.p, s, obs});
+    next_.clear();
+    for (const Partial& pt : cur_)
+      if (!step(pt, action, end, true)) return ExpandStatus::Violates;
+    cur_.swap(next_);
+
+    for (const Partial& pt : cur_) {
+      Situation s;
+      s.state = pt.state;
+      s.rt = end;
+      s.ht = pt.ht;
+      s.d = pt.d;
+      s.rest = pt.rest;
+      s.ic = pt.ic;
+      s.since = pt.since;
+      s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
+      if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
+      ObservationId obs = pt.record != kNoEntry ? step_outcomes_[pt.record].alone : ObservationId{};
+      if (!obs.valid()) {
+        const std::span<const std::int32_t> row(obs_arena_.data() + pt.obs_begin, pt.obs_end - pt.obs_begin);
+        obs = ObservationId{obs_rows_.intern(row)};
+        note_sources(obs, std::span<const std::int32_t>(src_arena_.data() + pt.src_begin, pt.src_end - pt.src_begin));
+        if (pt.record != kNoEntry) step_outcomes_[pt.record].alone = obs;
+      }
+      out.push_back({pt.p, s, obs});
+      branch_sources_.emplace_back(pt.src_begin, pt.src_end);
+    }
   }
   return ExpandStatus::Ok;
 }
@@ -506,24 +515,27 @@ void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
     for (const Branch& br : branches_) {
       const double p = w.probability * br.probability;
       if (p <= 0) continue;
+      // Grouped by what the robot observes and when its action ended (D3: the end is one
+      // minute for every branch of a fixed duration).
       std::uint32_t g = 0;
-      while (g < groups_.size() && groups_[g].first != br.observations) ++g;
-      if (g == groups_.size()) groups_.emplace_back(br.observations, 0.0);
-      groups_[g].second += p;
+      while (g < groups_.size() && (groups_[g].obs != br.observations || groups_[g].end != br.next.rt)) ++g;
+      if (g == groups_.size()) groups_.push_back({br.observations, br.next.rt, 0.0});
+      groups_[g].probability += p;
       pending_.push_back({g, {intern_situation(br.next), p}});
     }
   }
-  // Successors in a canonical order (by observation-sequence id) so runs are reproducible.
+  // Successors in a canonical order (by observation-sequence id, then end) so runs are reproducible.
   order_.resize(groups_.size());
   for (std::uint32_t g = 0; g < order_.size(); ++g) order_[g] = g;
-  std::sort(order_.begin(), order_.end(),
-            [&](std::uint32_t x, std::uint32_t y) { return groups_[x].first < groups_[y].first; });
+  std::sort(order_.begin(), order_.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return groups_[x].obs != groups_[y].obs ? groups_[x].obs < groups_[y].obs : groups_[x].end < groups_[y].end;
+  });
   for (const std::uint32_t g : order_) {
     entries_.clear();
-    const double total = groups_[g].second;
+    const double total = groups_[g].probability;
     for (const Pending& pe : pending_)
       if (pe.group == g) entries_.push_back({pe.entry.situation, pe.entry.probability / total});
-    ex.edges.push_back({groups_[g].first, total, intern_belief(entries_)});
+    ex.edges.push_back({groups_[g].obs, total, intern_belief(entries_)});
   }
 }
 

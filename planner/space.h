@@ -2,10 +2,11 @@
 // transition and observation functions, with every object interned once.
 //
 // Data flow: Space::initial_belief() builds b0 from the problem's initial states and agendas.
-// Space::expand(b, a) applies robot action `a` to every situation of `b` (situation.cpp: the
-// human actions that complete first, then the robot's outcome, checking the interaction
-// constraints on every state of the way and progressing search control), groups the resulting
-// situations by observation sequence and returns one successor belief per sequence with its
+// Space::expand(b, a) applies robot action `a` to every situation of `b` (transition(): for each
+// point of the robot's duration, the human actions that complete first, then the robot's
+// outcome, checking the interaction constraints on every state of the way and progressing search
+// control), groups the resulting situations by observation sequence and the robot's end time
+// (one end with a fixed duration) and returns one successor belief per group with its
 // probability. Stop values (success degrees) come from Space::stop_value(b).
 //
 // The search asks the same questions of the same states from many situations (15 million
@@ -170,7 +171,9 @@ class Space {
   /// action `action` is applied to belief `b`, over just the situations of `b` that produce `o`
   /// (observed_actions(o) names every action that ever emitted the same literals anywhere). It
   /// re-applies the action, so it interns nothing new for an edge the search already built.
-  [[nodiscard]] std::vector<std::string> edge_observed_actions(BeliefId b, std::int32_t action, ObservationId o);
+  /// `ended`, when not negative, keeps only the branches on which the robot's action ended then (D3).
+  [[nodiscard]] std::vector<std::string> edge_observed_actions(BeliefId b, std::int32_t action, ObservationId o,
+                                                               Time ended = -1);
   /// `o` in the human's terms: `relax ended (human-in = livingroom)`, the robot's own observation
   /// as `robot-look(kitchen) saw human-in = kitchen`, parts joined by "; ", or `nothing observed`.
   /// `robot_action` (index into Problem::robot_actions), when given, names the robot action of the
@@ -333,18 +336,27 @@ class Space {
   std::vector<Partial> cur_, next_;
   /// Per human action, its duration points (one for a fixed duration); the empty agenda's is {0: 1}.
   std::vector<DurationDistribution> human_points_;
+  /// Per robot action, its duration points (D3; one for a fixed duration).
+  std::vector<DurationDistribution> robot_points_;
   const DurationDistribution no_points_{DurationPoint{0, 1.0}};
   std::vector<std::int32_t> obs_arena_;
   std::vector<std::int32_t> src_arena_;
   std::vector<Literal> literals_;
   std::vector<Value> scratch_state_;
   std::vector<Branch> branches_;
+  /// Per branch of the last transition(), its emitters: src_arena_[first, second).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> branch_sources_;
   struct Pending {
     std::uint32_t group;
     Weighted entry;
   };
   std::vector<Pending> pending_;
-  std::vector<std::pair<ObservationId, double>> groups_;
+  struct Group {
+    ObservationId obs;
+    Time end;  // the robot's time at the successor
+    double probability;
+  };
+  std::vector<Group> groups_;
   std::vector<Weighted> entries_;
   std::vector<std::int64_t> belief_row_;
   std::vector<std::uint32_t> order_;

@@ -83,7 +83,7 @@ std::vector<std::string> Space::observed_actions(ObservationId o) const {
   return out;
 }
 
-std::vector<std::string> Space::edge_observed_actions(BeliefId b, std::int32_t action, ObservationId o) {
+std::vector<std::string> Space::edge_observed_actions(BeliefId b, std::int32_t action, ObservationId o, Time ended) {
   const std::size_t count = observations(o).size();
   std::vector<std::vector<std::int32_t>> found(count);
   std::vector<Branch> out;
@@ -92,12 +92,13 @@ std::vector<std::string> Space::edge_observed_actions(BeliefId b, std::int32_t a
   for (std::uint32_t i = begin; i < end; ++i) {
     const Situation from = situation(belief_entries_[i].situation);
     if (transition(from, action, out) != ExpandStatus::Ok) continue;
-    // transition() leaves one partial timeline per branch, in order, with its emitters in
-    // src_arena_: one per observation of the sequence (the last is the robot action's).
-    for (std::size_t k = 0; k < out.size() && k < cur_.size(); ++k) {
-      if (out[k].observations != o) continue;
-      for (std::uint32_t j = cur_[k].src_begin; j < cur_[k].src_end; ++j) {
-        const std::size_t entry = j - cur_[k].src_begin;
+    // transition() leaves, per branch in order, where its emitters are in src_arena_: one per
+    // observation of the sequence (the last is the robot action's).
+    for (std::size_t k = 0; k < out.size() && k < branch_sources_.size(); ++k) {
+      if (out[k].observations != o || (ended >= 0 && out[k].next.rt != ended)) continue;
+      const auto [first, last] = branch_sources_[k];
+      for (std::uint32_t j = first; j < last; ++j) {
+        const std::size_t entry = j - first;
         if (entry < count) found[entry].push_back(src_arena_[j]);
       }
     }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -128,21 +129,48 @@ TEST(DurationsCli, MalformedDistributionsAreRefusedWithTheirPlace) {
   }
 }
 
-TEST(DurationsCli, RobotDistributionsOfSeveralPointsAreNotBuiltAndSaySo) {
+TEST(DurationsCli, RobotDistributionsBranchOnWhenTheActionEnded) {
+  // D3: a move of 2 or 4 minutes. The plan's branches say when the robot's action ended, the
+  // JSON's targets are at those times, and a malformed robot distribution is refused at its line
+  // and column as a human one is.
   const std::string dir = testing::fresh_dir("durations", "robot");
   std::filesystem::create_directories(dir);
   std::string text = problem_with("3");
-  text.replace(text.find("  - {action: wait, duration: 1}"), 31, "  - {action: wait, duration: {1: 0.5, 2: 0.5}}");
+  text.replace(text.find("    duration: 2\n"), 16, "    duration: {2: 0.5, 4: 0.5}\n");
   std::ofstream(dir + "/p.yaml") << text;
-  const auto r = run_cohabit("plan " + dir + "/p.yaml");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "p.yaml:13:30: error: a robot action's duration must be one number of minutes: "
-                                 "uncertain robot durations (docs/planner.md, D3) are not built yet"))
-      << r.output;
-  // One point is the fixed model and is accepted.
-  text.replace(text.find("{1: 0.5, 2: 0.5}"), 16, "{2: 1}");
+  const std::string json = dir + "/policy.json";
+  const auto r = run_cohabit("plan " + dir + "/p.yaml --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, ", ended at t=4  (p=0.5000")) << r.output;
+  EXPECT_TRUE(contains(r.output, ", ended at t=6  (p=0.5000")) << r.output;
+  EXPECT_TRUE(contains(r.output, "value: 1.000000")) << r.output;
+  const auto doc = nlohmann::json::parse(testing::slurp(json));
+  bool split = false;  // some node's edges lead to the two ends of the move
+  for (const auto& node : doc["nodes"]) {
+    std::set<int> ends;
+    for (const auto& e : node["edges"]) ends.insert(doc["nodes"][e["target"].get<std::size_t>()]["time"].get<int>());
+    split = split || ends == std::set<int>{node["time"].get<int>() + 2, node["time"].get<int>() + 4};
+  }
+  EXPECT_TRUE(split) << doc.dump();
+
+  text.replace(text.find("{2: 0.5, 4: 0.5}"), 16, "{2: 0.5, 4: 0.6}");
   std::ofstream(dir + "/p.yaml") << text;
-  EXPECT_EQ(run_cohabit("plan " + dir + "/p.yaml").code, 0);
+  const auto bad = run_cohabit("plan " + dir + "/p.yaml");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "p.yaml:11:15: error: the probabilities of a duration must sum to 1, got 1.1"))
+      << bad.output;
+
+  // One point is the fixed model: the same plan, printed without end times.
+  text.replace(text.find("{2: 0.5, 4: 0.6}"), 16, "{2: 1}");
+  std::ofstream(dir + "/p.yaml") << text;
+  const auto one = run_cohabit("plan " + dir + "/p.yaml");
+  EXPECT_EQ(one.code, 0) << one.output;
+  EXPECT_FALSE(contains(one.output, "ended at t=")) << one.output;
+  text.replace(text.find("{2: 1}"), 6, "2");
+  std::ofstream(dir + "/p.yaml") << text;
+  const auto fixed = run_cohabit("plan " + dir + "/p.yaml");
+  auto without_seconds = [](std::string out) { return out.substr(0, out.find("seconds:")); };
+  EXPECT_EQ(without_seconds(one.output), without_seconds(fixed.output));
 }
 
 }  // namespace

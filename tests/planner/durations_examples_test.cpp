@@ -1,4 +1,4 @@
-// The shipped problems with uncertain durations (docs/planner.md D1-D2), checked as the fixed
+// The shipped problems with uncertain durations (docs/planner.md D1-D3), checked as the fixed
 // ones are: the search's policy passes the independent evaluator, its JSON carries the drawn
 // duration of every situation, and Monte Carlo execution of it (which draws every duration anew)
 // agrees with its value and cost within 4 standard errors.
@@ -97,6 +97,34 @@ TEST(DurationsExamples, OnePointDistributionsAreTheFixedModel) {
   ASSERT_EQ(b.solve(), SearchStatus::Optimal);
   EXPECT_EQ(a.stats().expanded, b.stats().expanded);
   EXPECT_EQ(policy_json(extract_policy(a), a), policy_json(extract_policy(b), b));
+}
+
+TEST(DurationsExamples, ThreeRoomsWithTheRobotsDurationsUncertain) {
+  // D3: moves of 2 or 3 minutes, a clean of 7, 10 or 13. The robot knows when its action ended,
+  // so some node has edges with the same observations and different end times, each target
+  // belief at one robot time.
+  auto p = shipped("scenarios/three-rooms/robot-uncertain.yaml");
+  ASSERT_TRUE(p);
+  ASSERT_TRUE(has_uncertain_robot_durations(p->robot_actions));
+  EXPECT_FALSE(has_uncertain_durations(p->human_actions, p->agendas));
+  const nlohmann::json doc = plan_and_check(*p, 1.0, 4.0);
+  std::size_t split_by_end = 0;
+  for (const auto& node : doc["nodes"]) {
+    std::set<int> ends;
+    std::set<std::string> seen;
+    for (const auto& e : node["edges"]) {
+      ends.insert(doc["nodes"][e["target"].get<std::size_t>()]["time"].get<int>());
+      seen.insert(e["observations"].dump());
+    }
+    if (ends.size() > 1 && seen.size() < node["edges"].size()) ++split_by_end;
+    for (const auto& s : node["belief"]) EXPECT_EQ(s["rt"], node["time"]);
+  }
+  EXPECT_GT(split_by_end, 5u);
+  // With every robot duration at its longest point the plan is the fixed model's, and slower.
+  for (Action& a : p->robot_actions) a.durations.clear();
+  Search fixed(*p, {});
+  ASSERT_EQ(fixed.solve(), SearchStatus::Optimal);
+  EXPECT_NEAR(extract_policy(fixed).root().value, 1.0, 1e-9);
 }
 
 }  // namespace
