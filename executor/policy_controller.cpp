@@ -5,6 +5,7 @@
 
 #include "sim/motion.h"
 #include "sim/navigation.h"
+#include "sim/rng.h"
 
 namespace cohabit::executor {
 
@@ -50,6 +51,10 @@ void PolicyController::start() {
 void PolicyController::run(sim::SimTime limit, sim::SimTime step_ms) {
   start();
   while (!finished() && sim_.now() < limit) sim_.run_until(std::min(limit, sim_.now() + step_ms));
+}
+
+bool PolicyController::ends_now(const planner::PolicyEdge& edge) const {
+  return search_->space().robot_time(policy_->nodes[static_cast<std::size_t>(edge.target)].belief) == node_rt_ + drawn_;
 }
 
 planner::Time PolicyController::planner_now() const {
@@ -124,6 +129,21 @@ void PolicyController::enter(std::int32_t id) {
     return;
   }
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(node.action)];
+  drawn_ = cmd.nominal;
+  const planner::Action& act = problem_->robot_actions[static_cast<std::size_t>(node.action)];
+  const bool uncertain = act.durations.size() > 1;
+  if (uncertain) {
+    // Drawn here, once per action, from a stream of its own: a fixed-duration run draws nothing.
+    double u = sim::uniform01(sim_.rng().stream("robot-durations"));
+    drawn_ = act.durations.back().minutes;
+    for (const planner::DurationPoint& dp : act.durations) {
+      if (u < dp.probability) {
+        drawn_ = dp.minutes;
+        break;
+      }
+      u -= dp.probability;
+    }
+  }
   // Staying where the human is believed to be breaks a constraint already: a plan from here
   // (leaving), if the monitor has one; a move is guarded when it is about to drive instead.
   if (options_.guard && cmd.kind != CommandKind::go_to && unsafe_here(nullptr)) {
@@ -139,7 +159,7 @@ void PolicyController::enter(std::int32_t id) {
       // The planner changes robot-in when a move ends, so the robot stays where it is until the
       // drive can end on time: wait first, then drive (estimated at the robot's speed along the
       // navigator's route), and arrive when the planner's move ends.
-      const sim::SimTime wait_first = std::max<sim::SimTime>(0, cmd.nominal * kMsPerMinute - estimated_drive_ms(cmd.argument));
+      const sim::SimTime wait_first = std::max<sim::SimTime>(0, drawn_ * kMsPerMinute - estimated_drive_ms(cmd.argument));
       if (wait_first > 0) {
         robot.wait(wait_first, [this, id, done](bool ok, std::string why) {
           if (!ok) {
@@ -153,8 +173,12 @@ void PolicyController::enter(std::int32_t id) {
       }
       break;
     }
-    case CommandKind::clean: robot.clean(cmd.argument, done); break;
-    case CommandKind::wait: robot.wait(cmd.nominal * kMsPerMinute, done); break;
+    case CommandKind::clean:
+      // A clean of uncertain length (D3) lasts, in the world, the minutes drawn for it.
+      if (uncertain) robot.clean(cmd.argument, drawn_ * kMsPerMinute, done);
+      else robot.clean(cmd.argument, done);
+      break;
+    case CommandKind::wait: robot.wait(drawn_ * kMsPerMinute, done); break;
     case CommandKind::get_drink: robot.get_drink(done); break;
     case CommandKind::deliver: robot.deliver(done); break;
   }
@@ -334,7 +358,7 @@ void PolicyController::command_done(bool ok, const std::string& why) {
     give_up(cmd.action_name, why);
     return;
   }
-  const sim::SimTime remaining = node_start_ + cmd.nominal * kMsPerMinute - sim_.now();
+  const sim::SimTime remaining = node_start_ + drawn_ * kMsPerMinute - sim_.now();
   if (remaining > 0) {
     sim_.robot().wait(remaining, [this](bool wait_ok, std::string wait_why) {
       if (!wait_ok) {
@@ -433,7 +457,7 @@ void PolicyController::action_end() {
     if (options_.observe)
       for (const planner::ObservationSequence* candidate : {&seq, &on_time})
         for (const planner::PolicyEdge& edge : node.edges)
-          if (at == node_ && space.observations(edge.obs) == *candidate) at = edge.target;
+          if (at == node_ && ends_now(edge) && space.observations(edge.obs) == *candidate) at = edge.target;
     const ReplanReason why = options_.guard && human_elsewhere(at) ? ReplanReason::human_elsewhere : ReplanReason::decision;
     deciding_ = at;
     const auto plan = replanner_(why);
@@ -446,8 +470,10 @@ void PolicyController::action_end() {
   if (!options_.observe && !node.edges.empty()) {
     // Blind: the policy does not branch on what is seen (there is one edge, or it is followed
     // as the most probable outcome).
-    const auto best = std::max_element(node.edges.begin(), node.edges.end(),
-                                       [](const auto& a, const auto& b) { return a.probability < b.probability; });
+    // (Among the edges that end when the action did: the robot knows that much, D3.)
+    const auto best = std::max_element(node.edges.begin(), node.edges.end(), [&](const auto& a, const auto& b) {
+      return std::pair(ends_now(a), a.probability) < std::pair(ends_now(b), b.probability);
+    });
     observed_.push_back(seq);
     log_edge(node, static_cast<std::size_t>(best - node.edges.begin()), space.observations(best->obs));
     enter(best->target);
@@ -456,7 +482,7 @@ void PolicyController::action_end() {
   for (const planner::ObservationSequence* candidate : {&seq, &on_time}) {
     if (candidate == &on_time && on_time.size() == seq.size()) break;
     for (const planner::PolicyEdge& edge : node.edges) {
-      if (space.observations(edge.obs) != *candidate) continue;
+      if (!ends_now(edge) || space.observations(edge.obs) != *candidate) continue;
       if (candidate == &on_time)
         sim_.log().record(sim_.now(), "late-observation", kWho).with("node", node_).with("dropped", sequence_text(seq));
       observed_.push_back(*candidate);

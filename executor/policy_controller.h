@@ -2,7 +2,8 @@
 //
 // At a policy node the controller issues the node's robot action as a robot command
 // (executor/command_binding.h) and pads it with a wait so that the action takes exactly the
-// planner's nominal duration (minutes x 60 000 ms); a command that takes longer is logged as
+// planner's duration (minutes x 60 000 ms; with a distribution, D3, a point drawn from it on the
+// run's "robot-durations" stream, which is what the robot's action takes in this run); a command that takes longer is logged as
 // `controller-late` with its overrun. A move waits first and drives last (the drive estimated
 // along the navigator's route at the robot's speed): the planner changes robot-in when a move
 // ends, so the robot must not be elsewhere before then. Meanwhile every human activity that ends and is
@@ -11,7 +12,8 @@
 // (executor/state_mapping.h). When the action's time is up the controller adds the robot
 // action's own observation (in the mapped state then), forms the observation sequence exactly as
 // the planner does (the non-empty human observations in order, then the robot's, possibly empty)
-// and follows the node's edge whose Space::observations() equals it.
+// and follows the node's edge whose Space::observations() equals it (and, when the node's edges
+// differ in when the action ends, whose end is the drawn one).
 //
 // Ties: the decision at the end of an action is taken in a zero-delay event after the command's
 // end, so a human activity ending at the same millisecond counts as during the action, like the
@@ -262,6 +264,12 @@ class PolicyController : public RobotController {
   std::int32_t deciding_ = -1;   // see deciding_node()
   bool decision_waits_ = false;  // an action ended at a minute's end: decide after its slice
   planner::Time node_rt_ = 0;
+  /// How long the current node's robot action lasts, minutes: its one duration, or the point
+  /// drawn from its distribution (D3) from the "robot-durations" stream when it has several.
+  planner::Time drawn_ = 0;
+  /// Whether `edge` leaves the current node at the end the robot's action had (always, with a
+  /// fixed duration: every edge of a node then ends at the same minute).
+  [[nodiscard]] bool ends_now(const planner::PolicyEdge& edge) const;
   planner::ObservationSequence human_obs_;
   std::vector<bool> human_obs_late_;  // per human_obs_ entry: it ended before this action began
   int retries_ = 0;                   // drives retried in this node after being blocked

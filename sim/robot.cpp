@@ -118,16 +118,19 @@ void Robot::go_to(const std::string& place, CommandDone done) {
   drive_to(spot->at, [this] { finish(true, {}); });
 }
 
-void Robot::clean(const std::string& room, CommandDone done) {
+void Robot::clean(const std::string& room, CommandDone done) { clean(room, def_.clean_duration, std::move(done)); }
+
+void Robot::clean(const std::string& room, SimTime length, CommandDone done) {
   if (!begin("clean", room, done)) return;
+  if (length <= 0) return finish(false, "a clean must last more than 0 ms");
   if (room_index(ctx_.plan, room) < 0) return finish(false, "unknown room " + room);
   if (room_name_at(ctx_.plan, ctx_.world.position(Agent::robot)) != room) {
     return finish(false, "not in room " + room);
   }
   if (ctx_.state.battery_empty()) return finish(false, "battery empty");
-  const double full = static_cast<double>(def_.clean_duration);
+  const double full = static_cast<double>(length);
   const double needed = def_.drain_per_clean_minute * full / kMsPerMinute;
-  SimTime duration = def_.clean_duration;
+  SimTime duration = length;
   bool ok = true;
   if (needed > ctx_.state.battery && def_.drain_per_clean_minute > 0) {
     duration = static_cast<SimTime>(

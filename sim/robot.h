@@ -65,6 +65,9 @@ class Robot {
 
   /// Cleans `room` once (the robot must be in it).
   void clean(const std::string& room, CommandDone done = {});
+  /// Cleans `room` once in `length` ms instead of clean_duration (a floor that takes longer this
+  /// time): the same dirt removed, the battery drained per minute as always.
+  void clean(const std::string& room, SimTime length, CommandDone done);
 
   /// Waits `duration` ms (fails for a negative duration).
   void wait(SimTime duration, CommandDone done = {});
