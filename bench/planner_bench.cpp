@@ -58,6 +58,7 @@ void BM_VacuumExample(benchmark::State& s) { run(s, "scenarios/vacuum/example.ya
 void BM_TableExample(benchmark::State& s) { run(s, "scenarios/moving-table/example.yaml", true, false); }
 void BM_ThreeRoomsUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/uncertain.yaml", true, false); }
 void BM_TestRunUncertain(benchmark::State& s) { run(s, "scenarios/peis-home/test-run-uncertain.yaml", true, false); }
+void BM_ThreeRoomsRobotUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/robot-uncertain.yaml", true, false); }
 
 BENCHMARK(BM_VacuumMid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VacuumMidBruteForce)->Unit(benchmark::kMillisecond);
@@ -66,6 +67,7 @@ BENCHMARK(BM_VacuumExample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TableExample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreeRoomsUncertain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TestRunUncertain)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_ThreeRoomsRobotUncertain)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
