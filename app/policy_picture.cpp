@@ -34,19 +34,15 @@ std::string dot_string(const std::string& s) {
 
 /// An edge in the human's terms: the human actions its observation reports ended, else what the
 /// robot saw, else nothing (the literals themselves are only the edge's tooltip).
-std::string headline(const planner::Policy& policy, const planner::PolicyNode& from, const planner::PolicyEdge& e,
-                     const planner::Space& space) {
+std::string headline(const planner::PolicyNode& from, const planner::PolicyEdge& e, const planner::Space& space) {
   std::string out;
   for (const std::string& who : e.observed) out += (out.empty() ? "" : ", ") + who + " ended";
   const planner::ObservationSequence seq = space.observations(e.obs);
   if (!seq.empty() && !seq.back().empty()) out += (out.empty() ? "" : ", ") + action_name(from, space) + " saw";
   if (out.empty()) out = "nothing observed";
   // An uncertain robot duration (D3): the branches also say when the robot's action ended.
-  auto end_of = [&](const planner::PolicyEdge& x) {
-    return space.robot_time(policy.nodes[static_cast<std::size_t>(x.target)].belief);
-  };
   for (const planner::PolicyEdge& other : from.edges)
-    if (end_of(other) != end_of(e)) return out + ", ended at t=" + std::to_string(end_of(e));
+    if (other.end != e.end) return out + ", ended at t=" + std::to_string(e.end);
   return out;
 }
 
@@ -135,10 +131,10 @@ std::string policy_dot(const planner::Policy& policy, const planner::Search& sea
       if (branch) {
         // A padded table: the labels of two branches between the same nodes would touch.
         attrs = "label=<<TABLE BORDER=\"0\" CELLPADDING=\"1\" CELLSPACING=\"0\"><TR><TD CELLPADDING=\"1\">" +
-                dot_html(headline(policy, *tail, e, space)) + "</TD><TD WIDTH=\"10\"></TD></TR><TR><TD>p=" + fixed3(e.probability) +
+                dot_html(headline(*tail, e, space)) + "</TD><TD WIDTH=\"10\"></TD></TR><TR><TD>p=" + fixed3(e.probability) +
                 "</TD><TD></TD></TR></TABLE>>";
       } else if (literals != "[]") {  // a lone edge: what was seen, in small print
-        attrs = "label=<<FONT POINT-SIZE=\"8\">" + dot_html(headline(policy, *tail, e, space)) + "</FONT>>, fontcolor=\"#6b7480\"";
+        attrs = "label=<<FONT POINT-SIZE=\"8\">" + dot_html(headline(*tail, e, space)) + "</FONT>>, fontcolor=\"#6b7480\"";
       } else {
         attrs = "label=\"\"";  // nothing observed on a lone edge: nothing to say
       }

@@ -54,7 +54,7 @@ void PolicyController::run(sim::SimTime limit, sim::SimTime step_ms) {
 }
 
 bool PolicyController::ends_now(const planner::PolicyEdge& edge) const {
-  return search_->space().robot_time(policy_->nodes[static_cast<std::size_t>(edge.target)].belief) == node_rt_ + drawn_;
+  return edge.end == node_rt_ + drawn_;
 }
 
 planner::Time PolicyController::planner_now() const {

@@ -37,9 +37,10 @@ Policy extract_policy(Search& search) {
     const NodeInfo& info = search.node(b);
     const std::int32_t id = ids.at(b);
     std::vector<PolicyEdge> edges;
-    for (const Edge& e : search.edges(b))
-      edges.push_back({e.obs, e.probability, id_of(e.target),
-                       space.edge_observed_actions(b, info.action, e.obs, space.robot_time(e.target))});
+    for (const Edge& e : search.edges(b)) {
+      const Time end = space.robot_time(e.target);
+      edges.push_back({e.obs, e.probability, id_of(e.target), space.edge_observed_actions(b, info.action, e.obs, end), end});
+    }
     PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
     n.action = info.action;
     n.value = info.value;
@@ -72,16 +73,15 @@ struct Block {
 };
 
 /// Queues one indented block per observation sequence of branch node `n`, in order.
-void queue_branches(const Policy& p, const Space& space, const PolicyNode& n, int indent, std::vector<Block>& todo) {
+void queue_branches(const Space& space, const PolicyNode& n, int indent, std::vector<Block>& todo) {
   const std::string pad(static_cast<std::size_t>(indent) * 2, ' ');
   // With an uncertain robot duration (D3) the branches also differ in when the action ended.
-  auto end_of = [&](const PolicyEdge& e) { return space.robot_time(p.nodes[static_cast<std::size_t>(e.target)].belief); };
   const bool ends_differ = std::any_of(n.edges.begin(), n.edges.end(),
-                                       [&](const PolicyEdge& e) { return end_of(e) != end_of(n.edges.front()); });
+                                       [&](const PolicyEdge& e) { return e.end != n.edges.front().end; });
   for (auto e = n.edges.rbegin(); e != n.edges.rend(); ++e) {
     std::string seen;
     for (const std::string& who : e->observed) seen += (seen.empty() ? "; " : ", ") + who + " ended";
-    const std::string when = ends_differ ? ", ended at t=" + std::to_string(end_of(*e)) : "";
+    const std::string when = ends_differ ? ", ended at t=" + std::to_string(e->end) : "";
     todo.push_back({e->target, indent + 2, {}});
     todo.push_back({-1, 0, pad + "  if " + space.observation_text(e->obs) + when + "  (p=" + fixed(e->probability) + seen + "):\n"});
   }
@@ -126,7 +126,7 @@ void print_chain(const Policy& p, const Space& space, std::int32_t id, int inden
       id = tail.edges[0].target;
       continue;
     }
-    queue_branches(p, space, tail, indent, todo);
+    queue_branches(space, tail, indent, todo);
     return;
   }
 }

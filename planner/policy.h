@@ -21,6 +21,9 @@ struct PolicyEdge {
   /// where different actions emit the same literals in them).
   /// Read off the space for people; branching never depends on it.
   std::vector<std::string> observed = {};
+  /// The robot's time at the target: when the node's action ended (the same for every edge of a
+  /// node unless the action's duration is uncertain, D3).
+  Time end = 0;
 };
 
 struct PolicyNode {
