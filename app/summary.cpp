@@ -140,11 +140,25 @@ void describe_agendas_and_states(std::ostringstream& out, const Problem& p) {
   for (const planner::Agenda& a : p.agendas) {
     std::string names;
     for (std::int32_t i : a.actions) names += (names.empty() ? "" : ", ") + p.human_actions[i].name;
-    agendas.row({a.name, "p=" + num(a.probability), std::to_string(a.duration(p.human_actions)) + " min",
-                 names.empty() ? "(no actions)" : names});
+    std::vector<std::string> row{a.name};
+    // With declared humans (D5), whose agenda it is; with joint agendas its probability is the marginal.
+    if (!p.humans.empty()) row.push_back(p.objects[static_cast<std::size_t>(p.humans[static_cast<std::size_t>(a.human)])]);
+    row.insert(row.end(), {"p=" + num(a.probability), std::to_string(a.duration(p.human_actions)) + " min",
+                           names.empty() ? "(no actions)" : names});
+    agendas.row(row);
   }
   if (agendas.empty()) out << "  (none)\n";
   agendas.print(out, "  ");
+  if (!p.joint_agendas.empty()) {
+    header(out, "joint agendas (" + std::to_string(p.joint_agendas.size()) + ")");
+    Table joint;
+    for (const planner::JointAgenda& j : p.joint_agendas) {
+      std::string names;
+      for (const std::int32_t a : j.agendas) names += (names.empty() ? "" : " + ") + p.agendas[static_cast<std::size_t>(a)].name;
+      joint.row({j.name, "p=" + num(j.probability), names});
+    }
+    joint.print(out, "  ");
+  }
 
   header(out, "initial states (" + std::to_string(p.initial_states.size()) + ")");
   Table states;

@@ -103,11 +103,11 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
   for (const recognition::AgendaForecast& f : agendas.forecasts(options_.possible)) {
     const planner::Agenda& from = original_.agendas[f.index];
     if (f.done || f.current_step >= from.actions.size()) {
-      p->agendas.push_back({from.name, f.probability, {}, std::nullopt, {}});
+      p->agendas.push_back({from.name, f.probability, {}, std::nullopt, {}, from.human});
       continue;
     }
     std::vector<std::int32_t> rest(from.actions.begin() + static_cast<std::ptrdiff_t>(f.current_step), from.actions.end());
-    planner::Agenda a{from.name, f.probability, std::move(rest), now, {}};
+    planner::Agenda a{from.name, f.probability, std::move(rest), now, {}, from.human};
     a.first_durations = forecast_durations(f, now, which == Variants::latest, a.start);
     p->agendas.push_back(std::move(a));
   }

@@ -4,7 +4,7 @@
 //   1. declare symbols (declare_types.cpp, declare_variables.cpp): types, objects, their includes,
 //      state variables with every slot, definitions -> the SymbolTable, and the Problem's tables;
 //   2. instantiate schemas (schemas.cpp, instantiate.cpp): robot actions for every parameter
-//      tuple, human actions for every instance an agenda names, the agendas themselves;
+//      tuple, human actions for every instance an agenda names, the humans and their agendas;
 //   3. compile formulas (compile_formulas.cpp): initial states, goals, constraints, search control;
 //   4. assemble (grounding.cpp): the numeric settings, and the Problem is handed out.
 //
@@ -84,7 +84,10 @@ void ground_robot_actions(const ProblemSpec& spec, const SymbolTable& symbols, B
                           Diagnostics& diags, GroundingBudget& budget);
 /// The human action schemas, checked; grounded later, per instance an agenda names.
 HumanSchemas parse_human_schemas(const ProblemSpec& spec, const SymbolTable& symbols, Diagnostics& diags);
-/// The agendas, grounding each human action instance the first time one names it.
+/// The humans (the objects of type `human`, docs/planner.md D5), the agendas with their owners,
+/// grounding each human action instance the first time one names it, and the joint agendas; checks
+/// each human's probabilities (or the joint agendas') and adds the empty agenda `none` for a human
+/// without one.
 void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSchemas& human, Binder& binder,
                     Problem& p, Diagnostics& diags, GroundingBudget& budget);
 

@@ -111,6 +111,30 @@ std::int64_t Problem::longest_agenda_end_exact() const {
   return longest;
 }
 
+std::vector<JointAgenda> Problem::initial_agendas() const {
+  if (!joint_agendas.empty()) return joint_agendas;
+  const std::size_t n = human_count();
+  // Each human's agendas in file order; the product is built with the first human slowest.
+  std::vector<std::vector<std::int32_t>> own(n);
+  for (std::size_t i = 0; i < agendas.size(); ++i)
+    own[static_cast<std::size_t>(agendas[i].human)].push_back(static_cast<std::int32_t>(i));
+  std::vector<JointAgenda> out{JointAgenda{"", 1.0, {}}};
+  for (std::size_t h = 0; h < n; ++h) {
+    std::vector<JointAgenda> next;
+    for (const JointAgenda& j : out)
+      for (const std::int32_t a : own[h]) {
+        const Agenda& ag = agendas[static_cast<std::size_t>(a)];
+        JointAgenda k = j;
+        k.name += (h == 0 ? "" : "+") + ag.name;
+        k.probability *= ag.probability;
+        k.agendas.push_back(a);
+        next.push_back(std::move(k));
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
 Time Problem::longest_agenda_end() const {
   return static_cast<Time>(std::min<std::int64_t>(longest_agenda_end_exact(), kMaxMinutes));
 }

@@ -88,6 +88,8 @@ struct Action {
 
 struct Agenda {
   std::string name;
+  /// P(agenda) among its human's agendas; with joint agendas (D5), the marginal: the sum of the
+  /// joint agendas that name it.
   double probability = 1.0;
   std::vector<std::int32_t> actions;  ///< indices into Problem::human_actions
   /// The human time at which the first action began (default: Problem::human_time). A monitor
@@ -99,6 +101,8 @@ struct Agenda {
   /// the monitor's forecast for the activity under way, conditioned on how long it has lasted
   /// (D2). Empty: the action's own distribution.
   DurationDistribution first_durations;
+  /// Whose agenda it is: an index into Problem::humans (0 with the one implicit human, D5).
+  std::int32_t human = 0;
   /// The sum of its actions' longest durations (in 64 bits: many durations of up to kMaxMinutes);
   /// the first action's counts from `first_durations` when given.
   [[nodiscard]] std::int64_t duration(const std::vector<Action>& human) const;
@@ -119,6 +123,13 @@ class Problem;
 /// sorted, each once: one minute with fixed durations. A situation whose remaining agenda is
 /// the agenda's tail from `done` belongs to it only if its ht is one of them.
 [[nodiscard]] std::vector<std::int64_t> action_starts(const Problem& problem, const Agenda& agenda, std::size_t done);
+
+/// One combination of agendas, one per human (docs/planner.md D5), with its probability.
+struct JointAgenda {
+  std::string name;
+  double probability = 1.0;
+  std::vector<std::int32_t> agendas;  ///< per human (Problem::humans order): an index into Problem::agendas
+};
 
 struct InitialState {
   double probability = 1.0;
@@ -150,6 +161,11 @@ class Problem : public SlotResolver, public FormulaPool::Namer {
   std::vector<Action> robot_actions;
   std::vector<Action> human_actions;
   std::vector<Agenda> agendas;
+  /// The humans (D5): the objects of type `human` in declaration order; empty = one implicit
+  /// human, the paper's model.
+  std::vector<ObjectId> humans;
+  /// The file's `joint-agendas` (D5); empty = each human's agendas are independent.
+  std::vector<JointAgenda> joint_agendas;
   std::vector<InitialState> initial_states;
   std::vector<Goal> goals;
   std::vector<NamedFormula> constraints;
@@ -174,6 +190,13 @@ class Problem : public SlotResolver, public FormulaPool::Namer {
   std::string function_name(std::int32_t fn) const override { return functions[fn].name; }
   std::string value_name(TermId other, Value v) const override;
 
+  /// How many humans the situations carry: at least 1 (the implicit one).
+  [[nodiscard]] std::size_t human_count() const { return humans.empty() ? 1 : humans.size(); }
+  /// The agenda combinations the initial belief ranges over (D5): the file's joint agendas, or
+  /// else the product of each human's agendas (the first human varying slowest, each human's in
+  /// file order; probabilities multiplied, names joined by "+"); with one human each agenda alone,
+  /// in file order.
+  [[nodiscard]] std::vector<JointAgenda> initial_agendas() const;
   /// The name of value `v` of slot `s` (`r1`, `true`, `3`).
   [[nodiscard]] std::string slot_value_name(SlotId s, Value v) const;
   /// `dirt(r1)=1 robot-in=dock ...`

@@ -1,6 +1,8 @@
 // Grounding phase 2a: action schemas, the robot's grounded for every parameter tuple, the human's
 // for every instance an agenda names.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "planner/grounding_phases.h"
 #include "planner/suggest.h"
@@ -118,19 +120,240 @@ HumanSchemas parse_human_schemas(const ProblemSpec& spec, const SymbolTable& sym
   return human;
 }
 
-void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSchemas& human, Binder& binder,
-                    Problem& p, Diagnostics& diags, GroundingBudget& budget) {
-  std::map<std::string, std::int32_t> instances;  // `name,arg,...` -> index into p.human_actions
+namespace {
+
+/// The most combinations of one agenda per human (the initial belief's agendas without
+/// joint-agendas, D5) a problem may make: past this the initial belief alone would not fit.
+constexpr std::uint64_t kMaxAgendaCombinations = 1'000'000;
+
+/// The humans of a problem (D5) by name, for `human:` on agendas and the keys of joint agendas.
+class HumanNames {
+ public:
+  HumanNames(const SymbolTable& symbols, const Problem& p) : symbols_(symbols), p_(p) {
+    for (const ObjectId o : p.humans) names_.push_back(p.objects[static_cast<std::size_t>(o)]);
+  }
+
+  /// The position in Problem::humans of the human `t` names; std::nullopt after reporting.
+  [[nodiscard]] std::optional<std::int32_t> find(const Text& t, Diagnostics& diags) const {
+    auto o = symbols_.objects.find(t.text);
+    if (o == symbols_.objects.end()) {
+      std::string hint = did_you_mean(t.text, names_);
+      if (hint.empty()) hint = " (the humans: " + list() + ")";
+      diags.error(t.loc, "unknown human '" + t.text + "'" + hint);
+      return std::nullopt;
+    }
+    // Problem::humans is the type's object list, so its index is the position there.
+    const std::int32_t at = p_.types[static_cast<std::size_t>(type())].index[static_cast<std::size_t>(o->second)];
+    if (at < 0) {
+      diags.error(t.loc, "type mismatch: '" + t.text + "' is not a human (expected one of: " + list() + ")");
+      return std::nullopt;
+    }
+    return at;
+  }
+
+  [[nodiscard]] const std::string& name(std::int32_t h) const { return names_[static_cast<std::size_t>(h)]; }
+  /// `alice, bob`.
+  [[nodiscard]] std::string list() const {
+    std::string out;
+    for (const std::string& n : names_) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  }
+
+ private:
+  [[nodiscard]] TypeId type() const { return symbols_.types.at("human"); }
+
+  const SymbolTable& symbols_;
+  const Problem& p_;
+  std::vector<std::string> names_;  ///< per human, in Problem::humans order
+};
+
+/// Whose agenda `as` is (an index into Problem::humans, 0 for the one implicit human); reports
+/// a `human:` that names no human, or one missing where several are declared, and returns
+/// std::nullopt then (the agenda is nobody's, and no human's sum is judged).
+std::optional<std::int32_t> agenda_owner(const AgendaSpec& as, const HumanNames& humans, const Problem& p,
+                                         Diagnostics& diags) {
+  if (as.human) {
+    if (p.humans.empty()) {
+      diags.error(as.human->loc, "agenda '" + as.name.text + "' names human '" + as.human->text +
+                                     "', but no objects of type 'human' are declared");
+      return 0;  // the one implicit human's all the same: its sum is still the one to check
+    }
+    return humans.find(*as.human, diags);
+  }
+  if (p.humans.size() > 1) {
+    diags.error(as.loc, "agenda '" + as.name.text + "' needs 'human:', whose agenda it is: " +
+                            std::to_string(p.humans.size()) + " humans are declared (" + humans.list() + ")");
+    return std::nullopt;
+  }
+  return 0;  // with one declared human, that one
+}
+
+/// Without joint-agendas: each human's agenda probabilities sum to 1, and the combinations of
+/// one agenda per human stay within kMaxAgendaCombinations. `owned[i]`: whether spec.agendas[i]
+/// has a known owner (when one has not, its error is reported already).
+void check_agenda_distributions(const ProblemSpec& spec, const std::vector<bool>& owned, const HumanNames& humans,
+                                const Problem& p, Diagnostics& diags) {
+  // Whose sum an agenda of unknown owner belongs to is unknown: judging the sums without it would
+  // report mistakes that are none.
+  if (std::find(owned.begin(), owned.end(), false) != owned.end()) return;
+  const std::size_t n = p.human_count();
+  std::vector<double> sum(n, 0.0);
+  std::vector<const Number*> first(n, nullptr);  // each human's sum is reported at its first agenda
+  std::vector<std::uint64_t> count(n, 0);
+  for (std::size_t i = 0; i < spec.agendas.size(); ++i) {
+    const auto h = static_cast<std::size_t>(p.agendas[i].human);
+    ++count[h];
+    if (!spec.agendas[i].probability) continue;
+    sum[h] += spec.agendas[i].probability->value;
+    if (first[h] == nullptr) first[h] = &*spec.agendas[i].probability;
+  }
+  for (std::size_t h = 0; h < n; ++h) {
+    if (first[h] == nullptr || std::fabs(sum[h] - 1.0) <= kSumTolerance) continue;
+    // One human: the message of the one-human model, word for word.
+    const std::string whose =
+        p.humans.size() > 1 ? " of human '" + humans.name(static_cast<std::int32_t>(h)) + "'" : "";
+    diags.error(first[h]->loc, "agenda probabilities" + whose + " sum to " + format_number(sum[h]) + ", not 1");
+  }
+  if (p.humans.size() < 2) return;
+  std::uint64_t product = 1;
+  for (const std::uint64_t k : count) {
+    const std::uint64_t own = std::max<std::uint64_t>(k, 1);  // none: the implicit agenda
+    if (product > kMaxAgendaCombinations / own) {
+      std::string counts;
+      for (std::size_t h = 0; h < n && h < 8; ++h)
+        counts += (h ? ", " : "") + humans.name(static_cast<std::int32_t>(h)) + ": " +
+                  std::to_string(std::max<std::uint64_t>(count[h], 1));
+      if (n > 8) counts += ", ...";
+      diags.error(spec.agendas.front().loc,
+                  "the humans' agendas make more than " + std::to_string(kMaxAgendaCombinations) +
+                      " combinations of one agenda per human, the most an initial belief may hold (agendas per "
+                      "human: " + counts + "); give joint-agendas instead");
+      return;
+    }
+    product *= own;
+  }
+}
+
+/// `joint-agendas` (D5): one agenda per human each, probabilities in [0, 1] summing to 1. Fills
+/// Problem::joint_agendas, and sets each agenda's probability to its marginal (the sum over the
+/// joint agendas naming it). `owned` as for check_agenda_distributions.
+void ground_joint_agendas(const ProblemSpec& spec, const std::vector<bool>& owned, const HumanNames& humans,
+                          Problem& p, Diagnostics& diags) {
+  if (p.humans.empty()) {
+    diags.error(spec.joint_agendas.front().loc,
+                "joint-agendas name one agenda per human, but no objects of type 'human' are declared");
+    return;
+  }
+  std::map<std::string, std::int32_t> by_name;  // the first of a name declared twice (reported)
+  std::vector<std::string> agenda_names;
+  for (std::size_t i = 0; i < p.agendas.size(); ++i)
+    if (by_name.emplace(p.agendas[i].name, static_cast<std::int32_t>(i)).second)
+      agenda_names.push_back(p.agendas[i].name);
   std::set<std::string> names;
   double sum = 0;
+  for (const JointAgendaSpec& js : spec.joint_agendas) {
+    JointAgenda j{js.name.text, js.probability.value, std::vector<std::int32_t>(p.humans.size(), -1)};
+    if (!names.insert(j.name).second) diags.error(js.name.loc, "joint agenda '" + j.name + "' is declared twice");
+    if (j.probability < 0 || j.probability > 1)
+      diags.error(js.probability.loc,
+                  "a joint agenda probability must be in [0, 1], got " + format_number(j.probability));
+    sum += j.probability;
+    bool ok = true;
+    // A misspelt human is reported at its key, and a human's wrong agenda at its value, not
+    // again as a human missing.
+    bool keys_known = true;
+    std::vector<bool> named(p.humans.size(), false);
+    for (const auto& [key, value] : js.agendas) {
+      const std::optional<std::int32_t> h = humans.find(key, diags);
+      if (!h) {
+        ok = keys_known = false;
+        continue;
+      }
+      std::int32_t& slot = j.agendas[static_cast<std::size_t>(*h)];
+      if (named[static_cast<std::size_t>(*h)]) {
+        diags.error(key.loc, "human '" + key.text + "' is named twice in joint agenda '" + j.name + "'");
+        ok = false;
+        continue;
+      }
+      named[static_cast<std::size_t>(*h)] = true;
+      auto a = by_name.find(value.text);
+      if (a == by_name.end()) {
+        std::string hint = did_you_mean(value.text, agenda_names);
+        if (hint.empty()) {
+          std::string own;  // what this human's entry may name
+          for (std::size_t i = 0; i < p.agendas.size(); ++i)
+            if (owned[i] && p.agendas[i].human == *h) own += (own.empty() ? "" : ", ") + p.agendas[i].name;
+          hint = own.empty() ? " (human '" + key.text + "' has no agendas)"
+                             : " (the agendas of '" + key.text + "': " + own + ")";
+        }
+        diags.error(value.loc, "unknown agenda '" + value.text + "'" + hint);
+        ok = false;
+        continue;
+      }
+      if (!owned[static_cast<std::size_t>(a->second)]) {
+        ok = false;  // whose it is is reported already, at its `human:`
+        continue;
+      }
+      const std::int32_t owner = p.agendas[static_cast<std::size_t>(a->second)].human;
+      if (owner != *h) {
+        diags.error(value.loc, "agenda '" + value.text + "' is an agenda of human '" + humans.name(owner) +
+                                   "', not of '" + key.text + "'");
+        ok = false;
+        continue;
+      }
+      slot = a->second;
+    }
+    for (std::size_t h = 0; keys_known && h < j.agendas.size(); ++h) {
+      if (named[h]) continue;
+      diags.error(js.loc, "joint agenda '" + j.name + "' names no agenda for human '" +
+                              humans.name(static_cast<std::int32_t>(h)) + "' (each names one agenda per human)");
+      ok = false;
+    }
+    if (ok) p.joint_agendas.push_back(std::move(j));
+  }
+  if (std::fabs(sum - 1.0) > kSumTolerance)
+    diags.error(spec.joint_agendas.front().probability.loc,
+                "joint agenda probabilities sum to " + format_number(sum) + ", not 1");
+  for (const JointAgenda& j : p.joint_agendas)
+    for (const std::int32_t a : j.agendas) p.agendas[static_cast<std::size_t>(a)].probability += j.probability;
+}
+
+}  // namespace
+
+void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSchemas& human, Binder& binder,
+                    Problem& p, Diagnostics& diags, GroundingBudget& budget) {
+  // The humans (D5): the objects of type `human`, in declaration order (Type::objects is sorted by
+  // object id); none declared leaves the one implicit human of the paper's model.
+  if (auto t = symbols.types.find("human"); t != symbols.types.end())
+    p.humans = p.types[static_cast<std::size_t>(t->second)].objects;
+  const HumanNames humans(symbols, p);
+  const bool joint = !spec.joint_agendas.empty();
+  std::map<std::string, std::int32_t> instances;  // `name,arg,...` -> index into p.human_actions
+  std::set<std::string> names;
+  std::vector<bool> owned;  // per agenda: whether its owner is known
   for (const AgendaSpec& as : spec.agendas) {
     Agenda ag;
     ag.name = as.name.text;
     if (!names.insert(ag.name).second) diags.error(as.name.loc, "agenda '" + ag.name + "' is declared twice");
-    ag.probability = as.probability.value;
-    if (ag.probability < 0 || ag.probability > 1)
-      diags.error(as.probability.loc, "an agenda probability must be in [0, 1], got " + format_number(ag.probability));
-    sum += ag.probability;
+    const std::optional<std::int32_t> owner = agenda_owner(as, humans, p, diags);
+    owned.push_back(owner.has_value());
+    ag.human = owner.value_or(0);
+    if (joint) {
+      // One source of truth: the joint agendas' (ground_joint_agendas sums them into marginals).
+      ag.probability = 0;
+      if (as.probability)
+        diags.error(as.probability->loc, "agenda '" + ag.name + "' has a probability, but joint-agendas give the "
+                                                                 "probabilities: leave it out");
+    } else if (!as.probability) {
+      // The loader's message when no file gives joint-agendas (a spec built otherwise, or an
+      // empty `joint-agendas: []`).
+      diags.error(as.loc, "missing key 'probability' in agenda");
+    } else {
+      ag.probability = as.probability->value;
+      if (ag.probability < 0 || ag.probability > 1)
+        diags.error(as.probability->loc,
+                    "an agenda probability must be in [0, 1], got " + format_number(ag.probability));
+    }
     for (const Text& t : as.actions) {
       budget.at("grounding agenda '" + ag.name + "'", t.loc);
       budget.step();
@@ -178,12 +401,17 @@ void ground_agendas(const ProblemSpec& spec, const SymbolTable& symbols, HumanSc
     }
     p.agendas.push_back(std::move(ag));
   }
-  if (spec.agendas.empty()) {
-    // No forecast: the human does nothing the robot must account for.
-    p.agendas.push_back(Agenda{"none", 1.0, {}, std::nullopt, {}});
-  } else if (std::fabs(sum - 1.0) > kSumTolerance) {
-    diags.error(spec.agendas.front().probability.loc, "agenda probabilities sum to " + format_number(sum) + ", not 1");
+  if (joint) {
+    ground_joint_agendas(spec, owned, humans, p, diags);
+    return;
   }
+  check_agenda_distributions(spec, owned, humans, p, diags);
+  // A human with no forecast does nothing the robot must account for: the empty agenda `none`.
+  // After the declared agendas, so that p.agendas[i] stays spec.agendas[i].
+  std::vector<bool> has(p.human_count(), false);
+  for (const Agenda& a : p.agendas) has[static_cast<std::size_t>(a.human)] = true;
+  for (std::size_t h = 0; h < has.size(); ++h)
+    if (!has[h]) p.agendas.push_back(Agenda{"none", 1.0, {}, std::nullopt, {}, static_cast<std::int32_t>(h)});
 }
 
 }  // namespace cohabit::planner

@@ -152,8 +152,20 @@ struct ActionSpec {
 /// One candidate human agenda: a list of human action instances (`watch-tv`, `move(r2)`).
 struct AgendaSpec {
   Text name;
-  Number probability;
+  /// Absent only when the file gives `joint-agendas` (D5), which then carry the probabilities.
+  std::optional<Number> probability;
   std::vector<Text> actions;
+  SourceLoc loc;
+  /// `human: h`, the object of type `human` whose agenda this is (D5); absent with one human.
+  std::optional<Text> human;
+};
+
+/// One joint agenda (docs/planner.md D5): one agenda per human, with its probability.
+struct JointAgendaSpec {
+  Text name;
+  Number probability;
+  /// (human, agenda name) pairs as written.
+  std::vector<std::pair<Text, Text>> agendas;
   SourceLoc loc;
 };
 
@@ -186,6 +198,8 @@ struct ProblemSpec {
   std::vector<ActionSpec> robot_actions;
   std::vector<ActionSpec> human_actions;
   std::vector<AgendaSpec> agendas;
+  /// `joint-agendas` (D5); empty = each human's agendas are independent.
+  std::vector<JointAgendaSpec> joint_agendas;
   /// Assignments common to every initial state (`initial-state`).
   std::vector<std::pair<Text, Text>> initial_state;
   /// Alternatives layered over `initial_state` (`initial-states`); empty = the one common state.

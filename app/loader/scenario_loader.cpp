@@ -197,6 +197,20 @@ bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& di
   return ok;
 }
 
+bool check_scenario_humans(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags) {
+  if (problem.human_count() <= 1) return true;
+  // The simulated home has one resident (sim::Human) and the recognizer follows one: several
+  // humans are planned (docs/planner.md D5), not yet run.
+  std::string names;
+  for (const planner::ObjectId h : problem.humans)
+    names += (names.empty() ? "" : ", ") + problem.objects[static_cast<std::size_t>(h)];
+  diags.error(scenario.problem_loc.line > 0 ? scenario.problem_loc : scenario.loc,
+              "the problem declares " + std::to_string(problem.human_count()) + " humans (" + names +
+                  "), but a scenario runs one: the simulated home has one resident; plan it with "
+                  "'cohabit plan' (docs/planner.md D5)");
+  return false;
+}
+
 executor::ScenarioSources scenario_sources(const ScenarioFile& scenario) {
   executor::ScenarioSources out;
   out.file = scenario.loc;
@@ -216,6 +230,7 @@ std::optional<ScenarioBundle> load_scenario_bundle(const std::string& path, plan
   if (!scenario || !check_scenario_paths(*scenario, diags)) return std::nullopt;
   auto plan = load_home_file(scenario->home, diags);
   std::unique_ptr<planner::Problem> problem = load_grounded_problem(scenario->problem, diags);
+  if (problem && !check_scenario_humans(*scenario, *problem, diags)) return std::nullopt;
   if (!plan || !problem || !diags.ok()) return std::nullopt;
   return ScenarioBundle{std::move(*scenario), std::move(*plan), std::move(problem)};
 }

@@ -39,6 +39,9 @@ struct ScenarioFile {
 /// Reports, at the `home:` and `problem:` entries that name them, the files of `scenario` that
 /// cannot be opened (a loader would only know the missing file's own name). True when both can.
 bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& diags);
+/// Whether `problem` has at most one human (the simulated home has one resident); otherwise an
+/// error at the scenario's `problem:` saying that several humans are planned, not run (D5).
+bool check_scenario_humans(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags);
 
 /// Loads a scenario file (not the files it names). nullopt after errors, all in `diags`.
 std::optional<ScenarioFile> load_scenario_file(const std::string& path, planner::Diagnostics& diags);

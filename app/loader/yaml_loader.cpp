@@ -48,6 +48,12 @@ class Loader {
   /// `given`, that text stands for the file's contents (the top-level file of load_problem_text).
   void load(const std::string& path, const SourceLoc* from, ProblemSpec& spec,
             const std::string* given = nullptr);
+  /// The errors to withdraw once every file is read: an agenda's missing `probability` is no
+  /// error when some file gives `joint-agendas` (D5), which carry the probabilities then.
+  /// Indexes into the Diagnostics, increasing.
+  [[nodiscard]] std::vector<std::size_t> withdrawn() const {
+    return joint_agendas_seen_ ? missing_probability_ : std::vector<std::size_t>{};
+  }
 
  private:
   void read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& spec);
@@ -58,6 +64,8 @@ class Loader {
   std::vector<std::string> stack_;        ///< identities of the files being loaded
   std::vector<std::string> stack_names_;  ///< the same, as displayed
   std::set<std::string> done_;
+  std::vector<std::size_t> missing_probability_;  ///< read_agendas()'s deferred errors
+  bool joint_agendas_seen_ = false;                ///< some file has a `joint-agendas` section
 };
 
 void Loader::load(const std::string& path, const SourceLoc* from, ProblemSpec& spec, const std::string* given) {
@@ -110,7 +118,7 @@ void Loader::read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& 
   }
   Fields f(reader, root, "at the top level",
            {"include", "problem", "domain", "types", "objects", "functions", "definitions", "robot-actions",
-            "human-actions", "agendas", "initial-state", "initial-states", "goals", "constraints",
+            "human-actions", "agendas", "joint-agendas", "initial-state", "initial-states", "goals", "constraints",
             "interaction-constraints", "search-control", "success-threshold", "horizon", "robot-time",
             "human-time", "require-agendas"});
   // Included files first, so that this file's single values win and its lists come after.
@@ -124,7 +132,11 @@ void Loader::read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& 
     else if (key == "definitions") yaml::read_definitions(reader, e, spec.definitions);
     else if (key == "robot-actions") yaml::read_actions(reader, e, false, spec.robot_actions);
     else if (key == "human-actions") yaml::read_actions(reader, e, true, spec.human_actions);
-    else if (key == "agendas") yaml::read_agendas(reader, e, spec.agendas);
+    else if (key == "agendas") yaml::read_agendas(reader, e, spec.agendas, missing_probability_);
+    else if (key == "joint-agendas") {
+      joint_agendas_seen_ = true;
+      yaml::read_joint_agendas(reader, e, spec.joint_agendas);
+    }
     else if (key == "initial-state") yaml::read_assignments(reader, e, spec.initial_state);
     else if (key == "initial-states") yaml::read_initial_states(reader, e, spec.initial_states);
     else if (key == "goals") yaml::read_named_formulas(reader, e, yaml::FormulaKind::Goal, spec.goals);
@@ -175,14 +187,28 @@ void Loader::read_scalars(FileReader& reader, Fields& f, ProblemSpec& spec) {
 namespace {
 
 std::optional<ProblemSpec> load_problem(const std::string& path, const std::string* source, Diagnostics& diags) {
-  const std::size_t before = diags.items().size();
+  // Collected apart first, so that errors found to be none once every file is read (Loader::
+  // withdrawn) can be left out while the others keep their order.
+  Diagnostics found;
   ProblemSpec spec;
+  Loader loader(found);
   try {
-    Loader(diags).load(path, nullptr, spec, source);
+    loader.load(path, nullptr, spec, source);
   } catch (const std::exception& e) {
-    diags.error(SourceLoc{path, 0, 0}, std::string("cannot read file: ") + e.what());
+    found.error(SourceLoc{path, 0, 0}, std::string("cannot read file: ") + e.what());
   }
-  if (diags.items().size() != before) return std::nullopt;
+  const std::vector<std::size_t> withdrawn = loader.withdrawn();
+  bool failed = false;
+  auto skip = withdrawn.begin();
+  for (std::size_t i = 0; i < found.items().size(); ++i) {
+    if (skip != withdrawn.end() && *skip == i) {
+      ++skip;
+      continue;
+    }
+    diags.error(found.items()[i].loc, found.items()[i].message);
+    failed = true;
+  }
+  if (failed) return std::nullopt;
   return spec;
 }
 

@@ -43,6 +43,9 @@ class FileReader {
   [[nodiscard]] planner::SourceLoc loc(const YAML::Node& node) const;
   /// Records an error.
   void error(const planner::SourceLoc& loc, std::string message) { diags_.error(loc, std::move(message)); }
+  /// How many errors have been recorded so far (in every file sharing the Diagnostics): the index
+  /// the next one gets, for an error the loader may withdraw once every file is read.
+  [[nodiscard]] std::size_t error_count() const { return diags_.items().size(); }
 
   /// A scalar as Text, located at its first character (inside the quotes). Reports
   /// `expected a string for 'what', got ...` for anything but a scalar. `where` locates empty values.

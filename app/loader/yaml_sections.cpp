@@ -1,5 +1,5 @@
-// Readers for the declarative sections: types, objects, functions, definitions, agendas,
-// initial states and named formulas. Actions are read in yaml_actions.cpp.
+// Readers for the declarative sections: types, objects, functions, definitions, agendas, joint
+// agendas, initial states and named formulas. Actions are read in yaml_actions.cpp.
 #include "app/loader/yaml_sections.h"
 
 namespace cohabit::app::yaml {
@@ -25,6 +25,38 @@ std::vector<YAML::Node> map_items(FileReader& reader, const Entry& section) {
     out.push_back(item);
   }
   return out;
+}
+
+/// How many more '(' than ')' `s` has.
+int open_parentheses(const std::string& s) {
+  int depth = 0;
+  for (const char c : s) depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+  return depth;
+}
+
+/// Reports the action instances YAML cut in two at a comma: in the flow list `[go(alice, den)]`
+/// the items are `go(alice` and `den)`. Said as such, with the quoting that keeps it whole,
+/// rather than as two syntax errors in grounding. False when it reported one.
+bool check_cut_instances(FileReader& reader, const std::vector<Text>& actions) {
+  bool ok = true;
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    int depth = open_parentheses(actions[i].text);
+    if (depth <= 0) continue;
+    std::string whole = actions[i].text;
+    std::string pieces = "'" + actions[i].text + "'";
+    std::size_t j = i + 1;
+    for (; j < actions.size() && depth > 0; ++j) {
+      whole += ", " + actions[j].text;
+      pieces += " and '" + actions[j].text + "'";
+      depth += open_parentheses(actions[j].text);
+    }
+    if (depth != 0) continue;  // no piece closes it: a syntax error, which grounding reports
+    reader.error(actions[i].loc, "YAML cut the action '" + whole + "' at its comma into " + pieces +
+                                     ": quote it, \"" + whole + "\"");
+    ok = false;
+    i = j - 1;
+  }
+  return ok;
 }
 
 }  // namespace
@@ -68,19 +100,56 @@ void read_definitions(FileReader& reader, const Entry& section, std::vector<plan
   }
 }
 
-void read_agendas(FileReader& reader, const Entry& section, std::vector<planner::AgendaSpec>& out) {
+void read_agendas(FileReader& reader, const Entry& section, std::vector<planner::AgendaSpec>& out,
+                  std::vector<std::size_t>& missing_probability) {
   for (const YAML::Node& item : map_items(reader, section)) {
-    Fields f(reader, item, "in agenda", {"name", "probability", "actions"});
+    Fields f(reader, item, "in agenda", {"name", "probability", "actions", "human"});
     planner::AgendaSpec agenda;
     agenda.loc = f.loc();
     std::optional<Text> name = f.required_text("name");
+    // Reported as required, as it is without joint-agendas (today's message, at today's place);
+    // the loader withdraws the error when joint-agendas give the probabilities instead.
+    const bool given = f.find("probability") != nullptr;
+    const std::size_t before = reader.error_count();
     std::optional<planner::Number> probability = f.required_positive("probability");
+    if (!given && reader.error_count() > before) missing_probability.push_back(before);
+    const Entry* human = f.find("human");
+    if (human != nullptr) agenda.human = reader.text(human->value, "human", human->key.loc);
     const Entry* actions = f.require("actions");
     if (actions != nullptr) agenda.actions = reader.text_list(actions->value, "actions", actions->key.loc);
-    if (!name || !probability || actions == nullptr) continue;
+    const bool whole = check_cut_instances(reader, agenda.actions);
+    // A probability given but malformed (reported) drops the agenda, as an absent one does not.
+    if (!name || (given && !probability) || actions == nullptr || (human != nullptr && !agenda.human) || !whole)
+      continue;
     agenda.name = std::move(*name);
-    agenda.probability = *probability;
+    agenda.probability = probability;
     out.push_back(std::move(agenda));
+  }
+}
+
+void read_joint_agendas(FileReader& reader, const Entry& section, std::vector<planner::JointAgendaSpec>& out) {
+  for (const YAML::Node& item : map_items(reader, section)) {
+    Fields f(reader, item, "in joint agenda", {"name", "probability", "agendas"});
+    planner::JointAgendaSpec joint;
+    joint.loc = f.loc();
+    std::optional<Text> name = f.required_text("name");
+    std::optional<planner::Number> probability = f.required_positive("probability");
+    const Entry* agendas = f.require("agendas");
+    bool ok = name && probability && agendas != nullptr;
+    if (agendas != nullptr) {
+      // human -> agenda name; each key and value keeps its place for grounding's messages.
+      for (const Entry& e : named_entries(reader, agendas->value, "agendas", agendas->key.loc)) {
+        if (std::optional<Text> agenda = reader.text(e.value, e.key.text, e.key.loc)) {
+          joint.agendas.emplace_back(e.key, std::move(*agenda));
+        } else {
+          ok = false;
+        }
+      }
+    }
+    if (!ok) continue;
+    joint.name = std::move(*name);
+    joint.probability = *probability;
+    out.push_back(std::move(joint));
   }
 }
 

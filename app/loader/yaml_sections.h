@@ -7,6 +7,7 @@
 // (names, formula syntax, probability sums) are left to planner grounding.
 #pragma once
 
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -30,8 +31,16 @@ void read_definitions(FileReader& reader, const Entry& section, std::vector<plan
 /// `robot-actions:` (human = false) or `human-actions:` (human = true): a list of action maps.
 void read_actions(FileReader& reader, const Entry& section, bool human, std::vector<planner::ActionSpec>& out);
 
-/// `agendas:` a list of {name, probability, actions}.
-void read_agendas(FileReader& reader, const Entry& section, std::vector<planner::AgendaSpec>& out);
+/// `agendas:` a list of {name, probability, actions, human}. An agenda without `probability` is
+/// kept, since `joint-agendas` may give the probabilities (docs/planner.md D5); its "missing key"
+/// error is reported all the same, and that error's index in the Diagnostics appended to
+/// `missing_probability`, for the loader to withdraw once some file turns out to give
+/// `joint-agendas` (known only when every file is read).
+void read_agendas(FileReader& reader, const Entry& section, std::vector<planner::AgendaSpec>& out,
+                  std::vector<std::size_t>& missing_probability);
+
+/// `joint-agendas:` a list of {name, probability, agendas: {human: agenda, ...}} (D5).
+void read_joint_agendas(FileReader& reader, const Entry& section, std::vector<planner::JointAgendaSpec>& out);
 
 /// A map of variable -> value text (`initial-state:`, or `state:` of an alternative).
 void read_assignments(FileReader& reader, const Entry& section,

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/app/run_cohabit.h"
 
@@ -74,6 +75,26 @@ TEST(Run, UnknownAgendaIsBadInputAndWritesNothing) {
   const auto r = run_cohabit("run " + path + " --out " + out);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(":13:11: error: the problem has no agenda 'A9'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/events.jsonl"));
+}
+
+TEST(Run, AProblemWithSeveralHumansIsPlannedNotRun) {
+  std::string text = slurp(scenario_with_agenda("A1"));
+  const std::string problem = std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-residents.yaml";
+  text.replace(text.find("problem: "), text.find('\n', text.find("problem: ")) - text.find("problem: "),
+               "problem: " + problem);
+  const std::string d = dir("two-residents");
+  std::filesystem::create_directories(d);
+  const std::string path = d + "/two.yaml";
+  std::ofstream(path) << text;
+  const std::string out = dir("two-residents-out");
+  for (const std::string& command : std::vector<std::string>{"run " + path + " --out " + out, "test " + path}) {
+    const auto r = run_cohabit(command);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(":9:10: error: the problem declares 2 humans (alice, bob), but a scenario runs one"),
+              std::string::npos)
+        << r.output;
+  }
   EXPECT_FALSE(std::filesystem::exists(out + "/events.jsonl"));
 }
 

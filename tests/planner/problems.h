@@ -84,7 +84,7 @@ struct Builder {
     return spec.human_actions.back();
   }
   Builder& agenda(const std::string& name, double p, const std::vector<std::string>& actions) {
-    AgendaSpec a{text(name), number(p), {}, {}};
+    AgendaSpec a{text(name), number(p), {}, {}, std::nullopt};
     for (const auto& x : actions) a.actions.push_back(text(x));
     spec.agendas.push_back(std::move(a));
     return *this;

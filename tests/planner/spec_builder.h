@@ -108,7 +108,7 @@ class SpecBuilder {
   static ActionSpec& effects(ActionSpec& a, std::vector<Src> effects) { return outcome(a, 1.0, std::move(effects)); }
 
   AgendaSpec& agenda(Src name, Num probability, std::vector<Src> actions) {
-    spec.agendas.push_back(AgendaSpec{name.text, probability.number, texts(actions), name.text.loc});
+    spec.agendas.push_back(AgendaSpec{name.text, probability.number, texts(actions), name.text.loc, std::nullopt});
     return spec.agendas.back();
   }
 
