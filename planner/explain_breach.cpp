@@ -12,21 +12,30 @@ namespace cohabit::planner::explain_parts {
 
 std::vector<std::string> agendas_of(const Space& space, const Situation& s) {
   const Problem& p = space.problem();
-  const std::vector<std::int32_t> rest = space.remaining(s.rest);
+  const std::vector<HumanPart> parts = space.humans(s);
   std::vector<std::string> out;
   for (const Agenda& ag : p.agendas) {
+    // Each human's agendas against that human's part of the situation (D5).
+    const HumanPart& part = parts[static_cast<std::size_t>(ag.human)];
+    const std::vector<std::int32_t> rest = space.remaining(part.rest);
     if (ag.probability <= 0 || rest.size() > ag.actions.size()) continue;
     const std::size_t done = ag.actions.size() - rest.size();
     if (!std::equal(rest.begin(), rest.end(), ag.actions.begin() + static_cast<std::ptrdiff_t>(done))) continue;
     const std::vector<std::int64_t> ends = action_starts(p, ag, done);
-    if (std::binary_search(ends.begin(), ends.end(), std::int64_t{s.ht})) out.push_back(ag.name);
+    if (std::binary_search(ends.begin(), ends.end(), std::int64_t{part.ht})) out.push_back(ag.name);
   }
   return out;
 }
 
 std::string under_way(const Space& space, const Situation& s) {
-  if (s.rest == 0) return "";
-  return space.problem().human_actions[static_cast<std::size_t>(space.remaining(s.rest).front())].name;
+  // Every human's action under way (D5), joined: one name with one human.
+  std::string out;
+  for (const HumanPart& part : space.humans(s)) {
+    if (part.rest == 0) continue;
+    if (!out.empty()) out += " and ";
+    out += space.problem().human_actions[static_cast<std::size_t>(space.remaining(part.rest).front())].name;
+  }
+  return out;
 }
 
 std::string read_state(const Problem& problem, FormulaId f, std::span<const Value> state) {
@@ -87,9 +96,9 @@ std::string stop_reason(Space& space, BeliefId b, double stop, double best) {
     const Situation& s = space.situation(w.situation);
     const auto names = agendas_of(space, s);
     const std::string agenda = names.empty() ? std::string("an agenda") : "agenda " + names.front();
-    if (p.require_agendas == AgendaRequirement::Completed && s.rest != 0)
+    if (p.require_agendas == AgendaRequirement::Completed && !space.all_finished(s))
       return agenda + " would not be completed (require-agendas: completed)";
-    if (p.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0)
+    if (p.require_agendas == AgendaRequirement::NotCompleted && space.any_finished(s))
       return agenda + " would be completed (require-agendas: not-completed)";
     if (!p.pool.holds_at_end(space.progress(s.ic, s.state, s.since))) return "a constraint's obligation is still pending";
   }
@@ -111,7 +120,8 @@ std::vector<Breach> initial_breaches(Space& space, BeliefId root) {
   std::vector<Breach> out;
   for (const Weighted& w : space.belief(root)) {
     const Situation& s = space.situation(w.situation);
-    const Time t = std::min(s.rt, s.ht);
+    Time t = s.rt;
+    for (const HumanPart& part : space.humans(s)) t = std::min(t, part.ht);
     for (const NamedFormula& c : p.constraints) {
       if (space.progress(c.formula, s.state, t) != FormulaPool::kFalse) continue;
       // No human action is named: the state was so before any.

@@ -182,11 +182,26 @@ std::string policy_json(const Policy& policy, const Search& search, const Explan
       }
       js["state"] = vars;
       js["rt"] = s.rt;
-      js["ht"] = s.ht;
-      if (show_d) js["d"] = s.d;
-      json agenda = json::array();
-      for (std::int32_t a : space.remaining(s.rest)) agenda.push_back(prob.human_actions[static_cast<std::size_t>(a)].name);
-      js["agenda"] = agenda;
+      auto agenda_of = [&](SuffixId rest) {
+        json agenda = json::array();
+        for (std::int32_t a : space.remaining(rest)) agenda.push_back(prob.human_actions[static_cast<std::size_t>(a)].name);
+        return agenda;
+      };
+      if (prob.humans.empty()) {
+        js["ht"] = s.ht;
+        if (show_d) js["d"] = s.d;
+        js["agenda"] = agenda_of(s.rest);
+      } else {
+        // Several humans (D5): one entry each, in declaration order.
+        json humans = json::array();
+        const std::vector<HumanPart> parts = space.humans(s);
+        for (std::size_t h = 0; h < parts.size(); ++h)
+          humans.push_back({{"name", prob.objects[static_cast<std::size_t>(prob.humans[h])]},
+                            {"ht", parts[h].ht},
+                            {"d", parts[h].d},
+                            {"agenda", agenda_of(parts[h].rest)}});
+        js["humans"] = humans;
+      }
       belief.push_back(js);
     }
     jn["belief"] = belief;

@@ -14,6 +14,7 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
   constraint_ = options_.constraint.value_or(problem_.constraint);
   ic_timed_ = problem_.pool.node(constraint_).mentions_time;
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
+  others_rows_.intern(std::span<const std::int32_t>{});  // 0: no other human
   belief_offsets_.push_back(0);
   for (const Action& a : problem_.human_actions) human_points_.push_back(duration_points(a));
   for (const Action& a : problem_.robot_actions) robot_points_.push_back(duration_points(a));
@@ -112,7 +113,7 @@ void Space::analyse_goals() {
 std::pair<double, double> Space::situation_bounds(const Situation& s) {
   const auto state = states_.get(s.state.value());
   double lost = 0, sum = 0, most = 0;
-  std::vector<std::int32_t> rest;
+  std::vector<std::int32_t> rest;  // what every human has left to do
   bool rest_known = false;
   for (std::size_t g = 0; g < problem_.goals.size(); ++g) {
     const Goal& goal = problem_.goals[g];
@@ -120,6 +121,10 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
     const GoalWriters& w = goal_writers_[g];
     if (!rest_known) {
       rest = remaining(s.rest);
+      for (std::size_t h = 1; h < problem_.human_count(); ++h) {
+        const std::vector<std::int32_t> more = remaining(other(s.others, h).rest);
+        rest.insert(rest.end(), more.begin(), more.end());
+      }
       rest_known = true;
     }
     const bool human_may_fix = std::any_of(rest.begin(), rest.end(), [&](std::int32_t h) { return w.human[static_cast<std::size_t>(h)]; });
@@ -138,7 +143,7 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
 
 SituationId Space::intern_situation(const Situation& s) {
   // Every field of Situation, as its operator== compares them.
-  const std::int32_t row[8] = {s.state.value(), s.rt, s.ht, s.d, s.rest, s.ic, s.sc, s.since};
+  const std::int32_t row[9] = {s.state.value(), s.rt, s.ht, s.d, s.rest, s.ic, s.sc, s.since, s.others};
   std::uint64_t h = 0x9E3779B97F4A7C15ull ^ 8u;
   for (const std::int32_t v : row) {
     h ^= static_cast<std::uint32_t>(v) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
@@ -223,7 +228,7 @@ std::span<const Weighted> Space::belief(BeliefId b) const {
 Time Space::robot_time(BeliefId b) const { return situation(belief(b).front().situation).rt; }
 
 std::size_t Space::bytes() const {
-  std::size_t n = states_.bytes() + situation_index_.bytes() + belief_rows_.bytes() + obs_rows_.bytes();
+  std::size_t n = states_.bytes() + situation_index_.bytes() + belief_rows_.bytes() + obs_rows_.bytes() + others_rows_.bytes();
   for (const std::vector<Source>& s : obs_sources_) n += sizeof(s) + s.capacity() * sizeof(Source);
   n += situations_.capacity() * sizeof(Situation);
   n += belief_entries_.capacity() * sizeof(Weighted) + belief_offsets_.capacity() * 4 +
@@ -306,25 +311,52 @@ void Space::observe(const Action& a, std::span<const Value> state, Time t, std::
 
 BeliefId Space::initial_belief(std::string* why) {
   std::vector<Weighted> entries;
-  const FormulaPool& pool = problem_.pool;
+  const std::size_t n = problem_.human_count();
+  const std::vector<JointAgenda> joints = problem_.initial_agendas();
+  std::vector<const DurationDistribution*> points(n);
+  std::vector<std::size_t> at(n);
+  std::vector<HumanPart> parts(n);
   for (const InitialState& is : problem_.initial_states) {
     const StateId s{states_.intern(is.values)};
-    for (const Agenda& ag : problem_.agendas) {
-      // The first action's duration is drawn when it starts (D2): one situation per point.
-      const DurationDistribution& points = !ag.first_durations.empty() ? ag.first_durations
-                                           : ag.actions.empty()        ? no_points_
-                                                                       : human_points_[static_cast<std::size_t>(ag.actions.front())];
-      for (const DurationPoint& dp : points) {
-        const double p = is.probability * ag.probability * dp.probability;
+    for (const JointAgenda& joint : joints) {
+      // Each human's first action's duration is drawn when it starts (D2): one situation per
+      // combination of points, the first human's varying slowest.
+      for (std::size_t h = 0; h < n; ++h) {
+        const Agenda& ag = problem_.agendas[static_cast<std::size_t>(joint.agendas[h])];
+        points[h] = !ag.first_durations.empty() ? &ag.first_durations
+                    : ag.actions.empty()        ? &no_points_
+                                                : &human_points_[static_cast<std::size_t>(ag.actions.front())];
+        at[h] = 0;
+      }
+      for (bool more = true; more;) {
+        double p = is.probability * joint.probability;
+        Time earliest = problem_.robot_time;
+        for (std::size_t h = 0; h < n; ++h) {
+          const Agenda& ag = problem_.agendas[static_cast<std::size_t>(joint.agendas[h])];
+          const DurationPoint& dp = (*points[h])[at[h]];
+          p *= dp.probability;
+          parts[h] = {ag.start_or(problem_.human_time), dp.minutes, suffix(ag.actions)};
+          earliest = std::min(earliest, parts[h].ht);
+        }
+        // The next combination: the last human's point varies fastest.
+        more = false;
+        for (std::size_t h = n; h-- > 0;) {
+          if (++at[h] < points[h]->size()) {
+            more = true;
+            break;
+          }
+          at[h] = 0;
+        }
         if (p <= 0) continue;
         Situation sit;
         sit.state = s;
         sit.rt = problem_.robot_time;
-        sit.ht = ag.start_or(problem_.human_time);
-        sit.d = dp.minutes;
-        sit.rest = suffix(ag.actions);
+        sit.ht = parts[0].ht;
+        sit.d = parts[0].d;
+        sit.rest = parts[0].rest;
+        for (std::size_t h = 1; h < n; ++h) sit.others = with_other(sit.others, h, parts[h]);
         sit.ic = constraint_;
-        sit.since = ic_timed_ ? std::min(sit.rt, sit.ht) : 0;
+        sit.since = ic_timed_ ? earliest : 0;
         if (why && progress(sit.ic, s, sit.since) == FormulaPool::kFalse)
           *why = "the initial state violates an interaction constraint: " + problem_.state_to_string(is.values);
         sit.sc = options_.use_control ? progress(problem_.control, s, sit.rt) : FormulaPool::kTrue;
@@ -332,8 +364,45 @@ BeliefId Space::initial_belief(std::string* why) {
       }
     }
   }
-  (void)pool;
   return intern_belief(entries);
+}
+
+HumanPart Space::other(std::int32_t others, std::size_t who) const {
+  const auto row = others_rows_.get(others);
+  const std::size_t k = 3 * (who - 1);
+  if (k + 2 >= row.size()) return {};  // an empty row: every other human's agenda is finished
+  return {row[k], row[k + 1], row[k + 2]};
+}
+
+std::int32_t Space::with_other(std::int32_t others, std::size_t who, const HumanPart& part) {
+  const auto row = others_rows_.get(others);
+  others_scratch_.assign(row.begin(), row.end());  // a copy: interning may move the rows
+  others_scratch_.resize(3 * (problem_.human_count() - 1), 0);
+  const std::size_t k = 3 * (who - 1);
+  others_scratch_[k] = part.ht;
+  others_scratch_[k + 1] = part.d;
+  others_scratch_[k + 2] = part.rest;
+  return others_rows_.intern(others_scratch_);
+}
+
+std::vector<HumanPart> Space::humans(const Situation& s) const {
+  std::vector<HumanPart> out{{s.ht, s.d, s.rest}};
+  for (std::size_t h = 1; h < problem_.human_count(); ++h) out.push_back(other(s.others, h));
+  return out;
+}
+
+bool Space::all_finished(const Situation& s) const {
+  if (s.rest != 0) return false;
+  for (std::size_t h = 1; h < problem_.human_count(); ++h)
+    if (other(s.others, h).rest != 0) return false;
+  return true;
+}
+
+bool Space::any_finished(const Situation& s) const {
+  if (s.rest == 0) return true;
+  for (std::size_t h = 1; h < problem_.human_count(); ++h)
+    if (other(s.others, h).rest == 0) return true;
+  return false;
 }
 
 ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::vector<Branch>& out) {
@@ -366,10 +435,12 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
   // Moves partial timeline `pt` to the states `act`'s outcomes produce at time t, appending them
   // to next_; false when a constraint fails on the way. A human action's successors branch over
   // the duration of the agenda's next action, which starts at t (D2).
-  auto step = [&](const Partial& pt, std::int32_t index, Time t, bool robot) -> bool {
+  // `who` is the human completing (D5; 0 with one human).
+  auto step = [&](const Partial& pt, std::int32_t index, Time t, bool robot, std::size_t who) -> bool {
     const Action& act = robot ? problem_.robot_actions[static_cast<std::size_t>(index)]
                               : problem_.human_actions[static_cast<std::size_t>(index)];
-    const SuffixId rest = robot ? pt.rest : suffixes_[static_cast<std::size_t>(pt.rest)].second;
+    const SuffixId own = robot || who == 0 ? pt.rest : other(pt.others, who).rest;
+    const SuffixId rest = robot ? pt.rest : suffixes_[static_cast<std::size_t>(own)].second;
     const DurationDistribution& points = robot || rest == 0 ? no_points_
                                          : human_points_[static_cast<std::size_t>(suffixes_[static_cast<std::size_t>(rest)].first)];
     // The current state held until t: check its end when a constraint reads the clock.
@@ -421,34 +492,63 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
       else src_arena_.push_back(index);
       // A robot outcome seen after no human observation: the whole sequence is the record's.
       const std::uint32_t alone = robot && pt.src_begin == pt.src_end ? at : kNoEntry;
-      for (const DurationPoint& dp : points)
-        next_.push_back({pt.p * o.probability * dp.probability, robot ? pt.ht : t, robot ? pt.d : dp.minutes, rest,
-                         ns, after, timed ? t : 0, begin, static_cast<std::uint32_t>(obs_arena_.size()),
-                         src_begin, static_cast<std::uint32_t>(src_arena_.size()), alone});
+      for (const DurationPoint& dp : points) {
+        const bool first = !robot && who == 0;
+        const std::int32_t others = robot || who == 0 ? pt.others : with_other(pt.others, who, {t, dp.minutes, rest});
+        next_.push_back({pt.p * o.probability * dp.probability, first ? t : pt.ht, first ? dp.minutes : pt.d,
+                         first ? rest : pt.rest, ns, after, timed ? t : 0, begin,
+                         static_cast<std::uint32_t>(obs_arena_.size()), src_begin,
+                         static_cast<std::uint32_t>(src_arena_.size()), alone, others});
+      }
     }
     return true;
   };
   // Whether the human of `pt` completes an action no later than the robot's end (a tie counts as
   // the human first). In 64 bits: ht may be near 2e9 (planner/types.h).
   auto completes = [&](const Partial& pt) { return pt.rest != 0 && std::int64_t{pt.ht} + pt.d <= end; };
+  // Which human of `pt` completes next, no later than the robot's end (D5: the earliest end, ties
+  // to the human declared first), or -1 when none does.
+  const std::size_t humans = problem_.human_count();
+  auto next_human = [&](const Partial& pt) -> std::int32_t {
+    if (humans == 1) return completes(pt) ? 0 : -1;
+    std::int32_t who = -1;
+    std::int64_t best = std::int64_t{end} + 1;
+    if (pt.rest != 0) {
+      best = std::int64_t{pt.ht} + pt.d;
+      who = best <= end ? 0 : -1;
+    }
+    for (std::size_t h = 1; h < humans; ++h) {
+      const HumanPart hp = other(pt.others, h);
+      const std::int64_t e = std::int64_t{hp.ht} + hp.d;
+      if (hp.rest != 0 && e <= end && (who < 0 || e < best)) {
+        who = static_cast<std::int32_t>(h);
+        best = e;
+      }
+    }
+    return who;
+  };
 
   for (const DurationPoint& rp : robot_points_[static_cast<std::size_t>(action)]) {
     end = from.rt + rp.minutes;
     first_step = true;
     cur_.clear();
-    cur_.push_back({rp.probability, from.ht, from.d, from.rest, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry});
+    cur_.push_back(
+        {rp.probability, from.ht, from.d, from.rest, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry, from.others});
 
     // Human actions complete in rounds: each round moves every timeline whose human completes an
     // action before the robot's end by one action. With fixed durations all timelines move
     // together, as one sequence of steps.
-    while (std::any_of(cur_.begin(), cur_.end(), completes)) {
+    while (std::any_of(cur_.begin(), cur_.end(), [&](const Partial& pt) { return next_human(pt) >= 0; })) {
       next_.clear();
       for (const Partial& pt : cur_) {
-        if (!completes(pt)) {
+        const std::int32_t who = next_human(pt);
+        if (who < 0) {
           next_.push_back(pt);
           continue;
         }
-        if (!step(pt, suffixes_[static_cast<std::size_t>(pt.rest)].first, pt.ht + pt.d, false))
+        const HumanPart hp = who == 0 ? HumanPart{pt.ht, pt.d, pt.rest} : other(pt.others, static_cast<std::size_t>(who));
+        if (!step(pt, suffixes_[static_cast<std::size_t>(hp.rest)].first, hp.ht + hp.d, false,
+                  static_cast<std::size_t>(who)))
           return ExpandStatus::Violates;
       }
       cur_.swap(next_);
@@ -456,7 +556,7 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
     }
     next_.clear();
     for (const Partial& pt : cur_)
-      if (!step(pt, action, end, true)) return ExpandStatus::Violates;
+      if (!step(pt, action, end, true, 0)) return ExpandStatus::Violates;
     cur_.swap(next_);
 
     for (const Partial& pt : cur_) {
@@ -468,6 +568,7 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
       s.rest = pt.rest;
       s.ic = pt.ic;
       s.since = pt.since;
+      s.others = pt.others;
       s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
       if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
       ObservationId obs = pt.record != kNoEntry ? step_outcomes_[pt.record].alone : ObservationId{};
@@ -548,8 +649,8 @@ double Space::stop_value(BeliefId b) {
   bool admissible = true;
   for (const Weighted& w : entries) {
     const Situation& s = situation(w.situation);
-    if (problem_.require_agendas == AgendaRequirement::Completed && s.rest != 0) admissible = false;
-    if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0) admissible = false;
+    if (problem_.require_agendas == AgendaRequirement::Completed && !all_finished(s)) admissible = false;
+    if (problem_.require_agendas == AgendaRequirement::NotCompleted && any_finished(s)) admissible = false;
     // Obligations the constraints still have (an `eventually` not yet met) fail when the policy ends.
     if (!pool.holds_at_end(progress(s.ic, s.state, s.since))) admissible = false;
     if (!admissible) break;
@@ -576,7 +677,7 @@ double Space::value_bound(BeliefId b) {
     const Situation& s = situation(w.situation);
     // Agendas only advance: once this one is finished, `not-completed` can never be met again in
     // any belief this situation is in; the others may still be split off by an observation.
-    if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0) continue;
+    if (problem_.require_agendas == AgendaRequirement::NotCompleted && any_finished(s)) continue;
     const auto [lost, lower] = situation_bounds(s);
     value += w.probability * (total - lost);
     cost += w.probability * lower;

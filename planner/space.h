@@ -43,7 +43,9 @@ using SuffixId = std::int32_t;
 /// the agenda is finished; with fixed durations always that action's one duration). `ic` must
 /// hold of the timeline from the current state on; that state began at `since` (kept only when a
 /// constraint mentions time, 0 otherwise). `sc` is search control already progressed through the
-/// current state.
+/// current state. With several humans (D5), ht, d and rest are the first human's and `others`
+/// holds every other human's (ht, d, rest), in declaration order, as an interned row (0 with one
+/// human: the fields and their meaning are then exactly the one-human model's).
 struct Situation {
   StateId state{0};
   Time rt = 0;
@@ -53,8 +55,17 @@ struct Situation {
   FormulaId ic = FormulaPool::kTrue;
   FormulaId sc = FormulaPool::kTrue;
   Time since = 0;
+  std::int32_t others = 0;
   /// Field by field, so the situation index compares every field a situation gains.
   friend bool operator==(const Situation&, const Situation&) = default;
+};
+
+/// One human's part of a situation (D5): its current action began at ht and lasts d; `rest` remains.
+struct HumanPart {
+  Time ht = 0;
+  Time d = 0;
+  SuffixId rest = 0;
+  friend bool operator==(const HumanPart&, const HumanPart&) = default;
 };
 
 /// One literal of an observation: a state variable and the value seen.
@@ -149,6 +160,11 @@ class Space {
   [[nodiscard]] const Situation& situation(SituationId s) const { return situations_[s.index()]; }
   [[nodiscard]] std::span<const Value> state(StateId s) const { return states_.get(s.value()); }
   [[nodiscard]] ObservationSequence observations(ObservationId o) const;
+  /// Every human's part of `s`, in declaration order (one entry with one human).
+  [[nodiscard]] std::vector<HumanPart> humans(const Situation& s) const;
+  /// Whether every human's agenda is finished in `s`; whether some human's is.
+  [[nodiscard]] bool all_finished(const Situation& s) const;
+  [[nodiscard]] bool any_finished(const Situation& s) const;
   /// The remaining agenda's actions (indices into Problem::human_actions), in order.
   [[nodiscard]] std::vector<std::int32_t> remaining(SuffixId s) const;
   /// The robot's time in `b` (the same in every situation of a belief).
@@ -204,6 +220,13 @@ class Space {
   /// Sorts and merges `entries` (in place) and interns the belief they make.
   BeliefId intern_belief(std::vector<Weighted>& entries);
   SuffixId suffix(std::span<const std::int32_t> actions);
+  /// The humans after the first (D5), as rows of (ht, d, rest) triples: row 0 is the empty row.
+  RowInterner<std::int32_t> others_rows_;
+  /// The row `others` with human `who` (>= 1) replaced by `part`.
+  std::int32_t with_other(std::int32_t others, std::size_t who, const HumanPart& part);
+  /// `others`' entry for human `who` (>= 1).
+  [[nodiscard]] HumanPart other(std::int32_t others, std::size_t who) const;
+  std::vector<std::int32_t> others_scratch_;
   void apply(const Outcome& outcome, std::span<const Value> before, Time t, std::vector<Value>& after) const;
   /// Records that the observations of `o` came from `actions` (one action index per observation).
   void note_sources(ObservationId o, std::span<const std::int32_t> actions);
@@ -332,6 +355,7 @@ class Space {
     std::uint32_t src_begin;  // the action that emitted each: src_arena_[src_begin, src_end)
     std::uint32_t src_end;
     std::uint32_t record;  // the robot's outcome record when it alone is the observation, else kNoEntry
+    std::int32_t others;   // the other humans (D5), as Situation::others
   };
   std::vector<Partial> cur_, next_;
   /// Per human action, its duration points (one for a fixed duration); the empty agenda's is {0: 1}.

@@ -62,6 +62,16 @@ class PolicySchemaTest : public ::testing::Test {
     return json::parse(policy_json(extract_policy(s), s));
   }
 
+  /// The optimal policy of a shipped problem file (null when it does not load).
+  static json plan_shipped(const std::string& path) {
+    std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/" + path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto p = testing::problem_from_yaml(text.str());
+    EXPECT_TRUE(p) << path;
+    return p ? plan(*p, SearchOptions{}) : json();
+  }
+
   static json* schema_doc_;
   static valijson::Schema* schema_;
 };
@@ -94,16 +104,26 @@ TEST_F(PolicySchemaTest, EveryPlannedPolicyConforms) {
 }
 
 TEST_F(PolicySchemaTest, PoliciesWithUncertainDurationsConform) {
-  std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/uncertain.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto p = testing::problem_from_yaml(text.str());
-  ASSERT_TRUE(p);
-  json doc = plan(*p, SearchOptions{});
+  json doc = plan_shipped("scenarios/three-rooms/uncertain.yaml");
+  ASSERT_FALSE(doc.empty());
   EXPECT_EQ(errors(doc), "");
   ASSERT_TRUE(doc["nodes"][0]["belief"][0].contains("d"));
   doc["nodes"][0]["belief"][0]["d"] = -1;
   EXPECT_NE(errors(doc), "") << "a negative drawn duration is not what the planner writes";
+}
+
+TEST_F(PolicySchemaTest, PoliciesWithSeveralHumansConform) {
+  json doc = plan_shipped("scenarios/three-rooms/two-residents.yaml");
+  ASSERT_FALSE(doc.empty());
+  EXPECT_EQ(errors(doc), "");
+  json& s = doc["nodes"][0]["belief"][0];
+  ASSERT_TRUE(s.contains("humans"));
+  json both = doc;
+  both["nodes"][0]["belief"][0]["ht"] = 0;
+  EXPECT_NE(errors(both), "") << "a situation is in one form or the other, never both";
+  json nameless = doc;
+  nameless["nodes"][0]["belief"][0]["humans"][0].erase("name");
+  EXPECT_NE(errors(nameless), "") << "every human's entry names the human";
 }
 
 TEST_F(PolicySchemaTest, RejectsWhatThePlannerNeverWrites) {
