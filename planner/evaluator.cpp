@@ -45,6 +45,7 @@ class Checker {
         doc_(doc),
         model_(problem, use_control),
         out_(out),
+        with_humans_(!problem.humans.empty()),
         with_d_(has_uncertain_durations(problem.human_actions, problem.agendas)),
         with_end_(has_uncertain_robot_durations(problem.robot_actions)) {}
 
@@ -85,22 +86,46 @@ class Checker {
   }
 
  private:
-  std::string describe(const RefSituation& s) const {
-    std::string agenda;
-    for (std::int32_t a : s.agenda) {
-      if (!agenda.empty()) agenda += ' ';
-      agenda += problem_.human_actions[static_cast<std::size_t>(a)].name;
+  std::string names(const std::vector<std::int32_t>& agenda) const {
+    std::string out;
+    for (std::int32_t a : agenda) {
+      if (!out.empty()) out += ' ';
+      out += problem_.human_actions[static_cast<std::size_t>(a)].name;
     }
+    return out;
+  }
+
+  std::string human_name(std::size_t h) const {
+    return problem_.objects.at(static_cast<std::size_t>(problem_.humans.at(h)));
+  }
+
+  std::string describe(const RefSituation& s) const {
     std::string out = "{";
     out += problem_.state_to_string(s.state);
-    out += " rt=" + std::to_string(s.rt) + " ht=" + std::to_string(s.ht);
+    out += " rt=" + std::to_string(s.rt);
+    if (with_humans_) {
+      // Several humans (D5): each one's clock, drawn duration and remaining agenda.
+      for (std::size_t h = 0; h < s.human_count(); ++h)
+        out += " " + human_name(h) + ":{ht=" + std::to_string(s.ht_of(h)) + " d=" + std::to_string(s.d_of(h)) +
+               " agenda=[" + names(s.agenda_of(h)) + "]}";
+      return out + "}";
+    }
+    out += " ht=" + std::to_string(s.ht);
     if (with_d_) out += " d=" + std::to_string(s.d);
-    out += " agenda=[" + agenda + "]}";
+    out += " agenda=[" + names(s.agenda) + "]}";
+    return out;
+  }
+
+  static json agenda_json(const Problem& problem, const std::vector<std::int32_t>& agenda) {
+    json out = json::array();
+    for (std::int32_t a : agenda) out.push_back(problem.human_actions[static_cast<std::size_t>(a)].name);
     return out;
   }
 
   /// The part of a situation policy JSON shows, as a canonical string: the drawn duration `d`
-  /// only when durations are uncertain, as policy_json() writes it only then.
+  /// only when durations are uncertain, as policy_json() writes it only then; with declared
+  /// humans (D5), instead of `ht`, `d` and `agenda`, the list `humans` of {name, ht, d, agenda} in
+  /// declaration order, `d` always.
   std::string visible(const RefSituation& s) const {
     json vars = json::object();
     for (std::size_t i = 0; i < problem_.slots.size(); ++i) {
@@ -110,28 +135,61 @@ class Checker {
       else if (r.kind == Range::Kind::Bool) vars[problem_.slots[i].name] = v != 0;
       else vars[problem_.slots[i].name] = model_.value_text(static_cast<SlotId>(i), v);
     }
-    json agenda = json::array();
-    for (std::int32_t a : s.agenda) agenda.push_back(problem_.human_actions[static_cast<std::size_t>(a)].name);
-    json k{{"state", vars}, {"rt", s.rt}, {"ht", s.ht}, {"agenda", agenda}};
+    if (with_humans_) {
+      json humans = json::array();
+      for (std::size_t h = 0; h < s.human_count(); ++h)
+        humans.push_back(json{{"name", human_name(h)},
+                              {"ht", s.ht_of(h)},
+                              {"d", s.d_of(h)},
+                              {"agenda", agenda_json(problem_, s.agenda_of(h))}});
+      return json{{"state", vars}, {"rt", s.rt}, {"humans", humans}}.dump();
+    }
+    json k{{"state", vars}, {"rt", s.rt}, {"ht", s.ht}, {"agenda", agenda_json(problem_, s.agenda)}};
     if (with_d_) k["d"] = s.d;
     return k.dump();
   }
 
+  /// A stated situation's key, as visible() makes a recomputed one's. Counts in `without_d` the
+  /// situations (or, with humans, human entries) lacking a `d` that is required, and in
+  /// `without_humans` those lacking the list `humans` that declared humans require.
+  json stated_key(const json& e, std::size_t& without_d, std::size_t& without_humans) const {
+    if (with_humans_) {
+      json k{{"state", e.at("state")}, {"rt", e.at("rt")}};
+      if (!e.contains("humans") || !e.at("humans").is_array()) {
+        ++without_humans;
+        return k;  // matches no recomputed situation (their keys all have `humans`)
+      }
+      json humans = json::array();
+      for (const json& h : e.at("humans")) {
+        json one{{"name", h.at("name")}, {"ht", h.at("ht")}, {"agenda", h.at("agenda")}};
+        if (h.contains("d")) one["d"] = h.at("d");
+        else ++without_d;
+        humans.push_back(std::move(one));
+      }
+      k["humans"] = std::move(humans);
+      return k;
+    }
+    json k{{"state", e.at("state")}, {"rt", e.at("rt")}, {"ht", e.at("ht")}, {"agenda", e.at("agenda")}};
+    if (with_d_) {
+      // Without its d a situation matches none recomputed (their keys all have one, a number).
+      if (e.contains("d")) k["d"] = e.at("d");
+      else ++without_d;
+    }
+    return k;
+  }
+
   void compare_belief(const json& node, const Belief& b, const std::string& where) {
     std::map<std::string, double> stated, derived;
-    std::size_t without_d = 0;
-    for (const json& e : node.at("belief")) {
-      json k{{"state", e.at("state")}, {"rt", e.at("rt")}, {"ht", e.at("ht")}, {"agenda", e.at("agenda")}};
-      if (with_d_) {
-        // Without its d a situation matches none recomputed (their keys all have one, a number).
-        if (e.contains("d")) k["d"] = e.at("d");
-        else ++without_d;
-      }
-      stated[k.dump()] += e.at("probability").get<double>();
-    }
+    std::size_t without_d = 0, without_humans = 0;
+    for (const json& e : node.at("belief"))
+      stated[stated_key(e, without_d, without_humans).dump()] += e.at("probability").get<double>();
+    if (without_humans > 0)
+      report(where + ": " + std::to_string(without_humans) +
+             " situation(s) without the list \"humans\", which declared humans require (docs/planner.md D5)");
     if (without_d > 0)
       report(where + ": " + std::to_string(without_d) +
-             " situation(s) without the drawn duration \"d\", which uncertain human durations require");
+             (with_humans_ ? " human(s) in \"humans\" without the drawn duration \"d\", which every entry has (D5)"
+                           : " situation(s) without the drawn duration \"d\", which uncertain human durations require"));
     for (const auto& [s, p] : b) derived[visible(s)] += p;
     std::size_t wrong = 0;
     std::string first;
@@ -381,7 +439,10 @@ class Checker {
     }
     return std::nullopt;
   }
-  /// Some human duration has several points: situations differ in `d`, and the JSON shows it.
+  /// The problem declares humans (D5): the JSON shows each situation's humans as a list.
+  bool with_humans_;
+  /// Some human duration has several points: situations differ in `d`, and the JSON shows it
+  /// (with one human; with declared humans every entry of `humans` has its `d`).
   bool with_d_;
   /// Some robot duration has several points: edges differ in their target's time as well (D3).
   bool with_end_;

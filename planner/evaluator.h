@@ -7,7 +7,10 @@
 //   - the node's stated belief is the recomputed one (states, rt, ht, remaining agendas,
 //     probabilities within kCheckEps; and, when some human duration has several points, the drawn
 //     duration `d` of every situation, which the JSON must then give: docs/planner.md D2) and its
-//     time is the robot's time there;
+//     time is the robot's time there. When the problem declares humans (D5) a situation gives,
+//     instead of `ht`, `d` and `agenda`, the list `humans: [{name, ht, d, agenda}]`, one entry per
+//     human in declaration order, each with its `d` whatever the durations; every field of every
+//     entry is compared, and a situation without the list, or an entry without `d`, is reported;
 //   - a non-terminal node's action is a robot action, starts before the horizon, has its
 //     precondition in every situation, violates no interaction constraint in any outcome and, with
 //     search control on, is not pruned by it;

@@ -111,7 +111,8 @@ MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& p
     [[nodiscard]] double stderr_of_mean() const { return n < 2 ? 0.0 : std::sqrt(std::max(0.0, m2 / (n - 1)) / n); }
   } value, cost_stats;
   for (int run = 0; run < runs; ++run) {
-    // b0 lists every (state, agenda, first duration) with its probability: one draw picks all three.
+    // b0 lists every (state, agenda, first duration) with its probability (with several humans,
+    // D5: every agenda combination and every human's first duration): one draw picks them all.
     RefSituation truth = b0[draw(weights, rng)].first;
     int id = root;
     double cost = 0;

@@ -1,14 +1,18 @@
 // Monte Carlo execution of a policy, as a check of its value by sampling.
 //
 // simulate_policy() plays a policy (the JSON of policy_json()) against sampled true situations:
-// each run draws an initial state, an agenda and the duration of its first action from b0, then
-// repeatedly takes the current node's action in the true situation (its own duration drawn from
-// its distribution, docs/planner.md D3, probabilistic outcomes sampled, and the duration of each
-// human action that starts drawn from its distribution, D2), computes the observation sequence
-// that actually occurs and follows the edge marked with it, until a terminal node. The run's
-// success is the success degree of its final true situation (the sum of the weights of the goals
-// holding there; 0 when the agenda requirement fails or a constraint's obligation is still
-// pending), its cost the sum of the costs of the actions taken.
+// each run draws an initial state, an agenda (with several humans, docs/planner.md D5, one
+// agenda combination, joint or the product of each human's) and the duration of each human's
+// first action from b0, then repeatedly takes the current node's action in the true situation
+// (its own duration drawn from its distribution, D3, probabilistic outcomes sampled, the humans'
+// actions completing in the order of their ends, a tie to the human declared first and before
+// the robot, and the duration of each human action that starts drawn from its distribution, D2),
+// computes the observation sequence that actually occurs (the completed human actions' in
+// completion order, then the robot's) and follows the edge marked with it, until a terminal node.
+// The run's success is the success degree of its final true situation (the sum of the weights of
+// the goals holding there; 0 when the agenda requirement fails, for any human, or a constraint's
+// obligation is still pending), its cost the sum of the costs of the actions taken. The policy's
+// beliefs are not read, so its JSON for several humans is executed as any other.
 //
 // When some robot duration has several points, the edge followed must also end when the drawn
 // duration did (its target's `time`): the robot knows when its own action ended, and a policy may

@@ -1,6 +1,8 @@
 #include "planner/reference.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace cohabit::planner {
 
@@ -9,27 +11,56 @@ ReferenceModel::ReferenceModel(const Problem& problem, bool use_control)
 
 std::vector<std::pair<RefSituation, double>> ReferenceModel::initial() const {
   std::vector<std::pair<RefSituation, double>> out;
+  const std::size_t humans = problem_.human_count();
+  const std::vector<JointAgenda> joint = problem_.initial_agendas();
   for (const InitialState& is : problem_.initial_states) {
-    for (const Agenda& ag : problem_.agendas) {
-      // The first action's duration: the monitor's forecast for an activity under way when it gave
-      // one, else the action's own distribution; a finished agenda has d = 0.
-      DurationDistribution first{DurationPoint{0, 1.0}};
-      if (!ag.actions.empty())
-        first = ag.first_durations.empty() ? duration_points(human(ag.actions.front())) : ag.first_durations;
-      for (const DurationPoint& point : first) {
-        const double p = is.probability * ag.probability * point.probability;
-        if (p <= 0) continue;
-        RefSituation s;
-        s.state = is.values;
-        s.rt = problem_.robot_time;
-        s.ht = ag.start_or(problem_.human_time);
-        s.d = point.minutes;
-        s.agenda = ag.actions;
-        s.ic = problem_.constraint;
-        // The initial state is taken to have begun when the earlier of the two agents' clocks starts.
-        s.since = timed_ ? std::min(s.rt, s.ht) : 0;
-        s.sc = use_control_ ? problem_.pool.progress(problem_.control, s.state, s.rt, problem_) : FormulaPool::kTrue;
-        out.emplace_back(std::move(s), p);
+    for (const JointAgenda& j : joint) {
+      if (j.agendas.size() != humans)
+        throw std::logic_error("joint agenda '" + j.name + "' names " + std::to_string(j.agendas.size()) +
+                               " agenda(s) for " + std::to_string(humans) + " human(s)");
+      // Per human, its agenda and the points of its first action's duration: the monitor's
+      // forecast for an activity under way when it gave one, else the action's own distribution;
+      // a finished agenda has d = 0.
+      std::vector<const Agenda*> own;
+      std::vector<DurationDistribution> first;
+      for (const std::int32_t index : j.agendas) {
+        const Agenda& ag = problem_.agendas.at(static_cast<std::size_t>(index));
+        own.push_back(&ag);
+        if (ag.actions.empty()) first.push_back(DurationDistribution{DurationPoint{0, 1.0}});
+        else first.push_back(ag.first_durations.empty() ? duration_points(human(ag.actions.front())) : ag.first_durations);
+      }
+      // Every combination of the humans' points, the first human's varying slowest (an odometer
+      // whose last digit turns fastest).
+      std::vector<std::size_t> digit(humans, 0);
+      for (bool more = true; more;) {
+        double p = is.probability * j.probability;
+        for (std::size_t h = 0; h < humans; ++h) p *= first[h][digit[h]].probability;
+        if (p > 0) {
+          RefSituation s;
+          s.state = is.values;
+          s.rt = problem_.robot_time;
+          s.others.resize(humans - 1);
+          Time earliest = s.rt;
+          for (std::size_t h = 0; h < humans; ++h) {
+            s.ht_of(h) = own[h]->start_or(problem_.human_time);
+            s.d_of(h) = first[h][digit[h]].minutes;
+            s.agenda_of(h) = own[h]->actions;
+            earliest = std::min(earliest, s.ht_of(h));
+          }
+          s.ic = problem_.constraint;
+          // The initial state is taken to have begun when the earliest of the agents' clocks starts.
+          s.since = timed_ ? earliest : 0;
+          s.sc = use_control_ ? problem_.pool.progress(problem_.control, s.state, s.rt, problem_) : FormulaPool::kTrue;
+          out.emplace_back(std::move(s), p);
+        }
+        more = false;
+        for (std::size_t h = humans; h-- > 0;) {
+          if (++digit[h] < first[h].size()) {
+            more = true;
+            break;
+          }
+          digit[h] = 0;
+        }
       }
     }
   }
@@ -58,8 +89,15 @@ double ReferenceModel::goal_weight(const RefSituation& s) const {
 }
 
 bool ReferenceModel::may_stop(const RefSituation& s) const {
-  if (problem_.require_agendas == AgendaRequirement::Completed && !s.agenda.empty()) return false;
-  if (problem_.require_agendas == AgendaRequirement::NotCompleted && s.agenda.empty()) return false;
+  // With several humans (D5): `completed` needs every human's agenda finished, `not-completed`
+  // none.
+  bool any_finished = false, all_finished = true;
+  for (std::size_t h = 0; h < s.human_count(); ++h) {
+    if (s.agenda_of(h).empty()) any_finished = true;
+    else all_finished = false;
+  }
+  if (problem_.require_agendas == AgendaRequirement::Completed && !all_finished) return false;
+  if (problem_.require_agendas == AgendaRequirement::NotCompleted && any_finished) return false;
   // The timeline ends in the current state: progress through it, then read the rest weakly.
   return problem_.pool.holds_at_end(problem_.pool.progress(s.ic, s.state, s.since, problem_));
 }
@@ -137,18 +175,30 @@ bool ReferenceModel::advance(RefSituation& s, std::vector<Value> next, Time t) c
   return ok;
 }
 
-bool ReferenceModel::completing(const RefSituation& s, Time end) const {
+std::int32_t ReferenceModel::completing(const RefSituation& s, Time end) const {
   // In 64 bits: ht may be near 2e9 (planner/types.h), one more duration is not a Time.
-  return !s.agenda.empty() && std::int64_t{s.ht} + s.d <= end;
+  std::int32_t who = -1;
+  std::int64_t first = 0;
+  for (std::size_t h = 0; h < s.human_count(); ++h) {
+    if (s.agenda_of(h).empty()) continue;
+    const std::int64_t ends = std::int64_t{s.ht_of(h)} + s.d_of(h);
+    if (who < 0 || ends < first) {  // strictly earlier: a tie stays with the human declared first
+      who = static_cast<std::int32_t>(h);
+      first = ends;
+    }
+  }
+  return who >= 0 && first <= end ? who : -1;
 }
 
 namespace {
 
-/// One step of a timeline: `act` ends at `t` with `outcome`. A human action leaves the agenda; the
-/// caller then draws the duration of the one that follows.
+/// One step of a timeline: `act` ends at `t` with `outcome`, done by the robot (`who` < 0) or by
+/// human `who`. A human action leaves that human's agenda; the caller then draws the duration of
+/// the one that follows.
 struct Stepper {
   const ReferenceModel& model;
-  void operator()(RefBranch& b, const Action& act, const Outcome& outcome, Time t, bool robot) const {
+  void operator()(RefBranch& b, const Action& act, const Outcome& outcome, Time t, std::int32_t who) const {
+    const bool robot = who < 0;
     b.probability *= outcome.probability;
     std::vector<Value> next = model.apply(outcome, b.next.state, t);
     if (!model.advance(b.next, std::move(next), t)) b.violates = true;
@@ -157,8 +207,10 @@ struct Stepper {
     if (robot) {
       b.next.rt = t;
     } else {
-      b.next.ht = t;
-      b.next.agenda.erase(b.next.agenda.begin());
+      const auto h = static_cast<std::size_t>(who);
+      b.next.ht_of(h) = t;
+      std::vector<std::int32_t>& agenda = b.next.agenda_of(h);
+      agenda.erase(agenda.begin());
     }
   }
 };
@@ -187,37 +239,40 @@ void ReferenceModel::unfold(const RefSituation& s, const Action& a, const Durati
   const Time end = s.rt + point.minutes;  // at most a.duration, which the grounder checked fits
   const Stepper step{*this};
   std::vector<RefBranch> cur{RefBranch{point.probability, s, {}, false, false}};
-  // One round per human completion: every branch whose first remaining action ends by `end`
-  // completes it, once per outcome, and then branches over the duration of the action that
-  // follows; a branch whose human is still busy at `end` is carried over as it is. Branches differ
-  // in d, so a round may touch some of them only. Every round shortens the agenda of every branch
-  // it touches, so there are at most as many rounds as the agenda has actions.
+  // One round per human completion: in every branch where some human's current action ends by
+  // `end`, the one ending first (a tie to the human declared first) completes it, once per
+  // outcome, and then branches over the duration of the action that follows in that human's
+  // agenda; a branch where every human is still busy at `end` is carried over as it is. Branches
+  // differ in their d's, so a round may touch some of them only. Every round shortens an agenda of
+  // every branch it touches, so there are at most as many rounds as the agendas have actions.
   for (bool more = true; more;) {
     more = false;
     std::vector<RefBranch> next;
     for (RefBranch& b : cur) {
-      if (!completing(b.next, end)) {
+      const std::int32_t who = completing(b.next, end);
+      if (who < 0) {
         next.push_back(std::move(b));
         continue;
       }
       more = true;
-      const Action& h = human(b.next.agenda.front());
-      const Time t = static_cast<Time>(std::int64_t{b.next.ht} + b.next.d);  // <= end
+      const auto hw = static_cast<std::size_t>(who);
+      const Action& h = human(b.next.agenda_of(hw).front());
+      const Time t = static_cast<Time>(std::int64_t{b.next.ht_of(hw)} + b.next.d_of(hw));  // <= end
       for (const Outcome& o : h.outcomes) {
         if (o.probability <= 0) continue;
         RefBranch done = b;
-        step(done, h, o, t, false);
-        if (done.next.agenda.empty()) {
-          done.next.d = 0;
+        step(done, h, o, t, who);
+        if (done.next.agenda_of(hw).empty()) {
+          done.next.d_of(hw) = 0;
           next.push_back(std::move(done));
           continue;
         }
         // The successor starts at its predecessor's end, with its own distribution.
-        for (const DurationPoint& hp : duration_points(human(done.next.agenda.front()))) {
+        for (const DurationPoint& hp : duration_points(human(done.next.agenda_of(hw).front()))) {
           if (hp.probability <= 0) continue;
           RefBranch nb = done;
           nb.probability *= hp.probability;
-          nb.next.d = hp.minutes;
+          nb.next.d_of(hw) = hp.minutes;
           next.push_back(std::move(nb));
         }
       }
@@ -228,7 +283,7 @@ void ReferenceModel::unfold(const RefSituation& s, const Action& a, const Durati
     for (const Outcome& o : a.outcomes) {
       if (o.probability <= 0) continue;
       RefBranch nb = b;
-      step(nb, a, o, end, true);
+      step(nb, a, o, end, -1);
       finish(nb, end);
       out.push_back(std::move(nb));
     }
@@ -279,20 +334,22 @@ RefBranch ReferenceModel::sample(const RefSituation& s, std::int32_t action, std
   const Time end = s.rt + own.minutes;
   const Stepper step{*this};
   RefBranch b{own.probability, s, {}, false, false};
-  // Each pass completes one human action: at most as many passes as the agenda has actions.
-  while (completing(b.next, end)) {
-    const Action& h = human(b.next.agenda.front());
-    const Time t = static_cast<Time>(std::int64_t{b.next.ht} + b.next.d);  // <= end
-    step(b, h, pick(h, rng), t, false);
-    if (b.next.agenda.empty()) {
-      b.next.d = 0;
+  // Each pass completes one human action (the one ending first, a tie to the human declared
+  // first): at most as many passes as the agendas have actions.
+  for (std::int32_t who = completing(b.next, end); who >= 0; who = completing(b.next, end)) {
+    const auto hw = static_cast<std::size_t>(who);
+    const Action& h = human(b.next.agenda_of(hw).front());
+    const Time t = static_cast<Time>(std::int64_t{b.next.ht_of(hw)} + b.next.d_of(hw));  // <= end
+    step(b, h, pick(h, rng), t, who);
+    if (b.next.agenda_of(hw).empty()) {
+      b.next.d_of(hw) = 0;
     } else {
-      const DurationPoint point = pick(duration_points(human(b.next.agenda.front())), rng);
+      const DurationPoint point = pick(duration_points(human(b.next.agenda_of(hw).front())), rng);
       b.probability *= point.probability;
-      b.next.d = point.minutes;
+      b.next.d_of(hw) = point.minutes;
     }
   }
-  step(b, a, pick(a, rng), end, true);
+  step(b, a, pick(a, rng), end, -1);
   finish(b, end);
   return b;
 }
