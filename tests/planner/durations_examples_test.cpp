@@ -16,39 +16,18 @@
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "planner/space.h"
+#include "tests/planner/shipped_examples.h"
 #include "tests/planner/yaml_problem.h"
 
 namespace cohabit::planner {
 namespace {
 
-/// The text of a file of the source tree.
-std::string source_file(const std::string& path) {
-  std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/" + path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
+using examples_testing::shipped;
+using examples_testing::source_file;
 
-std::unique_ptr<Problem> shipped(const std::string& path) { return testing::problem_from_yaml(source_file(path)); }
-
-/// Plans `p` optimally and checks the policy every way the fixed model is checked; returns the
-/// policy JSON.
+/// plan_and_check() of tests/planner/shipped_examples.h; the policy JSON.
 nlohmann::json plan_and_check(const Problem& p, double value, double cost) {
-  Search search(p, {});
-  EXPECT_EQ(search.solve(), SearchStatus::Optimal);
-  const Policy policy = extract_policy(search);
-  EXPECT_NEAR(policy.root().value, value, 1e-9);
-  EXPECT_NEAR(policy.root().cost, cost, 1e-9);
-  const PolicyCheck check = check_policy(policy, search);
-  std::string all;
-  for (const std::string& s : check.problems) all += s + "\n";
-  EXPECT_TRUE(check.ok) << all;
-  EXPECT_NEAR(check.value, value, 1e-9);
-  const nlohmann::json doc = nlohmann::json::parse(policy_json(policy, search));
-  const MonteCarloResult mc = simulate_policy(p, doc, 20261223, 4000);
-  EXPECT_LE(std::abs(mc.mean_value - value), 4 * mc.value_stderr + 1e-12) << mc.mean_value << " +- " << mc.value_stderr;
-  EXPECT_LE(std::abs(mc.mean_cost - cost), 4 * mc.cost_stderr + 1e-12) << mc.mean_cost << " +- " << mc.cost_stderr;
-  return doc;
+  return examples_testing::plan_and_check(p, value, cost).doc;
 }
 
 TEST(DurationsExamples, ThreeRoomsWithEveryActivityUncertain) {

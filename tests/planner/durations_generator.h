@@ -269,10 +269,11 @@ struct Result {
   double run_value = 0;
 };
 
-/// Whether the policy may end in `s` (an agenda requirement, a pending `eventually`).
+/// Whether the policy may end in `s`: every human's agenda finished (`completed`), none
+/// (`not-completed`, D5: of any human), no pending `eventually`.
 inline bool may_stop(const Problem& p, const Space& space, const Situation& s) {
-  if (p.require_agendas == AgendaRequirement::Completed && s.rest != 0) return false;
-  if (p.require_agendas == AgendaRequirement::NotCompleted && s.rest == 0) return false;
+  if (p.require_agendas == AgendaRequirement::Completed && !space.all_finished(s)) return false;
+  if (p.require_agendas == AgendaRequirement::NotCompleted && space.any_finished(s)) return false;
   return p.pool.holds_at_end(p.pool.progress(s.ic, space.state(s.state), s.since, p));
 }
 
@@ -360,8 +361,8 @@ inline bool branches(const json& policy) {
   return std::any_of(policy["nodes"].begin(), policy["nodes"].end(), [](const json& n) { return n["edges"].size() > 1; });
 }
 
-/// (a) to (c) on one problem; returns the pruned search's result.
-inline Result check_problem(const Problem& p, bool control, std::uint64_t seed, int runs) {
+/// (a) to (c) on one problem; returns the pruned search's result (and brute force's in `brute_out`).
+inline Result check_problem(const Problem& p, bool control, std::uint64_t seed, int runs, Result* brute_out = nullptr) {
   SCOPED_TRACE(control ? "with search control" : "without search control");
   const Result brute = solve(p, control, false);
   const Result pruned = solve(p, control, true);
@@ -381,10 +382,15 @@ inline Result check_problem(const Problem& p, bool control, std::uint64_t seed, 
   EXPECT_NEAR(brute.check.cost, brute.cost, 1e-9);
   // (c)
   EXPECT_GE(pruned.run_value, pruned.value - 1e-9);
-  const MonteCarloResult mc = simulate_policy(p, pruned.policy, seed, runs);
-  EXPECT_EQ(mc.runs, runs);
-  expect_agrees(mc.mean_value, mc.value_stderr, pruned.run_value, runs, "value");
-  expect_agrees(mc.mean_cost, mc.cost_stderr, pruned.cost, runs, "cost");
+  try {
+    const MonteCarloResult mc = simulate_policy(p, pruned.policy, seed, runs);
+    EXPECT_EQ(mc.runs, runs);
+    expect_agrees(mc.mean_value, mc.value_stderr, pruned.run_value, runs, "value");
+    expect_agrees(mc.mean_cost, mc.cost_stderr, pruned.cost, runs, "cost");
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "Monte Carlo cannot run the pruned search's policy: " << e.what();
+  }
+  if (brute_out != nullptr) *brute_out = brute;
   return pruned;
 }
 
