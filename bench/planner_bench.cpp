@@ -59,6 +59,8 @@ void BM_TableExample(benchmark::State& s) { run(s, "scenarios/moving-table/examp
 void BM_ThreeRoomsUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/uncertain.yaml", true, false); }
 void BM_TestRunUncertain(benchmark::State& s) { run(s, "scenarios/peis-home/test-run-uncertain.yaml", true, false); }
 void BM_ThreeRoomsRobotUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/robot-uncertain.yaml", true, false); }
+void BM_TwoResidents(benchmark::State& s) { run(s, "scenarios/three-rooms/two-residents.yaml", true, false); }
+void BM_TwoResidentsUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/two-residents-uncertain.yaml", true, false); }
 
 BENCHMARK(BM_VacuumMid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VacuumMidBruteForce)->Unit(benchmark::kMillisecond);
@@ -68,6 +70,8 @@ BENCHMARK(BM_TableExample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThreeRoomsUncertain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TestRunUncertain)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ThreeRoomsRobotUncertain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwoResidents)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwoResidentsUncertain)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
