@@ -47,11 +47,13 @@ std::vector<bool> blocking_agendas(Space& space, BeliefId b) {
   const Problem& p = space.problem();
   std::vector<bool> out(p.agendas.size(), false);
   std::vector<Space::Branch> branches;
+  std::vector<std::int32_t> actions;
+  space.actions_at(b, actions);
   for (const Weighted& w : space.belief(b)) {
     const Situation s = space.situation(w.situation);
     bool fails = false;
-    for (std::size_t a = 0; a < p.robot_actions.size() && !fails; ++a) {
-      const ExpandStatus st = space.transition(s, static_cast<std::int32_t>(a), branches);
+    for (std::size_t k = 0; k < actions.size() && !fails; ++k) {
+      const ExpandStatus st = space.transition(s, actions[k], branches);
       fails = st == ExpandStatus::Violates || st == ExpandStatus::Pruned;
     }
     if (!fails) continue;
@@ -81,6 +83,7 @@ Graph explore(Search& search, double best, std::size_t cap) {
     return n;
   };
   add(search.root(), kUnknown, {});
+  std::vector<std::int32_t> actions;
   while (!queue.empty()) {
     const std::uint32_t n = queue.front();
     queue.pop_front();
@@ -92,12 +95,12 @@ Graph explore(Search& search, double best, std::size_t cap) {
       continue;
     }
     std::vector<Graph::Choice> choices;
-    for (std::size_t a = 0; a < p.robot_actions.size(); ++a) {
-      Expansion ex = space.expand(b, static_cast<std::int32_t>(a));
+    space.actions_at(b, actions);
+    for (const std::int32_t a : actions) {
+      Expansion ex = space.expand(b, a);
       if (ex.status != ExpandStatus::Ok) continue;
-      Graph::Choice c{static_cast<std::int32_t>(a), {}};
-      for (const Edge& e : ex.edges)
-        c.children.push_back({add(e.target, n, {static_cast<std::int32_t>(a), e.obs, g.nodes[n].rt}), e.obs});
+      Graph::Choice c{a, {}};
+      for (const Edge& e : ex.edges) c.children.push_back({add(e.target, n, {a, e.obs, g.nodes[n].rt}), e.obs});
       choices.push_back(std::move(c));
     }
     if (choices.empty()) {
@@ -193,13 +196,15 @@ std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t c
   std::deque<BeliefId> queue{space.initial_belief()};
   seen.emplace(queue.front().value(), true);
   bool cut = false;
+  std::vector<std::int32_t> actions;
   while (!queue.empty()) {
     const BeliefId b = queue.front();
     queue.pop_front();
     for (const Weighted& w : space.belief(b))
       if (p.pool.holds(goal.formula, space.state(space.situation(w.situation).state), space.robot_time(b), p)) return true;
-    for (std::size_t a = 0; a < p.robot_actions.size(); ++a) {
-      const Expansion ex = space.expand(b, static_cast<std::int32_t>(a));
+    space.actions_at(b, actions);
+    for (const std::int32_t a : actions) {
+      const Expansion ex = space.expand(b, a);
       if (ex.status != ExpandStatus::Ok) continue;
       for (const Edge& e : ex.edges) {
         if (seen.size() >= cap) {

@@ -79,7 +79,11 @@ void add_breach(std::vector<Breach>& out, Breach b) {
 std::optional<BeliefId> replay(Space& space, const Space& original, const std::vector<Step>& path) {
   BeliefId b = space.initial_belief();
   for (const Step& step : path) {
-    const Expansion ex = space.expand(b, step.action);
+    // A joint choice (D6) by its options: its id in `original` need not be its id here.
+    const std::int32_t action = space.problem().several_robots()
+                                    ? space.choice_id(original.choice(step.action))
+                                    : step.action;
+    const Expansion ex = space.expand(b, action);
     if (ex.status != ExpandStatus::Ok) return std::nullopt;
     const ObservationSequence want = original.observations(step.obs);
     const auto it = std::find_if(ex.edges.begin(), ex.edges.end(),
@@ -140,7 +144,7 @@ DeadEnd describe_dead_end(Search& search, BeliefId b, const std::vector<Step>& p
   d.minute = space.robot_time(b);
   for (const Step& step : path) {
     const std::string seen = space.observation_meaning(step.obs, step.action);
-    d.path.push_back(p.robot_actions[static_cast<std::size_t>(step.action)].name + " at minute " +
+    d.path.push_back(space.action_text(step.action) + " at minute " +
                      std::to_string(step.minute) + ", then " + seen);
   }
   double best = 0;
@@ -151,10 +155,11 @@ DeadEnd describe_dead_end(Search& search, BeliefId b, const std::vector<Step>& p
   // Per action: where it fails, in the space of every constraint together.
   std::vector<Space::Branch> branches;
   std::vector<std::int32_t> violating;
-  for (std::size_t a = 0; a < p.robot_actions.size(); ++a) {
-    const auto action = static_cast<std::int32_t>(a);
+  std::vector<std::int32_t> actions;
+  space.actions_at(b, actions);
+  for (const std::int32_t action : actions) {
     ActionBlock block;
-    block.action = p.robot_actions[a].name;
+    block.action = space.action_text(action);
     bool applicable_somewhere = false;
     bool violates = false;
     for (const Weighted& w : space.belief(b)) {
@@ -188,11 +193,12 @@ DeadEnd describe_dead_end(Search& search, BeliefId b, const std::vector<Step>& p
     if (!there) continue;
     for (const std::int32_t a : violating) {
       ActionBlock& block = *std::find_if(d.actions.begin(), d.actions.end(), [&](const ActionBlock& x) {
-        return x.action == p.robot_actions[static_cast<std::size_t>(a)].name;
+        return x.action == space.action_text(a);
       });
+      const std::int32_t here = p.several_robots() ? alone.choice_id(space.choice(a)) : a;
       for (const Weighted& w : alone.belief(*there)) {
         const Situation s = alone.situation(w.situation);
-        if (alone.transition(s, a, branches) != ExpandStatus::Violates) continue;
+        if (alone.transition(s, here, branches) != ExpandStatus::Violates) continue;
         const ViolationPoint& v = alone.last_violation();
         Breach br{c.name, agendas_of(alone, s), under_way(alone, s), "", v.robot, v.time,
                   read_state(p, c.formula, alone.state(v.state))};

@@ -128,6 +128,13 @@ class FormulaPool {
     virtual std::string function_name(std::int32_t fn) const = 0;
     /// The name of value `v` when compared with `t` (object or bool names; numbers otherwise).
     virtual std::string value_name(TermId other, Value v) const = 0;
+    /// The name of constant `v` as argument `i` of function `fn` (an object's name; a number
+    /// when the namer knows no better).
+    virtual std::string argument_name(std::int32_t fn, std::size_t i, Value v) const {
+      (void)fn;
+      (void)i;
+      return std::to_string(v);
+    }
     virtual ~Namer() = default;
   };
   [[nodiscard]] std::string to_string(FormulaId f, const Namer& namer) const;

@@ -24,10 +24,11 @@ const char* cmp_text(CmpOp op) {
 /// Something still to write: a fixed text, a formula (wrapped in parentheses when it is an
 /// operand that needs them), a term, or one side of a comparison (named by the other side).
 struct Piece {
-  enum class Kind : std::uint8_t { Text, Formula, Operand, Term, Side } kind;
+  enum class Kind : std::uint8_t { Text, Formula, Operand, Term, Side, Argument } kind;
   std::int32_t id = 0;
-  std::int32_t other = 0;
+  std::int32_t other = 0;  ///< Side: the other side's term; Argument: the function
   const char* text = "";
+  std::size_t index = 0;  ///< Argument: its position
 };
 
 Piece piece_text(const char* s) { return {Piece::Kind::Text, 0, 0, s}; }
@@ -52,6 +53,12 @@ class Printer {
         case Piece::Kind::Side: {
           const TermNode& n = pool_.term(p.id);
           if (n.op == TermOp::Const) out_ += namer_.value_name(p.other, n.a);
+          else expand_term(p.id);
+          break;
+        }
+        case Piece::Kind::Argument: {
+          const TermNode& n = pool_.term(p.id);
+          if (n.op == TermOp::Const) out_ += namer_.argument_name(p.other, p.index, n.a);
           else expand_term(p.id);
           break;
         }
@@ -122,7 +129,7 @@ class Printer {
         const auto args = pool_.term_args(t, k);
         todo_.push_back(piece_text(")"));
         for (std::size_t i = k; i-- > 0;) {
-          todo_.push_back(piece_term(args[i]));
+          todo_.push_back({Piece::Kind::Argument, args[i], n.a, "", i});
           if (i > 0) todo_.push_back(piece_text(", "));
         }
         break;

@@ -11,6 +11,16 @@
 
 namespace cohabit::planner {
 
+std::vector<std::string> ended_robots(const Space& space, BeliefId b) {
+  // The robots idle at a node are those whose actions ended there: an idle robot always chooses.
+  std::vector<std::string> out;
+  const Problem& p = space.problem();
+  const std::vector<RobotPart> parts = space.robots(space.situation(space.belief(b).front().situation));
+  for (std::size_t r = 0; r < parts.size(); ++r)
+    if (parts[r].action == RobotPart::kIdle) out.push_back(p.objects[static_cast<std::size_t>(p.robots[r])]);
+  return out;
+}
+
 Policy extract_policy(Search& search) {
   // Naming an edge's emitters re-applies its action (Space::edge_observed_actions), which only
   // touches the space's memo tables: the search's results are not changed by it.
@@ -39,7 +49,8 @@ Policy extract_policy(Search& search) {
     std::vector<PolicyEdge> edges;
     for (const Edge& e : search.edges(b)) {
       const Time end = space.robot_time(e.target);
-      edges.push_back({e.obs, e.probability, id_of(e.target), space.edge_observed_actions(b, info.action, e.obs, end), end});
+      edges.push_back({e.obs, e.probability, id_of(e.target), space.edge_observed_actions(b, info.action, e.obs, end), end,
+                       ended_robots(space, e.target)});
     }
     PolicyNode& n = p.nodes[static_cast<std::size_t>(id)];
     n.action = info.action;
@@ -52,7 +63,7 @@ Policy extract_policy(Search& search) {
 
 std::string action_name(const PolicyNode& node, const Space& space) {
   if (node.terminal()) return node.success() ? "success" : "failure";
-  return space.problem().robot_actions[static_cast<std::size_t>(node.action)].name;
+  return space.action_text(node.action);
 }
 
 namespace {
@@ -81,7 +92,13 @@ void queue_branches(const Space& space, const PolicyNode& n, int indent, std::ve
   for (auto e = n.edges.rbegin(); e != n.edges.rend(); ++e) {
     std::string seen;
     for (const std::string& who : e->observed) seen += (seen.empty() ? "; " : ", ") + who + " ended";
-    const std::string when = ends_differ ? ", ended at t=" + std::to_string(e->end) : "";
+    std::string when = ends_differ ? ", ended at t=" + std::to_string(e->end) : "";
+    // With several robots (D6) a branch also says whose actions ended.
+    if (space.problem().several_robots()) {
+      std::string who;
+      for (const std::string& r : e->ended) who += (who.empty() ? "" : ", ") + r;
+      when += ", ended: " + who;
+    }
     todo.push_back({e->target, indent + 2, {}});
     todo.push_back({-1, 0, pad + "  if " + space.observation_text(e->obs) + when + "  (p=" + fixed(e->probability) + seen + "):\n"});
   }
@@ -164,6 +181,17 @@ std::string policy_json(const Policy& policy, const Search& search, const Explan
     json jn;
     jn["id"] = n.id;
     jn["action"] = action_name(n, space);
+    if (prob.several_robots() && !n.terminal()) {
+      // The joint choice (D6): every idle robot's option, in declaration order.
+      json choice = json::array();
+      const auto opts = space.choice(n.action);
+      for (std::size_t r = 0; r < opts.size(); ++r)
+        if (opts[r] != kChoiceNone)
+          choice.push_back({{"robot", prob.objects[static_cast<std::size_t>(prob.robots[r])]},
+                            {"action", opts[r] == kChoiceStop ? std::string("stop")
+                                                              : prob.robot_actions[static_cast<std::size_t>(opts[r])].name}});
+      jn["choice"] = choice;
+    }
     jn["value"] = n.value;
     jn["cost"] = n.cost;
     jn["time"] = space.robot_time(n.belief);
@@ -202,6 +230,22 @@ std::string policy_json(const Policy& policy, const Search& search, const Explan
                             {"agenda", agenda_of(parts[h].rest)}});
         js["humans"] = humans;
       }
+      if (prob.several_robots()) {
+        // Several robots (D6): one entry each, in declaration order.
+        json robots = json::array();
+        const std::vector<RobotPart> parts = space.robots(s);
+        for (std::size_t r = 0; r < parts.size(); ++r) {
+          json jr{{"name", prob.objects[static_cast<std::size_t>(prob.robots[r])]}};
+          jr["state"] = parts[r].busy() ? "busy" : parts[r].action == RobotPart::kStopped ? "stopped" : "idle";
+          if (parts[r].busy()) {
+            jr["action"] = prob.robot_actions[static_cast<std::size_t>(parts[r].action)].name;
+            jr["start"] = parts[r].start;
+            jr["end"] = parts[r].end;
+          }
+          robots.push_back(jr);
+        }
+        js["robots"] = robots;
+      }
       belief.push_back(js);
     }
     jn["belief"] = belief;
@@ -218,6 +262,7 @@ std::string policy_json(const Policy& policy, const Search& search, const Explan
       }
       je["observations"] = seq;
       je["observed"] = e.observed;
+      if (prob.several_robots()) je["ended"] = e.ended;
       je["probability"] = e.probability;
       je["target"] = e.target;
       edges.push_back(je);

@@ -24,6 +24,8 @@ struct PolicyEdge {
   /// The robot's time at the target: when the node's action ended (the same for every edge of a
   /// node unless the action's duration is uncertain, D3).
   Time end = 0;
+  /// With several robots (D6): the robots whose actions ended at the target, in declaration order.
+  std::vector<std::string> ended = {};
 };
 
 struct PolicyNode {
@@ -42,6 +44,9 @@ struct Policy {
   std::vector<PolicyNode> nodes;  ///< nodes[0] is the root
   [[nodiscard]] const PolicyNode& root() const { return nodes.front(); }
 };
+
+/// With several robots (D6): the robots idle at `b`, whose actions ended there, by name.
+std::vector<std::string> ended_robots(const Space& space, BeliefId b);
 
 /// The policy a finished (or stopped) search implies. Not const: naming the observed actions of
 /// an edge re-applies its action in the search's space (memo tables only).

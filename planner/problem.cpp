@@ -96,6 +96,14 @@ std::string Problem::value_name(TermId other, Value v) const {
   return std::to_string(v);
 }
 
+std::string Problem::argument_name(std::int32_t fn, std::size_t i, Value v) const {
+  // Function parameters are object types: a constant argument is an object.
+  if (fn >= 0 && static_cast<std::size_t>(fn) < functions.size() && i < functions[static_cast<std::size_t>(fn)].params.size() &&
+      v >= 0 && static_cast<std::size_t>(v) < objects.size())
+    return objects[static_cast<std::size_t>(v)];
+  return std::to_string(v);
+}
+
 std::string Problem::state_to_string(std::span<const Value> state) const {
   std::string out;
   for (std::size_t s = 0; s < slots.size(); ++s) {

@@ -84,6 +84,9 @@ struct Action {
   TermId cost = 0;  ///< a term evaluated in the start state
   std::vector<Outcome> outcomes;
   std::vector<ObservationRule> observations;
+  /// The acting robot of a robot action: an index into Problem::robots (0 with the one implicit
+  /// robot, D6); the action's first argument when robots are declared.
+  std::int32_t robot = 0;
 };
 
 struct Agenda {
@@ -164,6 +167,9 @@ class Problem : public SlotResolver, public FormulaPool::Namer {
   /// The humans (D5): the objects of type `human` in declaration order; empty = one implicit
   /// human, the paper's model.
   std::vector<ObjectId> humans;
+  /// The robots (D6): the objects of type `robot` in declaration order; empty = one implicit
+  /// robot, the paper's model. One declared robot is that model too.
+  std::vector<ObjectId> robots;
   /// The file's `joint-agendas` (D5); empty = each human's agendas are independent.
   std::vector<JointAgenda> joint_agendas;
   std::vector<InitialState> initial_states;
@@ -189,9 +195,14 @@ class Problem : public SlotResolver, public FormulaPool::Namer {
   std::string slot_name(SlotId s) const override { return slots[s].name; }
   std::string function_name(std::int32_t fn) const override { return functions[fn].name; }
   std::string value_name(TermId other, Value v) const override;
+  std::string argument_name(std::int32_t fn, std::size_t i, Value v) const override;
 
   /// How many humans the situations carry: at least 1 (the implicit one).
   [[nodiscard]] std::size_t human_count() const { return humans.empty() ? 1 : humans.size(); }
+  /// How many robots act: at least 1 (the implicit one).
+  [[nodiscard]] std::size_t robot_count() const { return robots.empty() ? 1 : robots.size(); }
+  /// Whether joint choices of several robots are planned (D6): two or more robots declared.
+  [[nodiscard]] bool several_robots() const { return robots.size() > 1; }
   /// The agenda combinations the initial belief ranges over (D5): the file's joint agendas, or
   /// else the product of each human's agendas (the first human varying slowest, each human's in
   /// file order; probabilities multiplied, names joined by "+"); with one human each agenda alone,

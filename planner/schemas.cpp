@@ -55,6 +55,43 @@ std::optional<std::vector<ObjectId>> instance_args(const Text& t, const Instance
 
 }  // namespace
 
+namespace {
+
+/// The most robots, and the most joint choices of one node (D6): each node enumerates the
+/// product of every idle robot's options, and a set of robots is kept as bits of a 64-bit word.
+constexpr std::size_t kMaxRobots = 64;
+constexpr std::uint64_t kMaxJointChoices = 1000000;
+
+/// With several robots: reports more robots, or more joint choices, than the search can enumerate.
+void check_joint_choices(const ProblemSpec& spec, const Problem& p, Diagnostics& diags) {
+  if (p.robots.size() < 2) return;
+  const SourceLoc at = spec.robot_actions.empty() ? SourceLoc{} : spec.robot_actions.front().signature.loc;
+  if (p.robots.size() > kMaxRobots) {
+    // At the first robot too many, where the objects are listed.
+    const std::string& extra = p.objects[static_cast<std::size_t>(p.robots[kMaxRobots])];
+    SourceLoc where = at;
+    for (const ObjectsSpec& os : spec.objects)
+      for (const Text& name : os.names)
+        if (name.text == extra) where = name.loc;
+    diags.error(where, std::to_string(p.robots.size()) + " robots are declared; at most " + std::to_string(kMaxRobots) +
+                        " can act together");
+    return;
+  }
+  std::vector<std::uint64_t> options(p.robots.size(), 1);  // stop, and each action
+  for (const Action& a : p.robot_actions) ++options[static_cast<std::size_t>(a.robot)];
+  std::uint64_t product = 1;
+  for (const std::uint64_t k : options) {
+    product *= k;  // both at most kMaxJointChoices before the check: no overflow
+    if (product > kMaxJointChoices) {
+      diags.error(at, "the robots' grounded actions make more than " + std::to_string(kMaxJointChoices) +
+                          " joint choices at one node (each robot's actions plus stop, multiplied)");
+      return;
+    }
+  }
+}
+
+}  // namespace
+
 std::optional<Schema> parse_schema(const ActionSpec& a, bool robot, const SymbolTable& symbols, Diagnostics& diags) {
   Schema s;
   s.spec = &a;
@@ -82,6 +119,13 @@ std::optional<Schema> parse_schema(const ActionSpec& a, bool robot, const Symbol
 
 void ground_robot_actions(const ProblemSpec& spec, const SymbolTable& symbols, Binder& binder, Problem& p,
                           Diagnostics& diags, GroundingBudget& budget) {
+  // The robots (D6): the objects of type `robot`, in declaration order; none declared leaves the
+  // one implicit robot of the paper's model.
+  std::optional<TypeId> robot_type;
+  if (auto t = symbols.types.find("robot"); t != symbols.types.end()) {
+    robot_type = t->second;
+    p.robots = p.types[static_cast<std::size_t>(t->second)].objects;
+  }
   std::set<std::string> names;
   for (const ActionSpec& a : spec.robot_actions) {
     auto s = parse_schema(a, true, symbols, diags);
@@ -90,6 +134,27 @@ void ground_robot_actions(const ProblemSpec& spec, const SymbolTable& symbols, B
       diags.error(a.signature.loc, "robot action '" + s->sig.name + "' is declared twice");
       continue;
     }
+    if (robot_type && !p.robots.empty()) {
+      // The acting robot is the first parameter: every object of its type must be a robot.
+      const Type& robots = p.types[static_cast<std::size_t>(*robot_type)];
+      bool acting = !s->param_types.empty();
+      if (acting)
+        for (const ObjectId o : p.types[static_cast<std::size_t>(s->param_types.front())].objects)
+          if (robots.index[static_cast<std::size_t>(o)] < 0) acting = false;
+      if (!acting) {
+        // Name the first parameter that is no robot's, so a type that merely includes the robots
+        // (or a robot written second) reads as the mistake it is.
+        const std::size_t at = s->sig.params.empty() ? 0 : s->sig.params.front().offset;
+        const std::string instead =
+            s->sig.params.empty() ? "" : ", not '" + s->sig.params.front().name + ": " + s->sig.params.front().type + "'";
+        diags.error(s->sig.params.empty() ? a.signature.loc : a.signature.at(at),
+                    "robot action '" + s->sig.name + "' needs the acting robot as its first parameter, of type 'robot' (" +
+                        std::to_string(p.robots.size()) + " robot" + (p.robots.size() == 1 ? " is" : "s are") +
+                        " declared)" + instead + ": '" + s->sig.name + "(r: robot" +
+                        (s->sig.params.empty() ? "" : ", ...") + ")'");
+        continue;
+      }
+    }
     const std::string what = "robot action '" + s->sig.name + "'";
     if (!tuples_fit(tuple_count(p, s->param_types), what, a.signature.loc, budget, diags)) continue;
     budget.at("grounding " + what, a.signature.loc);
@@ -97,10 +162,13 @@ void ground_robot_actions(const ProblemSpec& spec, const SymbolTable& symbols, B
       budget.step();
       auto act = instantiate(*s, args, true, binder, p, diags);
       if (!act) return false;  // report a schema's errors once, not per instance
+      if (robot_type && !p.robots.empty())
+        act->robot = p.types[static_cast<std::size_t>(*robot_type)].index[static_cast<std::size_t>(args.front())];
       if (act->precondition != FormulaPool::kFalse) p.robot_actions.push_back(std::move(*act));
       return true;
     });
   }
+  check_joint_choices(spec, p, diags);
 }
 
 HumanSchemas parse_human_schemas(const ProblemSpec& spec, const SymbolTable& symbols, Diagnostics& diags) {

@@ -1,6 +1,8 @@
 #include "planner/search.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace cohabit::planner {
@@ -49,14 +51,27 @@ void Search::push(BeliefId b) {
     spare_.pop_back();
     list->clear();
   }
-  // Stopping is always possible; it is the first option and wins every tie.
-  f.best_value = space_.stop_value(b);
+  // Stopping is always possible with one robot; it is the first option and wins every tie. With
+  // several robots (D6) the node's joint choices are listed once, and a node where a robot is
+  // busy has no terminal stop: until a choice is found admissible it is a dead end.
+  if (problem_.several_robots()) {
+    space_.choices(b, f.choices);
+    if (space_.any_busy(b)) {
+      f.best_value = -std::numeric_limits<double>::infinity();
+      f.best_action = kDeadEnd;
+    } else {
+      f.best_value = space_.stop_value(b);
+    }
+  } else {
+    f.best_value = space_.stop_value(b);
+  }
   f.best_cost = 0;
   ++stats_.expanded;
   stack_.push_back(std::move(f));
 }
 
 bool Search::better(double v, double c, const Frame& f) const {
+  if (std::isinf(v)) return false;  // a choice leading to a dead end (D6) is not admissible
   if (v > f.best_value + kValueEps) return true;
   return v >= f.best_value - kValueEps && c < f.best_cost - 1e-12;
 }
@@ -172,9 +187,10 @@ SearchStatus Search::step() {
   }
 
   // Choose the next admissible action, or finish the node.
-  const auto n_actions = static_cast<std::int32_t>(problem_.robot_actions.size());
+  const bool joint = problem_.several_robots();
+  const auto n_actions = static_cast<std::int32_t>(joint ? f.choices.size() : problem_.robot_actions.size());
   while (!cut && f.next_action < n_actions) {
-    const std::int32_t a = f.next_action++;
+    const std::int32_t a = joint ? f.choices[static_cast<std::size_t>(f.next_action++)] : f.next_action++;
     Expansion& ex = scratch_;
     const std::size_t had = ex.edges.capacity();
     space_.expand(f.belief, a, ex);

@@ -47,11 +47,17 @@ struct SearchOptions {
   bool conformant = false;
 };
 
+/// NodeInfo::action of a node with a busy robot and no admissible joint choice (D6): its value
+/// is -infinity, and no choice leading to it is taken.
+inline constexpr std::int32_t kDeadEnd = -2;
+
 /// What the search knows about one belief situation.
 struct NodeInfo {
   double value = 0;
   double cost = 0;
-  std::int32_t action = -1;       ///< -1: stop here
+  /// -1: stop here; kDeadEnd: no admissible choice (several robots only, D6). With several
+  /// robots a joint choice id (Space::choice) instead of a robot action index.
+  std::int32_t action = -1;
   std::uint32_t edges_begin = 0;  ///< the edges of `action`, in Search::edges()
   std::uint32_t edges_count = 0;
   bool solved = false;
@@ -97,6 +103,7 @@ class Search {
   struct Frame {
     BeliefId belief;
     std::int32_t next_action = 0;
+    std::vector<std::int32_t> choices;  ///< several robots (D6): the node's joint choices
     double best_value = 0;
     double best_cost = 0;
     std::int32_t best_action = -1;

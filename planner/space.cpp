@@ -15,6 +15,11 @@ Space::Space(const Problem& problem, SpaceOptions options) : problem_(problem), 
   ic_timed_ = problem_.pool.node(constraint_).mentions_time;
   suffixes_.emplace_back(-1, -1);  // 0: the empty agenda
   others_rows_.intern(std::span<const std::int32_t>{});  // 0: no other human
+  robots_rows_.intern(std::span<const std::int32_t>{});  // 0: one robot (D6)
+  joint_rows_.intern(std::span<const std::int32_t>{});   // 0: never a choice
+  robot_actions_of_.resize(problem_.robot_count());
+  for (std::size_t a = 0; a < problem_.robot_actions.size(); ++a)
+    robot_actions_of_[static_cast<std::size_t>(problem_.robot_actions[a].robot)].push_back(static_cast<std::int32_t>(a));
   belief_offsets_.push_back(0);
   for (const Action& a : problem_.human_actions) human_points_.push_back(duration_points(a));
   for (const Action& a : problem_.robot_actions) robot_points_.push_back(duration_points(a));
@@ -113,6 +118,9 @@ void Space::analyse_goals() {
 std::pair<double, double> Space::situation_bounds(const Situation& s) {
   const auto state = states_.get(s.state.value());
   double lost = 0, sum = 0, most = 0;
+  // A busy robot's action may reach a goal at a cost already paid (D6): no cost bound then.
+  bool busy = false;
+  for (const RobotPart& r : robots(s)) busy = busy || r.busy();
   std::vector<std::int32_t> rest;  // what every human has left to do
   bool rest_known = false;
   for (std::size_t g = 0; g < problem_.goals.size(); ++g) {
@@ -136,6 +144,7 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
     sum += w.min_robot_cost;
     most = std::max(most, w.min_robot_cost);
   }
+  if (busy) return {lost, 0.0};
   return {lost, goal_costs_additive_ ? sum : most};
 }
 
@@ -143,7 +152,7 @@ std::pair<double, double> Space::situation_bounds(const Situation& s) {
 
 SituationId Space::intern_situation(const Situation& s) {
   // Every field of Situation, as its operator== compares them.
-  const std::int32_t row[9] = {s.state.value(), s.rt, s.ht, s.d, s.rest, s.ic, s.sc, s.since, s.others};
+  const std::int32_t row[10] = {s.state.value(), s.rt, s.ht, s.d, s.rest, s.ic, s.sc, s.since, s.others, s.robots};
   std::uint64_t h = 0x9E3779B97F4A7C15ull ^ 8u;
   for (const std::int32_t v : row) {
     h ^= static_cast<std::uint32_t>(v) + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
@@ -228,7 +237,8 @@ std::span<const Weighted> Space::belief(BeliefId b) const {
 Time Space::robot_time(BeliefId b) const { return situation(belief(b).front().situation).rt; }
 
 std::size_t Space::bytes() const {
-  std::size_t n = states_.bytes() + situation_index_.bytes() + belief_rows_.bytes() + obs_rows_.bytes() + others_rows_.bytes();
+  std::size_t n = states_.bytes() + situation_index_.bytes() + belief_rows_.bytes() + obs_rows_.bytes() + others_rows_.bytes() +
+                  robots_rows_.bytes() + joint_rows_.bytes();
   for (const std::vector<Source>& s : obs_sources_) n += sizeof(s) + s.capacity() * sizeof(Source);
   n += situations_.capacity() * sizeof(Situation);
   n += belief_entries_.capacity() * sizeof(Weighted) + belief_offsets_.capacity() * 4 +
@@ -355,6 +365,12 @@ BeliefId Space::initial_belief(std::string* why) {
         sit.d = parts[0].d;
         sit.rest = parts[0].rest;
         for (std::size_t h = 1; h < n; ++h) sit.others = with_other(sit.others, h, parts[h]);
+        if (problem_.several_robots()) {
+          // Every robot is idle at robot-time (D6).
+          std::vector<std::int32_t> idle;
+          for (std::size_t r = 0; r < problem_.robots.size(); ++r) idle.insert(idle.end(), {RobotPart::kIdle, 0, 0});
+          sit.robots = robots_rows_.intern(idle);
+        }
         sit.ic = constraint_;
         sit.since = ic_timed_ ? earliest : 0;
         if (why && progress(sit.ic, s, sit.since) == FormulaPool::kFalse)
@@ -412,19 +428,30 @@ ExpandStatus Space::transition(const Situation& from, std::int32_t action, std::
 ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::int32_t action,
                                std::vector<Branch>& out) {
   out.clear();
-  const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
   const FormulaPool& pool = problem_.pool;
   from_entry_ = kNoEntry;
-  if (step_memoisable(action, true)) {
-    from_entry_ = step_entry(action, true, from.state);
-    StepEntry& e = step_entries_[from_entry_];
-    if (e.applicable < 0) e.applicable = pool.holds(a.precondition, state(from.state), from.rt, problem_) ? 1 : 0;
-    if (e.applicable == 0) return ExpandStatus::Inapplicable;
-  } else if (!pool.holds(a.precondition, state(from.state), from.rt, problem_)) {
-    return ExpandStatus::Inapplicable;
+  const bool joint = problem_.several_robots();
+  combos_.clear();
+  combo_steps_.clear();
+  if (joint) {
+    // `action` is a joint choice (D6): one combo per combination of the started actions' points.
+    if (!joint_combos(from, action)) return ExpandStatus::Inapplicable;
+  } else {
+    const Action& a = problem_.robot_actions[static_cast<std::size_t>(action)];
+    if (step_memoisable(action, true)) {
+      from_entry_ = step_entry(action, true, from.state);
+      StepEntry& e = step_entries_[from_entry_];
+      if (e.applicable < 0) e.applicable = pool.holds(a.precondition, state(from.state), from.rt, problem_) ? 1 : 0;
+      if (e.applicable == 0) return ExpandStatus::Inapplicable;
+    } else if (!pool.holds(a.precondition, state(from.state), from.rt, problem_)) {
+      return ExpandStatus::Inapplicable;
+    }
+    // Each point of the robot's duration is unfolded on its own, with its own end (D3); a fixed
+    // duration is the one point, and the loop runs once.
+    combo_steps_.push_back(action);
+    for (const DurationPoint& rp : robot_points_[static_cast<std::size_t>(action)])
+      combos_.push_back({rp.probability, from.rt + rp.minutes, 0, 1, 0});
   }
-  // Each point of the robot's duration is unfolded on its own, with its own end (D3); a fixed
-  // duration is the one point, and the loop runs once.
   Time end = 0;
   bool first_step = true;
   const bool timed = ic_timed_;
@@ -450,9 +477,10 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
     }
     const bool memo = step_memoisable(index, robot);
     // The robot's entry for the start state is known already (transition looked it up).
-    const std::uint32_t entry = !memo                                ? 0
-                                : robot && pt.state == from.state ? from_entry_
-                                                                  : step_entry(index, robot, pt.state);
+    // (With several robots from_entry_ is none: the robots' actions differ.)
+    const std::uint32_t entry = !memo                                                        ? 0
+                                : robot && from_entry_ != kNoEntry && pt.state == from.state ? from_entry_
+                                                                                             : step_entry(index, robot, pt.state);
     // The first step starts from `from` itself, whose progression every action shares.
     const FormulaId after = first_step ? entry_progress(from, from_id) : progress(pt.ic, pt.state, pt.since);
     if (after == FormulaPool::kFalse) {
@@ -489,7 +517,7 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
       const auto src_begin = static_cast<std::uint32_t>(src_arena_.size());
       for (std::uint32_t j = pt.src_begin; j < pt.src_end; ++j) src_arena_.push_back(src_arena_[j]);
       if (!robot && obs_arena_[mark] == 0) obs_arena_.resize(mark);
-      else src_arena_.push_back(index);
+      else src_arena_.push_back(robot ? -(index + 1) : index);  // a robot's as -(index + 1)
       // A robot outcome seen after no human observation: the whole sequence is the record's.
       const std::uint32_t alone = robot && pt.src_begin == pt.src_end ? at : kNoEntry;
       for (const DurationPoint& dp : points) {
@@ -528,12 +556,12 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
     return who;
   };
 
-  for (const DurationPoint& rp : robot_points_[static_cast<std::size_t>(action)]) {
-    end = from.rt + rp.minutes;
+  for (const Combo& combo : combos_) {
+    end = combo.end;
     first_step = true;
     cur_.clear();
     cur_.push_back(
-        {rp.probability, from.ht, from.d, from.rest, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry, from.others});
+        {combo.p, from.ht, from.d, from.rest, from.state, from.ic, from.since, 0, 0, 0, 0, kNoEntry, from.others});
 
     // Human actions complete in rounds: each round moves every timeline whose human completes an
     // action before the robot's end by one action. With fixed durations all timelines move
@@ -554,10 +582,14 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
       cur_.swap(next_);
       first_step = false;
     }
-    next_.clear();
-    for (const Partial& pt : cur_)
-      if (!step(pt, action, end, true, 0)) return ExpandStatus::Violates;
-    cur_.swap(next_);
+    // The robots whose actions end now, in declaration order (D6; the one robot's action).
+    for (std::uint32_t k = combo.first; k < combo.last; ++k) {
+      next_.clear();
+      for (const Partial& pt : cur_)
+        if (!step(pt, combo_steps_[k], end, true, 0)) return ExpandStatus::Violates;
+      cur_.swap(next_);
+      first_step = false;
+    }
 
     for (const Partial& pt : cur_) {
       Situation s;
@@ -569,6 +601,7 @@ ExpandStatus Space::transition(const Situation& from, SituationId from_id, std::
       s.ic = pt.ic;
       s.since = pt.since;
       s.others = pt.others;
+      s.robots = combo.robots;
       s.sc = options_.use_control ? progress(from.sc, pt.state, end) : FormulaPool::kTrue;
       if (s.sc == FormulaPool::kFalse) return ExpandStatus::Pruned;
       ObservationId obs = pt.record != kNoEntry ? step_outcomes_[pt.record].alone : ObservationId{};
@@ -595,7 +628,9 @@ void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
   ex.status = ExpandStatus::Ok;
   ex.cost = 0;
   ex.edges.clear();
-  if (robot_time(b) >= problem_.horizon) {
+  const bool joint = problem_.several_robots();
+  // With several robots the horizon is in the choices (an idle robot may only stop there, D6).
+  if (!joint && robot_time(b) >= problem_.horizon) {
     ex.status = ExpandStatus::Horizon;
     return;
   }
@@ -612,15 +647,19 @@ void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
       ex.status = st;
       return;
     }
-    ex.cost += w.probability * action_cost(action, from, from_entry_);
+    ex.cost += w.probability * (joint ? joint_cost(from, action) : action_cost(action, from, from_entry_));
     for (const Branch& br : branches_) {
       const double p = w.probability * br.probability;
       if (p <= 0) continue;
       // Grouped by what the robot observes and when its action ended (D3: the end is one
       // minute for every branch of a fixed duration).
+      // With several robots also by which robots' actions ended (D6): the idle ones there.
+      const std::uint64_t ended = joint ? idle_mask(br.next.robots) : 0;
       std::uint32_t g = 0;
-      while (g < groups_.size() && (groups_[g].obs != br.observations || groups_[g].end != br.next.rt)) ++g;
-      if (g == groups_.size()) groups_.push_back({br.observations, br.next.rt, 0.0});
+      while (g < groups_.size() &&
+             (groups_[g].obs != br.observations || groups_[g].end != br.next.rt || groups_[g].ended != ended))
+        ++g;
+      if (g == groups_.size()) groups_.push_back({br.observations, br.next.rt, ended, 0.0});
       groups_[g].probability += p;
       pending_.push_back({g, {intern_situation(br.next), p}});
     }
@@ -629,7 +668,8 @@ void Space::expand(BeliefId b, std::int32_t action, Expansion& ex) {
   order_.resize(groups_.size());
   for (std::uint32_t g = 0; g < order_.size(); ++g) order_[g] = g;
   std::sort(order_.begin(), order_.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return groups_[x].obs != groups_[y].obs ? groups_[x].obs < groups_[y].obs : groups_[x].end < groups_[y].end;
+    if (groups_[x].obs != groups_[y].obs) return groups_[x].obs < groups_[y].obs;
+    return groups_[x].end != groups_[y].end ? groups_[x].end < groups_[y].end : groups_[x].ended < groups_[y].ended;
   });
   for (const std::uint32_t g : order_) {
     entries_.clear();

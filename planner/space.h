@@ -56,6 +56,9 @@ struct Situation {
   FormulaId sc = FormulaPool::kTrue;
   Time since = 0;
   std::int32_t others = 0;
+  /// With several robots (D6): each robot's part (RobotPart), in declaration order, as an
+  /// interned row; 0 with one robot. `rt` is then the node's time, the same for every robot.
+  std::int32_t robots = 0;
   /// Field by field, so the situation index compares every field a situation gains.
   friend bool operator==(const Situation&, const Situation&) = default;
 };
@@ -67,6 +70,22 @@ struct HumanPart {
   SuffixId rest = 0;
   friend bool operator==(const HumanPart&, const HumanPart&) = default;
 };
+
+/// One robot's part of a situation (D6): idle, stopped, or busy with `action` (an index into
+/// Problem::robot_actions) begun at `start` and ending at `end`.
+struct RobotPart {
+  static constexpr std::int32_t kIdle = -1;
+  static constexpr std::int32_t kStopped = -2;
+  std::int32_t action = kIdle;  ///< kIdle, kStopped, or the busy robot's action
+  Time start = 0;
+  Time end = 0;
+  [[nodiscard]] bool busy() const { return action >= 0; }
+  friend bool operator==(const RobotPart&, const RobotPart&) = default;
+};
+
+/// One robot's option in a joint choice (D6): stop, an action index, or none (the robot is busy or stopped).
+inline constexpr std::int32_t kChoiceStop = -1;
+inline constexpr std::int32_t kChoiceNone = -2;
 
 /// One literal of an observation: a state variable and the value seen.
 struct Literal {
@@ -140,7 +159,9 @@ class Space {
 
   /// b0; when an initial state already violates an interaction constraint, `why` (if given) says which.
   BeliefId initial_belief(std::string* why = nullptr);
-  /// Applies robot action `action` (index into Problem::robot_actions) in `b`.
+  /// Applies robot action `action` (index into Problem::robot_actions) in `b`. With several
+  /// robots (Problem::several_robots) `action` is a joint choice id from choices() instead, here
+  /// and wherever a robot action is taken below.
   Expansion expand(BeliefId b, std::int32_t action);
   /// The same into `out`, reusing its edge list's memory (the search's loop allocates nothing).
   void expand(BeliefId b, std::int32_t action, Expansion& out);
@@ -154,6 +175,28 @@ class Space {
   /// false goal that no remaining human action can fix needs a robot action that writes it (see
   /// GoalWriters). 0 when the problem's goals share writers in a way that makes the sum unsound.
   double cost_bound(BeliefId b);
+
+  // --- Several robots (D6, space_robots.cpp) -------------------------------------------------
+  /// The joint choices of `b` in the backup's tie order (robots in declaration order, the first
+  /// varying slowest; each idle robot's `stop` first, then its actions in grounding order whose
+  /// precondition holds in every situation, none at or after the horizon), without the terminal
+  /// all-stop (stop_value) when no robot is busy. Only with several robots.
+  void choices(BeliefId b, std::vector<std::int32_t>& out);
+  /// A joint choice's option per robot (kChoiceStop, kChoiceNone or an action index).
+  [[nodiscard]] std::span<const std::int32_t> choice(std::int32_t id) const { return joint_rows_.get(id); }
+  /// The id in this space of the joint choice with options `row` (one per robot): another
+  /// space's choice, for replaying a branch (ids are interned in the order choices are met).
+  std::int32_t choice_id(std::span<const std::int32_t> row) { return joint_rows_.intern(row); }
+  /// What a node of `b` may take: every robot action index, or with several robots choices(b).
+  void actions_at(BeliefId b, std::vector<std::int32_t>& out);
+  /// `vacuum-move(vac,r1) + stop(table)`: every idle robot's option, in declaration order.
+  [[nodiscard]] std::string choice_text(std::int32_t id) const;
+  /// The name of what a node does: the robot action, or with several robots the joint choice's text.
+  [[nodiscard]] std::string action_text(std::int32_t action) const;
+  /// Every robot's part of `s`, in declaration order (empty with one robot).
+  [[nodiscard]] std::vector<RobotPart> robots(const Situation& s) const;
+  /// Whether some robot is busy in `b` (then `b` has no terminal stop).
+  [[nodiscard]] bool any_busy(BeliefId b) const;
 
   // --- Access --------------------------------------------------------------------------------
   [[nodiscard]] std::span<const Weighted> belief(BeliefId b) const;
@@ -183,6 +226,9 @@ class Space {
   /// observation that different actions emit in different situations names them all:
   /// `nap or relax`.
   [[nodiscard]] std::vector<std::string> observed_actions(ObservationId o) const;
+  /// How many of `o`'s observations are robots' own, at its end: 1, or with several robots (D6)
+  /// one per robot whose action ended.
+  [[nodiscard]] std::size_t robot_observations(ObservationId o) const;
   /// The same for one edge of a policy: the human actions whose ends `o` reports when robot
   /// action `action` is applied to belief `b`, over just the situations of `b` that produce `o`
   /// (observed_actions(o) names every action that ever emitted the same literals anywhere). It
@@ -227,6 +273,31 @@ class Space {
   /// `others`' entry for human `who` (>= 1).
   [[nodiscard]] HumanPart other(std::int32_t others, std::size_t who) const;
   std::vector<std::int32_t> others_scratch_;
+  /// Several robots (D6): the robots' parts as rows of (action, start, end) triples (row 0 the
+  /// empty row), and the joint choices as rows of one option per robot.
+  RowInterner<std::int32_t> robots_rows_;
+  RowInterner<std::int32_t> joint_rows_;
+  [[nodiscard]] RobotPart robot_part(std::int32_t row, std::size_t r) const;
+  /// Per robot, its actions' indices in grounding order.
+  std::vector<std::vector<std::int32_t>> robot_actions_of_;
+  /// One way the robots' actions can end (the one-robot model: one per point of its duration):
+  /// its probability, the end t', the robot actions whose outcomes apply at t' in order
+  /// (combo_steps_[first, last)), and the successor's robots row.
+  struct Combo {
+    double p;
+    Time end;
+    std::uint32_t first;
+    std::uint32_t last;
+    std::int32_t robots;
+  };
+  std::vector<Combo> combos_;
+  std::vector<std::int32_t> combo_steps_;
+  /// The combos of joint choice `choice` from `from`; false when an action's precondition fails.
+  bool joint_combos(const Situation& from, std::int32_t choice);
+  /// The expected cost of joint choice `choice` started in `from`.
+  double joint_cost(const Situation& from, std::int32_t choice);
+  /// Bit r set when robot r is idle in robots row `row`.
+  [[nodiscard]] std::uint64_t idle_mask(std::int32_t row) const;
   void apply(const Outcome& outcome, std::span<const Value> before, Time t, std::vector<Value>& after) const;
   /// Records that the observations of `o` came from `actions` (one action index per observation).
   void note_sources(ObservationId o, std::span<const std::int32_t> actions);
@@ -378,6 +449,7 @@ class Space {
   struct Group {
     ObservationId obs;
     Time end;  // the robot's time at the successor
+    std::uint64_t ended;  // with several robots: which robots' actions ended then (D6)
     double probability;
   };
   std::vector<Group> groups_;

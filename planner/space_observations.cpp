@@ -63,10 +63,12 @@ std::vector<std::vector<std::string>> Space::observation_sources(ObservationId o
   std::vector<std::vector<std::string>> out(count);
   if (o.index() >= obs_sources_.size()) return out;
   for (const Source& s : obs_sources_[o.index()]) {
-    // The last observation is always the robot action's own (transition() appends it even when empty).
-    const bool robot = static_cast<std::size_t>(s.entry) + 1 == count;
+    // A robot action is recorded as -(index + 1); the last observation is always a robot's own
+    // (transition() appends it even when empty), and with several robots (D6) the last ones.
+    const bool robot = s.action < 0;
     const auto& actions = robot ? problem_.robot_actions : problem_.human_actions;
-    out[static_cast<std::size_t>(s.entry)].push_back(actions[static_cast<std::size_t>(s.action)].name);
+    const std::int32_t index = robot ? -(s.action + 1) : s.action;
+    out[static_cast<std::size_t>(s.entry)].push_back(actions[static_cast<std::size_t>(index)].name);
   }
   for (std::vector<std::string>& names : out) {
     std::sort(names.begin(), names.end());
@@ -75,10 +77,23 @@ std::vector<std::vector<std::string>> Space::observation_sources(ObservationId o
   return out;
 }
 
+std::size_t Space::robot_observations(ObservationId o) const {
+  if (!problem_.several_robots()) return 1;
+  // The trailing observations some robot emitted (the same literals could be a human's
+  // elsewhere: a robot's wins, since its observation is always recorded).
+  const std::size_t count = observations(o).size();
+  std::size_t first = count;
+  if (o.index() < obs_sources_.size())
+    for (const Source& s : obs_sources_[o.index()])
+      if (s.action < 0) first = std::min(first, static_cast<std::size_t>(s.entry));
+  return count - std::min(first, count);
+}
+
 std::vector<std::string> Space::observed_actions(ObservationId o) const {
   std::vector<std::vector<std::string>> sources = observation_sources(o);
   std::vector<std::string> out;
-  for (std::size_t k = 0; k + 1 < sources.size(); ++k)
+  const std::size_t robots = std::min(robot_observations(o), sources.size());
+  for (std::size_t k = 0; k + robots < sources.size(); ++k)
     out.push_back(sources[k].empty() ? "a human action" : joined(sources[k], " or "));
   return out;
 }
@@ -104,9 +119,17 @@ std::vector<std::string> Space::edge_observed_actions(BeliefId b, std::int32_t a
     }
   }
   std::vector<std::string> names;
-  for (std::size_t k = 0; k + 1 < count; ++k) {
+  // The robots' observations are the last ones: one, or with several robots those recorded as a
+  // robot's (negative) on this edge.
+  std::size_t robots = problem_.several_robots() ? 0 : 1;
+  if (problem_.several_robots())
+    while (robots < count && std::any_of(found[count - 1 - robots].begin(), found[count - 1 - robots].end(),
+                                         [](std::int32_t a) { return a < 0; }))
+      ++robots;
+  for (std::size_t k = 0; k + robots < count; ++k) {
     std::vector<std::string> parts;
-    for (const std::int32_t a : found[k]) parts.push_back(problem_.human_actions[static_cast<std::size_t>(a)].name);
+    for (const std::int32_t a : found[k])
+      if (a >= 0) parts.push_back(problem_.human_actions[static_cast<std::size_t>(a)].name);
     std::sort(parts.begin(), parts.end());
     parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
     names.push_back(parts.empty() ? "a human action" : joined(parts, " or "));
@@ -119,6 +142,15 @@ std::string Space::observation_meaning(ObservationId o, std::int32_t robot_actio
   const std::vector<std::string> humans = observed_actions(o);
   std::vector<std::string> parts;
   for (std::size_t k = 0; k < humans.size(); ++k) parts.push_back(humans[k] + " ended (" + literals_text(seq[k]) + ")");
+  if (problem_.several_robots()) {
+    // Each robot ending here saw its own (D6).
+    const auto sources = observation_sources(o);
+    for (std::size_t k = humans.size(); k < seq.size(); ++k)
+      if (!seq[k].empty())
+        parts.push_back((sources[k].empty() ? std::string("a robot") : joined(sources[k], " or ")) + " saw " +
+                        literals_text(seq[k]));
+    return parts.empty() ? "nothing observed" : joined(parts, "; ");
+  }
   if (!seq.empty() && !seq.back().empty()) {
     std::string robot = "the robot";
     if (robot_action >= 0) robot = problem_.robot_actions[static_cast<std::size_t>(robot_action)].name;
