@@ -17,17 +17,19 @@ using nlohmann::json;
 /// A belief situation: situations sorted, each once, with their probabilities.
 using Belief = std::vector<std::pair<RefSituation, double>>;
 /// What tells a node's successors apart: the observation sequence and, when some robot duration
-/// has several points, the robot's time at the successor (D3); 0 otherwise.
-using EdgeKey = std::pair<ObservationKey, Time>;
+/// has several points, the robot's time at the successor (D3; 0 otherwise); with several robots
+/// (D6) always the next node's time t' and the robots ending there.
+using EdgeKey = RefEdgeKey;
 
-Belief canonical(std::vector<std::pair<RefSituation, double>> entries) {
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  Belief out;
-  for (auto& [s, p] : entries) {
-    if (!out.empty() && out.back().first == s) out.back().second += p;
-    else out.emplace_back(std::move(s), p);
+Belief canonical(std::vector<std::pair<RefSituation, double>> entries) { return canonical_belief(std::move(entries)); }
+
+const char* state_name(RefRobotState s) {
+  switch (s) {
+    case RefRobotState::Idle: return "idle";
+    case RefRobotState::Busy: return "busy";
+    case RefRobotState::Stopped: return "stopped";
   }
-  return out;
+  return "?";
 }
 
 std::string num(double v) {
@@ -46,6 +48,7 @@ class Checker {
         model_(problem, use_control),
         out_(out),
         with_humans_(!problem.humans.empty()),
+        several_(problem.several_robots()),
         with_d_(has_uncertain_durations(problem.human_actions, problem.agendas)),
         with_end_(has_uncertain_robot_durations(problem.robot_actions)) {}
 
@@ -99,10 +102,24 @@ class Checker {
     return problem_.objects.at(static_cast<std::size_t>(problem_.humans.at(h)));
   }
 
+  /// The robots of a situation (D6) for a report: ` vac:busy(move(vac,r1) 0..5) table:idle`.
+  std::string robots_text(const RefSituation& s) const {
+    std::string out;
+    for (std::size_t r = 0; r < s.robots.size(); ++r) {
+      const RefRobot& x = s.robots[r];
+      out += " " + model_.robot_name(r) + ":" + state_name(x.state);
+      if (x.state == RefRobotState::Busy)
+        out += "(" + problem_.robot_actions.at(static_cast<std::size_t>(x.action)).name + " " + std::to_string(x.start) +
+               ".." + std::to_string(x.end) + ")";
+    }
+    return out;
+  }
+
   std::string describe(const RefSituation& s) const {
     std::string out = "{";
     out += problem_.state_to_string(s.state);
     out += " rt=" + std::to_string(s.rt);
+    out += robots_text(s);
     if (with_humans_) {
       // Several humans (D5): each one's clock, drawn duration and remaining agenda.
       for (std::size_t h = 0; h < s.human_count(); ++h)
@@ -142,21 +159,99 @@ class Checker {
                               {"ht", s.ht_of(h)},
                               {"d", s.d_of(h)},
                               {"agenda", agenda_json(problem_, s.agenda_of(h))}});
-      return json{{"state", vars}, {"rt", s.rt}, {"humans", humans}}.dump();
+      json k{{"state", vars}, {"rt", s.rt}, {"humans", humans}};
+      if (several_) k["robots"] = robots_json(s);
+      return k.dump();
     }
     json k{{"state", vars}, {"rt", s.rt}, {"ht", s.ht}, {"agenda", agenda_json(problem_, s.agenda)}};
     if (with_d_) k["d"] = s.d;
+    if (several_) k["robots"] = robots_json(s);
     return k.dump();
   }
 
-  /// A stated situation's key, as visible() makes a recomputed one's. Counts in `without_d` the
-  /// situations (or, with humans, human entries) lacking a `d` that is required, and in
-  /// `without_humans` those lacking the list `humans` that declared humans require.
-  json stated_key(const json& e, std::size_t& without_d, std::size_t& without_humans) const {
+  /// A situation's `robots` as policy JSON writes them (D6): one entry per robot in declaration
+  /// order, {name, state} and, for a busy robot only, its action, start and end.
+  json robots_json(const RefSituation& s) const {
+    json out = json::array();
+    for (std::size_t r = 0; r < s.robots.size(); ++r) {
+      const RefRobot& x = s.robots[r];
+      json one{{"name", model_.robot_name(r)}, {"state", state_name(x.state)}};
+      if (x.state == RefRobotState::Busy) {
+        one["action"] = problem_.robot_actions.at(static_cast<std::size_t>(x.action)).name;
+        one["start"] = x.start;
+        one["end"] = x.end;
+      }
+      out.push_back(std::move(one));
+    }
+    return out;
+  }
+
+  /// What a belief's stated situations lack or get wrong in their form (not their content),
+  /// counted for one report per kind.
+  struct Form {
+    std::size_t without_d = 0, without_humans = 0, without_robots = 0;
+    std::set<std::string> robot_entries;  ///< what is malformed in `robots` entries, each once
+  };
+
+  /// Checks the form of a stated `robots` list (D6), noting each kind of mistake in `form`; the
+  /// list itself goes into the key as written, so a wrong value shows as a belief that differs.
+  void check_robots_form(const json& robots, Form& form) const {
+    if (robots.size() != model_.robot_count())
+      form.robot_entries.insert(std::to_string(robots.size()) + " entries for " + std::to_string(model_.robot_count()) +
+                                " robots");
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const json& r = robots[i];
+      if (!r.is_object()) {
+        form.robot_entries.insert("an entry that is not an object");
+        continue;
+      }
+      const std::string who = r.contains("name") && r.at("name").is_string() ? r.at("name").get<std::string>()
+                                                                             : "number " + std::to_string(i + 1);
+      if (!r.contains("name") || !r.at("name").is_string()) form.robot_entries.insert("an entry without a \"name\"");
+      else if (i < model_.robot_count() && who != model_.robot_name(i))
+        form.robot_entries.insert("robot " + who + " where " + model_.robot_name(i) + " comes (declaration order)");
+      if (!r.contains("state") || !r.at("state").is_string()) {
+        form.robot_entries.insert("robot " + who + " without a \"state\"");
+        continue;
+      }
+      const std::string state = r.at("state").get<std::string>();
+      if (state != "idle" && state != "busy" && state != "stopped") {
+        form.robot_entries.insert("robot " + who + " in state '" + state + "' (idle, busy or stopped)");
+        continue;
+      }
+      for (const char* field : {"action", "start", "end"}) {
+        if (state == "busy" && !r.contains(field))
+          form.robot_entries.insert("busy robot " + who + " without \"" + field + "\"");
+        if (state != "busy" && r.contains(field))
+          form.robot_entries.insert(state + " robot " + who + " with \"" + field + "\" (only a busy robot has one)");
+      }
+    }
+  }
+
+  /// A stated situation's key, as visible() makes a recomputed one's. Counts in `form` the
+  /// situations (or, with humans, human entries) lacking a `d` that is required, those lacking
+  /// the list `humans` that declared humans require, and those lacking the list `robots` that
+  /// several robots require (D6); notes what is malformed in a `robots` list.
+  json stated_key(const json& e, Form& form) const {
+    json k = stated_people(e, form);
+    if (several_) {
+      if (!e.contains("robots") || !e.at("robots").is_array()) {
+        ++form.without_robots;  // the key then matches no recomputed situation (theirs all have `robots`)
+      } else {
+        check_robots_form(e.at("robots"), form);
+        k["robots"] = e.at("robots");
+      }
+    }
+    return k;
+  }
+
+  /// The state, rt and humans of a stated situation's key.
+  json stated_people(const json& e, Form& form) const {
+    std::size_t& without_d = form.without_d;
     if (with_humans_) {
       json k{{"state", e.at("state")}, {"rt", e.at("rt")}};
       if (!e.contains("humans") || !e.at("humans").is_array()) {
-        ++without_humans;
+        ++form.without_humans;
         return k;  // matches no recomputed situation (their keys all have `humans`)
       }
       json humans = json::array();
@@ -180,9 +275,13 @@ class Checker {
 
   void compare_belief(const json& node, const Belief& b, const std::string& where) {
     std::map<std::string, double> stated, derived;
-    std::size_t without_d = 0, without_humans = 0;
-    for (const json& e : node.at("belief"))
-      stated[stated_key(e, without_d, without_humans).dump()] += e.at("probability").get<double>();
+    Form form;
+    for (const json& e : node.at("belief")) stated[stated_key(e, form).dump()] += e.at("probability").get<double>();
+    const std::size_t without_d = form.without_d, without_humans = form.without_humans;
+    if (form.without_robots > 0)
+      report(where + ": " + std::to_string(form.without_robots) +
+             " situation(s) without the list \"robots\", which several robots require (docs/planner.md D6)");
+    for (const std::string& what : form.robot_entries) report(where + ": \"robots\" has " + what);
     if (without_humans > 0)
       report(where + ": " + std::to_string(without_humans) +
              " situation(s) without the list \"humans\", which declared humans require (docs/planner.md D5)");
@@ -272,6 +371,7 @@ class Checker {
              std::to_string(rt));
     v.stop = stop_value(b);
     const json& edges = node.at("edges");
+    if (several_) return start_joint(std::move(v), node, action, edges);
     if (action == "success" || action == "failure") {
       if (!edges.empty()) report(v.where + ": a terminal node has " + std::to_string(edges.size()) + " edge(s)");
       v.value = v.stop;
@@ -296,10 +396,171 @@ class Checker {
     return v;
   }
 
-  /// An edge as the reports name it: its observation sequence, and its end time when it can vary.
+  /// The rest of start() with several robots (D6): the node's joint choice, read from its
+  /// `choice` and compared with its `action` text; a terminal node only where no robot is busy.
+  Visit start_joint(Visit v, const json& node, const std::string& action, const json& edges) {
+    const RefSituation& s0 = v.belief.front().first;  // a belief's robots share their states
+    const Time rt = s0.rt;
+    const bool terminal = action == "success" || action == "failure";
+    std::optional<RefChoice> choice;
+    if (node.contains("choice")) choice = read_choice(node.at("choice"), s0, v.where);
+    else if (!terminal) report(v.where + ": no \"choice\", the joint choice as a list, which several robots require (D6)");
+    if (terminal) {
+      if (!edges.empty()) report(v.where + ": a terminal node has " + std::to_string(edges.size()) + " edge(s)");
+      for (std::size_t r = 0; r < s0.robots.size(); ++r)
+        if (s0.robots[r].state == RefRobotState::Busy)
+          report(v.where + ": the policy ends while robot " + model_.robot_name(r) +
+                 " is busy (only a node where no robot is busy may stop, D6)");
+      if (choice && ReferenceModel::starts_any(*choice))
+        report(v.where + ": a terminal node's choice '" + model_.choice_text(s0, *choice) + "' starts an action");
+      v.value = v.stop;
+      if ((action == "success") != (v.value > kCheckEps))
+        report(v.where + ": marked " + action + " with value " + num(v.value));
+      return v;
+    }
+    v.done = true;  // unless it is expanded below: worth nothing, and nothing more to say about it
+    if (!choice) return v;
+    const std::string text = model_.choice_text(s0, *choice);
+    if (text != action) report(v.where + ": the action is not its choice written out, '" + text + "'");
+    if (model_.ends_policy(s0, *choice)) {
+      report(v.where + ": every idle robot stops and none is busy, which ends the policy: the node should be success or "
+                       "failure");
+    } else if (ReferenceModel::starts_any(*choice) && rt >= problem_.horizon) {
+      report(v.where + ": starts " + text + " at t=" + std::to_string(rt) + ", not before the horizon " +
+             std::to_string(problem_.horizon));
+    } else if (v.depth > 100000) {
+      report(v.where + ": the policy is too deep");
+    } else {
+      v.done = false;
+      expand_joint(*choice, v, edges);
+    }
+    return v;
+  }
+
+  /// The robots idle in `s`, in declaration order.
+  std::vector<std::size_t> idle_robots(const RefSituation& s) const {
+    std::vector<std::size_t> out;
+    for (std::size_t r = 0; r < s.robots.size(); ++r)
+      if (s.robots[r].state == RefRobotState::Idle) out.push_back(r);
+    return out;
+  }
+
+  /// A node's `choice` (D6): one entry {robot, action} per idle robot in declaration order, the
+  /// action `stop` or one of that robot's actions. Reports what is wrong with it (nullopt then).
+  std::optional<RefChoice> read_choice(const json& list, const RefSituation& s0, const std::string& where) {
+    const std::vector<std::size_t> idle = idle_robots(s0);
+    std::string names;
+    for (const std::size_t r : idle) names += (names.empty() ? "" : ", ") + model_.robot_name(r);
+    if (!list.is_array()) {
+      report(where + ": \"choice\" is not a list");
+      return std::nullopt;
+    }
+    if (list.size() != idle.size()) {
+      report(where + ": \"choice\" has " + std::to_string(list.size()) + " entries, but the idle robots are [" + names + "]");
+      return std::nullopt;
+    }
+    RefChoice c(model_.robot_count(), kRefStop);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const json& e = list[i];
+      if (!e.is_object() || !e.contains("robot") || !e.at("robot").is_string() || !e.contains("action") ||
+          !e.at("action").is_string()) {
+        report(where + ": \"choice\" entry " + std::to_string(i + 1) + " is not {\"robot\": name, \"action\": name}");
+        return std::nullopt;
+      }
+      const std::string robot = e.at("robot").get<std::string>(), name = e.at("action").get<std::string>();
+      if (robot != model_.robot_name(idle[i])) {
+        report(where + ": \"choice\" entry " + std::to_string(i + 1) + " is robot " + robot +
+               ", but the idle robots in declaration order are [" + names + "]");
+        return std::nullopt;
+      }
+      if (name == "stop") continue;
+      const auto a = actions_.find(name);
+      if (a == actions_.end()) {
+        report(where + ": '" + name + "' is not a robot action");
+        return std::nullopt;
+      }
+      if (problem_.robot_actions[static_cast<std::size_t>(a->second)].robot != static_cast<std::int32_t>(idle[i])) {
+        report(where + ": '" + name + "' is not an action of robot " + robot);
+        return std::nullopt;
+      }
+      c[idle[i]] = a->second;
+    }
+    return c;
+  }
+
+  /// Checks joint choice `c` in the visit's belief and groups its successors by (observation
+  /// sequence, t', robots ending) (D6).
+  void expand_joint(const RefChoice& c, Visit& v, const json& edges) {
+    std::map<EdgeKey, std::pair<double, Belief>> groups;
+    bool inapplicable = false, violates = false, pruned = false;
+    for (const auto& [s, p] : v.belief) {
+      for (const std::int32_t a : c)
+        if (a != kRefStop && !model_.applicable(s, a) && !inapplicable) {
+          inapplicable = true;
+          report(v.where + ": the precondition of " + problem_.robot_actions[static_cast<std::size_t>(a)].name +
+                 " fails in " + describe(s));
+        }
+      v.cost += p * model_.choice_cost(s, c);
+      for (RefBranch& br : model_.choice_branches(s, c)) {
+        const double q = p * br.probability;
+        if (q <= 0) continue;
+        if (br.violates && !violates) {
+          violates = true;
+          report(v.where + ": violates an interaction constraint from " + describe(s) + " (reaching " + describe(br.next) + ")");
+        }
+        if (br.pruned && !pruned) {
+          pruned = true;
+          report(v.where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
+        }
+        auto& g = groups[EdgeKey{model_.key(br.observations), br.next.rt, br.ended}];
+        g.first += q;
+        g.second.emplace_back(std::move(br.next), q);
+      }
+    }
+    v.groups.assign(std::make_move_iterator(groups.begin()), std::make_move_iterator(groups.end()));
+    for (const json& e : edges) {
+      EdgeKey k{observation_key(e.at("observations")), 0, {}};
+      // The JSON gives an edge no time of its own: it is its target's time.
+      const int target = e.at("target").get<int>();
+      const auto t = nodes_.find(target);
+      if (t == nodes_.end()) {
+        report(v.where + ": edge " + observation_text(k.observations) + " leads to node " + std::to_string(target) +
+               ", which does not exist");
+        continue;
+      }
+      k.time = t->second->at("time").get<Time>();
+      if (!e.contains("ended") || !e.at("ended").is_array()) {
+        report(v.where + ": edge " + observation_text(k.observations) + " to node " + std::to_string(target) +
+               " has no list \"ended\" of the robots whose actions ended, which several robots require (D6)");
+        continue;
+      }
+      bool known = true;
+      for (const json& name : e.at("ended")) {
+        const std::int32_t r = name.is_string() ? model_.robot_named(name.get<std::string>()) : -1;
+        if (r < 0) {
+          report(v.where + ": edge " + observation_text(k.observations) + " to node " + std::to_string(target) +
+                 " names " + name.dump() + " in \"ended\", which is no robot");
+          known = false;
+          break;
+        }
+        k.ended.push_back(r);
+      }
+      if (!known) continue;
+      const std::string text = label(k);
+      if (!v.stated.emplace(std::move(k), &e).second) report(v.where + ": two edges for " + text);
+    }
+  }
+
+  /// An edge as the reports name it: its observation sequence, and its end time when it can vary
+  /// (with several robots, D6: its time and the robots ending there, always).
   std::string label(const EdgeKey& k) const {
-    std::string out = observation_text(k.first);
-    if (with_end_) out += " ending at t=" + std::to_string(k.second);
+    std::string out = observation_text(k.observations);
+    if (several_) {
+      out += " at t=" + std::to_string(k.time) + " (ended:";
+      for (const std::int32_t r : k.ended) out += " " + model_.robot_name(static_cast<std::size_t>(r));
+      return out + ")";
+    }
+    if (with_end_) out += " ending at t=" + std::to_string(k.time);
     return out;
   }
 
@@ -325,24 +586,24 @@ class Checker {
           pruned = true;
           report(v.where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
         }
-        auto& g = groups[EdgeKey{model_.key(br.observations), with_end_ ? br.next.rt : 0}];
+        auto& g = groups[EdgeKey{model_.key(br.observations), with_end_ ? br.next.rt : 0, {}}];
         g.first += q;
         g.second.emplace_back(std::move(br.next), q);
       }
     }
     v.groups.assign(std::make_move_iterator(groups.begin()), std::make_move_iterator(groups.end()));
     for (const json& e : edges) {
-      EdgeKey k{observation_key(e.at("observations")), 0};
+      EdgeKey k{observation_key(e.at("observations")), 0, {}};
       if (with_end_) {
         // The JSON gives an edge no end time of its own: it is its target's time.
         const int target = e.at("target").get<int>();
         const auto t = nodes_.find(target);
         if (t == nodes_.end()) {
-          report(v.where + ": edge " + observation_text(k.first) + " leads to node " + std::to_string(target) +
+          report(v.where + ": edge " + observation_text(k.observations) + " leads to node " + std::to_string(target) +
                  ", which does not exist");
           continue;
         }
-        k.second = t->second->at("time").get<Time>();
+        k.time = t->second->at("time").get<Time>();
       }
       const std::string text = label(k);
       if (!v.stated.emplace(std::move(k), &e).second) report(v.where + ": two edges for " + text);
@@ -388,10 +649,14 @@ class Checker {
       const auto& k = stated.first;
       const bool possible = std::any_of(v.groups.begin(), v.groups.end(), [&](const auto& g) { return g.first == k; });
       if (!possible)
-        report(v.where + ": edge " + label(k) + " is not a possible observation sequence" + (with_end_ ? " and end time" : ""));
+        report(v.where + ": edge " + label(k) + " is not a possible observation sequence" +
+               (several_ ? ", time and robots ending" : with_end_ ? " and end time" : ""));
     }
     const std::string action = node.at("action").get<std::string>();
-    if (action != "success" && action != "failure" && v.value < v.stop - kCheckEps)
+    // The terminal stop is an option only where no robot is busy (D6); a node with a busy robot
+    // is not compared with a stop it does not have.
+    const bool may_end = !model_.busy(v.belief.front().first);
+    if (action != "success" && action != "failure" && may_end && v.value < v.stop - kCheckEps)
       report(v.where + ": worth " + num(v.value) + ", less than stopping (" + num(v.stop) + ")");
     if (differ(node.at("value").get<double>(), v.value))
       report(v.where + ": value " + num(node.at("value").get<double>()) + ", recomputed " + num(v.value));
@@ -441,6 +706,9 @@ class Checker {
   }
   /// The problem declares humans (D5): the JSON shows each situation's humans as a list.
   bool with_humans_;
+  /// Two or more robots (D6): nodes make joint choices (`choice`), situations list `robots`,
+  /// edges name the robots that `ended`.
+  bool several_;
   /// Some human duration has several points: situations differ in `d`, and the JSON shows it
   /// (with one human; with declared humans every entry of `humans` has its `d`).
   bool with_d_;

@@ -23,6 +23,17 @@
 //     one to a node of the wrong time, would act on a belief that mixes robot times. The JSON
 //     format is unchanged by this: with one point per robot action every successor ends at the
 //     same minute, so the grouping and every report are those of the fixed model;
+//   - with several robots (docs/planner.md D6, "Outputs for several robots") a node's `choice`,
+//     a list of {robot, action} with one entry per idle robot in declaration order (action `stop`
+//     or one of that robot's actions), is its joint choice, and its `action` must be that choice
+//     written out (`move(vac,r1) + stop(table)`); every situation has `robots: [{name, state,
+//     action, start, end}]` (action, start and end only for a busy robot), compared like the
+//     rest of the belief, its form checked entry by entry; every started action has its
+//     precondition everywhere and starts before the horizon; the successors are grouped by
+//     (observation sequence, t', robots ending), an edge's `ended` naming those robots and its
+//     target's `time` being t'; a terminal node (`success` / `failure`) only where no robot is
+//     busy, and an all-stop choice with no robot busy is the terminal one (it must be written
+//     so); a node is compared with stopping only where it could stop (no robot busy);
 //   - the values and costs, recomputed bottom-up (Bellman backup of the policy's own choices), are
 //     the stated ones, no node that acts is worth less than stopping there, and every node is
 //     reachable from the root.

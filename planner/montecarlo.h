@@ -18,6 +18,13 @@
 // duration did (its target's `time`): the robot knows when its own action ended, and a policy may
 // act differently on an early and a late end seen alike. A one-point duration draws no random
 // number, so a seed gives the very runs it gave before robot durations could be uncertain.
+// With several robots (docs/planner.md D6) each node's `choice` is the joint choice taken in the
+// true situation (it must give every robot idle there an option, and no other robot one): the
+// started actions' durations are drawn, the humans complete, the robots ending at the next node
+// apply their drawn outcomes in declaration order, and the edge followed is the one with the
+// observations that occur, the target's `time` at that node's and `ended` naming the robots that
+// finished; a run's cost is the sum of every started action's cost. A terminal node met while a
+// robot is busy is an error.
 // Uses the reference semantics of planner/reference.h, not the planner's Space.
 //
 // The mean success is an unbiased estimate of the policy's value, except where a terminal belief
@@ -46,7 +53,7 @@ struct MonteCarloResult {
 /// Throws std::runtime_error when the policy cannot be executed: no edge matches the observations
 /// that occur (and, with uncertain robot durations, the end time), a node or action is unknown,
 /// or the action is not admissible in the true situation (precondition, horizon, an interaction
-/// constraint).
+/// constraint), or, with several robots, the node's choice does not fit the robots' states.
 MonteCarloResult simulate_policy(const Problem& problem, const nlohmann::json& policy, std::uint64_t seed, int runs);
 
 }  // namespace cohabit::planner

@@ -7,7 +7,17 @@
 namespace cohabit::planner {
 
 ReferenceModel::ReferenceModel(const Problem& problem, bool use_control)
-    : problem_(problem), use_control_(use_control), timed_(problem.pool.node(problem.constraint).mentions_time) {}
+    : problem_(problem), use_control_(use_control), timed_(problem.pool.node(problem.constraint).mentions_time) {
+  // Each robot's actions in grounding order (D6): Action::robot names the acting robot, 0 for
+  // the implicit one and for one declared robot, which therefore own every action.
+  by_robot_.resize(problem.robot_count());
+  for (std::size_t i = 0; i < problem.robot_actions.size(); ++i) {
+    const std::int32_t r = problem.robot_actions[i].robot;
+    if (r < 0 || static_cast<std::size_t>(r) >= by_robot_.size())
+      throw std::logic_error("robot action '" + problem.robot_actions[i].name + "' has no acting robot");
+    by_robot_[static_cast<std::size_t>(r)].push_back(static_cast<std::int32_t>(i));
+  }
+}
 
 std::vector<std::pair<RefSituation, double>> ReferenceModel::initial() const {
   std::vector<std::pair<RefSituation, double>> out;
@@ -47,6 +57,8 @@ std::vector<std::pair<RefSituation, double>> ReferenceModel::initial() const {
             s.agenda_of(h) = own[h]->actions;
             earliest = std::min(earliest, s.ht_of(h));
           }
+          // Several robots (D6): every one idle at robot-time.
+          if (problem_.several_robots()) s.robots.assign(problem_.robots.size(), RefRobot{});
           s.ic = problem_.constraint;
           // The initial state is taken to have begun when the earliest of the agents' clocks starts.
           s.since = timed_ ? earliest : 0;
@@ -239,6 +251,20 @@ void ReferenceModel::unfold(const RefSituation& s, const Action& a, const Durati
   const Time end = s.rt + point.minutes;  // at most a.duration, which the grounder checked fits
   const Stepper step{*this};
   std::vector<RefBranch> cur{RefBranch{point.probability, s, {}, false, false}};
+  complete_humans(cur, end);
+  for (const RefBranch& b : cur) {
+    for (const Outcome& o : a.outcomes) {
+      if (o.probability <= 0) continue;
+      RefBranch nb = b;
+      step(nb, a, o, end, -1);
+      finish(nb, end);
+      out.push_back(std::move(nb));
+    }
+  }
+}
+
+void ReferenceModel::complete_humans(std::vector<RefBranch>& cur, Time end) const {
+  const Stepper step{*this};
   // One round per human completion: in every branch where some human's current action ends by
   // `end`, the one ending first (a tie to the human declared first) completes it, once per
   // outcome, and then branches over the duration of the action that follows in that human's
@@ -279,20 +305,16 @@ void ReferenceModel::unfold(const RefSituation& s, const Action& a, const Durati
     }
     cur = std::move(next);
   }
-  for (const RefBranch& b : cur) {
-    for (const Outcome& o : a.outcomes) {
-      if (o.probability <= 0) continue;
-      RefBranch nb = b;
-      step(nb, a, o, end, -1);
-      finish(nb, end);
-      out.push_back(std::move(nb));
-    }
-  }
 }
 
-namespace {
+void ReferenceModel::robot_step(RefBranch& b, const Action& a, const Outcome& outcome, Time t) const {
+  b.probability *= outcome.probability;
+  std::vector<Value> next = apply(outcome, b.next.state, t);
+  if (!advance(b.next, std::move(next), t)) b.violates = true;
+  b.observations.push_back(observe(a, b.next.state, t));
+}
 
-const Outcome& pick(const Action& act, std::mt19937_64& rng) {
+const Outcome& ReferenceModel::draw_outcome(const Action& act, std::mt19937_64& rng) {
   double total = 0;
   for (const Outcome& o : act.outcomes) total += std::max(0.0, o.probability);
   double u = std::uniform_real_distribution<double>(0.0, total)(rng);
@@ -306,10 +328,7 @@ const Outcome& pick(const Action& act, std::mt19937_64& rng) {
   return *last;  // rounding at the top end
 }
 
-/// A point of `points` drawn with its probability. One point draws nothing from `rng`, so that
-/// runs of a problem with fixed durations see the same random numbers as before durations were
-/// uncertain.
-DurationPoint pick(const DurationDistribution& points, std::mt19937_64& rng) {
+DurationPoint ReferenceModel::draw_point(const DurationDistribution& points, std::mt19937_64& rng) {
   if (points.size() == 1) return points.front();
   double total = 0;
   for (const DurationPoint& p : points) total += std::max(0.0, p.probability);
@@ -324,34 +343,37 @@ DurationPoint pick(const DurationDistribution& points, std::mt19937_64& rng) {
   return last;  // rounding at the top end
 }
 
-}  // namespace
-
 RefBranch ReferenceModel::sample(const RefSituation& s, std::int32_t action, std::mt19937_64& rng) const {
   const Action& a = problem_.robot_actions.at(static_cast<std::size_t>(action));
   // The robot's duration is drawn as the action starts; a one-point duration draws nothing, so a
   // problem with fixed robot durations consumes the random numbers it did before D3.
-  const DurationPoint own = pick(duration_points(a), rng);
+  const DurationPoint own = draw_point(duration_points(a), rng);
   const Time end = s.rt + own.minutes;
   const Stepper step{*this};
   RefBranch b{own.probability, s, {}, false, false};
+  sample_humans(b, end, rng);
+  step(b, a, draw_outcome(a, rng), end, -1);
+  finish(b, end);
+  return b;
+}
+
+void ReferenceModel::sample_humans(RefBranch& b, Time end, std::mt19937_64& rng) const {
+  const Stepper step{*this};
   // Each pass completes one human action (the one ending first, a tie to the human declared
   // first): at most as many passes as the agendas have actions.
   for (std::int32_t who = completing(b.next, end); who >= 0; who = completing(b.next, end)) {
     const auto hw = static_cast<std::size_t>(who);
     const Action& h = human(b.next.agenda_of(hw).front());
     const Time t = static_cast<Time>(std::int64_t{b.next.ht_of(hw)} + b.next.d_of(hw));  // <= end
-    step(b, h, pick(h, rng), t, who);
+    step(b, h, draw_outcome(h, rng), t, who);
     if (b.next.agenda_of(hw).empty()) {
       b.next.d_of(hw) = 0;
     } else {
-      const DurationPoint point = pick(duration_points(human(b.next.agenda_of(hw).front())), rng);
+      const DurationPoint point = draw_point(duration_points(human(b.next.agenda_of(hw).front())), rng);
       b.probability *= point.probability;
       b.next.d_of(hw) = point.minutes;
     }
   }
-  step(b, a, pick(a, rng), end, -1);
-  finish(b, end);
-  return b;
 }
 
 ObservationKey observation_key(const nlohmann::json& observations) {
