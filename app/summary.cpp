@@ -76,9 +76,12 @@ std::string value_text(const Problem& p, TermId target, TermId value) {
   return p.pool.term_to_string(value, p);
 }
 
-void describe_action(std::ostringstream& out, const Problem& p, const Action& a) {
+void describe_action(std::ostringstream& out, const Problem& p, const Action& a, bool robot) {
   out << "  " << a.name << '\n';
   Table t;
+  // With declared robots (D6), the acting robot of a robot action.
+  if (robot && !p.robots.empty())
+    t.row("robot", p.objects[static_cast<std::size_t>(p.robots[static_cast<std::size_t>(a.robot)])]);
   if (a.durations.empty()) {
     t.row("duration", std::to_string(a.duration));
   } else {
@@ -110,10 +113,23 @@ void describe_action(std::ostringstream& out, const Problem& p, const Action& a)
 }
 
 void describe_actions(std::ostringstream& out, const Problem& p, const std::string& title,
-                      const std::vector<Action>& actions) {
+                      const std::vector<Action>& actions, bool robot) {
   header(out, title + " (" + std::to_string(actions.size()) + " grounded)");
   if (actions.empty()) out << "  (none)\n";
-  for (const Action& a : actions) describe_action(out, p, a);
+  for (const Action& a : actions) describe_action(out, p, a, robot);
+}
+
+/// The declared robots (D6), in declaration order, each with how many grounded actions it has;
+/// nothing when the problem has the one implicit robot.
+void describe_robots(std::ostringstream& out, const Problem& p) {
+  if (p.robots.empty()) return;
+  header(out, "robots (" + std::to_string(p.robots.size()) + ")");
+  std::vector<std::size_t> actions(p.robots.size(), 0);
+  for (const Action& a : p.robot_actions) ++actions[static_cast<std::size_t>(a.robot)];
+  Table t;
+  for (std::size_t r = 0; r < p.robots.size(); ++r)
+    t.row(p.objects[static_cast<std::size_t>(p.robots[r])], count(actions[r], "grounded action"));
+  t.print(out, "  ");
 }
 
 void describe_types_and_state(std::ostringstream& out, const Problem& p) {
@@ -202,8 +218,9 @@ std::string describe(const Problem& problem) {
   std::ostringstream out;
   out << "problem " << (problem.name.empty() ? "(unnamed)" : problem.name) << '\n';
   describe_types_and_state(out, problem);
-  describe_actions(out, problem, "robot actions", problem.robot_actions);
-  describe_actions(out, problem, "human actions", problem.human_actions);
+  describe_robots(out, problem);
+  describe_actions(out, problem, "robot actions", problem.robot_actions, true);
+  describe_actions(out, problem, "human actions", problem.human_actions, false);
   describe_agendas_and_states(out, problem);
   describe_formulas(out, problem);
 

@@ -68,7 +68,10 @@ RobotCommand CommandBinding::bind(const planner::Problem& problem, std::int32_t 
     throw BindError("no robot action with index " + std::to_string(action));
   }
   const planner::Action& a = problem.robot_actions[static_cast<std::size_t>(action)];
-  const ActionName parsed = parse_action_name(a.name);
+  ActionName parsed = parse_action_name(a.name);
+  // With a declared robot (D6) the first argument is the acting robot, not the command's target:
+  // a rule's parameter counts the arguments after it, as if the robot were implicit.
+  if (!problem.robots.empty() && !parsed.args.empty()) parsed.args.erase(parsed.args.begin());
   std::optional<CommandRule> rule;
   if (const auto it = overrides_.find(parsed.schema); it != overrides_.end()) {
     rule = it->second;

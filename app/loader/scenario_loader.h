@@ -42,6 +42,9 @@ bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& di
 /// Whether `problem` has at most one human (the simulated home has one resident); otherwise an
 /// error at the scenario's `problem:` saying that several humans are planned, not run (D5).
 bool check_scenario_humans(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags);
+/// Whether `problem` has at most one robot (the simulated home has one robot body); otherwise an
+/// error at the scenario's `problem:` saying that several robots are planned, not run (D6).
+bool check_scenario_robots(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags);
 
 /// Loads a scenario file (not the files it names). nullopt after errors, all in `diags`.
 std::optional<ScenarioFile> load_scenario_file(const std::string& path, planner::Diagnostics& diags);

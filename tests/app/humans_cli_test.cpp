@@ -10,13 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/refused_cli.h"
 #include "tests/app/run_cohabit.h"
 
 namespace cohabit::app {
 namespace {
 
 using testing::run_cohabit;
-using Errors = std::vector<std::string>;
+using refused_testing::Errors;
 
 /// Lines 1-21 of every file: two humans, alice and bob, in three rooms. `type` renames the type
 /// `human` (to declare no humans), `humans` replaces the objects of that type.
@@ -59,38 +60,8 @@ const char* const kJointHead =
     "  - {name: B1, human: bob, actions: [stay]}\n"
     "joint-agendas:\n";
 
-/// The `line:col: message` of each error `cohabit plan` printed for p.yaml.
-Errors errors_in(const std::string& output) {
-  Errors out;
-  std::istringstream in(output);
-  for (std::string line; std::getline(in, line);) {
-    const std::size_t at = line.find("p.yaml:");
-    const std::size_t error = line.find(": error: ");
-    if (at == std::string::npos || error == std::string::npos) continue;
-    out.push_back(line.substr(at + 7, error - at - 7) + ": " + line.substr(error + 9));
-  }
-  return out;
-}
-
-struct Case {
-  std::string text;  ///< the whole file
-  Errors errors;
-};
-
-void expect_refused(const std::vector<Case>& cases) {
-  const std::string dir = testing::fresh_dir("humans", "bad");
-  std::filesystem::create_directories(dir);
-  for (const Case& c : cases) {
-    const std::string file = dir + "/p.yaml";
-    const std::string json = dir + "/policy.json";
-    std::filesystem::remove(json);
-    std::ofstream(file) << c.text;
-    const auto r = run_cohabit("plan " + file + " --json " + json);
-    EXPECT_EQ(r.code, 2) << c.text << "\n" << r.output;
-    EXPECT_EQ(errors_in(r.output), c.errors) << c.text << "\n" << r.output;
-    EXPECT_FALSE(std::filesystem::exists(json));
-  }
-}
+/// The shared refusal check (tests/app/refused_cli.h), in this suite's directory.
+void expect_refused(const std::vector<refused_testing::Case>& cases) { refused_testing::expect_refused("humans", cases); }
 
 TEST(HumansCli, AgendasNameTheirHuman) {
   expect_refused({

@@ -129,6 +129,42 @@ TEST(CommandBinding, DefaultRules) {
   EXPECT_TRUE(saw_clean);
 }
 
+TEST(CommandBinding, ADeclaredRobotIsTheActorNotTheTarget) {
+  // With one declared robot (D6) every robot action names it first: `robot-move(rob,r1)` still
+  // drives to r1, as `robot-move(r1)` does without the type robot.
+  std::string text = test::kThreeRoomsVacuum;
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("types:\n", "types:\n  robot: {}\n");
+  replace("objects:\n", "objects:\n  robot: [rob]\n");
+  replace("\"robot-move(to: location)\"", "\"robot-move(b: robot, to: location)\"");
+  replace("\"robot-clean(r: room)\"", "\"robot-clean(b: robot, r: room)\"");
+  replace("action: robot-wait", "action: \"robot-wait(b: robot)\"");
+  auto p = problem_from_yaml(text);
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->robots.size(), 1u);
+  bool saw_move = false, saw_clean = false;
+  for (const RobotCommand& c : CommandBinding{}.bind_all(*p)) {
+    if (c.action_name == "robot-move(rob,r1)") {
+      saw_move = true;
+      EXPECT_EQ(c.kind, CommandKind::go_to);
+      EXPECT_EQ(c.argument, "r1");
+    }
+    if (c.action_name == "robot-move(rob,dock)") {
+      EXPECT_EQ(c.argument, "dock");
+    }
+    if (c.action_name == "robot-clean(rob,r1)") {
+      saw_clean = true;
+      EXPECT_EQ(c.argument, "r1");
+    }
+  }
+  EXPECT_TRUE(saw_move);
+  EXPECT_TRUE(saw_clean);
+}
+
 TEST(CommandBinding, ParsesNames) {
   const ActionName n = parse_action_name("robot-carry(box, r2)");
   EXPECT_EQ(n.schema, "robot-carry");
