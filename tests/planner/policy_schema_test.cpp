@@ -126,6 +126,36 @@ TEST_F(PolicySchemaTest, PoliciesWithSeveralHumansConform) {
   EXPECT_NE(errors(nameless), "") << "every human's entry names the human";
 }
 
+TEST_F(PolicySchemaTest, PoliciesWithSeveralRobotsConform) {
+  // The PEIS-Home example: its vacuum cleans while the table acts, so some robot is busy at a node.
+  json doc = plan_shipped("scenarios/peis-home/two-residents-two-robots.yaml");
+  ASSERT_FALSE(doc.empty());
+  EXPECT_EQ(errors(doc), "");
+  ASSERT_TRUE(doc["nodes"][0].contains("choice"));
+  ASSERT_TRUE(doc["nodes"][0]["belief"][0].contains("robots"));
+  // Find a situation with a busy robot and an edge.
+  json busy_doc = doc;
+  bool found = false;
+  for (json& node : busy_doc["nodes"])
+    for (json& s : node["belief"])
+      for (json& r : s["robots"])
+        if (!found && r["state"] == "busy") {
+          r.erase("end");
+          found = true;
+        }
+  ASSERT_TRUE(found);
+  EXPECT_NE(errors(busy_doc), "") << "a busy robot's entry gives its action, start and end";
+  json idle_with_action = doc;
+  idle_with_action["nodes"][0]["belief"][0]["robots"][0]["action"] = "robot-wait(vac)";
+  EXPECT_NE(errors(idle_with_action), "") << "an idle robot has no action";
+  json bad_state = doc;
+  bad_state["nodes"][0]["belief"][0]["robots"][0]["state"] = "asleep";
+  EXPECT_NE(errors(bad_state), "");
+  json no_ended = doc;
+  no_ended["nodes"][0]["edges"][0]["ended"] = json::array();
+  EXPECT_NE(errors(no_ended), "") << "some robot's action ended at every edge's target";
+}
+
 TEST_F(PolicySchemaTest, RejectsWhatThePlannerNeverWrites) {
   const auto p = fixtures::ground_or_throw(fixtures::vacuum_example().spec);
   const json good = plan(*p, SearchOptions{});
