@@ -61,6 +61,8 @@ void BM_TestRunUncertain(benchmark::State& s) { run(s, "scenarios/peis-home/test
 void BM_ThreeRoomsRobotUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/robot-uncertain.yaml", true, false); }
 void BM_TwoResidents(benchmark::State& s) { run(s, "scenarios/three-rooms/two-residents.yaml", true, false); }
 void BM_TwoResidentsUncertain(benchmark::State& s) { run(s, "scenarios/three-rooms/two-residents-uncertain.yaml", true, false); }
+void BM_TwoRobots(benchmark::State& s) { run(s, "scenarios/three-rooms/two-robots.yaml", true, false); }
+void BM_TwoResidentsTwoRobots(benchmark::State& s) { run(s, "scenarios/peis-home/two-residents-two-robots.yaml", true, false); }
 
 BENCHMARK(BM_VacuumMid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VacuumMidBruteForce)->Unit(benchmark::kMillisecond);
@@ -72,6 +74,8 @@ BENCHMARK(BM_TestRunUncertain)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ThreeRoomsRobotUncertain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwoResidents)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwoResidentsUncertain)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_TwoRobots)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwoResidentsTwoRobots)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
