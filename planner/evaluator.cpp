@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "planner/evaluator_robots.h"
 #include "planner/reference.h"
 
 namespace cohabit::planner {
@@ -22,15 +23,6 @@ using Belief = std::vector<std::pair<RefSituation, double>>;
 using EdgeKey = RefEdgeKey;
 
 Belief canonical(std::vector<std::pair<RefSituation, double>> entries) { return canonical_belief(std::move(entries)); }
-
-const char* state_name(RefRobotState s) {
-  switch (s) {
-    case RefRobotState::Idle: return "idle";
-    case RefRobotState::Busy: return "busy";
-    case RefRobotState::Stopped: return "stopped";
-  }
-  return "?";
-}
 
 std::string num(double v) {
   char buf[64];
@@ -102,24 +94,11 @@ class Checker {
     return problem_.objects.at(static_cast<std::size_t>(problem_.humans.at(h)));
   }
 
-  /// The robots of a situation (D6) for a report: ` vac:busy(move(vac,r1) 0..5) table:idle`.
-  std::string robots_text(const RefSituation& s) const {
-    std::string out;
-    for (std::size_t r = 0; r < s.robots.size(); ++r) {
-      const RefRobot& x = s.robots[r];
-      out += " " + model_.robot_name(r) + ":" + state_name(x.state);
-      if (x.state == RefRobotState::Busy)
-        out += "(" + problem_.robot_actions.at(static_cast<std::size_t>(x.action)).name + " " + std::to_string(x.start) +
-               ".." + std::to_string(x.end) + ")";
-    }
-    return out;
-  }
-
   std::string describe(const RefSituation& s) const {
     std::string out = "{";
     out += problem_.state_to_string(s.state);
     out += " rt=" + std::to_string(s.rt);
-    out += robots_text(s);
+    out += evaluator_robots_text(model_, s);
     if (with_humans_) {
       // Several humans (D5): each one's clock, drawn duration and remaining agenda.
       for (std::size_t h = 0; h < s.human_count(); ++h)
@@ -160,30 +139,13 @@ class Checker {
                               {"d", s.d_of(h)},
                               {"agenda", agenda_json(problem_, s.agenda_of(h))}});
       json k{{"state", vars}, {"rt", s.rt}, {"humans", humans}};
-      if (several_) k["robots"] = robots_json(s);
+      if (several_) k["robots"] = evaluator_robots_json(model_, s);
       return k.dump();
     }
     json k{{"state", vars}, {"rt", s.rt}, {"ht", s.ht}, {"agenda", agenda_json(problem_, s.agenda)}};
     if (with_d_) k["d"] = s.d;
-    if (several_) k["robots"] = robots_json(s);
+    if (several_) k["robots"] = evaluator_robots_json(model_, s);
     return k.dump();
-  }
-
-  /// A situation's `robots` as policy JSON writes them (D6): one entry per robot in declaration
-  /// order, {name, state} and, for a busy robot only, its action, start and end.
-  json robots_json(const RefSituation& s) const {
-    json out = json::array();
-    for (std::size_t r = 0; r < s.robots.size(); ++r) {
-      const RefRobot& x = s.robots[r];
-      json one{{"name", model_.robot_name(r)}, {"state", state_name(x.state)}};
-      if (x.state == RefRobotState::Busy) {
-        one["action"] = problem_.robot_actions.at(static_cast<std::size_t>(x.action)).name;
-        one["start"] = x.start;
-        one["end"] = x.end;
-      }
-      out.push_back(std::move(one));
-    }
-    return out;
   }
 
   /// What a belief's stated situations lack or get wrong in their form (not their content),
@@ -192,41 +154,6 @@ class Checker {
     std::size_t without_d = 0, without_humans = 0, without_robots = 0;
     std::set<std::string> robot_entries;  ///< what is malformed in `robots` entries, each once
   };
-
-  /// Checks the form of a stated `robots` list (D6), noting each kind of mistake in `form`; the
-  /// list itself goes into the key as written, so a wrong value shows as a belief that differs.
-  void check_robots_form(const json& robots, Form& form) const {
-    if (robots.size() != model_.robot_count())
-      form.robot_entries.insert(std::to_string(robots.size()) + " entries for " + std::to_string(model_.robot_count()) +
-                                " robots");
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      const json& r = robots[i];
-      if (!r.is_object()) {
-        form.robot_entries.insert("an entry that is not an object");
-        continue;
-      }
-      const std::string who = r.contains("name") && r.at("name").is_string() ? r.at("name").get<std::string>()
-                                                                             : "number " + std::to_string(i + 1);
-      if (!r.contains("name") || !r.at("name").is_string()) form.robot_entries.insert("an entry without a \"name\"");
-      else if (i < model_.robot_count() && who != model_.robot_name(i))
-        form.robot_entries.insert("robot " + who + " where " + model_.robot_name(i) + " comes (declaration order)");
-      if (!r.contains("state") || !r.at("state").is_string()) {
-        form.robot_entries.insert("robot " + who + " without a \"state\"");
-        continue;
-      }
-      const std::string state = r.at("state").get<std::string>();
-      if (state != "idle" && state != "busy" && state != "stopped") {
-        form.robot_entries.insert("robot " + who + " in state '" + state + "' (idle, busy or stopped)");
-        continue;
-      }
-      for (const char* field : {"action", "start", "end"}) {
-        if (state == "busy" && !r.contains(field))
-          form.robot_entries.insert("busy robot " + who + " without \"" + field + "\"");
-        if (state != "busy" && r.contains(field))
-          form.robot_entries.insert(state + " robot " + who + " with \"" + field + "\" (only a busy robot has one)");
-      }
-    }
-  }
 
   /// A stated situation's key, as visible() makes a recomputed one's. Counts in `form` the
   /// situations (or, with humans, human entries) lacking a `d` that is required, those lacking
@@ -238,7 +165,7 @@ class Checker {
       if (!e.contains("robots") || !e.at("robots").is_array()) {
         ++form.without_robots;  // the key then matches no recomputed situation (theirs all have `robots`)
       } else {
-        check_robots_form(e.at("robots"), form);
+        check_robots_form(model_, e.at("robots"), form.robot_entries);
         k["robots"] = e.at("robots");
       }
     }
@@ -403,7 +330,11 @@ class Checker {
     const Time rt = s0.rt;
     const bool terminal = action == "success" || action == "failure";
     std::optional<RefChoice> choice;
-    if (node.contains("choice")) choice = read_choice(node.at("choice"), s0, v.where);
+    if (node.contains("choice")) {
+      std::string error;
+      choice = read_joint_choice(model_, actions_, node.at("choice"), s0, error);
+      if (!choice) report(v.where + ": " + error);
+    }
     else if (!terminal) report(v.where + ": no \"choice\", the joint choice as a list, which several robots require (D6)");
     if (terminal) {
       if (!edges.empty()) report(v.where + ": a terminal node has " + std::to_string(edges.size()) + " edge(s)");
@@ -437,71 +368,47 @@ class Checker {
     return v;
   }
 
-  /// The robots idle in `s`, in declaration order.
-  std::vector<std::size_t> idle_robots(const RefSituation& s) const {
-    std::vector<std::size_t> out;
-    for (std::size_t r = 0; r < s.robots.size(); ++r)
-      if (s.robots[r].state == RefRobotState::Idle) out.push_back(r);
-    return out;
-  }
-
-  /// A node's `choice` (D6): one entry {robot, action} per idle robot in declaration order, the
-  /// action `stop` or one of that robot's actions. Reports what is wrong with it (nullopt then).
-  std::optional<RefChoice> read_choice(const json& list, const RefSituation& s0, const std::string& where) {
-    const std::vector<std::size_t> idle = idle_robots(s0);
-    std::string names;
-    for (const std::size_t r : idle) names += (names.empty() ? "" : ", ") + model_.robot_name(r);
-    if (!list.is_array()) {
-      report(where + ": \"choice\" is not a list");
-      return std::nullopt;
-    }
-    if (list.size() != idle.size()) {
-      report(where + ": \"choice\" has " + std::to_string(list.size()) + " entries, but the idle robots are [" + names + "]");
-      return std::nullopt;
-    }
-    RefChoice c(model_.robot_count(), kRefStop);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const json& e = list[i];
-      if (!e.is_object() || !e.contains("robot") || !e.at("robot").is_string() || !e.contains("action") ||
-          !e.at("action").is_string()) {
-        report(where + ": \"choice\" entry " + std::to_string(i + 1) + " is not {\"robot\": name, \"action\": name}");
-        return std::nullopt;
-      }
-      const std::string robot = e.at("robot").get<std::string>(), name = e.at("action").get<std::string>();
-      if (robot != model_.robot_name(idle[i])) {
-        report(where + ": \"choice\" entry " + std::to_string(i + 1) + " is robot " + robot +
-               ", but the idle robots in declaration order are [" + names + "]");
-        return std::nullopt;
-      }
-      if (name == "stop") continue;
-      const auto a = actions_.find(name);
-      if (a == actions_.end()) {
-        report(where + ": '" + name + "' is not a robot action");
-        return std::nullopt;
-      }
-      if (problem_.robot_actions[static_cast<std::size_t>(a->second)].robot != static_cast<std::int32_t>(idle[i])) {
-        report(where + ": '" + name + "' is not an action of robot " + robot);
-        return std::nullopt;
-      }
-      c[idle[i]] = a->second;
-    }
-    return c;
-  }
-
   /// Checks joint choice `c` in the visit's belief and groups its successors by (observation
   /// sequence, t', robots ending) (D6).
   void expand_joint(const RefChoice& c, Visit& v, const json& edges) {
+    group_outcomes(v, [&](const RefSituation& s) {
+      Outcomes o{{}, model_.choice_cost(s, c), model_.choice_branches(s, c)};
+      for (const std::int32_t a : c)
+        if (a != kRefStop && !model_.applicable(s, a)) {
+          o.failed = "the precondition of " + problem_.robot_actions[static_cast<std::size_t>(a)].name + " fails in " +
+                     describe(s);
+          break;
+        }
+      return o;
+    });
+    read_edges(v, edges);
+  }
+
+  /// What one situation of a belief makes of a step: the first precondition that fails there
+  /// (empty when none does), the step's cost and its branches.
+  struct Outcomes {
+    std::string failed;
+    double cost = 0;
+    std::vector<RefBranch> branches;
+  };
+
+  /// Groups the branches `outcomes_of` gives every situation of the visit's belief by edge key
+  /// into v.groups, adding up the cost; reports the first failed precondition, the first branch
+  /// that breaks a constraint and the first that search control prunes. One robot or several:
+  /// only the key differs (the end time with uncertain robot durations, D3; the time and the
+  /// robots ending with several robots, D6).
+  template <class OutcomesOf>
+  void group_outcomes(Visit& v, OutcomesOf outcomes_of) {
     std::map<EdgeKey, std::pair<double, Belief>> groups;
     bool inapplicable = false, violates = false, pruned = false;
     for (const auto& [s, p] : v.belief) {
-      for (const std::int32_t a : c)
-        if (a != kRefStop && !model_.applicable(s, a) && !inapplicable) {
-          inapplicable = true;
-          report(v.where + ": the precondition of " + problem_.robot_actions[static_cast<std::size_t>(a)].name +
-                 " fails in " + describe(s));
-        }
-      v.cost += p * model_.choice_cost(s, c);
-      for (RefBranch& br : model_.choice_branches(s, c)) {
+      Outcomes o = outcomes_of(s);
+      if (!o.failed.empty() && !inapplicable) {
+        inapplicable = true;
+        report(v.where + ": " + o.failed);
+      }
+      v.cost += p * o.cost;
+      for (RefBranch& br : o.branches) {
         const double q = p * br.probability;
         if (q <= 0) continue;
         if (br.violates && !violates) {
@@ -512,43 +419,55 @@ class Checker {
           pruned = true;
           report(v.where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
         }
-        auto& g = groups[EdgeKey{model_.key(br.observations), br.next.rt, br.ended}];
+        const Time t = several_ || with_end_ ? br.next.rt : 0;
+        auto& g = groups[EdgeKey{model_.key(br.observations), t, several_ ? br.ended : std::vector<std::int32_t>{}}];
         g.first += q;
         g.second.emplace_back(std::move(br.next), q);
       }
     }
     v.groups.assign(std::make_move_iterator(groups.begin()), std::make_move_iterator(groups.end()));
+  }
+
+  /// Reads the node's stated edges into v.stated by the same key as group_outcomes (an edge's
+  /// time is its target's: the JSON gives it none of its own), reporting an edge to a missing
+  /// node, a missing or wrong `ended` (D6) and two edges for one key.
+  void read_edges(Visit& v, const json& edges) {
     for (const json& e : edges) {
       EdgeKey k{observation_key(e.at("observations")), 0, {}};
-      // The JSON gives an edge no time of its own: it is its target's time.
       const int target = e.at("target").get<int>();
-      const auto t = nodes_.find(target);
-      if (t == nodes_.end()) {
-        report(v.where + ": edge " + observation_text(k.observations) + " leads to node " + std::to_string(target) +
-               ", which does not exist");
-        continue;
-      }
-      k.time = t->second->at("time").get<Time>();
-      if (!e.contains("ended") || !e.at("ended").is_array()) {
-        report(v.where + ": edge " + observation_text(k.observations) + " to node " + std::to_string(target) +
-               " has no list \"ended\" of the robots whose actions ended, which several robots require (D6)");
-        continue;
-      }
-      bool known = true;
-      for (const json& name : e.at("ended")) {
-        const std::int32_t r = name.is_string() ? model_.robot_named(name.get<std::string>()) : -1;
-        if (r < 0) {
-          report(v.where + ": edge " + observation_text(k.observations) + " to node " + std::to_string(target) +
-                 " names " + name.dump() + " in \"ended\", which is no robot");
-          known = false;
-          break;
+      if (several_ || with_end_) {
+        const auto t = nodes_.find(target);
+        if (t == nodes_.end()) {
+          report(v.where + ": edge " + observation_text(k.observations) + " leads to node " + std::to_string(target) +
+                 ", which does not exist");
+          continue;
         }
-        k.ended.push_back(r);
+        k.time = t->second->at("time").get<Time>();
       }
-      if (!known) continue;
+      if (several_ && !read_ended(v, e, target, k.ended)) continue;
       const std::string text = label(k);
       if (!v.stated.emplace(std::move(k), &e).second) report(v.where + ": two edges for " + text);
     }
+  }
+
+  /// An edge's list `ended` (D6) into robot indices; false, after reporting, when it is missing
+  /// or names no robot.
+  bool read_ended(const Visit& v, const json& e, int target, std::vector<std::int32_t>& ended) {
+    const std::string edge = "edge " + observation_text(observation_key(e.at("observations"))) + " to node " +
+                             std::to_string(target);
+    if (!e.contains("ended") || !e.at("ended").is_array()) {
+      report(v.where + ": " + edge + " has no list \"ended\" of the robots whose actions ended, which several robots require (D6)");
+      return false;
+    }
+    for (const json& name : e.at("ended")) {
+      const std::int32_t r = name.is_string() ? model_.robot_named(name.get<std::string>()) : -1;
+      if (r < 0) {
+        report(v.where + ": " + edge + " names " + name.dump() + " in \"ended\", which is no robot");
+        return false;
+      }
+      ended.push_back(r);
+    }
+    return true;
   }
 
   /// An edge as the reports name it: its observation sequence, and its end time when it can vary
@@ -567,47 +486,11 @@ class Checker {
   /// Checks robot action `a` in the visit's belief and groups its outcomes by observation sequence
   /// (and end time, D3).
   void expand(std::int32_t a, Visit& v, const json& edges) {
-    std::map<EdgeKey, std::pair<double, Belief>> groups;
-    bool inapplicable = false, violates = false, pruned = false;
-    for (const auto& [s, p] : v.belief) {
-      if (!model_.applicable(s, a) && !inapplicable) {
-        inapplicable = true;
-        report(v.where + ": the precondition fails in " + describe(s));
-      }
-      v.cost += p * model_.cost(s, a);
-      for (RefBranch& br : model_.branches(s, a)) {
-        const double q = p * br.probability;
-        if (q <= 0) continue;
-        if (br.violates && !violates) {
-          violates = true;
-          report(v.where + ": violates an interaction constraint from " + describe(s) + " (reaching " + describe(br.next) + ")");
-        }
-        if (br.pruned && !pruned) {
-          pruned = true;
-          report(v.where + ": pruned by search control from " + describe(s) + " (reaching " + describe(br.next) + ")");
-        }
-        auto& g = groups[EdgeKey{model_.key(br.observations), with_end_ ? br.next.rt : 0, {}}];
-        g.first += q;
-        g.second.emplace_back(std::move(br.next), q);
-      }
-    }
-    v.groups.assign(std::make_move_iterator(groups.begin()), std::make_move_iterator(groups.end()));
-    for (const json& e : edges) {
-      EdgeKey k{observation_key(e.at("observations")), 0, {}};
-      if (with_end_) {
-        // The JSON gives an edge no end time of its own: it is its target's time.
-        const int target = e.at("target").get<int>();
-        const auto t = nodes_.find(target);
-        if (t == nodes_.end()) {
-          report(v.where + ": edge " + observation_text(k.observations) + " leads to node " + std::to_string(target) +
-                 ", which does not exist");
-          continue;
-        }
-        k.time = t->second->at("time").get<Time>();
-      }
-      const std::string text = label(k);
-      if (!v.stated.emplace(std::move(k), &e).second) report(v.where + ": two edges for " + text);
-    }
+    group_outcomes(v, [&](const RefSituation& s) {
+      return Outcomes{model_.applicable(s, a) ? std::string() : "the precondition fails in " + describe(s),
+                      model_.cost(s, a), model_.branches(s, a)};
+    });
+    read_edges(v, edges);
   }
 
   /// Checks the edge of the next group and visits its target (pushing it when not memoised).

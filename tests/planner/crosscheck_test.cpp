@@ -26,11 +26,13 @@
 #include "planner/montecarlo.h"
 #include "planner/policy.h"
 #include "planner/search.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/problems.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
 using fixtures::Builder;
 
 constexpr int kProblems = 40;
@@ -156,12 +158,6 @@ Result solve(const Problem& p, bool control, bool prune, std::optional<double> t
   return r;
 }
 
-std::string problems(const PolicyCheck& c) {
-  std::string out;
-  for (const auto& p : c.problems) out += "  " + p + "\n";
-  return out;
-}
-
 TEST(CrosscheckTest, RandomProblems) {
   int nontrivial = 0, branching = 0;
   for (int i = 0; i < kProblems; ++i) {
@@ -178,8 +174,8 @@ TEST(CrosscheckTest, RandomProblems) {
       EXPECT_NEAR(brute.value, pruned.value, 1e-9);
       EXPECT_NEAR(brute.cost, pruned.cost, 1e-9);
       // (c)
-      EXPECT_TRUE(brute.check.ok) << problems(brute.check);
-      EXPECT_TRUE(pruned.check.ok) << problems(pruned.check);
+      EXPECT_TRUE(brute.check.ok) << check_report(brute.check);
+      EXPECT_TRUE(pruned.check.ok) << check_report(pruned.check);
       EXPECT_NEAR(pruned.check.value, pruned.value, 1e-9);
       EXPECT_NEAR(pruned.check.cost, pruned.cost, 1e-9);
       // Few runs may miss an outcome rarer than 1/runs altogether (then every run may score the
@@ -197,7 +193,7 @@ TEST(CrosscheckTest, RandomProblems) {
         if (thr <= 0 || thr > 1) continue;
         SCOPED_TRACE("threshold " + std::to_string(thr));
         const Result t = solve(*p, control, true, thr);
-        EXPECT_TRUE(t.check.ok) << problems(t.check);
+        EXPECT_TRUE(t.check.ok) << check_report(t.check);
         if (opt >= thr - 1e-9) {
           EXPECT_GE(t.value, thr - 1e-9);
         } else {

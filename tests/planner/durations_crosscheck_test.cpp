@@ -40,11 +40,13 @@
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "tests/planner/durations_generator.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/problems.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
 using fixtures::Builder;
 using nlohmann::json;
 
@@ -220,7 +222,7 @@ TEST(DurationsHandMade, TheRobotWaitsAndBranchesOnSeeingHerLeave) {
     EXPECT_EQ(r.status, SearchStatus::Optimal);
     EXPECT_NEAR(r.value, 0.75, 1e-12);
     EXPECT_NEAR(r.cost, 1.5, 1e-12);
-    EXPECT_TRUE(r.check.ok) << problems(r.check);
+    EXPECT_TRUE(r.check.ok) << check_report(r.check);
     // b0: cooking drawn 5 or 10, begun at 0.
     const json& root = r.policy["nodes"][0];
     ASSERT_EQ(root["belief"].size(), 2u);
@@ -269,7 +271,7 @@ TEST(DurationsHandMade, TheRobotWaitsAndBranchesOnSeeingHerLeave) {
   const Result u = solve(*unseen, false, true);
   EXPECT_NEAR(u.value, 0.5, 1e-12);
   EXPECT_NEAR(u.cost, 0.0, 1e-12);
-  EXPECT_TRUE(u.check.ok) << problems(u.check);
+  EXPECT_TRUE(u.check.ok) << check_report(u.check);
   const Result blind = solve(*p, false, true, /*conformant=*/true);
   EXPECT_NEAR(blind.value, 0.5, 1e-12);
   // With cooking fixed at its maximum (10), likewise 0.5; fixed at 5 (drawn with certainty), 1 at
@@ -282,7 +284,7 @@ TEST(DurationsHandMade, TheRobotWaitsAndBranchesOnSeeingHerLeave) {
   const Result m = solve(*at_min, false, true);
   EXPECT_NEAR(m.value, 1.0, 1e-12);
   EXPECT_NEAR(m.cost, 3.0, 1e-12);
-  EXPECT_TRUE(m.check.ok) << problems(m.check);
+  EXPECT_TRUE(m.check.ok) << check_report(m.check);
   // A horizon of 12 leaves time for the late case too: after 10, move in 9-10, clean 10-12 (starts
   // at 10 < 12), but docking would start at 12: 0.5 either way, so it stays docked. With 13 it
   // docks at 12: 1 in both branches, cost 3.
@@ -296,7 +298,7 @@ TEST(DurationsHandMade, TheRobotWaitsAndBranchesOnSeeingHerLeave) {
   const Result lb = solve(*late_blind, false, true);
   EXPECT_NEAR(lb.value, 1.0, 1e-12);
   EXPECT_NEAR(lb.cost, 3.0, 1e-12);
-  EXPECT_TRUE(lb.check.ok) << problems(lb.check);
+  EXPECT_TRUE(lb.check.ok) << check_report(lb.check);
 }
 
 TEST(DurationsHandMade, AnActivityUnderWayMayHaveEndedBeforeTheRobotStarts) {
@@ -316,7 +318,7 @@ TEST(DurationsHandMade, AnActivityUnderWayMayHaveEndedBeforeTheRobotStarts) {
     const Result r = solve(*p, false, prune);
     EXPECT_NEAR(r.value, 0.75, 1e-12);
     EXPECT_NEAR(r.cost, 1.5, 1e-12);
-    EXPECT_TRUE(r.check.ok) << problems(r.check);
+    EXPECT_TRUE(r.check.ok) << check_report(r.check);
     EXPECT_EQ(actions_along(r.policy, {0}).front(), "robot-wait");
     const json& root = r.policy["nodes"][0];
     ASSERT_EQ(root["edges"].size(), 2u);
@@ -382,7 +384,7 @@ TEST(DurationsHandMade, NotCompletedCanStillBeMetAfterAnObservationSplitsTheBeli
     const Result brute = solve(*p, false, false);
     EXPECT_NEAR(brute.value, 0.5, 1e-12);
     EXPECT_NEAR(brute.cost, 1.0, 1e-12);
-    EXPECT_TRUE(brute.check.ok) << problems(brute.check);
+    EXPECT_TRUE(brute.check.ok) << check_report(brute.check);
     // do-chores, look, then stop either way: `awake = false` is worth 1, `awake = true` 0.
     const json& nodes = brute.policy["nodes"];
     EXPECT_EQ(nodes[0]["action"], "do-chores");
@@ -400,7 +402,7 @@ TEST(DurationsHandMade, NotCompletedCanStillBeMetAfterAnObservationSplitsTheBeli
     const Result pruned = solve(*p, false, true);
     EXPECT_NEAR(pruned.value, 0.5, 1e-12) << "the pruned search's value_bound is no bound under not-completed";
     EXPECT_NEAR(pruned.cost, 1.0, 1e-12);
-    EXPECT_TRUE(pruned.check.ok) << problems(pruned.check);
+    EXPECT_TRUE(pruned.check.ok) << check_report(pruned.check);
   }
 }
 

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "planner/montecarlo.h"
 #include "planner/policy.h"
 #include "planner/search.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/problems.h"
 
 namespace cohabit::planner::durations_testing {
@@ -320,12 +322,6 @@ inline Result solve(const Problem& p, bool control, bool prune, bool conformant 
   return r;
 }
 
-inline std::string problems(const PolicyCheck& c) {
-  std::string out;
-  for (const auto& p : c.problems) out += "  " + p + "\n";
-  return out;
-}
-
 /// `mean` agrees with `expected` within 4 standard errors, exactly when every run scored the same.
 /// Few runs may miss an outcome rarer than 1/runs altogether (then every run may score the same):
 /// allow for that too, as crosscheck_test does.
@@ -374,8 +370,8 @@ inline Result check_problem(const Problem& p, bool control, std::uint64_t seed, 
     EXPECT_NEAR(brute.cost, pruned.cost, 1e-9);
   }
   // (b)
-  EXPECT_TRUE(brute.check.ok) << problems(brute.check);
-  EXPECT_TRUE(pruned.check.ok) << problems(pruned.check);
+  EXPECT_TRUE(brute.check.ok) << testing::check_report(brute.check);
+  EXPECT_TRUE(pruned.check.ok) << testing::check_report(pruned.check);
   EXPECT_NEAR(pruned.check.value, pruned.value, 1e-9);
   EXPECT_NEAR(pruned.check.cost, pruned.cost, 1e-9);
   EXPECT_NEAR(brute.check.value, brute.value, 1e-9);
@@ -393,5 +389,21 @@ inline Result check_problem(const Problem& p, bool control, std::uint64_t seed, 
   if (brute_out != nullptr) *brute_out = brute;
   return pruned;
 }
+
+/// `v` as YAML: a whole number without a point, else the shortest text that reads back as `v`
+/// (a generated problem's file must give the grounder exactly the probabilities drawn).
+inline std::string yaml_number(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<std::int64_t>(v));
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::ostringstream os;
+    os.precision(precision);
+    os << v;
+    if (std::stod(os.str()) == v) return os.str();
+  }
+  return std::to_string(v);
+}
+
+/// `s` in double quotes, as YAML reads a name with commas or brackets.
+inline std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 }  // namespace cohabit::planner::durations_testing

@@ -15,29 +15,19 @@
 
 #include "planner/policy.h"
 #include "planner/search.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/problems.h"
 #include "tests/planner/spec_builder.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
+using testing::reported;
 using nlohmann::json;
 
 using fixtures::Planned;
 using fixtures::plan;
-
-std::string all(const PolicyCheck& c) {
-  std::string out;
-  for (const auto& p : c.problems) out += "  " + p + "\n";
-  return out;
-}
-
-/// Whether some problem found contains `needle`.
-bool found(const PolicyCheck& c, const std::string& needle) {
-  for (const auto& p : c.problems)
-    if (p.find(needle) != std::string::npos) return true;
-  return false;
-}
 
 json& node(json& policy, int id) {
   for (json& n : policy["nodes"])
@@ -70,13 +60,13 @@ TEST_P(ExampleTest, EveryPolicyPassesTheCheck) {
     s.solve();
     const Policy policy = extract_policy(s);
     const PolicyCheck c = check_policy(policy, s);
-    EXPECT_TRUE(c.ok) << all(c);
+    EXPECT_TRUE(c.ok) << check_report(c);
     EXPECT_NEAR(c.value, policy.root().value, kCheckEps);
     EXPECT_NEAR(c.cost, policy.root().cost, kCheckEps);
     EXPECT_GT(c.visits, 0u);
     // The JSON route gives the same verdict.
     const PolicyCheck j = check_policy(*p, json::parse(policy_json(policy, s)), control);
-    EXPECT_TRUE(j.ok) << all(j);
+    EXPECT_TRUE(j.ok) << check_report(j);
   }
 }
 
@@ -95,7 +85,7 @@ TEST_P(ExampleTest, StoppedAndThresholdPoliciesPassTheCheck) {
     Search s(*p, SearchOptions{});
     EXPECT_EQ(s.solve(Termination::nodes(budget)), SearchStatus::Budget) << budget;
     const PolicyCheck c = check_policy(extract_policy(s), s);
-    EXPECT_TRUE(c.ok) << "budget " << budget << "\n" << all(c);
+    EXPECT_TRUE(c.ok) << "budget " << budget << "\n" << check_report(c);
   }
   for (const double threshold : {0.3, 0.7, 0.95}) {
     SearchOptions o;
@@ -103,7 +93,7 @@ TEST_P(ExampleTest, StoppedAndThresholdPoliciesPassTheCheck) {
     Search s(*p, o);
     s.solve();
     const PolicyCheck c = check_policy(extract_policy(s), s);
-    EXPECT_TRUE(c.ok) << "threshold " << threshold << "\n" << all(c);
+    EXPECT_TRUE(c.ok) << "threshold " << threshold << "\n" << check_report(c);
   }
 }
 
@@ -135,7 +125,7 @@ TEST_F(TamperTest, WrongNodeValue) {
   node(policy, 2)["value"] = 0.9;
   const PolicyCheck c = check();
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "node 2 (robot-move(dock)): value 0.9, recomputed 1")) << all(c);
+  EXPECT_TRUE(reported(c, "node 2 (robot-move(dock)): value 0.9, recomputed 1")) << check_report(c);
   EXPECT_NEAR(c.value, 1.0, kCheckEps);  // recomputed from the problem, not from the JSON
 }
 
@@ -143,8 +133,8 @@ TEST_F(TamperTest, WrongCostAndPolicyValue) {
   node(policy, 0)["cost"] = 10.0;
   policy["value"] = 0.5;
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "cost 10, recomputed 11")) << all(c);
-  EXPECT_TRUE(found(c, "the policy's value/cost 0.5/11 are not its root's")) << all(c);
+  EXPECT_TRUE(reported(c, "cost 10, recomputed 11")) << check_report(c);
+  EXPECT_TRUE(reported(c, "the policy's value/cost 0.5/11 are not its root's")) << check_report(c);
 }
 
 TEST_F(TamperTest, MissingEdge) {
@@ -152,8 +142,8 @@ TEST_F(TamperTest, MissingEdge) {
   n["edges"].erase(1);
   const PolicyCheck c = check();
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "no edge for the observation sequence [human-in = bedroom] [] (p=0.4)")) << all(c);
-  EXPECT_TRUE(found(c, "is not reachable from the root")) << all(c);
+  EXPECT_TRUE(reported(c, "no edge for the observation sequence [human-in = bedroom] [] (p=0.4)")) << check_report(c);
+  EXPECT_TRUE(reported(c, "is not reachable from the root")) << check_report(c);
   EXPECT_NEAR(c.value, 0.6, kCheckEps);
 }
 
@@ -164,8 +154,8 @@ TEST_F(TamperTest, ExtraAndDuplicateEdges) {
   n["edges"].push_back(extra);
   n["edges"].push_back(n["edges"][1]);
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "edge [human-in = kitchen] [] is not a possible observation sequence")) << all(c);
-  EXPECT_TRUE(found(c, "two edges for [human-in = bedroom] []")) << all(c);
+  EXPECT_TRUE(reported(c, "edge [human-in = kitchen] [] is not a possible observation sequence")) << check_report(c);
+  EXPECT_TRUE(reported(c, "two edges for [human-in = bedroom] []")) << check_report(c);
 }
 
 TEST_F(TamperTest, WrongEdgeProbability) {
@@ -173,36 +163,36 @@ TEST_F(TamperTest, WrongEdgeProbability) {
   n["edges"][0]["probability"] = 0.5;
   const PolicyCheck c = check();
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "edge [human-in = livingroom] [] has probability 0.5, recomputed 0.6")) << all(c);
+  EXPECT_TRUE(reported(c, "edge [human-in = livingroom] [] has probability 0.5, recomputed 0.6")) << check_report(c);
 }
 
 TEST_F(TamperTest, WrongBelief) {
   node(policy, 1)["belief"][0]["state"]["dirt(bedroom)"] = 0;
   node(policy, 2)["belief"][0]["probability"] = 0.75;
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "node 1 (robot-clean(livingroom)): the belief differs")) << all(c);
-  EXPECT_TRUE(found(c, "node 2 (robot-move(dock)): the belief differs")) << all(c);
+  EXPECT_TRUE(reported(c, "node 1 (robot-clean(livingroom)): the belief differs")) << check_report(c);
+  EXPECT_TRUE(reported(c, "node 2 (robot-move(dock)): the belief differs")) << check_report(c);
 }
 
 TEST_F(TamperTest, ActionWhosePreconditionFails) {
   // At the root the robot is at the dock: it cannot clean the bedroom.
   node(policy, 0)["action"] = "robot-clean(bedroom)";
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "node 0 (robot-clean(bedroom)): the precondition fails")) << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (robot-clean(bedroom)): the precondition fails")) << check_report(c);
 }
 
 TEST_F(TamperTest, ActionThatViolatesTheConstraint) {
   // The human has breakfast in the kitchen: the robot may not go there.
   node(policy, 0)["action"] = "robot-move(kitchen)";
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "node 0 (robot-move(kitchen)): violates an interaction constraint")) << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (robot-move(kitchen)): violates an interaction constraint")) << check_report(c);
 }
 
 TEST_F(TamperTest, ActionThatSearchControlPrunes) {
   // In the dirty living room, waiting leaves the dirt as it is with the human elsewhere.
   node(policy, 1)["action"] = "robot-wait";
-  EXPECT_TRUE(found(check(true), "node 1 (robot-wait): pruned by search control")) << all(check(true));
-  EXPECT_FALSE(found(check(false), "pruned by search control"));
+  EXPECT_TRUE(reported(check(true), "node 1 (robot-wait): pruned by search control")) << check_report(check(true));
+  EXPECT_FALSE(reported(check(false), "pruned by search control"));
 }
 
 TEST_F(TamperTest, UnknownActionAndTerminalWithEdges) {
@@ -211,28 +201,28 @@ TEST_F(TamperTest, UnknownActionAndTerminalWithEdges) {
   ASSERT_TRUE(last["edges"].empty());
   last["edges"].push_back(node(policy, 0)["edges"][0]);
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "'robot-fly' is not a robot action")) << all(c);
+  EXPECT_TRUE(reported(c, "'robot-fly' is not a robot action")) << check_report(c);
 }
 
 TEST_F(TamperTest, TerminalNodeWithEdges) {
   for (json& n : policy["nodes"])
     if (n["action"] == "success") n["edges"].push_back(node(policy, 1)["edges"][0]);
-  EXPECT_TRUE(found(check(), "a terminal node has 1 edge(s)")) << all(check());
+  EXPECT_TRUE(reported(check(), "a terminal node has 1 edge(s)")) << check_report(check());
 }
 
 TEST_F(TamperTest, StoppingEarlyIsCaughtAsAWrongValue) {
   // Marking an acting node `success` changes its value to the stop value (0: agendas unfinished).
   node(policy, 2)["action"] = "success";
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "marked success with value 0")) << all(c);
-  EXPECT_TRUE(found(c, "a terminal node has 1 edge(s)")) << all(c);
+  EXPECT_TRUE(reported(c, "marked success with value 0")) << check_report(c);
+  EXPECT_TRUE(reported(c, "a terminal node has 1 edge(s)")) << check_report(c);
 }
 
 TEST_F(TamperTest, MalformedJson) {
   node(policy, 3).erase("edges");
   const PolicyCheck c = check();
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "malformed policy JSON")) << all(c);
+  EXPECT_TRUE(reported(c, "malformed policy JSON")) << check_report(c);
   EXPECT_FALSE(check_policy(*problem, json::object(), false).ok);
 }
 
@@ -240,8 +230,8 @@ TEST_F(TamperTest, WrongProblemOrTime) {
   policy["problem"] = "other";
   node(policy, 1)["time"] = 3;
   const PolicyCheck c = check();
-  EXPECT_TRUE(found(c, "the policy is for problem 'other'")) << all(c);
-  EXPECT_TRUE(found(c, "node 1 (robot-clean(livingroom)): time 3, but the robot's time is 2")) << all(c);
+  EXPECT_TRUE(reported(c, "the policy is for problem 'other'")) << check_report(c);
+  EXPECT_TRUE(reported(c, "node 1 (robot-clean(livingroom)): time 3, but the robot's time is 2")) << check_report(c);
 }
 
 TEST(EvaluatorDepth, APolicyTwentyThousandActionsDeepChecks) {
@@ -260,7 +250,7 @@ TEST(EvaluatorDepth, APolicyTwentyThousandActionsDeepChecks) {
   const Policy policy = extract_policy(s);
   ASSERT_EQ(policy.nodes.size(), static_cast<std::size_t>(kTicks) + 1);
   const PolicyCheck c = check_policy(policy, s);
-  EXPECT_TRUE(c.ok) << all(c);
+  EXPECT_TRUE(c.ok) << check_report(c);
   EXPECT_NEAR(c.value, 1.0, kCheckEps);
   EXPECT_NEAR(c.cost, 0.0, kCheckEps);
   EXPECT_EQ(c.visits, static_cast<std::size_t>(kTicks) + 1);

@@ -71,9 +71,10 @@ using durations_testing::check_problem;
 using durations_testing::solve;
 using durations_testing::duration_spec;
 using durations_testing::expect_agrees;
-using durations_testing::problems;
 using durations_testing::random_distribution;
+using durations_testing::quoted;
 using durations_testing::Result;
+using durations_testing::yaml_number;
 using fixtures::Builder;
 using fixtures::number;
 using fixtures::text;
@@ -426,19 +427,6 @@ Builder render(const Draw& d, bool declared = true) {
 }
 
 // --- A problem as a file ---------------------------------------------------------------------------
-
-std::string yaml_number(double v) {
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return str(static_cast<std::int64_t>(v));
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::ostringstream os;
-    os.precision(precision);
-    os << v;
-    if (std::stod(os.str()) == v) return os.str();
-  }
-  return std::to_string(v);
-}
-
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 std::string quoted_list(const std::vector<Text>& items) {
   std::string out = "[";

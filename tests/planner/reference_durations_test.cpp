@@ -30,11 +30,14 @@
 #include "planner/evaluator.h"
 #include "planner/montecarlo.h"
 #include "planner/reference.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/problems.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
+using testing::reported;
 using nlohmann::json;
 
 std::int32_t human_index(const Problem& p, const std::string& name) {
@@ -406,20 +409,10 @@ json uncertain_policy() {
               {"cost", 1.0},                   {"expanded", 1},        {"nodes", json::array({n0, n1, n2})}};
 }
 
-std::string all(const PolicyCheck& c) {
-  std::string out;
-  for (const auto& p : c.problems) out += "  " + p + "\n";
-  return out;
-}
-
-bool found(const PolicyCheck& c, const std::string& needle) {
-  return std::any_of(c.problems.begin(), c.problems.end(), [&](const std::string& p) { return p.find(needle) != std::string::npos; });
-}
-
 TEST(ReferenceDurationsEvaluator, APolicyWithDrawnDurationsChecks) {
   const auto p = evaluator_problem(true);
   const PolicyCheck c = check_policy(*p, uncertain_policy(), false);
-  EXPECT_TRUE(c.ok) << all(c);
+  EXPECT_TRUE(c.ok) << check_report(c);
   EXPECT_NEAR(c.value, 0.25, kCheckEps);
   EXPECT_NEAR(c.cost, 1.0, kCheckEps);
 }
@@ -430,14 +423,14 @@ TEST(ReferenceDurationsEvaluator, UncertainDurationsRequireD) {
   policy["nodes"][1]["belief"][1].erase("d");
   const PolicyCheck c = check_policy(*p, policy, false);
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "node 1 (success): 1 situation(s) without the drawn duration \"d\"")) << all(c);
-  EXPECT_FALSE(found(c, "malformed")) << all(c);
+  EXPECT_TRUE(reported(c, "node 1 (success): 1 situation(s) without the drawn duration \"d\"")) << check_report(c);
+  EXPECT_FALSE(reported(c, "malformed")) << check_report(c);
   EXPECT_NEAR(c.value, 0.25, kCheckEps);  // the rest was still checked
 
   json wrong = uncertain_policy();
   wrong["nodes"][1]["belief"][1]["d"] = 25;
   const PolicyCheck w = check_policy(*p, wrong, false);
-  EXPECT_TRUE(found(w, "node 1 (success): the belief differs from the recomputed one in 2 situation(s)")) << all(w);
+  EXPECT_TRUE(reported(w, "node 1 (success): the belief differs from the recomputed one in 2 situation(s)")) << check_report(w);
 }
 
 TEST(ReferenceDurationsEvaluator, FixedDurationsIgnoreD) {
@@ -450,12 +443,12 @@ TEST(ReferenceDurationsEvaluator, FixedDurationsIgnoreD) {
   n1["belief"] = json::array({at(situation(1.0, true, false, 10, std::nullopt, kB), 12)});
   json policy{{"problem", "durations-policy"}, {"root", 0}, {"value", 0.0}, {"cost", 1.0}, {"nodes", json::array({n0, n1})}};
   const PolicyCheck c = check_policy(*p, policy, false);
-  EXPECT_TRUE(c.ok) << all(c);
+  EXPECT_TRUE(c.ok) << check_report(c);
   // A `d`, even a wrong one, is not part of a situation there.
   policy["nodes"][0]["belief"][0]["d"] = 999;
   policy["nodes"][1]["belief"][0]["d"] = 999;
   const PolicyCheck e = check_policy(*p, policy, false);
-  EXPECT_TRUE(e.ok) << all(e);
+  EXPECT_TRUE(e.ok) << check_report(e);
 }
 
 TEST(ReferenceDurationsMonteCarlo, RunsDrawTheFirstAndLaterDurations) {

@@ -47,11 +47,14 @@
 #include "planner/policy.h"
 #include "planner/reference.h"
 #include "planner/search.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/yaml_problem.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
+using testing::reported;
 using nlohmann::json;
 using testing::problem_from_yaml;
 
@@ -756,20 +759,10 @@ json two_human_policy() {
               {"expanded", 5},       {"nodes", json::array({n0, n1, n2, n3, n4, n5, n6})}};
 }
 
-std::string all(const PolicyCheck& c) {
-  std::string out;
-  for (const auto& p : c.problems) out += "  " + p + "\n";
-  return out;
-}
-
-bool found(const PolicyCheck& c, const std::string& needle) {
-  return std::any_of(c.problems.begin(), c.problems.end(), [&](const std::string& p) { return p.find(needle) != std::string::npos; });
-}
-
 TEST(ReferenceHumansEvaluator, AHandBuiltTwoHumanPolicyChecks) {
   const auto p = policy_problem();
   const PolicyCheck c = check_policy(*p, two_human_policy(), false);
-  EXPECT_TRUE(c.ok) << all(c);
+  EXPECT_TRUE(c.ok) << check_report(c);
   EXPECT_NEAR(c.value, 0.75, kCheckEps);
   EXPECT_NEAR(c.cost, 1.5, kCheckEps);
   EXPECT_EQ(c.visits, 7u);
@@ -785,8 +778,8 @@ TEST(ReferenceHumansEvaluator, TheHumansListIsRequiredAndChecked) {
     s["ht"] = 6;
     s["agenda"] = json::array();
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (success): 1 situation(s) without the list \"humans\"")) << all(c);
-    EXPECT_FALSE(found(c, "malformed")) << all(c);
+    EXPECT_TRUE(reported(c, "node 1 (success): 1 situation(s) without the list \"humans\"")) << check_report(c);
+    EXPECT_FALSE(reported(c, "malformed")) << check_report(c);
     EXPECT_NEAR(c.value, 0.75, kCheckEps);  // the rest was still checked
   }
   {
@@ -794,7 +787,7 @@ TEST(ReferenceHumansEvaluator, TheHumansListIsRequiredAndChecked) {
     json policy = two_human_policy();
     policy["nodes"][1]["belief"][0]["humans"][0].erase("d");
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (success): 1 human(s) in \"humans\" without the drawn duration \"d\"")) << all(c);
+    EXPECT_TRUE(reported(c, "node 1 (success): 1 human(s) in \"humans\" without the drawn duration \"d\"")) << check_report(c);
   }
   {
     // The humans out of declaration order.
@@ -802,14 +795,14 @@ TEST(ReferenceHumansEvaluator, TheHumansListIsRequiredAndChecked) {
     json& humans = policy["nodes"][2]["belief"][0]["humans"];
     std::swap(humans[0], humans[1]);
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 2 (wait): the belief differs from the recomputed one in 2 situation(s)")) << all(c);
+    EXPECT_TRUE(reported(c, "node 2 (wait): the belief differs from the recomputed one in 2 situation(s)")) << check_report(c);
   }
   {
     // A wrong ht of the second human.
     json policy = two_human_policy();
     policy["nodes"][5]["belief"][0]["humans"][1]["ht"] = 13;
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 5 (success): the belief differs from the recomputed one in 2 situation(s)")) << all(c);
+    EXPECT_TRUE(reported(c, "node 5 (success): the belief differs from the recomputed one in 2 situation(s)")) << check_report(c);
   }
 }
 
@@ -820,9 +813,9 @@ TEST(ReferenceHumansEvaluator, ObservationsOutOfCompletionOrderAreNoEdge) {
   json& obs = policy["nodes"][0]["edges"][0]["observations"];
   std::swap(obs[0], obs[1]);
   const PolicyCheck c = check_policy(*p, policy, false);
-  EXPECT_TRUE(found(c, "node 0 (wait): no edge for the observation sequence [where(alice) = den] [done(bob) = true] []")) << all(c);
-  EXPECT_TRUE(found(c, "node 0 (wait): edge [done(bob) = true] [where(alice) = den] [] is not a possible observation sequence"))
-      << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (wait): no edge for the observation sequence [where(alice) = den] [done(bob) = true] []")) << check_report(c);
+  EXPECT_TRUE(reported(c, "node 0 (wait): edge [done(bob) = true] [where(alice) = den] [] is not a possible observation sequence"))
+      << check_report(c);
   EXPECT_THROW(simulate_policy(*p, policy, 3, 200), std::runtime_error);
 }
 
@@ -836,7 +829,7 @@ TEST(ReferenceHumansEvaluator, StoppingBeforeEveryAgendaIsFinishedIsWorthNothing
   n2["cost"] = 0.0;
   n2["edges"] = json::array();
   const PolicyCheck c = check_policy(*p, policy, false);
-  EXPECT_TRUE(found(c, "node 2 (success): marked success with value 0")) << all(c);
+  EXPECT_TRUE(reported(c, "node 2 (success): marked success with value 0")) << check_report(c);
   EXPECT_NEAR(c.value, 0.5, kCheckEps);  // 0.25 * (1 + 0 + 0.5 + 0.5)
 }
 
@@ -919,7 +912,7 @@ void plan_and_check(const Problem& p, std::uint64_t seed) {
   const json doc = json::parse(policy_json(policy, search));
   ASSERT_TRUE(doc.at("nodes").at(0).at("belief").at(0).contains("humans")) << "the policy JSON has no humans";
   const PolicyCheck check = check_policy(p, doc, false);
-  EXPECT_TRUE(check.ok) << all(check);
+  EXPECT_TRUE(check.ok) << check_report(check);
   EXPECT_NEAR(check.value, doc.at("value").get<double>(), kCheckEps);
   EXPECT_NEAR(check.cost, doc.at("cost").get<double>(), kCheckEps);
   EXPECT_GT(check.value, 0.0);  // the policy does something

@@ -31,12 +31,15 @@
 #include "planner/evaluator.h"
 #include "planner/montecarlo.h"
 #include "planner/reference.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/problems.h"
 #include "tests/planner/yaml_problem.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
+using testing::reported;
 using nlohmann::json;
 using testing::problem_from_yaml;
 
@@ -279,21 +282,10 @@ json hand_policy() {
   return json{{"problem", "robot-durations"}, {"root", 0}, {"value", 0.625}, {"cost", 1.5}, {"nodes", nodes}};
 }
 
-std::string all(const PolicyCheck& c) {
-  std::string out;
-  for (const auto& p : c.problems) out += "  " + p + "\n";
-  return out;
-}
-
-bool found(const PolicyCheck& c, const std::string& needle) {
-  return std::any_of(c.problems.begin(), c.problems.end(),
-                     [&](const std::string& p) { return p.find(needle) != std::string::npos; });
-}
-
 TEST(ReferenceRobotDurationsEvaluator, AHandBuiltPolicyChecks) {
   const auto p = robot_problem(false);
   const PolicyCheck c = check_policy(*p, hand_policy(), false);
-  EXPECT_TRUE(c.ok) << all(c);
+  EXPECT_TRUE(c.ok) << check_report(c);
   EXPECT_NEAR(c.value, 0.625, kCheckEps);
   EXPECT_NEAR(c.cost, 1.5, kCheckEps);
   EXPECT_EQ(c.visits, 5u);
@@ -305,8 +297,8 @@ TEST(ReferenceRobotDurationsEvaluator, EdgesMergedAcrossEndTimesAreReported) {
   policy["nodes"][0]["edges"] = json::array({edge(1.0, 1)});
   const PolicyCheck c = check_policy(*p, policy, false);
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "node 0 (wait): edge [] ending at t=1 has probability 1, recomputed 0.5")) << all(c);
-  EXPECT_TRUE(found(c, "node 0 (wait): no edge for the observation sequence [] ending at t=3 (p=0.5)")) << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (wait): edge [] ending at t=1 has probability 1, recomputed 0.5")) << check_report(c);
+  EXPECT_TRUE(reported(c, "node 0 (wait): no edge for the observation sequence [] ending at t=3 (p=0.5)")) << check_report(c);
 }
 
 TEST(ReferenceRobotDurationsEvaluator, AnEdgeToANodeOfTheWrongTimeIsReported) {
@@ -315,8 +307,8 @@ TEST(ReferenceRobotDurationsEvaluator, AnEdgeToANodeOfTheWrongTimeIsReported) {
   policy["nodes"][1]["time"] = 2;  // the short wait ends at 1
   const PolicyCheck c = check_policy(*p, policy, false);
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "node 0 (wait): no edge for the observation sequence [] ending at t=1 (p=0.5)")) << all(c);
-  EXPECT_TRUE(found(c, "node 0 (wait): edge [] ending at t=2 is not a possible observation sequence and end time")) << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (wait): no edge for the observation sequence [] ending at t=1 (p=0.5)")) << check_report(c);
+  EXPECT_TRUE(reported(c, "node 0 (wait): edge [] ending at t=2 is not a possible observation sequence and end time")) << check_report(c);
 
   // The two targets' times swapped: each edge now stands for the other end.
   json swapped = hand_policy();
@@ -324,7 +316,7 @@ TEST(ReferenceRobotDurationsEvaluator, AnEdgeToANodeOfTheWrongTimeIsReported) {
   swapped["nodes"][2]["time"] = 1;
   const PolicyCheck s = check_policy(*p, swapped, false);
   EXPECT_FALSE(s.ok);
-  EXPECT_TRUE(found(s, "the belief differs from the recomputed one")) << all(s);
+  EXPECT_TRUE(reported(s, "the belief differs from the recomputed one")) << check_report(s);
 }
 
 TEST(ReferenceRobotDurationsEvaluator, TwoEdgesWithTheSameSequenceAndEndAreReported) {
@@ -333,7 +325,7 @@ TEST(ReferenceRobotDurationsEvaluator, TwoEdgesWithTheSameSequenceAndEndAreRepor
   policy["nodes"][0]["edges"].push_back(edge(0.5, 2));
   const PolicyCheck c = check_policy(*p, policy, false);
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "node 0 (wait): two edges for [] ending at t=3")) << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (wait): two edges for [] ending at t=3")) << check_report(c);
 }
 
 TEST(ReferenceRobotDurationsEvaluator, AnActionViolatingOnOnePointOnlyIsReported) {
@@ -342,7 +334,7 @@ TEST(ReferenceRobotDurationsEvaluator, AnActionViolatingOnOnePointOnlyIsReported
   policy["nodes"][0]["action"] = "sweep";
   const PolicyCheck c = check_policy(*p, policy, false);
   EXPECT_FALSE(c.ok);
-  EXPECT_TRUE(found(c, "node 0 (sweep): violates an interaction constraint")) << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (sweep): violates an interaction constraint")) << check_report(c);
 }
 
 TEST(ReferenceRobotDurationsEvaluator, FixedDurationsReportAsBefore) {
@@ -355,7 +347,7 @@ TEST(ReferenceRobotDurationsEvaluator, FixedDurationsReportAsBefore) {
   const json policy{{"problem", "robot-durations"}, {"root", 0}, {"value", 0.5}, {"cost", 1.0}, {"nodes", nodes}};
   const PolicyCheck c = check_policy(*p, policy, false);
   EXPECT_FALSE(c.ok);
-  EXPECT_EQ(c.problems, std::vector<std::string>{"node 0 (wait): two edges for []"}) << all(c);
+  EXPECT_EQ(c.problems, std::vector<std::string>{"node 0 (wait): two edges for []"}) << check_report(c);
 }
 
 /// `mean` agrees with `expected` within 4 standard errors, the error above 0.
@@ -408,7 +400,7 @@ TEST(ReferenceRobotDurationsMonteCarlo, PlannerPoliciesCheckAndAgree) {
       EXPECT_EQ(root.at("edges")[0].at("observations"), root.at("edges")[1].at("observations"));
     }
     const PolicyCheck c = check_policy(*p, planned.policy, false);
-    EXPECT_TRUE(c.ok) << all(c);
+    EXPECT_TRUE(c.ok) << check_report(c);
     EXPECT_NEAR(c.value, planned.value, kCheckEps);
     EXPECT_NEAR(c.cost, planned.cost, kCheckEps);
     const MonteCarloResult r = simulate_policy(*p, planned.policy, 20240604, 4000);

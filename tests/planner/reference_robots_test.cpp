@@ -48,11 +48,14 @@
 #include "planner/policy.h"
 #include "planner/reference.h"
 #include "planner/search.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/yaml_problem.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
+using testing::reported;
 using nlohmann::json;
 using testing::problem_from_yaml;
 using Names = std::vector<std::string>;
@@ -846,20 +849,10 @@ json robot_policy() {
               {"expanded", 2},       {"nodes", json::array({n0, n1, n2, n3})}};
 }
 
-std::string all(const PolicyCheck& c) {
-  std::string out;
-  for (const auto& p : c.problems) out += "  " + p + "\n";
-  return out;
-}
-
-bool found(const PolicyCheck& c, const std::string& needle) {
-  return std::any_of(c.problems.begin(), c.problems.end(), [&](const std::string& p) { return p.find(needle) != std::string::npos; });
-}
-
 TEST(ReferenceRobotsEvaluator, AHandBuiltTwoRobotPolicyChecks) {
   const auto p = policy_problem();
   const PolicyCheck c = check_policy(*p, robot_policy(), false);
-  EXPECT_TRUE(c.ok) << all(c);
+  EXPECT_TRUE(c.ok) << check_report(c);
   EXPECT_NEAR(c.value, 0.75, kCheckEps);
   EXPECT_NEAR(c.cost, 2.0, kCheckEps);
   EXPECT_EQ(c.visits, 4u);
@@ -872,14 +865,14 @@ TEST(ReferenceRobotsEvaluator, WrongRobotsAreReported) {
     json policy = robot_policy();
     policy["nodes"][2]["belief"][0]["robots"][1]["state"] = "idle";
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 2 (success): the belief differs from the recomputed one in 2 situation(s)")) << all(c);
+    EXPECT_TRUE(reported(c, "node 2 (success): the belief differs from the recomputed one in 2 situation(s)")) << check_report(c);
   }
   {
     // vac's long point ends at 6, not 7.
     json policy = robot_policy();
     policy["nodes"][1]["belief"][1]["robots"][0]["end"] = 7;
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (stop(table)): the belief differs from the recomputed one in 2 situation(s)")) << all(c);
+    EXPECT_TRUE(reported(c, "node 1 (stop(table)): the belief differs from the recomputed one in 2 situation(s)")) << check_report(c);
   }
   {
     // No list at all, and a busy entry without its end.
@@ -888,11 +881,11 @@ TEST(ReferenceRobotsEvaluator, WrongRobotsAreReported) {
     policy["nodes"][1]["belief"][0]["robots"][0].erase("end");
     policy["nodes"][3]["belief"][0]["robots"][1]["start"] = 2;
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 0 (inc(vac) + move(table,r2)): 1 situation(s) without the list \"robots\"")) << all(c);
-    EXPECT_TRUE(found(c, "node 1 (stop(table)): \"robots\" has busy robot vac without \"end\"")) << all(c);
-    EXPECT_TRUE(found(c, "node 3 (success): \"robots\" has stopped robot table with \"start\" (only a busy robot has one)"))
-        << all(c);
-    EXPECT_FALSE(found(c, "malformed")) << all(c);
+    EXPECT_TRUE(reported(c, "node 0 (inc(vac) + move(table,r2)): 1 situation(s) without the list \"robots\"")) << check_report(c);
+    EXPECT_TRUE(reported(c, "node 1 (stop(table)): \"robots\" has busy robot vac without \"end\"")) << check_report(c);
+    EXPECT_TRUE(reported(c, "node 3 (success): \"robots\" has stopped robot table with \"start\" (only a busy robot has one)"))
+        << check_report(c);
+    EXPECT_FALSE(reported(c, "malformed")) << check_report(c);
     EXPECT_NEAR(c.value, 0.75, kCheckEps);  // the rest was still checked
   }
 }
@@ -903,18 +896,18 @@ TEST(ReferenceRobotsEvaluator, EdgesNeedTheRobotsThatEnded) {
     json policy = robot_policy();
     policy["nodes"][0]["edges"][0].erase("ended");
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 0 (inc(vac) + move(table,r2)): edge [] to node 1 has no list \"ended\"")) << all(c);
-    EXPECT_TRUE(found(c, "node 0 (inc(vac) + move(table,r2)): no edge for the observation sequence [] at t=2 (ended: table)"))
-        << all(c);
+    EXPECT_TRUE(reported(c, "node 0 (inc(vac) + move(table,r2)): edge [] to node 1 has no list \"ended\"")) << check_report(c);
+    EXPECT_TRUE(reported(c, "node 0 (inc(vac) + move(table,r2)): no edge for the observation sequence [] at t=2 (ended: table)"))
+        << check_report(c);
   }
   {
     // The wrong robot named.
     json policy = robot_policy();
     policy["nodes"][0]["edges"][0]["ended"] = Names{"vac"};
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "no edge for the observation sequence [] at t=2 (ended: table)")) << all(c);
-    EXPECT_TRUE(found(c, "edge [] at t=2 (ended: vac) is not a possible observation sequence, time and robots ending"))
-        << all(c);
+    EXPECT_TRUE(reported(c, "no edge for the observation sequence [] at t=2 (ended: table)")) << check_report(c);
+    EXPECT_TRUE(reported(c, "edge [] at t=2 (ended: vac) is not a possible observation sequence, time and robots ending"))
+        << check_report(c);
   }
 }
 
@@ -924,7 +917,7 @@ TEST(ReferenceRobotsEvaluator, AWrongCostIsReported) {
   policy["nodes"][0]["cost"] = 3.0;
   policy["cost"] = 3.0;
   const PolicyCheck c = check_policy(*p, policy, false);
-  EXPECT_TRUE(found(c, "node 0 (inc(vac) + move(table,r2)): cost 3, recomputed 2")) << all(c);
+  EXPECT_TRUE(reported(c, "node 0 (inc(vac) + move(table,r2)): cost 3, recomputed 2")) << check_report(c);
   EXPECT_NEAR(c.cost, 2.0, kCheckEps);
 }
 
@@ -935,21 +928,21 @@ TEST(ReferenceRobotsEvaluator, JointChoicesAreChecked) {
     json policy = robot_policy();
     policy["nodes"][1]["action"] = "stop";
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (stop): the action is not its choice written out, 'stop(table)'")) << all(c);
+    EXPECT_TRUE(reported(c, "node 1 (stop): the action is not its choice written out, 'stop(table)'")) << check_report(c);
   }
   {
     // The busy robot listed as well.
     json policy = robot_policy();
     policy["nodes"][1]["choice"] = json::array({pick("vac", "stop"), pick("table", "stop")});
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (stop(table)): \"choice\" has 2 entries, but the idle robots are [table]")) << all(c);
+    EXPECT_TRUE(reported(c, "node 1 (stop(table)): \"choice\" has 2 entries, but the idle robots are [table]")) << check_report(c);
   }
   {
     // Another robot's action.
     json policy = robot_policy();
     policy["nodes"][0]["choice"][1]["action"] = "inc(vac)";
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 0 (inc(vac) + move(table,r2)): 'inc(vac)' is not an action of robot table")) << all(c);
+    EXPECT_TRUE(reported(c, "node 0 (inc(vac) + move(table,r2)): 'inc(vac)' is not an action of robot table")) << check_report(c);
   }
   {
     // The table is in r2 already at node 1: move(table,r2) is not applicable.
@@ -957,7 +950,7 @@ TEST(ReferenceRobotsEvaluator, JointChoicesAreChecked) {
     policy["nodes"][1]["action"] = "move(table,r2)";
     policy["nodes"][1]["choice"] = json::array({pick("table", "move(table,r2)")});
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (move(table,r2)): the precondition of move(table,r2) fails in")) << all(c);
+    EXPECT_TRUE(reported(c, "node 1 (move(table,r2)): the precondition of move(table,r2) fails in")) << check_report(c);
   }
   {
     // With the horizon at 2 the table may not start anything at node 1 (vac may finish).
@@ -967,15 +960,15 @@ TEST(ReferenceRobotsEvaluator, JointChoicesAreChecked) {
     policy["nodes"][1]["action"] = "move(table,r1)";
     policy["nodes"][1]["choice"] = json::array({pick("table", "move(table,r1)")});
     const PolicyCheck c = check_policy(*early, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (move(table,r1)): starts move(table,r1) at t=2, not before the horizon 2")) << all(c);
-    EXPECT_TRUE(check_policy(*early, robot_policy(), false).ok) << all(check_policy(*early, robot_policy(), false));
+    EXPECT_TRUE(reported(c, "node 1 (move(table,r1)): starts move(table,r1) at t=2, not before the horizon 2")) << check_report(c);
+    EXPECT_TRUE(check_policy(*early, robot_policy(), false).ok) << check_report(check_policy(*early, robot_policy(), false));
   }
   {
     // No choice.
     json policy = robot_policy();
     policy["nodes"][0].erase("choice");
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 0 (inc(vac) + move(table,r2)): no \"choice\"")) << all(c);
+    EXPECT_TRUE(reported(c, "node 0 (inc(vac) + move(table,r2)): no \"choice\"")) << check_report(c);
   }
   {
     // Stopping while vac is busy: there is no terminal stop at node 1.
@@ -985,7 +978,7 @@ TEST(ReferenceRobotsEvaluator, JointChoicesAreChecked) {
     n1.erase("choice");
     n1["edges"] = json::array();
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 1 (success): the policy ends while robot vac is busy")) << all(c);
+    EXPECT_TRUE(reported(c, "node 1 (success): the policy ends while robot vac is busy")) << check_report(c);
   }
   {
     // The all-stop with nobody busy is the terminal stop, not a choice with edges.
@@ -994,7 +987,7 @@ TEST(ReferenceRobotsEvaluator, JointChoicesAreChecked) {
     n2["action"] = "stop(vac)";
     n2["choice"] = json::array({pick("vac", "stop")});
     const PolicyCheck c = check_policy(*p, policy, false);
-    EXPECT_TRUE(found(c, "node 2 (stop(vac)): every idle robot stops and none is busy, which ends the policy")) << all(c);
+    EXPECT_TRUE(reported(c, "node 2 (stop(vac)): every idle robot stops and none is busy, which ends the policy")) << check_report(c);
   }
 }
 
@@ -1048,7 +1041,7 @@ TEST(ReferenceRobotsEvaluator, EdgesOfDifferentEndingSetsAreNotMerged) {
   const auto p = merge_problem();
   {
     const PolicyCheck c = check_policy(*p, merge_policy(), false);
-    EXPECT_TRUE(c.ok) << all(c);
+    EXPECT_TRUE(c.ok) << check_report(c);
     EXPECT_NEAR(c.value, 1.0, kCheckEps);
     EXPECT_NEAR(c.cost, 2.0, kCheckEps);
     EXPECT_EQ(c.visits, 7u);
@@ -1060,16 +1053,16 @@ TEST(ReferenceRobotsEvaluator, EdgesOfDifferentEndingSetsAreNotMerged) {
   edges.erase(2);
   const PolicyCheck c = check_policy(*p, policy, false);
   const std::string at = "node 0 (move(vac,r2) + move(table,r2)): ";
-  EXPECT_TRUE(found(c, at + "no edge for the observation sequence [] at t=2 (ended: table) (p=0.25)")) << all(c);
-  EXPECT_TRUE(found(c, at + "edge [] at t=2 (ended: vac) has probability 0.5, recomputed 0.25")) << all(c);
-  EXPECT_TRUE(found(c, "node 3 is not reachable from the root")) << all(c);
+  EXPECT_TRUE(reported(c, at + "no edge for the observation sequence [] at t=2 (ended: table) (p=0.25)")) << check_report(c);
+  EXPECT_TRUE(reported(c, at + "edge [] at t=2 (ended: vac) has probability 0.5, recomputed 0.25")) << check_report(c);
+  EXPECT_TRUE(reported(c, "node 3 is not reachable from the root")) << check_report(c);
   EXPECT_THROW(simulate_policy(*p, policy, 5, 200), std::runtime_error);
   // The same merged edge sent to node 3 instead (the other robot's): a belief that differs.
   json swapped = merge_policy();
   swapped["nodes"][0]["edges"][1]["target"] = 3;
   swapped["nodes"][0]["edges"][2]["target"] = 2;
   const PolicyCheck d = check_policy(*p, swapped, false);
-  EXPECT_TRUE(found(d, "node 3 (stop(table)): the belief differs from the recomputed one in 2 situation(s)")) << all(d);
+  EXPECT_TRUE(reported(d, "node 3 (stop(table)): the belief differs from the recomputed one in 2 situation(s)")) << check_report(d);
 }
 
 TEST(ReferenceRobotsMonteCarlo, RunsTheHandBuiltPolicies) {
@@ -1131,7 +1124,7 @@ json plan_and_check(const Problem& p, std::uint64_t seed, bool brute = true) {
     EXPECT_TRUE(doc.at("nodes").at(0).at("belief").at(0).contains("robots")) << "the policy JSON has no robots";
   }
   const PolicyCheck check = check_policy(p, doc, false);
-  EXPECT_TRUE(check.ok) << all(check);
+  EXPECT_TRUE(check.ok) << check_report(check);
   EXPECT_NEAR(check.value, doc.at("value").get<double>(), kCheckEps);
   EXPECT_NEAR(check.cost, doc.at("cost").get<double>(), kCheckEps);
   const MonteCarloResult mc = simulate_policy(p, doc, seed, 4000);

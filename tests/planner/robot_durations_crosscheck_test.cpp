@@ -41,11 +41,13 @@
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "tests/planner/durations_generator.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/problems.h"
 
 namespace cohabit::planner {
 namespace {
 
+using testing::check_report;
 using fixtures::Builder;
 using nlohmann::json;
 
@@ -276,7 +278,7 @@ TEST(RobotDurationsHandMade, TheSlowPointWouldMeetHerSoTheRobotPaysForTheSafeMov
     EXPECT_EQ(r.status, SearchStatus::Optimal);
     EXPECT_NEAR(r.value, 1.0, 1e-12);
     EXPECT_NEAR(r.cost, 6.0, 1e-12);
-    EXPECT_TRUE(r.check.ok) << problems(r.check);
+    EXPECT_TRUE(r.check.ok) << check_report(r.check);
     EXPECT_EQ(timed_actions(r.policy),
               (std::set<std::pair<Time, std::string>>{{0, "move(kitchen)"}, {1, "grab"}, {2, "move(dock)"}, {3, "success"}}));
     const MonteCarloResult mc = simulate_policy(*p, r.policy, 17, 2000);
@@ -288,7 +290,7 @@ TEST(RobotDurationsHandMade, TheSlowPointWouldMeetHerSoTheRobotPaysForTheSafeMov
   EXPECT_NEAR(dash_only.value, 0.4, 1e-12);
   EXPECT_NEAR(dash_only.cost, 0.0, 1e-12);
   EXPECT_EQ(dash_only.policy["nodes"].size(), 1u);
-  EXPECT_TRUE(dash_only.check.ok) << problems(dash_only.check);
+  EXPECT_TRUE(dash_only.check.ok) << check_report(dash_only.check);
   EXPECT_NEAR(solve(*fixtures::ground_or_throw(cup(4, false).spec), false, false).value, 0.4, 1e-12);
   // Dashes fixed at their maximum (5) are no use either: the same 1 at cost 6.
   auto at_max = fixtures::ground_or_throw(cup(4, true).spec);
@@ -313,7 +315,7 @@ TEST(RobotDurationsHandMade, TheRobotDashesAndMovesBackOnlyAfterASlowDash) {
     EXPECT_EQ(r.status, SearchStatus::Optimal);
     EXPECT_NEAR(r.value, 1.0, 1e-12);
     EXPECT_NEAR(r.cost, 3.0, 1e-12);
-    EXPECT_TRUE(r.check.ok) << problems(r.check);
+    EXPECT_TRUE(r.check.ok) << check_report(r.check);
     EXPECT_TRUE(branches_on_end(r.policy, false));  // the targets both grab: they differ after
     const json& nodes = r.policy["nodes"];
     const json& root = nodes[r.policy["root"].get<std::size_t>()];
@@ -342,7 +344,7 @@ TEST(RobotDurationsHandMade, TheRobotDashesAndMovesBackOnlyAfterASlowDash) {
     const Result m = solve(*at_max, false, prune);
     EXPECT_NEAR(m.value, 1.0, 1e-12);
     EXPECT_NEAR(m.cost, 4.0, 1e-12);
-    EXPECT_TRUE(m.check.ok) << problems(m.check);
+    EXPECT_TRUE(m.check.ok) << check_report(m.check);
     EXPECT_FALSE(branches_on_end(m.policy, false));
   }
 }
@@ -384,7 +386,7 @@ TEST(RobotDurationsHandMade, TheRobotDocksOnlyWhenItsCleanEndedEarly) {
     EXPECT_EQ(r.status, SearchStatus::Optimal);
     EXPECT_NEAR(r.value, 0.75, 1e-12);
     EXPECT_NEAR(r.cost, 2.5, 1e-12);
-    EXPECT_TRUE(r.check.ok) << problems(r.check);
+    EXPECT_TRUE(r.check.ok) << check_report(r.check);
     EXPECT_TRUE(branches_on_end(r.policy, true));
     int cleans = 0;
     for (const json& n : r.policy["nodes"]) {

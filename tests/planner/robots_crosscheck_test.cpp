@@ -67,6 +67,7 @@
 #include "planner/reference.h"
 #include "planner/search.h"
 #include "tests/planner/durations_generator.h"
+#include "tests/planner/policy_check_text.h"
 #include "tests/planner/yaml_problem.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -81,7 +82,10 @@ namespace cohabit::planner {
 namespace {
 
 using durations_testing::check_problem;
+using testing::check_report;
+using durations_testing::quoted;
 using durations_testing::Result;
+using durations_testing::yaml_number;
 using nlohmann::json;
 
 #if defined(COHABIT_ROBOTS_CROSSCHECK_SANITIZED)
@@ -112,18 +116,6 @@ std::uint64_t first_seed() {
   return s != nullptr ? std::strtoull(s, nullptr, 10) : kSeed;
 }
 
-/// `v` as YAML: a whole number without a point, else the shortest text that reads back as `v`.
-std::string num(double v) {
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return str(static_cast<std::int64_t>(v));
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::ostringstream os;
-    os.precision(precision);
-    os << v;
-    if (std::stod(os.str()) == v) return os.str();
-  }
-  return std::to_string(v);
-}
-
 // --- The problems, drawn ---------------------------------------------------------------------------
 
 /// A duration as drawn: one point (a fixed duration) or several, in increasing order.
@@ -133,7 +125,7 @@ using Points = DurationDistribution;
 std::string yaml_duration(const Points& p) {
   if (p.size() == 1) return str(p.front().minutes);
   std::string out = "{";
-  for (std::size_t i = 0; i < p.size(); ++i) out += (i ? ", " : "") + str(p[i].minutes) + ": " + num(p[i].probability);
+  for (std::size_t i = 0; i < p.size(); ++i) out += (i ? ", " : "") + str(p[i].minutes) + ": " + yaml_number(p[i].probability);
   return out + "}";
 }
 
@@ -353,8 +345,6 @@ std::string instance(const Draw& d, const HumanDraw& h, const Act& a) {
   return "idle";
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-
 std::string list(const std::vector<std::string>& items, bool quote = false) {
   std::string out = "[";
   for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + (quote ? quoted(items[i]) : items[i]);
@@ -459,7 +449,7 @@ std::string render(const Draw& d, bool declared = true, const std::string& name 
     for (const AgendaDraw& a : h.agendas) {
       std::vector<std::string> acts;
       for (const Act& x : a.acts) acts.push_back(instance(d, h, x));
-      y << "  - {name: " << a.name << (ih ? "" : ", human: " + h.name) << ", probability: " << num(a.probability)
+      y << "  - {name: " << a.name << (ih ? "" : ", human: " + h.name) << ", probability: " << yaml_number(a.probability)
         << ", actions: " << list(acts, true) << "}\n";
     }
 
@@ -507,11 +497,11 @@ std::string render(const Draw& d, bool declared = true, const std::string& name 
   y << "goals:\n";
   for (std::size_t i = 0; i < d.rooms.size(); ++i)
     y << "  - {name: " << d.rooms[i] << "-clean, formula: \"dirt(" << d.rooms[i] << ") = 0\", weight: "
-      << num(static_cast<double>(d.room_weights[i]) / total) << "}\n";
+      << yaml_number(static_cast<double>(d.room_weights[i]) / total) << "}\n";
   for (std::size_t i = 0; i < d.robots.size(); ++i)
     if (d.docked_weights[i] > 0)
       y << "  - {name: " << d.robots[i].name << "-docked, formula: " << quoted(at(d.robots[i].name) + " = dock")
-        << ", weight: " << num(static_cast<double>(d.docked_weights[i]) / total) << "}\n";
+        << ", weight: " << yaml_number(static_cast<double>(d.docked_weights[i]) / total) << "}\n";
 
   // Search control (used every fourth problem): do not leave a dirty room dirty when nobody is in
   // it, after being there.
@@ -866,7 +856,7 @@ TEST(RobotsCrosscheck, TheEvaluatorSeesABrokenRobotsPart) {
     const auto p = testing::problem_from_yaml(render(random_draw(first_seed() + static_cast<std::uint64_t>(i))));
     ASSERT_TRUE(p);
     const Result r = durations_testing::solve(*p, false, true);
-    ASSERT_TRUE(r.check.ok) << durations_testing::problems(r.check);
+    ASSERT_TRUE(r.check.ok) << check_report(r.check);
     auto expect_reported = [&](const json& broken, const char* what) {
       const PolicyCheck c = check_policy(*p, broken, false);
       EXPECT_FALSE(c.ok) << what << " is not reported";
