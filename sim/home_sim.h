@@ -1,11 +1,13 @@
-// A whole simulated home: the clock, the world, the human and the robot.
+// A whole simulated home: the clock, the world, the human and the robots.
 //
 // HomeSim owns one of everything: the EventQueue (the clock), the World (the
 // Box2D home), the Navigator, the Motion driver (which schedules the 50 ms
 // physics step only while something moves), the HomeState, the EventLog, the
 // RngStreams (seeded from the scenario seed), the Human (with the agenda) and
-// the Robot. Nothing runs until start(); then run_until() advances the clock.
-// Commands are given to robot() directly, or from its callbacks.
+// a Robot per robot body of the world (one unless WorldDef::more_robots adds
+// others, each with its own name, figures and battery). Nothing runs until
+// start(); then run_until() advances the clock. Commands are given to robot()
+// or robot(k) directly, or from their callbacks.
 //
 // The Sensors (sim/sensors.h) are built from the definition too; they sample
 // on their own event, observe every physics step without scheduling any, and
@@ -13,9 +15,9 @@
 // same with and without them.
 //
 // It also keeps the run's summary: metres travelled by each agent,
-// robot-human contacts (each logged as a "contact" event, who = ""), the
-// battery, and the simulated milliseconds the robot and the human spent in
-// the same room. Rooms only change during physics steps, so the shared time
+// robot-human contacts (each logged as a "contact" event, who = ""; with
+// several robots it names the robot), the battery, and the simulated
+// milliseconds some robot and the human spent in the same room. Rooms only change during physics steps, so the shared time
 // is accounted after every step and at every query: exact to one step.
 //
 // Determinism: the same plan, definition, seed and commands give the same
@@ -26,6 +28,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sim/event_log.h"
@@ -50,7 +53,13 @@ struct HomeSimDef {
   NavigatorDef navigator;                ///< route clearance
   std::vector<Activity> agenda;          ///< the human's day
   DurationModel durations;               ///< how actual durations are drawn
-  RobotDef robot;                        ///< robot figures
+  RobotDef robot;                        ///< the (first) robot's figures
+  /// Several robots: the figures of each robot after the first, one per WorldDef::more_robots
+  /// (of `world`, which must then be given); missing ones are `robot`'s.
+  std::vector<RobotDef> more_robots;
+  /// The robots' names in the log, the first robot's first; default "robot" for the first and
+  /// "robot 2", "robot 3", ... for the others (sim::to_string(Agent)). Names must differ.
+  std::vector<std::string> robot_names;
   std::optional<HomeState> initial_state;  ///< default: HomeState::for_plan(plan)
   std::vector<SensorDef> sensors;        ///< the home's sensors (validate_sensors() must accept them)
   double noise = 0.0;                    ///< sensor noise knob: 0 perfect, 1 the SensorNoise as given
@@ -61,8 +70,9 @@ struct HomeSimDef {
 class HomeSim {
  public:
   /// Builds everything for `plan` (which validate() should accept). Throws std::invalid_argument
-  /// for sensors validate_sensors() rejects, faults validate_faults() rejects, or a noise knob
-  /// that is negative or not finite.
+  /// for sensors validate_sensors() rejects, faults validate_faults() rejects, a noise knob
+  /// that is negative or not finite, more figures or names than robots, or two robots of one
+  /// name. The initial state's more_batteries is filled up with full batteries to the robots.
   HomeSim(FloorPlan plan, HomeSimDef def);
   HomeSim(const HomeSim&) = delete;
   HomeSim& operator=(const HomeSim&) = delete;
@@ -95,8 +105,12 @@ class HomeSim {
   [[nodiscard]] RngStreams& rng() noexcept { return rng_; }
   /// The human.
   [[nodiscard]] Human& human() noexcept { return *human_; }
-  /// The robot.
-  [[nodiscard]] Robot& robot() noexcept { return *robot_; }
+  /// The (first) robot.
+  [[nodiscard]] Robot& robot() noexcept { return *robots_.front(); }
+  /// Robot `k` (0 is robot()); throws std::out_of_range past robot_count().
+  [[nodiscard]] Robot& robot(std::size_t k) { return *robots_.at(k); }
+  /// The number of robots.
+  [[nodiscard]] std::size_t robot_count() const noexcept { return robots_.size(); }
   /// The sensors.
   [[nodiscard]] Sensors& sensors() noexcept { return *sensors_; }
   /// The sensors.
@@ -112,7 +126,7 @@ class HomeSim {
   [[nodiscard]] std::size_t contacts() const noexcept { return world_->contact_count(); }
   /// The robot's battery, 0..1.
   [[nodiscard]] double battery() const noexcept { return state_.battery; }
-  /// Simulated ms the robot and the human have been in the same room.
+  /// Simulated ms some robot and the human have been in the same room.
   [[nodiscard]] SimTime shared_room_ms();
   /// shared_room_ms() in minutes.
   [[nodiscard]] double shared_room_minutes() { return static_cast<double>(shared_room_ms()) / 60000.0; }
@@ -130,7 +144,7 @@ class HomeSim {
   EventLog log_;
   RngStreams rng_;
   std::unique_ptr<Human> human_;
-  std::unique_ptr<Robot> robot_;
+  std::vector<std::unique_ptr<Robot>> robots_;
   std::unique_ptr<Sensors> sensors_;
   std::unique_ptr<Faults> faults_;
   bool started_ = false;

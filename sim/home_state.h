@@ -12,10 +12,12 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <map>
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sim/floor_plan.h"
 
@@ -42,10 +44,15 @@ enum class DrinkAt {
 struct HomeState {
   /// Dirt per room name, in units (one clean removes one unit).
   std::map<std::string, double, std::less<>> dirt;
-  /// The robot's charge, 0 (empty) .. 1 (full).
+  /// The (first) robot's charge, 0 (empty) .. 1 (full).
   double battery = 1.0;
+  /// The charge of each robot after the first, in order (a home with several robots; empty with
+  /// one). Use battery_of() for any robot.
+  std::vector<double> more_batteries;
   /// Where the drink is.
   DrinkAt drink = DrinkAt::fridge;
+  /// Which robot carries it while drink == DrinkAt::robot (0: the first).
+  std::size_t drink_carrier = 0;
   /// Names of the items (appliances) currently switched on.
   std::set<std::string, std::less<>> appliances_on;
   /// The activity the human is performing, or "" (walking, idle, done).
@@ -91,6 +98,16 @@ struct HomeState {
 
   /// True if the battery is empty.
   [[nodiscard]] bool battery_empty() const noexcept { return battery <= 0.0; }
+
+  /// Robot `k`'s charge (k = 0: `battery`); throws std::out_of_range for a robot not here.
+  [[nodiscard]] double battery_of(std::size_t k) const { return k == 0 ? battery : more_batteries.at(k - 1); }
+
+  /// Changes robot `k`'s battery by `delta`, clamped to [0, 1]. Returns the new level.
+  double change_battery_of(std::size_t k, double delta) {
+    double& b = k == 0 ? battery : more_batteries.at(k - 1);
+    b = std::clamp(b + delta, 0.0, 1.0);
+    return b;
+  }
 
   /// True if appliance `item` is on.
   [[nodiscard]] bool appliance_on(std::string_view item) const {

@@ -7,13 +7,17 @@ namespace cohabit::sim {
 void Motion::move(Agent agent, std::vector<Vec2> waypoints, ArrivalHandler on_arrival,
                   std::function<void()> on_step, std::optional<double> speed) {
   world_.move_along(agent, std::move(waypoints), speed);
-  handlers_[static_cast<std::size_t>(agent)] = {std::move(on_arrival), std::move(on_step)};
+  handlers_[World::slot(agent)] = {std::move(on_arrival), std::move(on_step)};
   ensure_ticking();
 }
 
 void Motion::stop(Agent agent) {
   world_.stop(agent);
-  handlers_[static_cast<std::size_t>(agent)] = {};
+  handlers_[World::slot(agent)] = {};
+}
+
+Agent Motion::agent_at(std::size_t slot) noexcept {
+  return slot == 1 ? Agent::human : Agent::robot_number(slot == 0 ? 0 : slot - 1);
 }
 
 void Motion::ensure_ticking() {
@@ -24,17 +28,19 @@ void Motion::ensure_ticking() {
 
 void Motion::tick() {
   ticking_ = false;
-  const bool moved[2] = {world_.moving(Agent::robot), world_.moving(Agent::human)};
+  // The agents in the order they always had: the first robot, the human, then the other robots.
+  std::vector<bool> moved(handlers_.size());
+  for (std::size_t i = 0; i < handlers_.size(); ++i) moved[i] = world_.moving(agent_at(i));
   world_.step(world_.step_ms());
   ++steps_;
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < handlers_.size(); ++i) {
     if (moved[i] && handlers_[i].on_step) {
       std::function<void()> f = handlers_[i].on_step;  // it may stop or replace the move
       f();
     }
   }
   for (const Arrival& a : world_.take_arrivals()) {
-    Handlers& h = handlers_[static_cast<std::size_t>(a.agent)];
+    Handlers& h = handlers_[World::slot(a.agent)];
     ArrivalHandler f = std::move(h.on_arrival);
     h = {};
     if (f) f(a);  // may start a new move

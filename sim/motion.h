@@ -1,7 +1,7 @@
 // Driving the physics world from the event queue, and what the processes share.
 //
-// Motion owns the physics clock: while either agent has a route it schedules
-// World::step() every step_ms on the EventQueue, and when both have stopped it
+// Motion owns the physics clock: while some agent has a route it schedules
+// World::step() every step_ms on the EventQueue, and when all have stopped it
 // schedules nothing (docs/simulator.md, "The physics world"). Each move()
 // carries the mover's callbacks: on_arrival when the World reports the agent
 // arrived (or gave up, reached == false) and an optional on_step after every
@@ -37,7 +37,7 @@ using ArrivalHandler = std::function<void(const Arrival&)>;
 class Motion {
  public:
   /// Drives `world` from `queue`; both must outlive this object.
-  Motion(EventQueue& queue, World& world) : queue_(queue), world_(world) {}
+  Motion(EventQueue& queue, World& world) : queue_(queue), world_(world), handlers_(world.robot_count() + 1) {}
   Motion(const Motion&) = delete;
   Motion& operator=(const Motion&) = delete;
 
@@ -74,7 +74,10 @@ class Motion {
 
   EventQueue& queue_;
   World& world_;
-  Handlers handlers_[2];
+  /// The agent of World::slot() `slot`.
+  static Agent agent_at(std::size_t slot) noexcept;
+
+  std::vector<Handlers> handlers_;  // by World::slot()
   std::function<void(const Contact&)> on_contact_;
   std::function<void()> after_step_;
   bool ticking_ = false;

@@ -10,11 +10,12 @@ constexpr double kMsPerMinute = 60000.0;
 constexpr double kAtDockM = 0.01;  // close enough to charge without driving
 }  // namespace
 
-Robot::Robot(SimContext ctx, RobotDef def) : ctx_(ctx), def_(def) {}
+Robot::Robot(SimContext ctx, RobotDef def, Agent agent, std::string name)
+    : ctx_(ctx), def_(def), agent_(agent), name_(std::move(name)) {}
 
 bool Robot::begin(const std::string& name, const std::string& arg, CommandDone& done) {
   if (busy_) {
-    ctx_.log.record(ctx_.queue.now(), "robot-command-rejected", "robot")
+    ctx_.log.record(ctx_.queue.now(), "robot-command-rejected", name_)
         .with("command", name)
         .with("running", command_);
     ++failed_;
@@ -24,20 +25,20 @@ bool Robot::begin(const std::string& name, const std::string& arg, CommandDone& 
   busy_ = true;
   command_ = name;
   done_ = std::move(done);
-  Event& e = ctx_.log.record(ctx_.queue.now(), "robot-command-start", "robot");
+  Event& e = ctx_.log.record(ctx_.queue.now(), "robot-command-start", name_);
   e.with("command", name);
   if (!arg.empty()) e.with("arg", arg);
-  e.with("battery", ctx_.state.battery);
+  e.with("battery", battery());
   return true;
 }
 
 void Robot::finish(bool ok, std::string why) {
-  ctx_.log.record(ctx_.queue.now(), "robot-command-end", "robot")
+  ctx_.log.record(ctx_.queue.now(), "robot-command-end", name_)
       .with("command", command_)
       .with("ok", ok)
       .with("why", why)
-      .with("battery", ctx_.state.battery)
-      .with("room", room_name_at(ctx_.plan, ctx_.world.position(Agent::robot)));
+      .with("battery", battery())
+      .with("room", room_name_at(ctx_.plan, ctx_.world.position(agent_)));
   ++(ok ? succeeded_ : failed_);
   busy_ = false;
   command_.clear();
@@ -53,18 +54,18 @@ void Robot::finish_in(SimTime after, bool ok, std::string why) {
 }
 
 void Robot::drain_driving() {
-  const double now = ctx_.world.distance_travelled(Agent::robot);
+  const double now = ctx_.world.distance_travelled(agent_);
   const double d = now - mark_;
   mark_ = now;
   driven_m_ += d;
-  ctx_.state.change_battery(-d * def_.drain_per_metre);
+  ctx_.state.change_battery_of(agent_.number, -d * def_.drain_per_metre);
 }
 
 void Robot::set_wheels_stalled(bool stalled) {
   if (stalled == stalled_) return;
   stalled_ = stalled;
   if (stalled && driving_) {
-    ctx_.motion.stop(Agent::robot);
+    ctx_.motion.stop(agent_);
     drain_driving();
     driving_ = false;
     finish(false, "wheels stalled");
@@ -88,13 +89,13 @@ void Robot::schedule_clean_end(SimTime after) {
 
 void Robot::drive_to(Vec2 goal, std::function<void()> then) {
   if (stalled_) return finish(false, "wheels stalled");
-  if (ctx_.state.battery_empty()) return finish(false, "battery empty");
-  const std::optional<Path> path = ctx_.nav.plan(ctx_.world.position(Agent::robot), goal);
+  if (battery_empty()) return finish(false, "battery empty");
+  const std::optional<Path> path = ctx_.nav.plan(ctx_.world.position(agent_), goal);
   if (!path) return finish(false, "no route");
-  mark_ = ctx_.world.distance_travelled(Agent::robot);
+  mark_ = ctx_.world.distance_travelled(agent_);
   driving_ = true;
   ctx_.motion.move(
-      Agent::robot, path->waypoints,
+      agent_, path->waypoints,
       [this, then = std::move(then)](const Arrival& a) {
         driving_ = false;
         drain_driving();
@@ -103,8 +104,8 @@ void Robot::drive_to(Vec2 goal, std::function<void()> then) {
       },
       [this] {
         drain_driving();
-        if (ctx_.state.battery_empty()) {
-          ctx_.motion.stop(Agent::robot);
+        if (battery_empty()) {
+          ctx_.motion.stop(agent_);
           driving_ = false;
           finish(false, "battery empty");
         }
@@ -124,23 +125,23 @@ void Robot::clean(const std::string& room, SimTime length, CommandDone done) {
   if (!begin("clean", room, done)) return;
   if (length <= 0) return finish(false, "a clean must last more than 0 ms");
   if (room_index(ctx_.plan, room) < 0) return finish(false, "unknown room " + room);
-  if (room_name_at(ctx_.plan, ctx_.world.position(Agent::robot)) != room) {
+  if (room_name_at(ctx_.plan, ctx_.world.position(agent_)) != room) {
     return finish(false, "not in room " + room);
   }
-  if (ctx_.state.battery_empty()) return finish(false, "battery empty");
+  if (battery_empty()) return finish(false, "battery empty");
   const double full = static_cast<double>(length);
   const double needed = def_.drain_per_clean_minute * full / kMsPerMinute;
   SimTime duration = length;
   bool ok = true;
-  if (needed > ctx_.state.battery && def_.drain_per_clean_minute > 0) {
+  if (needed > battery() && def_.drain_per_clean_minute > 0) {
     duration = static_cast<SimTime>(
-        std::floor(ctx_.state.battery / def_.drain_per_clean_minute * kMsPerMinute));
+        std::floor(battery() / def_.drain_per_clean_minute * kMsPerMinute));
     ok = false;
   }
   clean_end_ = [this, room, duration, ok, full] {
     const double share = full > 0 ? static_cast<double>(duration) / full : 1.0;
     ctx_.state.add_dirt(room, -def_.dirt_per_clean * share);
-    ctx_.state.change_battery(ok ? -def_.drain_per_clean_minute *
+    ctx_.state.change_battery_of(agent_.number, ok ? -def_.drain_per_clean_minute *
                                        static_cast<double>(duration) / kMsPerMinute
                                  : -1.0);
     finish(ok, ok ? std::string() : "battery empty");
@@ -164,19 +165,19 @@ void Robot::dock_and_charge(SimTime duration, CommandDone done) {
   if (!ctx_.plan.dock) return finish(false, "no dock");
   auto charge = [this, duration] {
     ctx_.queue.schedule(duration, [this, duration] {
-      ctx_.state.change_battery(def_.charge_per_minute * static_cast<double>(duration) /
+      ctx_.state.change_battery_of(agent_.number, def_.charge_per_minute * static_cast<double>(duration) /
                                 kMsPerMinute);
       finish(true, {});
     });
   };
   const Vec2 dock = ctx_.plan.dock->position;
-  if (distance(ctx_.world.position(Agent::robot), dock) <= kAtDockM) return charge();
+  if (distance(ctx_.world.position(agent_), dock) <= kAtDockM) return charge();
   drive_to(dock, charge);
 }
 
 void Robot::get_drink(CommandDone done) {
   if (!begin("get-drink", {}, done)) return;
-  const Vec2 here = ctx_.world.position(Agent::robot);
+  const Vec2 here = ctx_.world.position(agent_);
   bool at_fridge = false;
   for (const Item& item : ctx_.plan.items) {
     if (item.kind == ItemKind::fridge && distance(here, item.position) <= def_.fridge_reach) {
@@ -187,15 +188,17 @@ void Robot::get_drink(CommandDone done) {
   if (ctx_.state.drink != DrinkAt::fridge) return finish(false, "no drink in the fridge");
   ctx_.queue.schedule(def_.get_drink_duration, [this] {
     ctx_.state.drink = DrinkAt::robot;
+    ctx_.state.drink_carrier = agent_.number;
     finish(true, {});
   });
 }
 
 void Robot::deliver(CommandDone done) {
   if (!begin("deliver", {}, done)) return;
-  if (ctx_.state.drink != DrinkAt::robot) return finish(false, "not carrying the drink");
+  if (ctx_.state.drink != DrinkAt::robot || ctx_.state.drink_carrier != agent_.number)
+    return finish(false, "not carrying the drink");
   auto same_room = [this] {
-    const int r = room_at(ctx_.plan, ctx_.world.position(Agent::robot));
+    const int r = room_at(ctx_.plan, ctx_.world.position(agent_));
     return r >= 0 && r == room_at(ctx_.plan, ctx_.world.position(Agent::human));
   };
   if (!same_room()) return finish(false, "not in the human's room");

@@ -1,7 +1,9 @@
-// The robot: executes one command at a time.
+// A robot: executes one command at a time.
 //
 // Commands (each ends with a callback (ok, why) and the log events
-// robot-command-start / robot-command-end, who = "robot"):
+// robot-command-start / robot-command-end, who = the robot's name, "robot" in a one-robot home;
+// a home with several robots has one Robot per body, each with its own battery,
+// HomeState::battery_of()):
 //
 //   go_to(place)          drive to a room's interior point, an item, or "dock"
 //   clean(room)           must be in `room`; takes clean_duration and removes
@@ -57,8 +59,9 @@ using CommandDone = std::function<void(bool ok, std::string why)>;
 /// The robot process.
 class Robot {
  public:
-  /// A robot acting on the world and state of `ctx`.
-  explicit Robot(SimContext ctx, RobotDef def = {});
+  /// A robot acting on the world and state of `ctx`: the body `agent` (the first robot by
+  /// default), logging as `name`.
+  explicit Robot(SimContext ctx, RobotDef def = {}, Agent agent = Agent::robot, std::string name = "robot");
 
   /// Drives to `place` (room, item or "dock").
   void go_to(const std::string& place, CommandDone done = {});
@@ -102,6 +105,14 @@ class Robot {
 
   /// The robot's parameters.
   [[nodiscard]] const RobotDef& def() const noexcept { return def_; }
+  /// Its body.
+  [[nodiscard]] Agent agent() const noexcept { return agent_; }
+  /// Its name in the log.
+  [[nodiscard]] const std::string& name() const noexcept { return name_; }
+  /// Its battery, 0..1.
+  [[nodiscard]] double battery() const { return ctx_.state.battery_of(agent_.number); }
+  /// True if its battery is empty.
+  [[nodiscard]] bool battery_empty() const { return battery() <= 0.0; }
 
  private:
   /// Starts command `name`; false (and done(false, "busy")) if one runs.
@@ -124,6 +135,8 @@ class Robot {
 
   SimContext ctx_;
   RobotDef def_;
+  Agent agent_;
+  std::string name_;
   bool busy_ = false;
   std::string command_;
   CommandDone done_;

@@ -32,7 +32,7 @@ bool contains(const Rect& r, Vec2 p) noexcept { return p.x >= r.x0 && p.x <= r.x
 
 Sensors::Sensors(SimContext ctx, RngStreams& rng, const Human& human, const Robot& robot,
                  std::vector<SensorDef> defs, double noise)
-    : ctx_(ctx), human_(human), robot_(robot), defs_(std::move(defs)), scale_(noise) {
+    : ctx_(ctx), human_(human), robots_{&robot}, defs_(std::move(defs)), scale_(noise) {
   if (!(noise >= 0.0 && noise <= kMaxNoise))
     throw std::invalid_argument("the sensor noise must be a number from 0 to " + format_number(kMaxNoise) + ", got " +
                                 format_number(noise));
@@ -181,8 +181,11 @@ bool Sensors::truth_now(std::size_t i) {
       if (ctx_.queue.now() < l.open_until) return true;
       const Item& item = ctx_.plan.items[static_cast<std::size_t>(l.item)];
       // The robot opens the fridge too: realistic noise for whoever reads the sensors.
-      return item.kind == ItemKind::fridge && robot_.busy() && robot_.command() == kGetDrink &&
-             distance(ctx_.world.position(Agent::robot), item.position) <= robot_.def().fridge_reach;
+      if (item.kind != ItemKind::fridge) return false;
+      return std::any_of(robots_.begin(), robots_.end(), [&](const Robot* r) {
+        return r->busy() && r->command() == kGetDrink &&
+               distance(ctx_.world.position(r->agent()), item.position) <= r->def().fridge_reach;
+      });
     }
     case SensorKind::appliance: return ctx_.state.appliance_on(d.target);
   }

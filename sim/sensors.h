@@ -150,6 +150,10 @@ class Sensors {
   Sensors(const Sensors&) = delete;
   Sensors& operator=(const Sensors&) = delete;
 
+  /// Watches another robot too (a home with several robots): a fridge's contact sensor fires
+  /// while any watched robot takes the drink at it. Call before start().
+  void also_watch(const Robot& robot) { robots_.push_back(&robot); }
+
   /// Takes the first sample of every sensor now and keeps sampling every period. Does nothing
   /// without sensors. Throws std::logic_error if already started.
   void start();
@@ -234,7 +238,7 @@ class Sensors {
 
   SimContext ctx_;
   const Human& human_;
-  const Robot& robot_;
+  std::vector<const Robot*> robots_;  // the first robot, then those also_watch() added
   std::vector<SensorDef> defs_;
   double scale_;
   std::vector<Live> live_;

@@ -20,9 +20,19 @@ constexpr std::uint16_t kRobotBits = 0x0002;
 constexpr std::uint16_t kHumanBits = 0x0004;
 constexpr std::uint16_t kRobotSensorBits = 0x0008;
 
-// Fixture user data, to recognise the agents in contact callbacks.
-constexpr std::uintptr_t kRobotTag = 1;
+// Fixture user data, to recognise the agents in contact callbacks: the human's tag, and a
+// robot's is kRobotTag plus its number (the first robot's is kRobotTag).
 constexpr std::uintptr_t kHumanTag = 2;
+constexpr std::uintptr_t kRobotTag = 1;
+constexpr std::uintptr_t kMoreRobotsTag = 3;  // robot k >= 1: kMoreRobotsTag + k - 1
+
+std::uintptr_t robot_tag(std::size_t k) noexcept { return k == 0 ? kRobotTag : kMoreRobotsTag + k - 1; }
+/// The robot number of a tag, or -1 for the human's or a wall's (0).
+long robot_of_tag(std::uintptr_t tag) noexcept {
+  if (tag == kRobotTag) return 0;
+  if (tag >= kMoreRobotsTag) return static_cast<long>(tag - kMoreRobotsTag) + 1;
+  return -1;
+}
 
 /// A waypoint closer than this (metres) to the agent's centre is reached.
 constexpr double kArriveTolerance = 1e-3;
@@ -54,19 +64,22 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-/// Counts robot-human begin-contact events during a Box2D step.
+/// Notes the robot of every robot-human begin-contact event during a Box2D step (robot-robot
+/// contacts are only physics).
 class World::Listener : public b2ContactListener {
  public:
   void BeginContact(b2Contact* contact) override {
     const std::uintptr_t a = contact->GetFixtureA()->GetUserData().pointer;
     const std::uintptr_t b = contact->GetFixtureB()->GetUserData().pointer;
-    if ((a == kRobotTag && b == kHumanTag) || (a == kHumanTag && b == kRobotTag)) ++begun;
+    if (b == kHumanTag && robot_of_tag(a) >= 0) begun.push_back(static_cast<std::size_t>(robot_of_tag(a)));
+    else if (a == kHumanTag && robot_of_tag(b) >= 0) begun.push_back(static_cast<std::size_t>(robot_of_tag(b)));
   }
-  std::size_t begun = 0;
+  std::vector<std::size_t> begun;  // robot numbers, in callback order
 };
 
-std::string_view to_string(Agent agent) noexcept {
-  return agent == Agent::robot ? "robot" : "human";
+std::string to_string(Agent agent) {
+  if (!agent.is_robot()) return "human";
+  return agent.number == 0 ? "robot" : "robot " + std::to_string(agent.number + 1);
 }
 
 WorldDef default_world_def(const FloorPlan& plan) {
@@ -86,17 +99,25 @@ World::World(const FloorPlan& plan, const WorldDef& def)
       listener_(std::make_unique<Listener>()) {
   require(def_.step_ms > 0, "step_ms must be positive");
   require(def_.stall_ms > 0, "stall_ms must be positive");
-  for (const AgentDef* a : {&def_.robot, &def_.human}) {
+  require(robot_count() <= kMaxRobots, "at most " + std::to_string(kMaxRobots) + " robots, got " +
+                                          std::to_string(robot_count()));
+  for (const Agent agent : agents()) {
+    const AgentDef* a = &agent_def(agent);
     require(is_finite(a->start) && std::isfinite(a->heading), "agent start must be finite");
     require(std::isfinite(a->radius) && a->radius > 0.0, "agent radius must be positive");
     require(std::isfinite(a->speed) && a->speed > 0.0, "agent speed must be positive");
     require(std::isfinite(a->mass) && a->mass > 0.0, "agent mass must be positive");
   }
+  movers_.resize(robot_count() + 1);
   world_->SetContactListener(listener_.get());
   b2BodyDef ground_def;
   b2Body* ground = world_->CreateBody(&ground_def);
   for (const Segment& s : walls_) add_wall(ground, s);
-  for (Agent a : {Agent::robot, Agent::human}) {
+  // Bodies in slot order (the first robot, the human, the other robots): a one-robot world is
+  // built exactly as it always was.
+  std::vector<Agent> by_slot = agents();
+  std::sort(by_slot.begin(), by_slot.end(), [](Agent x, Agent y) { return slot(x) < slot(y); });
+  for (const Agent a : by_slot) {
     Mover& m = mover(a);
     m.body = make_body(a);
     m.heading = agent_def(a).heading;
@@ -107,9 +128,17 @@ World::World(const FloorPlan& plan, const WorldDef& def)
 
 World::~World() = default;
 
+std::vector<Agent> World::agents() const {
+  std::vector<Agent> out;
+  for (std::size_t k = 0; k < robot_count(); ++k) out.push_back(Agent::robot_number(k));
+  out.push_back(Agent::human);
+  return out;
+}
+
 b2Body* World::make_body(Agent agent) {
   const AgentDef& ad = agent_def(agent);
-  const bool robot = agent == Agent::robot;
+  const bool robot = agent.is_robot();
+  const std::uintptr_t tag = robot ? robot_tag(agent.number) : kHumanTag;
   b2BodyDef bd;
   bd.type = b2_dynamicBody;
   bd.position = to_b2(ad.start);
@@ -124,10 +153,11 @@ b2Body* World::make_body(Agent agent) {
   fd.density = static_cast<float>(ad.mass / (std::numbers::pi * ad.radius * ad.radius));
   fd.friction = 0.0f;
   fd.restitution = 0.0f;
-  fd.userData.pointer = robot ? kRobotTag : kHumanTag;
+  fd.userData.pointer = tag;
   const std::uint16_t other = robot ? kHumanBits : kRobotBits;
   fd.filter.categoryBits = robot ? kRobotBits : kHumanBits;
   fd.filter.maskBits = kWallBits | (def_.agents_collide ? other : std::uint16_t{0});
+  if (robot) fd.filter.maskBits |= kRobotBits;  // robots always stop each other
   if (!robot && !def_.agents_collide) fd.filter.maskBits |= kRobotSensorBits;
   body->CreateFixture(&fd);
 
@@ -137,7 +167,7 @@ b2Body* World::make_body(Agent agent) {
     sensor.shape = &disc;
     sensor.isSensor = true;
     sensor.density = 0.0f;
-    sensor.userData.pointer = kRobotTag;
+    sensor.userData.pointer = tag;
     sensor.filter.categoryBits = kRobotSensorBits;
     sensor.filter.maskBits = kHumanBits;
     body->CreateFixture(&sensor);
@@ -189,7 +219,9 @@ void World::place(Agent agent, Vec2 position) {
   m.last = this->position(agent);
 }
 
-bool World::moving() const noexcept { return moving(Agent::robot) || moving(Agent::human); }
+bool World::moving() const noexcept {
+  return std::any_of(movers_.begin(), movers_.end(), [](const Mover& m) { return !m.route.empty(); });
+}
 
 bool World::moving(Agent agent) const noexcept { return !mover(agent).route.empty(); }
 
@@ -256,7 +288,8 @@ void World::advance(Agent agent, SimTime h_ms) {
 
 void World::physics_step(SimTime h_ms) {
   const double h = static_cast<double>(h_ms) / 1000.0;
-  for (Agent a : {Agent::robot, Agent::human}) {
+  const std::vector<Agent> all = agents();
+  for (const Agent a : all) {
     if (moving(a)) {
       steer(a, h);
     } else {
@@ -265,12 +298,14 @@ void World::physics_step(SimTime h_ms) {
   }
   world_->Step(static_cast<float>(h), kVelocityIterations, kPositionIterations);
   elapsed_ms_ += h_ms;
-  for (; listener_->begun > 0; --listener_->begun) {
-    contacts_.push_back(Contact{elapsed_ms_, position(Agent::robot), position(Agent::human)});
+  std::stable_sort(listener_->begun.begin(), listener_->begun.end());
+  for (const std::size_t k : listener_->begun) {
+    const Agent r = Agent::robot_number(k);
+    contacts_.push_back(Contact{elapsed_ms_, position(r), position(Agent::human), r});
     ++contact_count_;
   }
-  advance(Agent::robot, h_ms);
-  advance(Agent::human, h_ms);
+  listener_->begun.clear();
+  for (const Agent a : all) advance(a, h_ms);
 }
 
 }  // namespace cohabit::sim

@@ -1,15 +1,14 @@
-// The physical home: a Box2D world with the walls of a floor plan, a robot
-// and a human.
+// The physical home: a Box2D world with the walls of a floor plan, the robots and a human.
 //
-// Walls (sim/floor_plan.h walls()) become two-sided static edge shapes. The
-// robot (radius 0.17 m) and the human (radius 0.25 m) are dynamic discs with
-// fixed rotation. Motion is kinematic in style: move_along() gives an agent a
-// list of waypoints (usually a Navigator path) and a speed; before each
-// physics step the agent's velocity is set toward its next waypoint (slowing
-// to land exactly on it), and Box2D only resolves contacts with walls and
-// with the other agent. An agent whose waypoints are used up stops; one that
-// makes no progress for WorldDef::stall_ms (blocked by a wall or the other
-// agent) gives up and stops too.
+// Walls (sim/floor_plan.h walls()) become two-sided static edge shapes. Each robot (radius
+// 0.17 m) and the human (radius 0.25 m) are dynamic discs with fixed rotation. The first robot
+// is WorldDef::robot; WorldDef::more_robots adds others (several robots, docs/planner.md D6),
+// each a body of its own that the walls, the human (as agents_collide says) and every other
+// robot stop. Motion is kinematic in style: move_along() gives an agent a list of waypoints
+// (usually a Navigator path) and a speed; before each physics step the agent's velocity is set
+// toward its next waypoint (slowing to land exactly on it), and Box2D only resolves contacts with
+// walls and with the other agents. An agent whose waypoints are used up stops; one that makes no
+// progress for WorldDef::stall_ms (blocked by a wall or another agent) gives up and stops too.
 //
 // Time: step(dt) advances the world by dt simulated milliseconds in physics
 // steps of WorldDef::step_ms (50 ms). The caller schedules step() on the
@@ -21,13 +20,15 @@
 // Nothing is called back from inside Box2D: arrivals and robot-human contacts
 // (Box2D begin-contact events) are buffered during a step and collected with
 // take_arrivals() and take_contacts() afterwards. The world is deterministic:
-// the same plan, definition and calls give bitwise identical positions.
+// the same plan, definition and calls give bitwise identical positions. A world with one robot
+// builds, steps and reports exactly as before the other robots existed.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
-#include <string_view>
+#include <string>
 #include <vector>
 
 #include "sim/event_queue.h"
@@ -39,11 +40,27 @@ class b2World;
 
 namespace cohabit::sim {
 
-/// The two bodies of the simulation.
-enum class Agent { robot = 0, human = 1 };
+/// A body of the simulation: the human, or one of the robots by its number in declaration order
+/// (`Agent::robot` is the first, the robot of a one-robot home).
+struct Agent {
+  enum class Kind : std::uint8_t { robot, human };
+  Kind kind = Kind::robot;
+  std::uint16_t number = 0;  ///< which robot, 0 for the first (always 0 for the human)
 
-/// "robot" or "human".
-[[nodiscard]] std::string_view to_string(Agent agent) noexcept;
+  static const Agent robot;  ///< the first robot
+  static const Agent human;  ///< the human
+  /// Robot number `k` (0 is Agent::robot).
+  [[nodiscard]] static constexpr Agent robot_number(std::size_t k) noexcept {
+    return Agent{Kind::robot, static_cast<std::uint16_t>(k)};
+  }
+  [[nodiscard]] constexpr bool is_robot() const noexcept { return kind == Kind::robot; }
+  friend constexpr bool operator==(Agent, Agent) noexcept = default;
+};
+inline constexpr Agent Agent::robot{Agent::Kind::robot, 0};
+inline constexpr Agent Agent::human{Agent::Kind::human, 0};
+
+/// "robot" (the first robot), "robot 2", ... or "human".
+[[nodiscard]] std::string to_string(Agent agent);
 
 /// How one agent is built.
 struct AgentDef {
@@ -60,6 +77,9 @@ struct WorldDef {
   AgentDef robot{{0.0, 0.0}, 0.0, 0.17, 0.3, 4.0};
   /// The human: a 0.25 m disc moving at 1.0 m/s.
   AgentDef human{{0.0, 0.0}, 0.0, 0.25, 1.0, 70.0};
+  /// The robots after the first (Agent::robot_number(1), 2, ...), in order; none by default. At
+  /// most kMaxRobots robots in all.
+  std::vector<AgentDef> more_robots;
   /// Length of one physics step, milliseconds.
   SimTime step_ms = 50;
   /// If true the discs push each other; if false they pass through each
@@ -69,6 +89,9 @@ struct WorldDef {
   /// and reports an arrival with reached == false.
   SimTime stall_ms = 3000;
 };
+
+/// The most robots a world holds (the planner's limit, docs/planner.md D6).
+inline constexpr std::size_t kMaxRobots = 64;
 
 /// The default definition for a plan: the robot at the dock (or the centroid
 /// of the first room if there is no dock), the human at the centroid of the
@@ -83,17 +106,20 @@ struct Arrival {
   bool reached = true;         ///< false if it stalled before the last waypoint
 };
 
-/// The robot and the human started touching.
+/// A robot and the human started touching.
 struct Contact {
   SimTime time_ms = 0;  ///< world time at the end of the step
   Vec2 robot;           ///< robot position then
   Vec2 human;           ///< human position then
+  Agent who = Agent::robot;  ///< which robot
 };
 
-/// Box2D world of one floor plan with a robot and a human.
+/// Box2D world of one floor plan with its robots and a human.
 class World {
  public:
-  /// Builds the walls of `plan` and places both agents at their starts.
+  /// Builds the walls of `plan` and places every agent at its start. Throws
+  /// std::invalid_argument for a definition out of range (a start or heading not finite, a
+  /// radius, speed or mass not positive, more than kMaxRobots robots).
   explicit World(const FloorPlan& plan, const WorldDef& def);
   ~World();
   World(const World&) = delete;
@@ -111,7 +137,7 @@ class World {
   /// Puts `agent` at `position` (stopped, heading kept).
   void place(Agent agent, Vec2 position);
 
-  /// True while either agent has waypoints left.
+  /// True while some agent has waypoints left.
   [[nodiscard]] bool moving() const noexcept;
 
   /// True while `agent` has waypoints left.
@@ -122,10 +148,11 @@ class World {
   /// std::invalid_argument if dt_ms <= 0.
   void step(SimTime dt_ms);
 
-  /// Arrivals since the last call, in order of time, robot before human.
+  /// Arrivals since the last call, in order of time; within a step the robots in order, then the
+  /// human.
   [[nodiscard]] std::vector<Arrival> take_arrivals();
 
-  /// Robot-human contacts begun since the last call, in order of time.
+  /// Robot-human contacts begun since the last call, in order of time (within a step, by robot).
   [[nodiscard]] std::vector<Contact> take_contacts();
 
   /// Robot-human contacts begun since construction.
@@ -149,10 +176,22 @@ class World {
   /// The physics step length, milliseconds.
   [[nodiscard]] SimTime step_ms() const noexcept { return def_.step_ms; }
 
-  /// An agent's definition (radius, speed, ...).
+  /// An agent's definition (radius, speed, ...); `agent` must be one of this world's.
   [[nodiscard]] const AgentDef& agent_def(Agent agent) const noexcept {
-    return agent == Agent::robot ? def_.robot : def_.human;
+    if (!agent.is_robot()) return def_.human;
+    return agent.number == 0 ? def_.robot : def_.more_robots[agent.number - 1u];
   }
+
+  /// A dense index of an agent, 0 .. robot_count(): the first robot, the human, then the other
+  /// robots (so that a one-robot world builds its bodies in the order it always has).
+  [[nodiscard]] static std::size_t slot(Agent agent) noexcept {
+    return agent.is_robot() ? (agent.number == 0 ? 0 : agent.number + 1u) : 1;
+  }
+  /// Every agent, the robots in order, then the human: the order of arrivals and contacts.
+  [[nodiscard]] std::vector<Agent> agents() const;
+
+  /// The number of robots (1 + WorldDef::more_robots).
+  [[nodiscard]] std::size_t robot_count() const noexcept { return 1 + def_.more_robots.size(); }
 
   /// Puts a wall across `opening` (a door's opening: an injected fault closes it) and returns its
   /// id for open_passage(); an agent already going through is stopped there and stalls.
@@ -176,10 +215,8 @@ class World {
   };
   class Listener;
 
-  Mover& mover(Agent agent) noexcept { return movers_[static_cast<std::size_t>(agent)]; }
-  const Mover& mover(Agent agent) const noexcept {
-    return movers_[static_cast<std::size_t>(agent)];
-  }
+  Mover& mover(Agent agent) noexcept { return movers_[slot(agent)]; }
+  const Mover& mover(Agent agent) const noexcept { return movers_[slot(agent)]; }
   /// Builds one agent's body (solid disc, plus a sensor when discs do not collide).
   b2Body* make_body(Agent agent);
 
@@ -196,7 +233,7 @@ class World {
   std::vector<Segment> walls_;
   std::unique_ptr<b2World> world_;
   std::unique_ptr<Listener> listener_;
-  Mover movers_[2];
+  std::vector<Mover> movers_;  // by slot()
   SimTime elapsed_ms_ = 0;
   std::vector<Arrival> arrivals_;
   std::vector<Contact> contacts_;
