@@ -16,7 +16,7 @@ std::optional<RunnableScenario> load_runnable_scenario(const std::string& path, 
   std::unique_ptr<planner::Problem> problem = load_grounded_problem_within(file->problem, diags, budget);
   if (!plan || !problem) return std::nullopt;
   const bool one_human = check_scenario_humans(*file, *problem, diags);
-  if (!check_scenario_robots(*file, *problem, diags) || !one_human) return std::nullopt;
+  if (!check_scenario_robots(*file, *problem, *plan, diags) || !one_human) return std::nullopt;
   check_scenario_sensors(*file, *plan, diags);
   check_scenario_faults(*file, *plan, *problem, diags);
   check_scenario_recognizer_model(*file, *plan, *problem, diags);

@@ -74,13 +74,15 @@ std::string describe_scenario(const RunnableScenario& loaded) {
   out << (kinds.empty() ? "" : ")") << ", noise " << sim::format_number(def.noise) << "; recognizer "
       << executor::to_string(def.recognizer.kind) << '\n';
   out << "  faults   " << def.faults.size() << '\n';
-  out << "  robot's way out (each agenda alone, the planner's semantics):";
-  std::size_t beliefs = 0;
-  for (const executor::AgendaReach& r : loaded.check.reach) {
-    out << ' ' << r.agenda << ' ' << reach_text(r) << (&r == &loaded.check.reach.back() ? "" : ",");
-    beliefs += r.beliefs;
+  if (!loaded.check.reach.empty()) {  // not searched with several robots (a note says so)
+    out << "  robot's way out (each agenda alone, the planner's semantics):";
+    std::size_t beliefs = 0;
+    for (const executor::AgendaReach& r : loaded.check.reach) {
+      out << ' ' << r.agenda << ' ' << reach_text(r) << (&r == &loaded.check.reach.back() ? "" : ",");
+      beliefs += r.beliefs;
+    }
+    out << " (" << beliefs << " belief situations)\n";
   }
-  out << " (" << beliefs << " belief situations)\n";
   for (const std::string& note : loaded.check.notes) out << "  note: " << note << '\n';
   out << "consistent: the scenario, its home and its problem agree\n";
   return out.str();

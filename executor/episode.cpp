@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "executor/joint_controller.h"
 #include "executor/reactive_controller.h"
 #include "sim/motion.h"
 
@@ -142,6 +143,11 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
   if (kind_ == ControllerKind::oracle || kind_ == ControllerKind::human_unaware || kind_ == ControllerKind::reactive)
     recognizer.kind = RecognizerConfig::Kind::oracle;
   const bool use_hmm = recognizer.kind == RecognizerConfig::Kind::hmm;
+  if (problem.several_robots() && kind_ == ControllerKind::reactive)
+    throw EpisodeError(EpisodeError::Where::scenario,
+                       "the reactive controller drives one robot, and the problem has " +
+                           std::to_string(problem.robots.size()) +
+                           " (use human-aware, no-monitor, conformant, human-unaware or oracle)");
   if (use_hmm && def_.sensors.empty())
     throw EpisodeError(EpisodeError::Where::scenario,
                        "--recognizer hmm needs sensors, and the scenario has none (add a 'sensors' section)");
@@ -178,20 +184,29 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
       case ControllerKind::reactive: break;
     }
     if (derived_) planned_ = derived_.get();  // plan() takes it over
-    if (kind_ == ControllerKind::reactive) {
+    ActivityEndListener* listener = nullptr;  // where the recognizer's activity ends go
+    if (problem.several_robots()) {
+      // Several robots (D6): the joint policy, never replanned nor guarded (JointController).
+      controller_options.guard = false;
+      plan(search_options, options.budget, options.plan_cache);
+      auto joint = std::make_unique<JointController>(*search_, policy_, *sim_, controller_options);
+      listener = joint.get();
+      controller_ = std::move(joint);
+    } else if (kind_ == ControllerKind::reactive) {
       controller_ = std::make_unique<ReactiveController>(problem, *sim_, controller_options.mapping,
                                                          controller_options.binding);
     } else {
       plan(search_options, options.budget, options.plan_cache);
       auto policy_controller = std::make_unique<PolicyController>(*search_, policy_, *sim_, controller_options);
       policy_controller_ = policy_controller.get();
+      listener = policy_controller_;
       controller_ = std::move(policy_controller);
     }
     // The recognizer runs whenever there are sensors: it steers the policy with hmm, and is only
     // scored alongside otherwise.
     if (!def_.sensors.empty())
       recognition_ =
-          std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, policy_controller_, options.training_cache);
+          std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, listener, options.training_cache);
     if (policy_controller_ != nullptr && kind_ == ControllerKind::oracle) {
       sim::HomeSim* home = sim_.get();
       policy_controller_->set_human_place(
@@ -201,12 +216,15 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
       policy_controller_->set_human_place([r] { return r->live_place(); });
     }
     const bool watches = kind_ == ControllerKind::human_aware || kind_ == ControllerKind::conformant;
-    if (watches && use_hmm && recognizer.monitor) {
+    if (policy_controller_ == nullptr) {
+      // No monitor: the reactive controller plans nothing, and the planner cannot replan several
+      // robots from a moment when one is half-way through its action.
+    } else if (watches && use_hmm && recognizer.monitor) {
       MonitorOptions monitor_options;
       monitor_options.conformant = search_options.conformant;
       monitor_ = std::make_unique<Monitor>(problem, *policy_controller_, *recognition_, monitor_options);
       policy_controller_->set_replanner([m = monitor_.get()](ReplanReason why) { return (*m)(why); });
-    } else if (kind_ == ControllerKind::oracle) {
+    } else if (kind_ == ControllerKind::oracle && policy_controller_ != nullptr) {
       // Told the truth, it never replans; where the home's timing still differs from the
       // planner's whole minutes, it goes on along the most probable edge instead of stopping.
       policy_controller_->set_replanner([](ReplanReason) { return std::optional<PlanToFollow>(); });
@@ -273,7 +291,9 @@ EpisodeResult Episode::result() {
   r.violations = meter_->violations();
   r.contacts = sim_->contacts();
   r.battery = sim_->battery();
-  r.robot_distance_m = sim_->distance_travelled(sim::Agent::robot);
+  // With several robots: the metres all of them drove (battery stays the first robot's).
+  for (std::size_t k = 0; k < sim_->robot_count(); ++k)
+    r.robot_distance_m += sim_->distance_travelled(sim::Agent::robot_number(k));
   r.human_distance_m = sim_->distance_travelled(sim::Agent::human);
   r.planning_seconds = planning_s_;
   r.planning_status = status_;

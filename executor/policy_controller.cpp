@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "executor/controller_support.h"
 #include "sim/motion.h"
-#include "sim/navigation.h"
-#include "sim/rng.h"
 
 namespace cohabit::executor {
 
@@ -76,26 +75,7 @@ std::vector<planner::Value> PolicyController::mapped_state() {
 
 planner::Observation PolicyController::observe(const planner::Action& a, const std::vector<planner::Value>& state,
                                                planner::Time t) const {
-  const planner::FormulaPool& pool = problem_->pool;
-  planner::Observation out;
-  for (const planner::ObservationRule& rule : a.observations) {
-    if (!pool.holds(rule.when, state, t, *problem_)) continue;
-    const planner::TermNode& target = pool.term(rule.target);
-    planner::SlotId slot = -1;
-    if (target.op == planner::TermOp::Slot) {
-      slot = target.a;
-    } else if (target.op == planner::TermOp::DynSlot) {
-      const auto arg_terms = pool.term_args(rule.target, problem_->arity(target.a));
-      std::vector<planner::Value> args;
-      for (const planner::TermId arg : arg_terms) args.push_back(pool.eval(arg, state, t, *problem_));
-      slot = problem_->slot_of(target.a, args);
-    }
-    if (slot < 0) continue;
-    out.push_back({slot, pool.eval(rule.value, state, t, *problem_)});
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return observation_of(*problem_, a, state, t);
 }
 
 void PolicyController::enter(std::int32_t id) {
@@ -129,21 +109,10 @@ void PolicyController::enter(std::int32_t id) {
     return;
   }
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(node.action)];
-  drawn_ = cmd.nominal;
   const planner::Action& act = problem_->robot_actions[static_cast<std::size_t>(node.action)];
   const bool uncertain = act.durations.size() > 1;
-  if (uncertain) {
-    // Drawn here, once per action, from a stream of its own: a fixed-duration run draws nothing.
-    double u = sim::uniform01(sim_.rng().stream("robot-durations"));
-    drawn_ = act.durations.back().minutes;
-    for (const planner::DurationPoint& dp : act.durations) {
-      if (u < dp.probability) {
-        drawn_ = dp.minutes;
-        break;
-      }
-      u -= dp.probability;
-    }
-  }
+  // Drawn here, once per action, from a stream of its own: a fixed-duration run draws nothing.
+  drawn_ = drawn_minutes(act, cmd.nominal, sim_);
   // Staying where the human is believed to be breaks a constraint already: a plan from here
   // (leaving), if the monitor has one; a move is guarded when it is about to drive instead.
   if (options_.guard && cmd.kind != CommandKind::go_to && unsafe_here(nullptr)) {
@@ -297,13 +266,7 @@ bool PolicyController::replan_for_human(std::int32_t id) {
 }
 
 sim::SimTime PolicyController::estimated_drive_ms(const std::string& place) const {
-  const auto spot = sim::resolve_place(sim_.plan(), place);
-  if (!spot) return 0;
-  const auto path = sim_.navigator().plan(sim_.world().position(sim::Agent::robot), spot->at);
-  if (!path) return 0;
-  // One physics step per waypoint of slack: the world rounds each leg up to whole steps.
-  return sim::travel_time_ms(path->length, sim_.world().agent_def(sim::Agent::robot).speed) +
-         static_cast<sim::SimTime>(path->waypoints.size()) * sim_.world().step_ms();
+  return executor::estimated_drive_ms(sim_, sim::Agent::robot, place);
 }
 
 void PolicyController::command_done(bool ok, const std::string& why) {
@@ -705,17 +668,7 @@ double PolicyController::node_cost(const planner::PolicyNode& node) const {
 }
 
 std::string PolicyController::sequence_text(const planner::ObservationSequence& seq) const {
-  std::string out;
-  for (const planner::Observation& obs : seq) {
-    out += '[';
-    for (std::size_t i = 0; i < obs.size(); ++i) {
-      if (i) out += ' ';
-      out += problem_->slots[static_cast<std::size_t>(obs[i].slot)].name + " = " +
-             problem_->slot_value_name(obs[i].slot, obs[i].value);
-    }
-    out += ']';
-  }
-  return out;
+  return executor::sequence_text(*problem_, seq);
 }
 
 }  // namespace cohabit::executor

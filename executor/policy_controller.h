@@ -117,7 +117,7 @@ struct Retreat {
 };
 
 /// Runs one policy on one HomeSim.
-class PolicyController : public RobotController {
+class PolicyController : public RobotController, public ActivityEndListener {
  public:
   /// Binds every robot action of the search's problem (throws BindError before anything runs)
   /// and takes over `sim`'s activity-end callback. `search`, `policy` and `sim` must outlive it.
@@ -185,14 +185,14 @@ class PolicyController : public RobotController {
   /// the action it belongs to may arrive while the next one runs: if the sequence seen at the
   /// end of an action matches no edge, the controller retries without the detections that came
   /// from earlier actions' time (logged as `late-observation`) before giving up.
-  void report_activity_end(const std::string& action, double end_minute);
+  void report_activity_end(const std::string& action, double end_minute) override;
 
   /// The recognizer has taken in the planner minute that ends now (after its completions were
   /// reported). A decision due at this same instant waits for it: the slice ending at minute m
   /// is computed once everything that happened up to m has, after the robot's action that also
   /// ends at m, so deciding first would branch without the last minute of evidence (the end of
   /// an activity at m - 1 is then seen one action late, as an unexpected observation).
-  void recognizer_minute_done();
+  void recognizer_minute_done() override;
 
   /// The planner state the world is in now (mapped over the current belief's first state).
   [[nodiscard]] std::vector<planner::Value> mapped_state();

@@ -26,7 +26,7 @@ std::string number(double v) {
 }  // namespace
 
 RecognitionRun::RecognitionRun(const planner::Problem& problem, const sim::FloorPlan& plan,
-                               const ScenarioDef& scenario, sim::HomeSim& sim, PolicyController* controller,
+                               const ScenarioDef& scenario, sim::HomeSim& sim, ActivityEndListener* controller,
                                TrainingCache* training)
     : problem_(problem), plan_(plan), scenario_(scenario), sim_(sim), controller_(controller) {
   std::vector<std::string> rooms;

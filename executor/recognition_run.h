@@ -3,7 +3,7 @@
 // RecognitionRun owns the recognizer of one run (trained first, executor/recognizer_training.h)
 // and, every planner minute, hands it the sensor readings of that minute (sim::Sensors; never
 // the simulator's truth) and, with RecognizerConfig::Kind::hmm, passes its completion events to
-// the PolicyController as the observations the policy branches on. With the oracle the
+// the controller (an ActivityEndListener) as the observations the policy branches on. With the oracle the
 // controller keeps the human's own activity ends and the recognizer only runs alongside, so a
 // run can be scored either way.
 //
@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "executor/home_recognizer.h"
-#include "executor/policy_controller.h"
+#include "executor/robot_controller.h"
 #include "executor/recognizer_training.h"
 #include "executor/scenario_setup.h"
 #include "planner/problem.h"
@@ -63,7 +63,7 @@ class RecognitionRun {
   /// agendas the recognizer cannot use.
   /// `training` (may be null) shares the trained HMM between the runs of one scenario.
   RecognitionRun(const planner::Problem& problem, const sim::FloorPlan& plan, const ScenarioDef& scenario,
-                 sim::HomeSim& sim, PolicyController* controller, TrainingCache* training = nullptr);
+                 sim::HomeSim& sim, ActivityEndListener* controller, TrainingCache* training = nullptr);
 
   /// Call after every step of the simulation (`dt` ms just simulated, steps of at most a minute
   /// that meet every minute's end): samples the truth for the score and, when sim.now() ends a
@@ -100,7 +100,7 @@ class RecognitionRun {
   const sim::FloorPlan& plan_;
   const ScenarioDef& scenario_;
   sim::HomeSim& sim_;
-  PolicyController* controller_;
+  ActivityEndListener* controller_;
   RecognizerLayout layout_;
   RecognitionScore score_;
   std::unique_ptr<HomeRecognizer> recognizer_;

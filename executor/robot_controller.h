@@ -63,4 +63,16 @@ class RobotController {
   [[nodiscard]] virtual std::size_t decisions() const = 0;
 };
 
+/// A controller that branches on the human's activities and hears of their ends from the
+/// recognizer (executor/recognition_run.h) rather than from the simulated human.
+class ActivityEndListener {
+ public:
+  virtual ~ActivityEndListener() = default;
+  /// The recognizer detected that the human finished planner human action `action`, which it
+  /// places at planner minute `end_minute`.
+  virtual void report_activity_end(const std::string& action, double end_minute) = 0;
+  /// The recognizer has taken in the planner minute that ends now (after its completions).
+  virtual void recognizer_minute_done() = 0;
+};
+
 }  // namespace cohabit::executor

@@ -319,7 +319,12 @@ ScenarioCheck check_scenario(const planner::Problem& problem, const sim::FloorPl
   c.initial_positions();
   c.dock();
   c.walk_agendas(out.notes);
-  for (std::size_t a = 0; a < problem.agendas.size(); ++a) {
+  // The way out is searched over one robot's actions; several robots (D6) are left to the
+  // planner, which finds a policy or says why it cannot.
+  if (problem.several_robots())
+    out.notes.push_back("the robots' way out along each agenda is not checked with several robots (the planner's "
+                        "policy shows it)");
+  for (std::size_t a = 0; a < problem.agendas.size() && !problem.several_robots(); ++a) {
     AgendaReach r = agenda_reach(problem, a, max_beliefs);
     const planner::Agenda& agenda = problem.agendas[a];
     if (r.verdict == AgendaReach::Verdict::initial_violation) {

@@ -20,7 +20,46 @@ const planner::Value* slot_value(const planner::Problem& p, const std::vector<pl
   return nullptr;
 }
 
+/// Where the object initial state variable `var` names stands: the dock object is robot
+/// `robot`'s bay at the dock (sim::dock_bay), a room its interior point; nullopt when the problem
+/// has no such variable.
+std::optional<sim::Vec2> place_of(const planner::Problem& problem, const sim::FloorPlan& plan, const StateMapping& mapping,
+                                  const std::vector<planner::Value>& s0, const std::string& var, std::size_t robot) {
+  const planner::Value* v = slot_value(problem, s0, var);
+  if (!v) return std::nullopt;
+  const std::string& name = problem.objects[static_cast<std::size_t>(*v)];
+  if (name == mapping.dock_object && plan.dock) {
+    if (const std::optional<sim::Vec2> bay = sim::dock_bay(plan, robot)) return *bay;
+    throw ScenarioError("the dock's room has no space for a bay for robot " +
+                        problem.objects[static_cast<std::size_t>(problem.robots.at(robot))] + ", " +
+                        sim::format_number(sim::kDockBaySpacing * static_cast<double>(robot)) +
+                        " m beside the dock (the initial value of " + var + ")");
+  }
+  const auto spot = sim::resolve_place(plan, name);
+  if (!spot) throw ScenarioError("the home has no room '" + name + "' (the initial value of " + var + ")");
+  return spot->at;
+}
+
 }  // namespace
+
+std::vector<std::optional<sim::Vec2>> robot_starts(const planner::Problem& problem, const sim::FloorPlan& plan,
+                                                   const StateMapping& mapping) {
+  const std::vector<planner::Value>& s0 = problem.initial_states.front().values;
+  if (!problem.several_robots()) return {place_of(problem, plan, mapping, s0, mapping.robot_in, 0)};
+  std::vector<std::optional<sim::Vec2>> out;
+  for (std::size_t k = 0; k < problem.robots.size(); ++k) {
+    const std::string& name = problem.objects[static_cast<std::size_t>(problem.robots[k])];
+    out.push_back(place_of(problem, plan, mapping, s0, mapping.robot_in + "(" + name + ")", k));
+    const sim::Vec2 here = out.back().value_or(sim::default_world_def(plan).robot.start);
+    for (std::size_t j = 0; j < k; ++j) {
+      const sim::Vec2 there = out[j].value_or(sim::default_world_def(plan).robot.start);
+      if (sim::distance(here, there) < 2 * sim::WorldDef{}.robot.radius)
+        throw ScenarioError("robots " + problem.objects[static_cast<std::size_t>(problem.robots[j])] + " and " + name +
+                            " start at the same place: a room holds one robot at the start, the dock one per bay");
+    }
+  }
+  return out;
+}
 
 sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::FloorPlan& plan,
                                   const ScenarioDef& scenario) {
@@ -73,17 +112,20 @@ sim::HomeSimDef make_home_sim_def(const planner::Problem& problem, const sim::Fl
   // The start of the world: the inverse of the state mapping, on the first initial state.
   const std::vector<planner::Value>& s0 = problem.initial_states.front().values;
   sim::WorldDef world = sim::default_world_def(plan);
-  auto place_of = [&](const std::string& var) -> std::optional<sim::Vec2> {
-    const planner::Value* v = slot_value(problem, s0, var);
-    if (!v) return std::nullopt;
-    const std::string& name = problem.objects[static_cast<std::size_t>(*v)];
-    if (name == scenario.mapping.dock_object && plan.dock) return plan.dock->position;
-    const auto spot = sim::resolve_place(plan, name);
-    if (!spot) throw ScenarioError("the home has no room '" + name + "' (the initial value of " + var + ")");
-    return spot->at;
-  };
-  if (auto p = place_of(scenario.mapping.robot_in)) world.robot.start = *p;
-  if (auto p = place_of(scenario.mapping.human_in)) world.human.start = *p;
+  const std::vector<std::optional<sim::Vec2>> starts = robot_starts(problem, plan, scenario.mapping);
+  if (problem.several_robots()) {
+    // One body per declared robot (D6), named as the problem names it.
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      sim::AgentDef body = world.robot;
+      if (starts[k]) body.start = *starts[k];
+      if (k == 0) world.robot = body;
+      else world.more_robots.push_back(body);
+      def.robot_names.push_back(problem.objects[static_cast<std::size_t>(problem.robots[k])]);
+    }
+  } else if (starts.front()) {
+    world.robot.start = *starts.front();
+  }
+  if (auto p = place_of(problem, plan, scenario.mapping, s0, scenario.mapping.human_in, 0)) world.human.start = *p;
   def.world = world;
 
   sim::HomeState state = sim::HomeState::for_plan(plan);

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -77,6 +78,14 @@ struct ScenarioDef {
 struct ScenarioError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// Where each robot starts in `plan` (one entry per robot of the problem, the implicit one
+/// included; nullopt: the problem has no robot-in for it, the default start): the inverse of the
+/// state mapping on the first initial state, each robot on the dock in its own bay
+/// (sim::dock_bay). Throws ScenarioError for a room the home lacks, a dock's room too small for
+/// a robot's bay, or two robots starting at one place.
+[[nodiscard]] std::vector<std::optional<sim::Vec2>> robot_starts(const planner::Problem& problem,
+                                                                 const sim::FloorPlan& plan, const StateMapping& mapping);
 
 /// The HomeSimDef of a scenario. Throws ScenarioError for an unknown agenda, a human action with
 /// no place, a place the home does not have, a noise knob that is negative or not finite, or a

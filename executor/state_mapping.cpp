@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "sim/geometry.h"
@@ -26,6 +27,18 @@ using planner::Problem;
 using planner::Range;
 using planner::Value;
 
+
+/// Sets the slot of 1-ary object function `fn` at `args` to the object named `name`; does
+/// nothing for fn < 0, an unknown name, one outside the range or arguments without a slot.
+void set_object_slot(const Problem& p, int fn, const Value (&args)[1], const std::string& name, std::vector<Value>& state) {
+  if (fn < 0 || name.empty()) return;
+  const planner::Function& f = p.functions[static_cast<std::size_t>(fn)];
+  if (f.range.kind != Range::Kind::Object) return;
+  const ObjectId o = find_object(p, name);
+  const planner::SlotId s = p.slot_of(fn, args);
+  if (o < 0 || s < 0 || !f.range.contains(o, p.types)) return;
+  state[static_cast<std::size_t>(s)] = o;
+}
 
 /// Writes a boolean into 0-ary function `fn`.
 void set_bool(const Problem& p, int fn, bool value, std::vector<Value>& state) {
@@ -59,12 +72,27 @@ std::vector<Value> planner_state(const Problem& problem, sim::HomeSim& sim, cons
   std::vector<Value> state = defaults;
   const sim::FloorPlan& plan = sim.plan();
 
-  // robot-in: the dock when parked on it, else the room.
-  const sim::Vec2 robot = sim.world().position(sim::Agent::robot);
-  const int robot_fn = find_function(problem, mapping.robot_in, 0);
-  const bool docked = plan.dock && sim::distance(robot, plan.dock->position) < mapping.dock_radius_m &&
-                      find_object(problem, mapping.dock_object) >= 0;
-  set_object(problem, robot_fn, docked ? mapping.dock_object : sim::room_name_at(plan, robot), state);
+  // robot-in: the dock when parked on it (each robot at its own bay, sim::dock_bay), else the
+  // room; robot-in(v) per declared robot v with several robots (D6).
+  const bool dock_object = plan.dock && find_object(problem, mapping.dock_object) >= 0;
+  auto place_of = [&](std::size_t k) {
+    const sim::Vec2 at = sim.world().position(sim::Agent::robot_number(k));
+    const std::optional<sim::Vec2> bay = sim::dock_bay(plan, k);
+    const bool docked = dock_object && bay && sim::distance(at, *bay) < mapping.dock_radius_m;
+    return docked ? mapping.dock_object : sim::room_name_at(plan, at);
+  };
+  set_object(problem, find_function(problem, mapping.robot_in, 0), place_of(0), state);
+  const int robot_in_of = find_function(problem, mapping.robot_in, 1);
+  const int has_drink_of = find_function(problem, mapping.has_drink, 1);
+  for (std::size_t k = 0; k < problem.robots.size() && k < sim.robot_count(); ++k) {
+    const Value arg[] = {problem.robots[k]};
+    set_object_slot(problem, robot_in_of, arg, place_of(k), state);
+    if (has_drink_of >= 0)
+      if (const planner::SlotId s = problem.slot_of(has_drink_of, arg); s >= 0 &&
+          problem.functions[static_cast<std::size_t>(has_drink_of)].range.kind == Range::Kind::Bool)
+        state[static_cast<std::size_t>(s)] =
+            sim.state().drink == sim::DrinkAt::robot && sim.state().drink_carrier == k ? 1 : 0;
+  }
 
   // human-in: the room.
   set_object(problem, find_function(problem, mapping.human_in, 0),

@@ -6,11 +6,15 @@
 //
 //   robot-in              the object named like the room the robot is in, or the dock object
 //                         when the robot stands within `dock_radius_m` of the dock position
+//   robot-in(v)           the same per declared robot v (several robots, D6: the k-th object of
+//                         type robot is the k-th robot body; each docks at its own bay,
+//                         sim::dock_bay)
 //   human-in              the object named like the room the human is in
 //   dirt(r)               round(dirt in room r), clamped to the variable's range, for every
 //                         room of the home whose name is an object of the parameter's type
 //   human-wants-drink     HomeState::human_wants_drink
 //   robot-has-drink       the drink is carried by the robot
+//   robot-has-drink(v)    the drink is carried by robot v (several robots)
 //
 // Everything else keeps its value from `defaults` (e.g. the problem's first initial state).
 // Variables the problem lacks are skipped, and so is a value the variable cannot take (a room

@@ -29,6 +29,14 @@ HomeSim::HomeSim(FloorPlan plan, HomeSimDef def)
       if (other->name() == name) throw std::invalid_argument("HomeSim: two robots named '" + name + "'");
     const RobotDef& figures = k == 0 || k > def.more_robots.size() ? def.robot : def.more_robots[k - 1];
     robots_.push_back(std::make_unique<Robot>(ctx, figures, body, std::move(name)));
+    if (k > 0 && plan_.dock) {
+      const std::optional<Vec2> bay = dock_bay(plan_, k);
+      if (!bay)
+        throw std::invalid_argument("HomeSim: the dock's room has no space for a bay for robot " + std::to_string(k + 1) +
+                                    " (" + robots_.back()->name() + "), " + format_number(kDockBaySpacing * static_cast<double>(k)) +
+                                     " m beside the dock");
+      robots_.back()->set_dock_bay(*bay);
+    }
   }
   sensors_ = std::make_unique<Sensors>(ctx, rng_, *human_, robot(), std::move(def.sensors), def.noise);
   for (std::size_t k = 1; k < robots; ++k) sensors_->also_watch(*robots_[k]);

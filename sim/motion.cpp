@@ -65,6 +65,34 @@ std::optional<PlaceSpot> resolve_place(const FloorPlan& plan, std::string_view n
   return PlaceSpot{interior_point(plan.rooms[static_cast<std::size_t>(r)].outline), r};
 }
 
+std::optional<Vec2> dock_bay(const FloorPlan& plan, std::size_t k) {
+  if (!plan.dock) return std::nullopt;
+  const Vec2 dock = plan.dock->position;
+  if (k == 0) return dock;
+  const int room = room_at(plan, dock);
+  if (room < 0) return std::nullopt;
+  const Polygon& outline = plan.rooms[static_cast<std::size_t>(room)].outline;
+  const Vec2 toward = interior_point(outline) - dock;
+  const double len = length(toward);
+  if (!(len > 0)) return std::nullopt;
+  // Beside the dock, across the way into the room (a robot leaving the dock drives toward the
+  // room's middle, so bays in that direction would stand in its way): the candidate offsets
+  // +1, -1, +2, -2, ... spacings, keeping those with a robot's clearance from every wall; bay k
+  // is the k-th kept.
+  const Vec2 side{-toward.y / len, toward.x / len};
+  const double clearance = WorldDef{}.robot.radius + 0.02;
+  std::size_t kept = 0;
+  for (int step = 1; step <= 2 * static_cast<int>(kMaxRobots); ++step) {
+    const double offset = kDockBaySpacing * ((step + 1) / 2) * (step % 2 == 1 ? 1.0 : -1.0);
+    const Vec2 bay = dock + side * offset;
+    if (room_at(plan, bay) != room) continue;
+    bool clear = true;
+    for (const Segment& w : walls(plan)) clear = clear && distance_to_segment(bay, w) >= clearance;
+    if (clear && ++kept == k) return bay;
+  }
+  return std::nullopt;
+}
+
 std::string room_name_at(const FloorPlan& plan, Vec2 p) {
   const int r = room_at(plan, p);
   return r < 0 ? std::string() : plan.rooms[static_cast<std::size_t>(r)].name;

@@ -105,6 +105,17 @@ struct PlaceSpot {
 /// or the dock's position for "dock"; nullopt for an unknown name.
 [[nodiscard]] std::optional<PlaceSpot> resolve_place(const FloorPlan& plan, std::string_view name);
 
+/// Where robot number `k` parks at the dock (several robots, each its own bay): bay 0 is the
+/// dock's position; the others stand beside it in a row across the way into its room (at right
+/// angles to the line from the dock to the room's interior point, so that no bay is in the way of
+/// a robot leaving the dock), kDockBaySpacing apart, alternately on either side, each inside the
+/// room and a robot's radius plus 2 cm from every wall. nullopt without a dock, or when the room
+/// has no place for bay k.
+[[nodiscard]] std::optional<Vec2> dock_bay(const FloorPlan& plan, std::size_t k);
+
+/// Metres between two robots' bays at the dock: two 0.17 m discs with room to spare.
+inline constexpr double kDockBaySpacing = 0.4;
+
 /// The name of the room containing `p`, or "" if none.
 [[nodiscard]] std::string room_name_at(const FloorPlan& plan, Vec2 p);
 

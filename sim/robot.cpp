@@ -116,7 +116,7 @@ void Robot::go_to(const std::string& place, CommandDone done) {
   if (!begin("go-to", place, done)) return;
   const std::optional<PlaceSpot> spot = resolve_place(ctx_.plan, place);
   if (!spot) return finish(false, "unknown place " + place);
-  drive_to(spot->at, [this] { finish(true, {}); });
+  drive_to(place == "dock" && bay_ ? *bay_ : spot->at, [this] { finish(true, {}); });
 }
 
 void Robot::clean(const std::string& room, CommandDone done) { clean(room, def_.clean_duration, std::move(done)); }
@@ -170,7 +170,7 @@ void Robot::dock_and_charge(SimTime duration, CommandDone done) {
       finish(true, {});
     });
   };
-  const Vec2 dock = ctx_.plan.dock->position;
+  const Vec2 dock = bay_.value_or(ctx_.plan.dock->position);
   if (distance(ctx_.world.position(agent_), dock) <= kAtDockM) return charge();
   drive_to(dock, charge);
 }

@@ -34,6 +34,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "sim/event_queue.h"
@@ -109,6 +110,9 @@ class Robot {
   [[nodiscard]] Agent agent() const noexcept { return agent_; }
   /// Its name in the log.
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
+  /// Parks at `bay` when it goes to "dock" or docks (its own bay with several robots,
+  /// sim::dock_bay(); default the dock's position).
+  void set_dock_bay(Vec2 bay) { bay_ = bay; }
   /// Its battery, 0..1.
   [[nodiscard]] double battery() const { return ctx_.state.battery_of(agent_.number); }
   /// True if its battery is empty.
@@ -137,6 +141,7 @@ class Robot {
   RobotDef def_;
   Agent agent_;
   std::string name_;
+  std::optional<Vec2> bay_;  // where it docks; unset: the dock's position
   bool busy_ = false;
   std::string command_;
   CommandDone done_;

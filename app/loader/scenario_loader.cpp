@@ -211,18 +211,16 @@ bool check_scenario_humans(const ScenarioFile& scenario, const planner::Problem&
   return false;
 }
 
-bool check_scenario_robots(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags) {
+bool check_scenario_robots(const ScenarioFile& scenario, const planner::Problem& problem, const sim::FloorPlan& plan,
+                           planner::Diagnostics& diags) {
   if (!problem.several_robots()) return true;
-  // The simulated home has one robot body (sim::Robot) and the executor drives one: several
-  // robots are planned (docs/planner.md D6), not run.
-  std::string names;
-  for (const planner::ObjectId r : problem.robots)
-    names += (names.empty() ? "" : ", ") + problem.objects[static_cast<std::size_t>(r)];
-  diags.error(scenario.problem_loc.line > 0 ? scenario.problem_loc : scenario.loc,
-              "the problem declares " + std::to_string(problem.robots.size()) + " robots (" + names +
-                  "), but a scenario runs one: the simulated home has one robot; plan it with "
-                  "'cohabit plan' (docs/planner.md D6)");
-  return false;
+  try {
+    (void)executor::robot_starts(problem, plan, scenario.def.mapping);
+  } catch (const executor::ScenarioError& e) {
+    diags.error(scenario.problem_loc.line > 0 ? scenario.problem_loc : scenario.loc, e.what());
+    return false;
+  }
+  return true;
 }
 
 executor::ScenarioSources scenario_sources(const ScenarioFile& scenario) {
@@ -246,7 +244,7 @@ std::optional<ScenarioBundle> load_scenario_bundle(const std::string& path, plan
   std::unique_ptr<planner::Problem> problem = load_grounded_problem(scenario->problem, diags);
   if (problem) {
     const bool humans = check_scenario_humans(*scenario, *problem, diags);
-    if (!check_scenario_robots(*scenario, *problem, diags) || !humans) return std::nullopt;
+    if ((plan && !check_scenario_robots(*scenario, *problem, *plan, diags)) || !humans) return std::nullopt;
   }
   if (!plan || !problem || !diags.ok()) return std::nullopt;
   return ScenarioBundle{std::move(*scenario), std::move(*plan), std::move(problem)};

@@ -42,9 +42,11 @@ bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& di
 /// Whether `problem` has at most one human (the simulated home has one resident); otherwise an
 /// error at the scenario's `problem:` saying that several humans are planned, not run (D5).
 bool check_scenario_humans(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags);
-/// Whether `problem` has at most one robot (the simulated home has one robot body); otherwise an
-/// error at the scenario's `problem:` saying that several robots are planned, not run (D6).
-bool check_scenario_robots(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags);
+/// Whether the robots of `problem` fit the home `plan` at the start (several robots, D6: a robot
+/// body each, executor::robot_starts): each one on the dock has a bay there, no two start in one
+/// room; otherwise an error at the scenario's `problem:`. True with one robot.
+bool check_scenario_robots(const ScenarioFile& scenario, const planner::Problem& problem, const sim::FloorPlan& plan,
+                           planner::Diagnostics& diags);
 
 /// Loads a scenario file (not the files it names). nullopt after errors, all in `diags`.
 std::optional<ScenarioFile> load_scenario_file(const std::string& path, planner::Diagnostics& diags);

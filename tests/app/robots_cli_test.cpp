@@ -193,25 +193,54 @@ std::string scenario_with_problem(const std::string& name, const std::string& pr
   return path;
 }
 
-TEST(RobotsCli, AProblemWithSeveralRobotsIsPlannedNotRun) {
-  const std::string path = scenario_with_problem(
-      "two-robots", std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-robots.yaml");
-  const std::string out = testing::fresh_dir("robots", "two-robots-out");
+TEST(RobotsCli, AScenarioWithSeveralRobotsRuns) {
+  // The shipped one: two vacuums, a body each (docs/executor.md, "Several robots").
+  const std::string path = std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-robots-run.yaml";
+  const std::string out = testing::fresh_dir("robots", "two-robots-run");
+  const auto r = run_cohabit("run " + path + " --out " + out + " --no-frames");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("three-rooms-two-robots (human-aware): goals achieved"), std::string::npos) << r.output;
+  const std::string events = testing::slurp(out + "/events.jsonl");
+  EXPECT_NE(events.find("\"kind\":\"robot-command-start\",\"who\":\"v2\""), std::string::npos);
+  EXPECT_NE(events.find("\"action\":\"robot-clean(v1,r1) + robot-clean(v2,r2)\""), std::string::npos);
+  const auto t = run_cohabit("test " + path);
+  EXPECT_EQ(t.code, 0) << t.output;
+  const auto c = run_cohabit("check " + path);
+  EXPECT_EQ(c.code, 0) << c.output;
+  EXPECT_NE(c.output.find("note: the robots' way out along each agenda is not checked with several robots"),
+            std::string::npos)
+      << c.output;
+  // The one controller that drives a single robot says so.
+  const auto reactive = run_cohabit("run " + path + " --out " + out + " --controller reactive");
+  EXPECT_EQ(reactive.code, 2) << reactive.output;
+  EXPECT_NE(reactive.output.find("the reactive controller drives one robot, and the problem has 2 (use human-aware, "
+                                 "no-monitor, conformant, human-unaware or oracle)"),
+            std::string::npos)
+      << reactive.output;
+}
+
+TEST(RobotsCli, RobotsThatCannotStartApartAreRefusedAtTheProblemLine) {
+  const std::string dir = testing::fresh_dir("robots", "same-room-problem");
+  std::filesystem::create_directories(dir);
+  std::string text = testing::slurp(std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-robots-indoors.yaml");
+  text.replace(text.find("  robot-in(v2): dock"), 20, "  robot-in(v2): r1  ");
+  text.replace(text.find("  robot-in(v1): dock"), 20, "  robot-in(v1): r1  ");
+  std::ofstream(dir + "/problem.yaml") << text;
+  const std::string path = scenario_with_problem("same-room", dir + "/problem.yaml");
+  const std::string out = testing::fresh_dir("robots", "same-room-out");
   for (const std::string& command :
-       std::vector<std::string>{"run " + path + " --out " + out, "test " + path, "sweep " + path + " --out " + out,
-                                "check " + path}) {
+       std::vector<std::string>{"run " + path + " --out " + out, "test " + path, "check " + path}) {
     const auto r = run_cohabit(command);
     EXPECT_EQ(r.code, 2) << command << "\n" << r.output;
-    EXPECT_NE(r.output.find("scenario.yaml:9:10: error: the problem declares 2 robots (v1, v2), but a scenario runs "
-                            "one: the simulated home has one robot; plan it with 'cohabit plan' (docs/planner.md D6)"),
+    EXPECT_NE(r.output.find("scenario.yaml:9:10: error: robots v1 and v2 start at the same place: a room holds one "
+                            "robot at the start, the dock one per bay"),
               std::string::npos)
         << command << "\n" << r.output;
   }
   EXPECT_FALSE(std::filesystem::exists(out + "/events.jsonl"));
-  EXPECT_FALSE(std::filesystem::exists(out + "/results.csv"));
 }
 
-TEST(RobotsCli, SeveralHumansAndSeveralRobotsAreBothReported) {
+TEST(RobotsCli, SeveralHumansAreRefusedBesideSeveralRobots) {
   const std::string dir = testing::fresh_dir("robots", "both-problem");
   std::filesystem::create_directories(dir);
   const std::string problem = dir + "/both.yaml";
@@ -227,9 +256,7 @@ TEST(RobotsCli, SeveralHumansAndSeveralRobotsAreBothReported) {
   EXPECT_NE(r.output.find(":9:10: error: the problem declares 2 humans (alice, bob), but a scenario runs one"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find(":9:10: error: the problem declares 2 robots (vac, table), but a scenario runs one"),
-            std::string::npos)
-      << r.output;
+  EXPECT_EQ(r.output.find("robots (vac, table)"), std::string::npos) << "several robots run: " << r.output;
 }
 
 }  // namespace

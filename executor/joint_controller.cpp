@@ -1,0 +1,393 @@
+// Executes a several-robot policy (executor/joint_controller.h).
+#include "executor/joint_controller.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "executor/controller_support.h"
+#include "executor/state_mapping.h"
+
+namespace cohabit::executor {
+
+namespace {
+constexpr const char* kWho = "controller";
+}  // namespace
+
+JointController::JointController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
+                                 ControllerOptions options)
+    : search_(search),
+      problem_(search.space().problem()),
+      policy_(policy),
+      sim_(sim),
+      options_(std::move(options)),
+      commands_(options_.binding.bind_all(problem_)),
+      parts_(problem_.robots.size()) {
+  if (!problem_.several_robots())
+    throw std::invalid_argument("JointController: the problem declares fewer than two robots (use PolicyController)");
+  if (sim_.robot_count() != problem_.robots.size())
+    throw std::invalid_argument("JointController: the problem has " + std::to_string(problem_.robots.size()) +
+                                " robots, the home " + std::to_string(sim_.robot_count()) + " robot bodies");
+  if (options_.guard) throw std::invalid_argument("JointController: guarding against the human is not supported yet");
+  sim_.human().on_activity_end([this](const sim::Activity& a, sim::SimTime) { activity_end(a); });
+}
+
+const std::string& JointController::robot_name(std::size_t r) const {
+  return problem_.objects[static_cast<std::size_t>(problem_.robots[r])];
+}
+
+void JointController::start() {
+  if (started_) return;
+  started_ = true;
+  sim_.start();
+  if (policy_.nodes.empty()) {
+    end(RunOutcome::failure);
+    return;
+  }
+  enter(0);
+}
+
+void JointController::run(sim::SimTime limit, sim::SimTime step_ms) {
+  start();
+  while (!finished() && sim_.now() < limit) sim_.run_until(std::min(limit, sim_.now() + step_ms));
+}
+
+planner::Time JointController::planner_now() const {
+  return node_rt_ + static_cast<planner::Time>((sim_.now() - node_start_) / kMsPerMinute);
+}
+
+std::vector<planner::Value> JointController::mapped_state() {
+  const planner::Space& space = search_.space();
+  std::vector<planner::Value> defaults = problem_.initial_states.front().values;
+  if (node_ >= 0) {
+    const auto belief = space.belief(policy_.nodes[static_cast<std::size_t>(node_)].belief);
+    if (!belief.empty()) {
+      const auto s = space.state(space.situation(belief.front().situation).state);
+      defaults.assign(s.begin(), s.end());
+    }
+  }
+  return planner_state(problem_, sim_, options_.mapping, defaults);
+}
+
+void JointController::enter(std::int32_t id) {
+  const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(id)];
+  const planner::Space& space = search_.space();
+  node_ = id;
+  node_start_ = sim_.now();
+  node_rt_ = space.robot_time(node.belief);
+  human_obs_.clear();
+  human_obs_late_.clear();
+  visited_.push_back(id);
+  robot_cost_ += node_cost(node);
+  sim_.log()
+      .record(sim_.now(), "policy-node", kWho)
+      .with("node", id)
+      .with("action", planner::action_name(node, space))
+      .with("rt", node_rt_)
+      .with("terminal", node.terminal())
+      .with("plan", std::int64_t{0});
+  if (node.terminal()) {
+    end(node.success() ? RunOutcome::success : RunOutcome::failure);
+    return;
+  }
+  const auto choice = space.choice(node.action);
+  // Every idle robot's part first, then the commands: a command that fails at once ends the run
+  // with every part of the node already known.
+  std::vector<std::pair<std::size_t, std::int32_t>> starts;
+  for (std::size_t r = 0; r < parts_.size() && r < choice.size(); ++r) {
+    if (choice[r] == planner::kChoiceStop) parts_[r].state = Part::State::stopped;
+    else if (choice[r] >= 0) starts.emplace_back(r, choice[r]);
+  }
+  for (const auto& [r, a] : starts) {
+    const planner::Action& act = problem_.robot_actions[static_cast<std::size_t>(a)];
+    begin(r, a, drawn_minutes(act, commands_[static_cast<std::size_t>(a)].nominal, sim_));
+    if (finished()) return;
+  }
+  maybe_decide();
+}
+
+void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes) {
+  Part& part = parts_[r];
+  part = Part{};
+  part.state = Part::State::busy;
+  part.action = a;
+  part.end = node_rt_ + minutes;
+  part.start_ms = sim_.now();
+  part.end_ms = part.start_ms + minutes * kMsPerMinute;
+  part.uncertain = problem_.robot_actions[static_cast<std::size_t>(a)].durations.size() > 1;
+  const RobotCommand& cmd = commands_[static_cast<std::size_t>(a)];
+  sim::Robot& robot = sim_.robot(r);
+  auto done = [this, r](bool ok, std::string why) { command_done(r, ok, why); };
+  const sim::SimTime length = minutes * kMsPerMinute;
+  switch (cmd.kind) {
+    case CommandKind::go_to: {
+      // robot-in(v) changes when the move ends: wait first, arrive when the planner's move ends.
+      const sim::SimTime wait_first =
+          std::max<sim::SimTime>(0, length - estimated_drive_ms(sim_, sim::Agent::robot_number(r), cmd.argument));
+      if (wait_first > 0) {
+        robot.wait(wait_first, [this, r, done](bool ok, std::string why) {
+          if (!ok) return done(false, why);
+          drive(r);
+        });
+      } else {
+        drive(r);
+      }
+      break;
+    }
+    case CommandKind::clean:
+      if (part.uncertain) robot.clean(cmd.argument, length, done);
+      else robot.clean(cmd.argument, done);
+      break;
+    case CommandKind::wait: robot.wait(length, done); break;
+    case CommandKind::get_drink: robot.get_drink(done); break;
+    case CommandKind::deliver: robot.deliver(done); break;
+  }
+}
+
+void JointController::drive(std::size_t r) {
+  if (finished()) return;
+  const RobotCommand& cmd = commands_[static_cast<std::size_t>(parts_[r].action)];
+  sim_.robot(r).go_to(cmd.argument, [this, r](bool ok, std::string why) { command_done(r, ok, why); });
+}
+
+void JointController::command_done(std::size_t r, bool ok, const std::string& why) {
+  if (finished()) return;
+  Part& part = parts_[r];
+  const RobotCommand& cmd = commands_[static_cast<std::size_t>(part.action)];
+  if (!ok && why == "blocked" && cmd.kind == CommandKind::go_to && part.retries < kMaxDriveRetries) {
+    // The human or another robot in the way: wait for the way to clear and try again.
+    ++part.retries;
+    sim_.log()
+        .record(sim_.now(), "controller-retry", kWho)
+        .with("node", node_)
+        .with("robot", robot_name(r))
+        .with("action", cmd.action_name)
+        .with("attempt", part.retries);
+    sim_.robot(r).wait(kRetryWaitMs, [this, r](bool wait_ok, std::string wait_why) {
+      if (!wait_ok) return command_done(r, false, wait_why);
+      drive(r);
+    });
+    return;
+  }
+  if (!ok) {
+    sim_.log()
+        .record(sim_.now(), "controller-command-failed", kWho)
+        .with("node", node_)
+        .with("robot", robot_name(r))
+        .with("action", cmd.action_name)
+        .with("why", why);
+    end(RunOutcome::command_failed);
+    return;
+  }
+  const sim::SimTime remaining = part.end_ms - sim_.now();
+  if (remaining > 0) {
+    sim_.robot(r).wait(remaining, [this, r](bool wait_ok, std::string wait_why) {
+      if (!wait_ok) return command_done(r, false, wait_why);
+      parts_[r].done = true;
+      maybe_decide();
+    });
+    return;
+  }
+  if (remaining < 0)
+    sim_.log()
+        .record(sim_.now(), "controller-late", kWho)
+        .with("node", node_)
+        .with("robot", robot_name(r))
+        .with("action", cmd.action_name)
+        .with("overrun-ms", static_cast<std::int64_t>(-remaining));
+  part.done = true;
+  maybe_decide();
+}
+
+planner::Time JointController::next_end() const {
+  planner::Time t = -1;
+  for (const Part& p : parts_)
+    if (p.state == Part::State::busy && (t < 0 || p.end < t)) t = p.end;
+  return t;
+}
+
+void JointController::maybe_decide() {
+  if (finished() || deciding_) return;
+  const planner::Time t = next_end();
+  if (t < 0) return;
+  for (const Part& p : parts_)
+    if (p.state == Part::State::busy && p.end == t && !p.done) return;
+  deciding_ = true;
+  if (options_.recognized_activity_ends && sim_.now() % kMsPerMinute == 0) {
+    decision_waits_ = true;  // recognizer_minute_done() comes at this same instant
+    return;
+  }
+  sim_.queue().schedule(0, [this] { decision(); });
+}
+
+void JointController::recognizer_minute_done() {
+  if (!decision_waits_) return;
+  decision_waits_ = false;
+  sim_.queue().schedule(0, [this] { decision(); });
+}
+
+void JointController::decision() {
+  deciding_ = false;
+  if (finished()) return;
+  const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(node_)];
+  const planner::Space& space = search_.space();
+  const planner::Time t = next_end();
+  const std::vector<planner::Value> state = mapped_state();
+  // The robots ending now, in declaration order, each with its own observation (even empty).
+  std::vector<std::string> ended;
+  std::vector<std::size_t> ending;
+  planner::ObservationSequence own;
+  for (std::size_t r = 0; r < parts_.size(); ++r) {
+    const Part& p = parts_[r];
+    if (p.state != Part::State::busy || p.end != t) continue;
+    ended.push_back(robot_name(r));
+    ending.push_back(r);
+    own.push_back(observation_of(problem_, problem_.robot_actions[static_cast<std::size_t>(p.action)], state, t));
+  }
+  planner::ObservationSequence seq = human_obs_, on_time;
+  seq.insert(seq.end(), own.begin(), own.end());
+  // Without the late detections: what the planner expects when they belong to an earlier node.
+  for (std::size_t i = 0; i < human_obs_.size(); ++i)
+    if (!human_obs_late_[i]) on_time.push_back(human_obs_[i]);
+  on_time.insert(on_time.end(), own.begin(), own.end());
+  const auto here = [&](const planner::PolicyEdge& e) { return e.end == t && e.ended == ended; };
+  const auto follow = [&](const planner::PolicyEdge& edge, const planner::ObservationSequence& seen) {
+    observed_.push_back(seen);
+    std::string names;
+    for (const std::string& n : ended) names += (names.empty() ? "" : ", ") + n;
+    sim::Event& e = sim_.log()
+                        .record(sim_.now(), "policy-edge", kWho)
+                        .with("node", node_)
+                        .with("observations", sequence_text(problem_, seen))
+                        .with("target", edge.target)
+                        .with("branch", node.edges.size() > 1)
+                        .with("ended", names);
+    const auto index = static_cast<std::size_t>(&edge - node.edges.data());
+    if (node.edges.size() > 1) e.with("edge", std::string(1, static_cast<char>('a' + std::min<std::size_t>(index, 25))));
+    std::string observed;
+    for (const std::string& name : edge.observed) observed += (observed.empty() ? "" : ", ") + name;
+    if (!observed.empty()) e.with("observed", observed);
+    for (const std::size_t r : ending) parts_[r] = Part{};  // idle at the next node
+    waited_ = 0;
+    enter(edge.target);
+  };
+  if (!options_.observe) {
+    // Blind: the most probable edge among those at this time with these robots ending (the
+    // robots know that much of themselves).
+    const planner::PolicyEdge* best = nullptr;
+    for (const planner::PolicyEdge& edge : node.edges)
+      if (here(edge) && (best == nullptr || edge.probability > best->probability)) best = &edge;
+    if (best != nullptr) return follow(*best, space.observations(best->obs));
+  } else {
+    for (const planner::ObservationSequence* candidate : {&seq, &on_time}) {
+      if (candidate == &on_time && on_time.size() == seq.size()) break;
+      for (const planner::PolicyEdge& edge : node.edges) {
+        if (!here(edge) || space.observations(edge.obs) != *candidate) continue;
+        if (candidate == &on_time)
+          sim_.log().record(sim_.now(), "late-observation", kWho).with("node", node_).with("dropped",
+                                                                                            sequence_text(problem_, seq));
+        return follow(edge, *candidate);
+      }
+    }
+  }
+  // The recognizer reports an activity's end some minutes after it (its completion threshold):
+  // the robots whose actions ended wait for it, a minute at a time, before the run gives up.
+  if (options_.recognized_activity_ends && waited_ < kMaxRecognitionWaits) {
+    if (waited_++ == 0)
+      sim_.log()
+          .record(sim_.now(), "controller-wait-for-recognition", kWho)
+          .with("node", node_)
+          .with("seen", sequence_text(problem_, seq) + " at t=" + std::to_string(t));
+    deciding_ = true;
+    decision_waits_ = true;  // decided again after the next minute's recognition
+    return;
+  }
+  waited_ = 0;
+  observed_.push_back(seq);
+  std::string expected;
+  for (const planner::PolicyEdge& edge : node.edges) {
+    if (!expected.empty()) expected += " | ";
+    expected += sequence_text(problem_, space.observations(edge.obs)) + " at t=" + std::to_string(edge.end);
+  }
+  sim_.log()
+      .record(sim_.now(), "unexpected-observation", kWho)
+      .with("node", node_)
+      .with("action", planner::action_name(node, space))
+      .with("seen", sequence_text(problem_, seq) + " at t=" + std::to_string(t))
+      .with("expected", expected);
+  end(RunOutcome::unexpected_observation);
+}
+
+void JointController::activity_end(const sim::Activity& activity) {
+  if (options_.recognized_activity_ends || !activity.observable) return;
+  human_action_ended(activity.name, false);
+}
+
+void JointController::report_activity_end(const std::string& action, double end_minute) {
+  if (!options_.recognized_activity_ends) return;
+  const double node_start_minute = static_cast<double>(node_start_) / static_cast<double>(kMsPerMinute);
+  human_action_ended(action, end_minute < node_start_minute);
+}
+
+void JointController::human_action_ended(const std::string& name, bool late) {
+  if (!started_ || finished()) return;
+  const auto it = std::find_if(problem_.human_actions.begin(), problem_.human_actions.end(),
+                               [&](const planner::Action& a) { return a.name == name; });
+  if (it == problem_.human_actions.end()) {
+    sim_.log().record(sim_.now(), "controller-unknown-activity", kWho).with("activity", name);
+    return;
+  }
+  planner::Observation obs = observation_of(problem_, *it, mapped_state(), planner_now());
+  if (obs.empty()) return;
+  human_obs_.push_back(std::move(obs));
+  human_obs_late_.push_back(late);
+}
+
+void JointController::end(RunOutcome outcome) {
+  outcome_ = outcome;
+  sim_.log().record(sim_.now(), "controller-end", kWho).with("outcome", std::string(to_string(outcome))).with("node",
+                                                                                                               node_);
+}
+
+double JointController::node_cost(const planner::PolicyNode& node) const {
+  if (node.terminal()) return 0;
+  const planner::Space& space = search_.space();
+  const auto belief = space.belief(node.belief);
+  const auto best = std::max_element(belief.begin(), belief.end(),
+                                     [](const auto& a, const auto& b) { return a.probability < b.probability; });
+  const planner::Situation& sit = space.situation(best->situation);
+  double cost = 0;
+  for (const std::int32_t a : space.choice(node.action))
+    if (a >= 0)
+      cost += std::max(0, problem_.pool.eval(problem_.robot_actions[static_cast<std::size_t>(a)].cost,
+                                             space.state(sit.state), sit.rt, problem_));
+  return cost;
+}
+
+ControllerView JointController::view() const {
+  ControllerView v;
+  v.decisions = visited_.size();
+  if (node_ >= 0) {
+    const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(node_)];
+    v.node = "node " + std::to_string(node_) + ": " + planner::action_name(node, search_.space());
+    if (node.edges.size() > 1) v.node += " (branches on what it observes)";
+  }
+  if (finished()) {
+    v.action = std::string(to_string(outcome_));
+    return v;
+  }
+  // What each robot is about: its action, and the command carrying it out right now.
+  for (std::size_t r = 0; r < parts_.size(); ++r) {
+    const Part& p = parts_[r];
+    std::string part = p.state == Part::State::stopped ? "stopped"
+                       : p.state == Part::State::idle  ? "idle"
+                                                       : problem_.robot_actions[static_cast<std::size_t>(p.action)].name;
+    const std::string& command = sim_.robot(r).command();
+    if (p.state == Part::State::busy && !command.empty() && part.find(command) == std::string::npos)
+      part += " [" + command + "]";
+    v.action += (v.action.empty() ? "" : "; ") + robot_name(r) + ": " + part;
+  }
+  return v;
+}
+
+}  // namespace cohabit::executor

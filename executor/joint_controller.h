@@ -1,0 +1,146 @@
+// Executes a policy of several robots (docs/planner.md D6) on a home with a robot body per
+// declared robot, node by node.
+//
+// At a policy node every idle robot gets its part of the node's joint choice: one of its
+// actions, bound to a command of its own body (executor/command_binding.h) and padded with a wait
+// to the planner's duration (a point drawn from a distribution, D3), or `stop` (it stays where it
+// is, idle, for the rest of the run). Robots busy since an earlier node go on with their actions.
+// The next node comes at the earliest planned end of any busy robot's action, in planner
+// minutes; every robot whose action ends at that minute is idle there. Once each of those
+// robots' commands is done (a late one is logged `controller-late`), the controller forms the
+// observation sequence as the planner does: the non-empty observations of the human actions that
+// ended since the last node, in order (mapped from the world when they ended,
+// executor/state_mapping.h), then each ending robot's own observation in declaration order, each
+// possibly empty; and follows the edge with that sequence, that time and those robots ending.
+// A move waits first and drives last, as with one robot: robot-in(v) changes when its move ends.
+//
+// Ties: the decision is taken in a zero-delay event after the last ending command, so a human
+// activity ending at the same millisecond counts as before it ("human first"). With the
+// recognizer's activity ends (ControllerOptions::recognized_activity_ends) a decision due at a
+// minute's end waits for that minute's recognition, as PolicyController's does.
+//
+// What it does not do (yet): replan (the planner starts from idle robots only, so the monitor
+// cannot plan from a moment when one robot is half-way through its action), guard against a
+// human running late, or retreat. With the recognizer's activity ends, observations that match
+// no edge are waited on a minute at a time, up to 5 minutes (`controller-wait-for-recognition`):
+// the recognizer reports an end only once it is sure of it. A drive blocked by the human or by another robot is retried
+// after 10 s, three times per action; a command that fails then ends the run `command-failed`,
+// and observations that match no edge end it `unexpected-observation`. Log events (who =
+// "controller"): policy-node (with the joint `action` and `plan` 0), policy-edge (with `ended`,
+// the robots whose actions ended), controller-late, controller-retry, controller-command-failed
+// (with `robot`), controller-wait-for-recognition, unexpected-observation, late-observation,
+// controller-end.
+//
+// The controller owns the Human's activity-end callback while it exists.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "executor/command_binding.h"
+#include "executor/policy_controller.h"
+#include "executor/robot_controller.h"
+#include "planner/policy.h"
+#include "planner/search.h"
+#include "sim/home_sim.h"
+
+namespace cohabit::executor {
+
+/// Runs one several-robot policy on one HomeSim with a body per robot of the problem.
+class JointController : public RobotController, public ActivityEndListener {
+ public:
+  /// Binds every robot action (throws BindError before anything runs) and takes over `sim`'s
+  /// activity-end callback. The search's problem must declare two or more robots and `sim` have
+  /// as many robot bodies (std::invalid_argument otherwise). `search`, `policy` and `sim` must
+  /// outlive it. ControllerOptions::guard is not supported (std::invalid_argument).
+  JointController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
+                  ControllerOptions options = {});
+  JointController(const JointController&) = delete;
+  JointController& operator=(const JointController&) = delete;
+
+  /// Starts the simulation (HomeSim::start()) and enters the root node. Call once.
+  void start() override;
+  /// start() if needed, then runs the simulation in `step_ms` slices until the run has finished
+  /// or the clock reaches `limit`.
+  void run(sim::SimTime limit, sim::SimTime step_ms = 1000);
+
+  [[nodiscard]] bool finished() const noexcept override { return outcome_ != RunOutcome::running; }
+  [[nodiscard]] RunOutcome outcome() const noexcept override { return outcome_; }
+  /// The node being followed and what each robot is doing.
+  [[nodiscard]] ControllerView view() const override;
+  /// Each started action's cost, in the state the planner expected at its node (the most likely
+  /// situation of the node's belief), summed over robots.
+  [[nodiscard]] double robot_cost() const override { return robot_cost_; }
+  /// Policy nodes entered.
+  [[nodiscard]] std::size_t decisions() const override { return visited_.size(); }
+  /// The policy node ids entered, in order (the root first).
+  [[nodiscard]] const std::vector<std::int32_t>& nodes_visited() const noexcept { return visited_; }
+  /// The observation sequence seen at every decision after the root, in order.
+  [[nodiscard]] const std::vector<planner::ObservationSequence>& observed() const noexcept { return observed_; }
+  /// The current node (-1 before start()).
+  [[nodiscard]] std::int32_t node() const noexcept { return node_; }
+  /// Planner time now.
+  [[nodiscard]] planner::Time planner_now() const;
+
+  void report_activity_end(const std::string& action, double end_minute) override;
+  void recognizer_minute_done() override;
+
+ private:
+  /// One robot's part of the run now.
+  struct Part {
+    enum class State { idle, busy, stopped };
+    State state = State::idle;
+    std::int32_t action = -1;      ///< busy: the robot action (index into Problem::robot_actions)
+    planner::Time end = 0;         ///< busy: the planner minute its action ends
+    sim::SimTime start_ms = 0;     ///< busy: when it began
+    sim::SimTime end_ms = 0;       ///< busy: when its padded command is due to end
+    bool done = false;             ///< busy: its command and padding are over
+    bool uncertain = false;        ///< busy: its duration was drawn (D3)
+    int retries = 0;               ///< blocked drives retried in this action
+  };
+
+  void enter(std::int32_t node);
+  /// Starts robot `r` on action `a` for `minutes` (its own command, padded).
+  void begin(std::size_t r, std::int32_t a, planner::Time minutes);
+  /// Drives robot `r` to its action's destination, then pads to the end.
+  void drive(std::size_t r);
+  void command_done(std::size_t r, bool ok, const std::string& why);
+  /// The earliest planned end among busy robots (-1: none busy).
+  [[nodiscard]] planner::Time next_end() const;
+  /// Decides once every robot ending at next_end() is done.
+  void maybe_decide();
+  void decision();
+  void activity_end(const sim::Activity& activity);
+  void human_action_ended(const std::string& name, bool late);
+  [[nodiscard]] std::vector<planner::Value> mapped_state();
+  void end(RunOutcome outcome);
+  [[nodiscard]] double node_cost(const planner::PolicyNode& node) const;
+  [[nodiscard]] const std::string& robot_name(std::size_t r) const;
+
+  const planner::Search& search_;
+  const planner::Problem& problem_;
+  const planner::Policy& policy_;
+  sim::HomeSim& sim_;
+  ControllerOptions options_;
+  std::vector<RobotCommand> commands_;  // per robot action
+  std::vector<Part> parts_;             // per robot, declaration order
+  RunOutcome outcome_ = RunOutcome::running;
+  bool started_ = false;
+  std::int32_t node_ = -1;
+  planner::Time node_rt_ = 0;
+  sim::SimTime node_start_ = 0;
+  bool deciding_ = false;        // a decision event is scheduled
+  bool decision_waits_ = false;  // it waits for the recognizer's minute
+  planner::ObservationSequence human_obs_;
+  std::vector<bool> human_obs_late_;  // per human_obs_ entry: it ended before this node began
+  std::vector<std::int32_t> visited_;
+  std::vector<planner::ObservationSequence> observed_;
+  double robot_cost_ = 0;
+  int waited_ = 0;  // minutes the current decision has waited for the recognizer
+  static constexpr int kMaxRecognitionWaits = 5;
+  static constexpr int kMaxDriveRetries = 3;
+  static constexpr sim::SimTime kRetryWaitMs = 10'000;
+};
+
+}  // namespace cohabit::executor

@@ -1,0 +1,220 @@
+// The executor dispatching several robots (docs/planner.md D6; docs/executor.md, "Several
+// robots"): scenarios/three-rooms/two-robots-run.yaml lived out by the JointController, a robot
+// body per declared robot, each docking in its own bay, the joint policy followed node by node at
+// the earliest end of any robot's action, with the robots that ended and what they saw.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/loader/scenario_loader.h"
+#include "executor/episode.h"
+#include "executor/joint_controller.h"
+#include "executor/scenario_setup.h"
+#include "executor/state_mapping.h"
+#include "sim/motion.h"
+
+namespace cohabit::executor {
+namespace {
+
+const Scenario& two_robots() {
+  static const Scenario s = [] {
+    planner::Diagnostics diags;
+    auto bundle = app::load_scenario_bundle(
+        std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-robots-run.yaml", diags);
+    EXPECT_TRUE(bundle.has_value()) << diags.format();
+    if (!bundle) return Scenario{};
+    return Scenario{bundle->scenario.name, *bundle->problem, bundle->plan, bundle->scenario.def,
+                    bundle->scenario.until_minutes, bundle->scenario.clock_minutes};
+  }();
+  return s;
+}
+
+EpisodeOptions options(const std::string& agenda, ControllerKind kind = ControllerKind::human_aware) {
+  EpisodeOptions o;
+  o.controller = kind;
+  o.true_agenda = agenda;
+  return o;
+}
+
+struct Lived {
+  EpisodeResult result;
+  std::vector<sim::Event> events;
+  std::uint64_t hash = 0;
+  std::vector<sim::Vec2> robots;  // where each robot ended
+};
+
+Lived run(const EpisodeOptions& o) {
+  Episode e(two_robots(), o);
+  e.start();
+  while (!e.finished()) e.step();
+  Lived r;
+  r.result = e.result();
+  r.events = e.sim().log().events();
+  r.hash = e.sim().log().hash();
+  for (std::size_t k = 0; k < e.sim().robot_count(); ++k)
+    r.robots.push_back(e.sim().world().position(sim::Agent::robot_number(k)));
+  return r;
+}
+
+TEST(JointController, BothRobotsCleanAtOnceAndDockInTheirBays) {
+  ASSERT_TRUE(two_robots().problem.several_robots());
+  const Lived r = run(options("A2"));
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_EQ(r.result.success_degree, 1.0);
+  EXPECT_EQ(r.result.constraint_violation_seconds, 0);
+  EXPECT_EQ(r.result.contacts, 0u);
+  EXPECT_DOUBLE_EQ(r.result.robot_cost, 11.0) << "the plan's cost, summed over the robots";
+  // Both cleans start at the same millisecond, each by its own robot.
+  std::map<std::string, std::int64_t> clean_start;
+  std::set<std::string> who;
+  for (const sim::Event& e : r.events) {
+    if (e.kind == "robot-command-start") who.insert(e.who);
+    if (e.kind == "robot-command-start" && e.detail("command") == "clean") clean_start[e.who] = e.time;
+  }
+  EXPECT_EQ(who, (std::set<std::string>{"v1", "v2"}));
+  ASSERT_EQ(clean_start.size(), 2u);
+  EXPECT_EQ(clean_start["v1"], clean_start["v2"]);
+  // Each robot ended docked, in its own bay.
+  const sim::FloorPlan& plan = two_robots().plan;
+  ASSERT_EQ(r.robots.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_LT(sim::distance(r.robots[k], *sim::dock_bay(plan, k)), 0.05) << k;
+  EXPECT_GT(sim::distance(r.robots[0], r.robots[1]), 0.34) << "two bodies, apart";
+}
+
+TEST(JointController, NodesComeAtTheEarliestEndAndEdgesNameWhoEnded) {
+  const Lived r = run(options("A2"));
+  std::size_t nodes = 0, single = 0;
+  for (const sim::Event& e : r.events) {
+    if (e.who != "controller") continue;
+    EXPECT_NE(e.kind, "controller-late");
+    EXPECT_NE(e.kind, "unexpected-observation");
+    if (e.kind == "policy-node") {
+      // Oracle activity ends, no late command: every node at the minute of its belief.
+      EXPECT_EQ(e.time, std::stoll(e.detail("rt")) * 60'000) << e.detail("node");
+      ++nodes;
+    }
+    if (e.kind == "policy-edge") {
+      EXPECT_FALSE(e.detail("ended").empty());
+      if (e.detail("ended") == "v1") ++single;  // after v2 stopped, or while it drives
+    }
+  }
+  EXPECT_GE(nodes, 10u);
+  EXPECT_GE(single, 1u) << "some decision is v1's alone";
+}
+
+TEST(JointController, TheBranchFollowsWhatWasSeen) {
+  const Lived a1 = run(options("A1"));
+  const Lived a2 = run(options("A2"));
+  EXPECT_EQ(a1.result.success_degree, 1.0);
+  auto branch = [](const Lived& r) {
+    std::string out;
+    for (const sim::Event& e : r.events)
+      if (e.kind == "policy-edge" && e.detail("branch") == "true") out = e.detail("observations");
+    return out;
+  };
+  EXPECT_EQ(branch(a1), "[human-in = r2][]") << "her return to r2 seen, v1 ending alone";
+  EXPECT_EQ(branch(a2), "[]");
+}
+
+TEST(JointController, TheSameSeedGivesTheSameRun) {
+  EXPECT_EQ(run(options("A1")).hash, run(options("A1")).hash);
+}
+
+TEST(JointController, RecognizedEndsAreWaitedFor) {
+  // The HMM reports her moves minutes after them: the robots wait for the report rather than
+  // give up on the plan.
+  EpisodeOptions o = options("A2");
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  const Lived r = run(o);
+  EXPECT_EQ(r.result.success_degree, 1.0);
+  bool waited = false;
+  for (const sim::Event& e : r.events) waited = waited || e.kind == "controller-wait-for-recognition";
+  EXPECT_TRUE(waited);
+}
+
+TEST(JointController, BlindControllersAndTheOracleRunToo) {
+  for (const ControllerKind kind : {ControllerKind::no_monitor, ControllerKind::conformant, ControllerKind::oracle}) {
+    const Lived r = run(options("A2", kind));
+    EXPECT_EQ(r.result.success_degree, 1.0) << to_string(kind);
+    EXPECT_EQ(r.result.constraint_violation_seconds, 0) << to_string(kind);
+  }
+  EXPECT_THROW(Episode(two_robots(), options("A2", ControllerKind::reactive)), EpisodeError);
+}
+
+TEST(JointController, RefusesWhatItCannotRun) {
+  const Scenario& s = two_robots();
+  sim::HomeSim home(s.plan, make_home_sim_def(s.problem, s.plan, s.def));
+  planner::Search search(s.problem, planner::SearchOptions{});
+  search.solve();
+  const planner::Policy policy = planner::extract_policy(search);
+  ControllerOptions guarded;
+  guarded.guard = true;
+  EXPECT_THROW(JointController(search, policy, home, guarded), std::invalid_argument);
+  // A home with one robot body for a problem of two.
+  sim::HomeSim one(s.plan, sim::HomeSimDef{});
+  EXPECT_THROW(JointController(search, policy, one), std::invalid_argument);
+}
+
+TEST(JointController, TheMappingReadsEachRobot) {
+  const Scenario& s = two_robots();
+  sim::HomeSim home(s.plan, make_home_sim_def(s.problem, s.plan, s.def));
+  ASSERT_EQ(home.robot_count(), 2u);
+  EXPECT_EQ(home.robot(1).name(), "v2");
+  const std::vector<planner::Value> defaults = s.problem.initial_states.front().values;
+  auto robot_in = [&](const std::string& v) {
+    const std::vector<planner::Value> state = planner_state(s.problem, home, s.def.mapping, defaults);
+    for (std::size_t i = 0; i < s.problem.slots.size(); ++i)
+      if (s.problem.slots[i].name == "robot-in(" + v + ")") return s.problem.slot_value_name(static_cast<planner::SlotId>(i), state[i]);
+    return std::string("?");
+  };
+  EXPECT_EQ(robot_in("v1"), "dock");
+  EXPECT_EQ(robot_in("v2"), "dock") << "in its own bay";
+  home.world().place(sim::Agent::robot_number(1), {6, 2});
+  EXPECT_EQ(robot_in("v2"), "r2");
+  EXPECT_EQ(robot_in("v1"), "dock");
+  home.world().place(sim::Agent::robot_number(0), {2, 2});
+  EXPECT_EQ(robot_in("v1"), "r1");
+  home.world().place(sim::Agent::robot_number(1), *sim::dock_bay(s.plan, 1));
+  EXPECT_EQ(robot_in("v2"), "dock");
+}
+
+TEST(JointController, BaysStandBesideTheDockInItsRoom) {
+  const sim::FloorPlan& plan = two_robots().plan;
+  const sim::Vec2 dock = plan.dock->position;
+  std::vector<sim::Vec2> bays;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const auto bay = sim::dock_bay(plan, k);
+    if (!bay) break;
+    EXPECT_EQ(sim::room_name_at(plan, *bay), "r2");
+    for (const sim::Vec2& other : bays) EXPECT_GE(sim::distance(*bay, other), 0.34);
+    bays.push_back(*bay);
+  }
+  ASSERT_GE(bays.size(), 2u);
+  EXPECT_EQ(bays[0], dock);
+  EXPECT_NEAR(sim::distance(bays[1], dock), sim::kDockBaySpacing, 1e-9);
+  sim::FloorPlan none = plan;
+  none.dock.reset();
+  EXPECT_FALSE(sim::dock_bay(none, 1).has_value());
+}
+
+TEST(JointController, TwoRobotsStartingInOneRoomAreRefused) {
+  Scenario s = two_robots();
+  // Both robots start in r1 instead of the dock.
+  for (std::size_t i = 0; i < s.problem.slots.size(); ++i)
+    if (s.problem.slots[i].name.rfind("robot-in(", 0) == 0)
+      s.problem.initial_states.front().values[i] = find_object(s.problem, "r1");
+  try {
+    (void)robot_starts(s.problem, s.plan, s.def.mapping);
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("robots v1 and v2 start at the same place"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cohabit::executor
