@@ -24,11 +24,14 @@ namespace cohabit::app {
 
 namespace {
 
+/// Every controller, the sweep's default.
+constexpr const char* kAllControllers = "human-aware,conformant,no-monitor,reactive,human-unaware,oracle";
+
 struct SweepArgs {
   std::string scenario;
   std::string out;
   std::string noise = "0,0.5,1,2,4";
-  std::string controllers = "human-aware,conformant,no-monitor,reactive,human-unaware,oracle";
+  std::string controllers = kAllControllers;
   int runs = 20;
   std::string agendas;
   std::string sigma = "0";
@@ -109,6 +112,22 @@ int sweep_command(const SweepArgs& args) {
   const planner::Termination budget = command_budget(0, 0, 0);
   const auto loaded = load_runnable_scenario(args.scenario, diags, budget);
   if (!loaded) return report_load_failure("cohabit sweep", diags);
+  // The reactive controller drives one robot: by default a sweep of several robots leaves it out;
+  // asked for by name, it is refused before any run.
+  if (const planner::Problem& p = loaded->scenario.problem; p.several_robots()) {
+    const auto reactive = std::find(spec.controllers.begin(), spec.controllers.end(), executor::ControllerKind::reactive);
+    if (reactive != spec.controllers.end()) {
+      if (args.controllers != kAllControllers) {
+        std::cerr << "cohabit sweep: error: --controllers: the reactive controller drives one robot, and the scenario's "
+                     "problem has "
+                  << p.robots.size() << '\n';
+        return kExitBadInput;
+      }
+      spec.controllers.erase(reactive);
+      std::cerr << "cohabit sweep: note: the reactive controller drives one robot: left out for the " << p.robots.size()
+                << " robots of this scenario\n";
+    }
+  }
   // Each of the runs at a time plans within its share of the memory.
   spec.max_bytes = budget.max_bytes / static_cast<std::size_t>(std::max(1, spec.jobs));
   const experiments::SweepReport r = experiments::run_sweep(spec, loaded->scenario, args.out, run_tool);

@@ -219,6 +219,27 @@ TEST(RobotsCli, AScenarioWithSeveralRobotsRuns) {
       << reactive.output;
 }
 
+TEST(RobotsCli, ASweepOfSeveralRobotsLeavesTheReactiveControllerOut) {
+  const std::string path = std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-robots-run.yaml";
+  const std::string out = testing::fresh_dir("robots", "sweep");
+  const auto r = run_cohabit("sweep " + path + " --out " + out + " --runs 1 --noise 0");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("cohabit sweep: note: the reactive controller drives one robot: left out for the 2 robots"),
+            std::string::npos)
+      << r.output;
+  const std::string rows = testing::slurp(out + "/results.csv");
+  EXPECT_NE(rows.find(",oracle,"), std::string::npos) << rows;
+  EXPECT_EQ(rows.find(",reactive,"), std::string::npos) << rows;
+  const std::string refused = testing::fresh_dir("robots", "sweep-reactive");
+  const auto named = run_cohabit("sweep " + path + " --out " + refused + " --controllers reactive,oracle");
+  EXPECT_EQ(named.code, 2) << named.output;
+  EXPECT_NE(named.output.find("cohabit sweep: error: --controllers: the reactive controller drives one robot, and "
+                              "the scenario's problem has 2"),
+            std::string::npos)
+      << named.output;
+  EXPECT_FALSE(std::filesystem::exists(refused + "/results.csv"));
+}
+
 TEST(RobotsCli, RobotsThatCannotStartApartAreRefusedAtTheProblemLine) {
   const std::string dir = testing::fresh_dir("robots", "same-room-problem");
   std::filesystem::create_directories(dir);
