@@ -1,9 +1,11 @@
 #include "app/frames.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <regex>
 
 #include "experiments/file_io.h"
@@ -18,6 +20,20 @@ namespace {
 
 /// The longest frame interval: a week, the longest run (executor::kMaxUntilMinutes).
 constexpr sim::SimTime kMaxFrameIntervalMs = 7LL * 24 * 3'600'000;
+
+/// Robot `name`'s part of a controller's action for several robots, "v1: robot-move(v1,r2);
+/// v2: robot-wait(v2)" (executor::JointController::view()): "robot-wait(v2)" for "v2"; nullopt
+/// when the text has no part for it (one robot, or the outcome once the run is over).
+std::optional<std::string> part_of(const std::string& action, const std::string& name) {
+  const std::string head = name + ": ";
+  for (std::size_t at = 0; at <= action.size();) {
+    const std::size_t end = std::min(action.find("; ", at), action.size());
+    if (action.compare(at, head.size(), head) == 0 && at + head.size() <= end)
+      return action.substr(at + head.size(), end - at - head.size());
+    at = end + 2;
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -85,6 +101,21 @@ render::Scene scene_of(sim::HomeSim& sim, const executor::RobotController& contr
   const std::string& action = view.action;
   scene.robot = {world.position(sim::Agent::robot), world.heading(sim::Agent::robot), world.radius(sim::Agent::robot),
                  action, sim.battery()};
+  // The other robots. Each shows its part of the controller's action when the controller
+  // speaks for every robot ("v1: ...; v2: ..."), else the command its simulated robot runs
+  // ("" while idle, drawn "idle"). Names tell several robots apart on the map and in the panel;
+  // one robot needs none.
+  if (sim.robot_count() > 1) {
+    scene.robot.name = sim.robot(0).name();
+    if (const auto part = part_of(action, scene.robot.name)) scene.robot.action = *part;
+  }
+  for (std::size_t k = 1; k < sim.robot_count(); ++k) {
+    const sim::Agent agent = sim::Agent::robot_number(k);
+    sim::Robot& robot = sim.robot(k);
+    scene.more_robots.push_back({world.position(agent), world.heading(agent), world.radius(agent),
+                                 part_of(action, robot.name()).value_or(robot.command()), sim.state().battery_of(k),
+                                 robot.name()});
+  }
 
   const sim::Human& human = sim.human();
   std::string activity;

@@ -158,27 +158,33 @@ void draw_dock(Canvas& c, const Scene& scene, const FrameLayout& l, const MapSiz
                       colors::kDock.mix(colors::kWhite, 0.55));
 }
 
-void draw_agents(Canvas& c, const Scene& scene, const FrameLayout& l, const MapSizes& sizes, const MapLayout& map) {
-  const Point h = map.transform(scene.human.position);
-  c.disc(h, sizes.human + sizes.ring, colors::kWhite);
-  c.disc(h, sizes.human, colors::kHuman);
-
-  // The robot: disc, heading, battery gauge at its side.
-  const Point r = map.transform(scene.robot.position);
-  const float rr = sizes.robot;
+/// One robot: disc, heading, battery gauge at its side (`rr`: its disc radius, robot_radius()).
+void draw_robot(Canvas& c, const FrameLayout& l, const MapSizes& sizes, const MapLayout& map, const RobotView& robot,
+                float rr) {
+  const Point r = map.transform(robot.position);
   c.disc(r, rr + sizes.ring, rgb(0x5A2A0A));
   c.disc(r, rr, colors::kRobot);
-  const float hx = static_cast<float>(std::cos(scene.robot.heading)), hy = -static_cast<float>(std::sin(scene.robot.heading));
+  const float hx = static_cast<float>(std::cos(robot.heading)), hy = -static_cast<float>(std::sin(robot.heading));
   const Point tip{r.x + hx * rr * 0.95F, r.y + hy * rr * 0.95F};
   c.line(r, tip, std::max(2.0F, rr * 0.25F), colors::kWhite);
   c.triangle(tip, {r.x + hx * rr * 0.45F - hy * rr * 0.4F, r.y + hy * rr * 0.45F + hx * rr * 0.4F},
              {r.x + hx * rr * 0.45F + hy * rr * 0.4F, r.y + hy * rr * 0.45F - hx * rr * 0.4F}, colors::kWhite);
-  const float battery = static_cast<float>(std::clamp(scene.robot.battery, 0.0, 1.0));
+  const float battery = static_cast<float>(std::clamp(robot.battery, 0.0, 1.0));
   const float gx = r.x + rr + l.px(4), gw = l.px(5), gh = rr * 2;
   c.fill_rect(gx - 1, r.y - gh / 2 - 1, gx + gw + 1, r.y + gh / 2 + 1, rgb(0x30343A));
   c.fill_rect(gx, r.y - gh / 2, gx + gw, r.y + gh / 2, colors::kWhite);
   const Color level = battery > 0.5F ? rgb(0x3BA55C) : battery > 0.2F ? rgb(0xE0A800) : rgb(0xD93025);
   c.fill_rect(gx, r.y + gh / 2 - gh * battery, gx + gw, r.y + gh / 2, level);
+}
+
+void draw_agents(Canvas& c, const Scene& scene, const FrameLayout& l, const MapSizes& sizes, const MapLayout& map) {
+  const Point h = map.transform(scene.human.position);
+  c.disc(h, sizes.human + sizes.ring, colors::kWhite);
+  c.disc(h, sizes.human, colors::kHuman);
+  // Every robot alike, in the order of MapLayout::bodies; each of several has its own size.
+  draw_robot(c, l, sizes, map, scene.robot, sizes.robot);
+  for (const RobotView& robot : scene.more_robots)
+    draw_robot(c, l, sizes, map, robot, robot_radius(robot, l, map.transform));
 }
 
 /// The point of `box` nearest to `p`.

@@ -13,6 +13,7 @@ namespace {
 constexpr float kReferenceWidth = 960.0F;
 constexpr float kReferenceHeight = 640.0F;
 constexpr float kPanelWidth = 290.0F;  // at the reference size
+constexpr std::size_t kPanelRobots = 5;  // robots with a line and a bar in the panel, at most
 
 /// Writes the panel top to bottom; `y` is the baseline of the next line.
 class PanelWriter {
@@ -159,11 +160,21 @@ void draw_panel(Canvas& c, const Scene& scene, const FrameLayout& l, const std::
   const float legend_top = draw_legend(c, l);
   PanelWriter w(c, l);
 
-  w.section("ROBOT");
-  w.text(scene.robot.action.empty() ? "idle" : scene.robot.action, colors::kText);
-  const double battery = std::clamp(scene.robot.battery, 0.0, 1.0);
-  w.bar(battery, battery > 0.5 ? rgb(0x3BA55C) : battery > 0.2 ? rgb(0xE0A800) : rgb(0xD93025),
-        "battery " + std::to_string(static_cast<int>(std::lround(battery * 100))) + "%");
+  // One line and battery bar per robot ("name: action" with several, render::robot_caption()).
+  const std::size_t robots = robot_count(scene);
+  w.section(robots == 1 ? "ROBOT" : "ROBOTS");
+  // A long list of robots would push the human and the policy into the legend: the first few
+  // are shown, the rest counted (they are all on the map).
+  const std::size_t shown = robots <= kPanelRobots ? robots : kPanelRobots - 1;
+  for (std::size_t k = 0; k < shown; ++k) {
+    const RobotView& robot = robot_view(scene, k);
+    // Two lines for one robot or a few, one each (ellipsized) when there are more.
+    w.text(robot_caption(scene, k), colors::kText, robots <= 3 ? 2 : 1);
+    const double battery = std::clamp(robot.battery, 0.0, 1.0);
+    w.bar(battery, battery > 0.5 ? rgb(0x3BA55C) : battery > 0.2 ? rgb(0xE0A800) : rgb(0xD93025),
+          "battery " + std::to_string(static_cast<int>(std::lround(battery * 100))) + "%");
+  }
+  if (shown < robots) w.text("and " + std::to_string(robots - shown) + " more robots on the map", colors::kMuted, 1);
 
   w.section("HUMAN");
   w.text(scene.human.activity.empty() ? "idle" : scene.human.activity, colors::kText);

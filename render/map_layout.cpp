@@ -53,12 +53,16 @@ class MapLabeller {
     h.room = room_of(*scene_.plan, scene_.human.position);
     add(MapLabelKind::activity, scene_.human.activity.empty() ? "idle" : scene_.human.activity, "human",
         l_.text_normal, l_.text_small, pad, pad / 2, h);
-    LabelRequest r;
-    r.anchor = square(out_.bodies[1].center, out_.bodies[1].radius);
-    r.side = LabelSide::below;
-    r.room = room_of(*scene_.plan, scene_.robot.position);
-    add(MapLabelKind::action, scene_.robot.action.empty() ? "idle" : scene_.robot.action, "robot", l_.text_normal,
-        l_.text_small, pad, pad / 2, r);
+    // Each robot's action, the first robot's first: robot k is body 1 + k (MapLayout::bodies).
+    for (std::size_t k = 0; k < robot_count(scene_); ++k) {
+      const MapBody& body = out_.bodies[1 + k];
+      LabelRequest r;
+      r.anchor = square(body.center, body.radius);
+      r.side = LabelSide::below;
+      r.room = room_of(*scene_.plan, robot_view(scene_, k).position);
+      add(MapLabelKind::action, robot_caption(scene_, k), robot_name(scene_, k), l_.text_normal, l_.text_small, pad,
+          pad / 2, r);
+    }
   }
 
   void rooms() {
@@ -163,14 +167,22 @@ class MapLabeller {
 std::vector<std::string> MapLayout::hidden() const {
   std::vector<std::string> out;
   for (const MapLabel& l : labels)
-    if (!l.where.placed) out.push_back(l.names == l.text ? l.text : l.names + ": " + l.text);
+    if (!l.where.placed) {
+      // A robot's label among several already starts with its name ("vac: robot-clean(hall)").
+      const bool named = l.names == l.text || l.text.rfind(l.names + ": ", 0) == 0;
+      out.push_back(named ? l.text : l.names + ": " + l.text);
+    }
   return out;
+}
+
+float robot_radius(const RobotView& robot, const FrameLayout& l, const MapTransform& t) {
+  return std::max(l.px(6), t.len(robot.radius));
 }
 
 MapSizes map_sizes(const Scene& scene, const FrameLayout& l, const MapTransform& t) {
   MapSizes s;
   s.human = std::max(l.px(7), t.len(scene.human.radius));
-  s.robot = std::max(l.px(6), t.len(scene.robot.radius));
+  s.robot = robot_radius(scene.robot, l, t);
   s.ring = l.px(1.5F);
   s.sensor = l.px(5);
   s.dock = std::max(l.px(8), t.len(0.22));
@@ -191,11 +203,16 @@ MapLayout layout_map(Canvas& canvas, const Scene& scene, const FrameLayout& l) {
   // Bodies, in the order MapLayout promises.
   const Point h = t(scene.human.position);
   out.bodies.push_back({BodyKind::human, "human", square(h, s.human + s.ring), h, s.human + s.ring});
-  const Point r = t(scene.robot.position);
-  const float rr = s.robot + s.ring;
-  // The battery gauge stands at the disc's right, as tall as the disc.
-  const Box robot{r.x - rr, r.y - rr, std::max(r.x + rr, r.x + s.robot + l.px(4) + l.px(5) + 1), r.y + rr};
-  out.bodies.push_back({BodyKind::robot, "robot", robot, r, rr});
+  // Every robot the same way, the first one first (render/frame_map.cpp draws them alike).
+  for (std::size_t k = 0; k < robot_count(scene); ++k) {
+    const RobotView& view = robot_view(scene, k);
+    const Point r = t(view.position);
+    const float disc = robot_radius(view, l, t);
+    const float rr = disc + s.ring;
+    // The battery gauge stands at the disc's right, as tall as the disc.
+    const Box robot{r.x - rr, r.y - rr, std::max(r.x + rr, r.x + disc + l.px(4) + l.px(5) + 1), r.y + rr};
+    out.bodies.push_back({BodyKind::robot, robot_name(scene, k), robot, r, rr});
+  }
   const std::size_t first_item = out.bodies.size();
   for (const sim::Item& item : scene.plan->items) {
     const sim::Vec2 size = item.size.value_or(sim::Vec2{0.3, 0.3});

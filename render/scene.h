@@ -30,13 +30,16 @@ struct SensorView {
   bool lit = false;     ///< true while it fires
 };
 
-/// The robot.
+/// A robot.
 struct RobotView {
   sim::Vec2 position;    ///< centre, metres
   double heading = 0.0;  ///< radians counter-clockwise from +x
   double radius = 0.17;  ///< disc radius, metres
   std::string action;    ///< what it is doing, e.g. "robot-clean(kitchen)"
   double battery = 1.0;  ///< charge, 0..1
+  /// Shown as the robot's label when there are several robots; "" otherwise. (Initialized with
+  /// {} so that the five-value brace initializations of a one-robot scene stay warning-free.)
+  std::string name{};
 };
 
 /// The human.
@@ -70,8 +73,10 @@ struct Scene {
   std::map<std::string, double, std::less<>> dirt;
   /// Names of the items (appliances) switched on.
   std::set<std::string, std::less<>> appliances_on;
-  /// The robot.
+  /// The robot (the first one, with several robots).
   RobotView robot;
+  /// The robots after the first, in order (several robots); empty in a one-robot home.
+  std::vector<RobotView> more_robots;
   /// The human.
   HumanView human;
   /// The docking station, if the home has one.
@@ -81,5 +86,30 @@ struct Scene {
   /// The side panel.
   PanelView panel;
 };
+
+/// The number of robots `scene` shows: Scene::robot and Scene::more_robots.
+[[nodiscard]] inline std::size_t robot_count(const Scene& scene) noexcept { return 1 + scene.more_robots.size(); }
+
+/// Robot `k` of `scene` (0: Scene::robot, then Scene::more_robots in order; k < robot_count()).
+[[nodiscard]] inline const RobotView& robot_view(const Scene& scene, std::size_t k) {
+  return k == 0 ? scene.robot : scene.more_robots.at(k - 1);
+}
+
+/// What the map and the panel call robot `k`: its name, or "robot", "robot 2", ... when it has
+/// none (as sim::to_string(Agent) does), so that an unnamed robot among several is still told apart.
+[[nodiscard]] inline std::string robot_name(const Scene& scene, std::size_t k) {
+  const RobotView& r = robot_view(scene, k);
+  if (!r.name.empty()) return r.name;
+  return k == 0 ? "robot" : "robot " + std::to_string(k + 1);
+}
+
+/// Robot `k`'s label on the map and its line in the panel: its action ("idle" when none), after
+/// "name: " when there are several robots (or it is named), so each label says whose it is.
+[[nodiscard]] inline std::string robot_caption(const Scene& scene, std::size_t k) {
+  const RobotView& r = robot_view(scene, k);
+  const std::string action = r.action.empty() ? "idle" : r.action;
+  if (robot_count(scene) == 1 && r.name.empty()) return action;
+  return robot_name(scene, k) + ": " + action;
+}
 
 }  // namespace cohabit::render

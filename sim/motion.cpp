@@ -1,5 +1,7 @@
 #include "sim/motion.h"
 
+#include <cmath>
+#include <numbers>
 #include <utility>
 
 namespace cohabit::sim {
@@ -75,20 +77,35 @@ std::optional<Vec2> dock_bay(const FloorPlan& plan, std::size_t k) {
   const Vec2 toward = interior_point(outline) - dock;
   const double len = length(toward);
   if (!(len > 0)) return std::nullopt;
-  // Beside the dock, across the way into the room (a robot leaving the dock drives toward the
-  // room's middle, so bays in that direction would stand in its way): the candidate offsets
-  // +1, -1, +2, -2, ... spacings, keeping those with a robot's clearance from every wall; bay k
-  // is the k-th kept.
-  const Vec2 side{-toward.y / len, toward.x / len};
-  const double clearance = WorldDef{}.robot.radius + 0.02;
-  std::size_t kept = 0;
-  for (int step = 1; step <= 2 * static_cast<int>(kMaxRobots); ++step) {
-    const double offset = kDockBaySpacing * ((step + 1) / 2) * (step % 2 == 1 ? 1.0 : -1.0);
-    const Vec2 bay = dock + side * offset;
-    if (room_at(plan, bay) != room) continue;
-    bool clear = true;
-    for (const Segment& w : walls(plan)) clear = clear && distance_to_segment(bay, w) >= clearance;
-    if (clear && ++kept == k) return bay;
+  const Vec2 out = toward * (1.0 / len);  // the way a robot leaves the dock
+  const double radius = WorldDef{}.robot.radius;
+  const double clearance = radius + 0.13;      // off the walls, as drawn too
+  const double apart = 2 * radius + 0.02;      // off the leaving robot's way and each other
+  const std::vector<Segment> wall_list = walls(plan);
+  // Candidates on rings of kDockBaySpacing, 2x, 3x around the dock, at angles to the way out
+  // from square (+90, -90 degrees) toward it in 5-degree steps (+85, -85, +95, -95, ...); bay k
+  // is the k-th that is inside the room, clear of the walls, out of the way of a robot leaving
+  // the dock and of the bays before it.
+  std::vector<Vec2> bays;
+  std::vector<double> turns{90.0, -90.0};
+  for (int offset = 5; offset <= 90; offset += 5)
+    for (const double t : {90.0 - offset, -(90.0 - offset), 90.0 + offset, -(90.0 + offset)}) turns.push_back(t);
+  for (int ring = 1; ring <= 3; ++ring) {
+    const double r = kDockBaySpacing * ring;
+    for (const double turn : turns) {
+      const double a = turn * std::numbers::pi / 180.0;
+      const Vec2 dir{out.x * std::cos(a) - out.y * std::sin(a), out.x * std::sin(a) + out.y * std::cos(a)};
+      const Vec2 bay = dock + dir * r;
+      if (room_at(plan, bay) != room) continue;
+      const double along = (bay - dock).x * out.x + (bay - dock).y * out.y;
+      if (along > 0 && length((bay - dock) - out * along) < apart) continue;
+      bool clear = true;
+      for (const Segment& w : wall_list) clear = clear && distance_to_segment(bay, w) >= clearance;
+      for (const Vec2& other : bays) clear = clear && distance(bay, other) >= apart;
+      if (!clear) continue;
+      bays.push_back(bay);
+      if (bays.size() == k) return bay;
+    }
   }
   return std::nullopt;
 }

@@ -106,11 +106,12 @@ struct PlaceSpot {
 [[nodiscard]] std::optional<PlaceSpot> resolve_place(const FloorPlan& plan, std::string_view name);
 
 /// Where robot number `k` parks at the dock (several robots, each its own bay): bay 0 is the
-/// dock's position; the others stand beside it in a row across the way into its room (at right
-/// angles to the line from the dock to the room's interior point, so that no bay is in the way of
-/// a robot leaving the dock), kDockBaySpacing apart, alternately on either side, each inside the
-/// room and a robot's radius plus 2 cm from every wall. nullopt without a dock, or when the room
-/// has no place for bay k.
+/// dock's position; the others stand on rings of kDockBaySpacing, twice and three times that
+/// around it, tried from square to the way into its room (the line from the dock to the room's
+/// interior point) in 5-degree steps on either side, each kept when it is inside the room, 0.3 m
+/// (a robot's radius and 13 cm) from every wall, and a robot's width and 2 cm from the way out
+/// and from the bays before it: a robot leaving the dock passes every bay. nullopt without a
+/// dock, or when the room has no place for bay k. Deterministic: the same plan, the same bays.
 [[nodiscard]] std::optional<Vec2> dock_bay(const FloorPlan& plan, std::size_t k);
 
 /// Metres between two robots' bays at the dock: two 0.17 m discs with room to spare.
