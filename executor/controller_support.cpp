@@ -9,6 +9,65 @@
 
 namespace cohabit::executor {
 
+std::vector<planner::Value> mapped_state(const planner::Search& search, const planner::Policy& policy,
+                                         std::int32_t node, sim::HomeSim& sim, const StateMapping& mapping) {
+  const planner::Space& space = search.space();
+  const planner::Problem& problem = space.problem();
+  std::vector<planner::Value> defaults = problem.initial_states.front().values;
+  if (node >= 0) {
+    const auto belief = space.belief(policy.nodes[static_cast<std::size_t>(node)].belief);
+    if (!belief.empty()) {
+      const auto s = space.state(space.situation(belief.front().situation).state);
+      defaults.assign(s.begin(), s.end());
+    }
+  }
+  return planner_state(problem, sim, mapping, defaults);
+}
+
+const planner::Situation& likely_situation(const planner::Space& space, const planner::PolicyNode& node) {
+  const auto belief = space.belief(node.belief);
+  const auto best = std::max_element(belief.begin(), belief.end(),
+                                     [](const auto& a, const auto& b) { return a.probability < b.probability; });
+  return space.situation(best->situation);
+}
+
+bool ended_before(double end_minute, sim::SimTime node_start_ms) noexcept {
+  return end_minute < static_cast<double>(node_start_ms) / static_cast<double>(kMsPerMinute);
+}
+
+void HumanObservations::clear() noexcept {
+  obs_.clear();
+  late_.clear();
+}
+
+void HumanObservations::ended(const planner::Problem& problem, sim::HomeSim& sim, const std::string& name, bool late,
+                              const std::function<std::vector<planner::Value>()>& state, planner::Time t) {
+  const auto it = std::find_if(problem.human_actions.begin(), problem.human_actions.end(),
+                               [&](const planner::Action& a) { return a.name == name; });
+  if (it == problem.human_actions.end()) {
+    sim.log().record(sim.now(), "controller-unknown-activity", "controller").with("activity", name);
+    return;
+  }
+  planner::Observation obs = observation_of(problem, *it, state(), t);
+  if (obs.empty()) return;
+  obs_.push_back(std::move(obs));
+  late_.push_back(late);
+}
+
+planner::ObservationSequence HumanObservations::seen(const planner::ObservationSequence& own) const {
+  planner::ObservationSequence out = obs_;
+  out.insert(out.end(), own.begin(), own.end());
+  return out;
+}
+
+planner::ObservationSequence HumanObservations::on_time(const planner::ObservationSequence& own) const {
+  planner::ObservationSequence out;
+  for (std::size_t i = 0; i < obs_.size(); ++i)
+    if (!late_[i]) out.push_back(obs_[i]);
+  out.insert(out.end(), own.begin(), own.end());
+  return out;
+}
+
 planner::Observation observation_of(const planner::Problem& problem, const planner::Action& a,
                                     const std::vector<planner::Value>& state, planner::Time t) {
   const planner::FormulaPool& pool = problem.pool;
@@ -51,7 +110,7 @@ sim::SimTime estimated_drive_ms(sim::HomeSim& sim, sim::Agent robot, const std::
   auto spot = sim::resolve_place(sim.plan(), place);
   if (!spot) return 0;
   if (place == "dock")
-    if (const auto bay = sim::dock_bay(sim.plan(), robot.number)) spot->at = *bay;
+    if (const auto bay = sim.dock_bay(robot.number)) spot->at = *bay;
   const auto path = sim.navigator().plan(sim.world().position(robot), spot->at);
   if (!path) return 0;
   return sim::travel_time_ms(path->length, sim.world().agent_def(robot).speed) +

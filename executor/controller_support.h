@@ -1,17 +1,66 @@
-// What the policy controllers share: the observation an action emits in a mapped state, its
+// What the policy controllers share: the world read as a planner state at a node, the human
+// observations gathered between two nodes, the observation an action emits in a mapped state, its
 // text in the log, how long a drive should take, and the draw of an uncertain robot duration.
 // PolicyController (one robot) and JointController (several, docs/planner.md D6) read the world
 // and time their commands the same way; these keep them so.
+//
+// Data flow between two nodes: a human action's end (the simulated human's own event, or the
+// recognizer's detection) becomes an observation in the world's mapped state, kept in
+// HumanObservations with whether it ended before the node began; at the robot's end the
+// controller appends its own observations and looks for the edge with seen(), then on_time().
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "executor/state_mapping.h"
+#include "planner/policy.h"
 #include "planner/problem.h"
+#include "planner/search.h"
 #include "planner/space.h"
 #include "sim/home_sim.h"
 
 namespace cohabit::executor {
+
+/// Planner minutes in simulated milliseconds.
+inline constexpr sim::SimTime kMsPerMinute = 60'000;
+
+/// The world read through `mapping` as a state of `search`'s problem; what the world cannot say
+/// is taken from the first situation of node `node`'s belief (the problem's first initial state
+/// before any node, node < 0).
+[[nodiscard]] std::vector<planner::Value> mapped_state(const planner::Search& search, const planner::Policy& policy,
+                                                       std::int32_t node, sim::HomeSim& sim,
+                                                       const StateMapping& mapping);
+
+/// The most probable situation of `node`'s belief (the first of the most probable): the one whose
+/// state prices the node's action in a run's robot cost. The belief must not be empty.
+[[nodiscard]] const planner::Situation& likely_situation(const planner::Space& space, const planner::PolicyNode& node);
+
+/// Whether an activity end the recognizer dates at `end_minute` came before a node that began at
+/// `node_start_ms`: then it belongs to an earlier node, which the planner already branched on.
+[[nodiscard]] bool ended_before(double end_minute, sim::SimTime node_start_ms) noexcept;
+
+/// The non-empty observations of the human actions that ended since the current node began, in
+/// order, each with whether it was detected late (it ended before the node began).
+class HumanObservations {
+ public:
+  /// Forgets them all: a node begins.
+  void clear() noexcept;
+  /// Human action `name` of `problem` ended: keeps its observation in `state()` at `t` unless it
+  /// is empty. A name the problem does not know is logged (`controller-unknown-activity`) and
+  /// ignored. `state` is only read for a known action.
+  void ended(const planner::Problem& problem, sim::HomeSim& sim, const std::string& name, bool late,
+             const std::function<std::vector<planner::Value>()>& state, planner::Time t);
+  /// Every observation kept, then `own` (the robots' observations at their actions' end).
+  [[nodiscard]] planner::ObservationSequence seen(const planner::ObservationSequence& own) const;
+  /// As seen(), without the late ones: what the planner expects when they belong to an earlier node.
+  [[nodiscard]] planner::ObservationSequence on_time(const planner::ObservationSequence& own) const;
+
+ private:
+  planner::ObservationSequence obs_;
+  std::vector<bool> late_;  // per obs_ entry
+};
 
 /// The observation action `a` of `problem` emits in `state` at planner time `t`: its rules whose
 /// `when` holds, as sorted distinct literals.

@@ -57,16 +57,7 @@ planner::Time JointController::planner_now() const {
 }
 
 std::vector<planner::Value> JointController::mapped_state() {
-  const planner::Space& space = search_.space();
-  std::vector<planner::Value> defaults = problem_.initial_states.front().values;
-  if (node_ >= 0) {
-    const auto belief = space.belief(policy_.nodes[static_cast<std::size_t>(node_)].belief);
-    if (!belief.empty()) {
-      const auto s = space.state(space.situation(belief.front().situation).state);
-      defaults.assign(s.begin(), s.end());
-    }
-  }
-  return planner_state(problem_, sim_, options_.mapping, defaults);
+  return executor::mapped_state(search_, policy_, node_, sim_, options_.mapping);
 }
 
 void JointController::enter(std::int32_t id) {
@@ -76,7 +67,6 @@ void JointController::enter(std::int32_t id) {
   node_start_ = sim_.now();
   node_rt_ = space.robot_time(node.belief);
   human_obs_.clear();
-  human_obs_late_.clear();
   visited_.push_back(id);
   robot_cost_ += node_cost(node);
   sim_.log()
@@ -244,12 +234,9 @@ void JointController::decision() {
     ending.push_back(r);
     own.push_back(observation_of(problem_, problem_.robot_actions[static_cast<std::size_t>(p.action)], state, t));
   }
-  planner::ObservationSequence seq = human_obs_, on_time;
-  seq.insert(seq.end(), own.begin(), own.end());
+  const planner::ObservationSequence seq = human_obs_.seen(own);
   // Without the late detections: what the planner expects when they belong to an earlier node.
-  for (std::size_t i = 0; i < human_obs_.size(); ++i)
-    if (!human_obs_late_[i]) on_time.push_back(human_obs_[i]);
-  on_time.insert(on_time.end(), own.begin(), own.end());
+  const planner::ObservationSequence on_time = human_obs_.on_time(own);
   const auto here = [&](const planner::PolicyEdge& e) { return e.end == t && e.ended == ended; };
   const auto follow = [&](const planner::PolicyEdge& edge, const planner::ObservationSequence& seen) {
     observed_.push_back(seen);
@@ -325,22 +312,12 @@ void JointController::activity_end(const sim::Activity& activity) {
 
 void JointController::report_activity_end(const std::string& action, double end_minute) {
   if (!options_.recognized_activity_ends) return;
-  const double node_start_minute = static_cast<double>(node_start_) / static_cast<double>(kMsPerMinute);
-  human_action_ended(action, end_minute < node_start_minute);
+  human_action_ended(action, ended_before(end_minute, node_start_));
 }
 
 void JointController::human_action_ended(const std::string& name, bool late) {
   if (!started_ || finished()) return;
-  const auto it = std::find_if(problem_.human_actions.begin(), problem_.human_actions.end(),
-                               [&](const planner::Action& a) { return a.name == name; });
-  if (it == problem_.human_actions.end()) {
-    sim_.log().record(sim_.now(), "controller-unknown-activity", kWho).with("activity", name);
-    return;
-  }
-  planner::Observation obs = observation_of(problem_, *it, mapped_state(), planner_now());
-  if (obs.empty()) return;
-  human_obs_.push_back(std::move(obs));
-  human_obs_late_.push_back(late);
+  human_obs_.ended(problem_, sim_, name, late, [this] { return mapped_state(); }, planner_now());
 }
 
 void JointController::end(RunOutcome outcome) {
@@ -352,10 +329,7 @@ void JointController::end(RunOutcome outcome) {
 double JointController::node_cost(const planner::PolicyNode& node) const {
   if (node.terminal()) return 0;
   const planner::Space& space = search_.space();
-  const auto belief = space.belief(node.belief);
-  const auto best = std::max_element(belief.begin(), belief.end(),
-                                     [](const auto& a, const auto& b) { return a.probability < b.probability; });
-  const planner::Situation& sit = space.situation(best->situation);
+  const planner::Situation& sit = likely_situation(space, node);
   double cost = 0;
   for (const std::int32_t a : space.choice(node.action))
     if (a >= 0)

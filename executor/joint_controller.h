@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "executor/command_binding.h"
+#include "executor/controller_support.h"
 #include "executor/policy_controller.h"
 #include "executor/robot_controller.h"
 #include "planner/policy.h"
@@ -132,8 +133,7 @@ class JointController : public RobotController, public ActivityEndListener {
   sim::SimTime node_start_ = 0;
   bool deciding_ = false;        // a decision event is scheduled
   bool decision_waits_ = false;  // it waits for the recognizer's minute
-  planner::ObservationSequence human_obs_;
-  std::vector<bool> human_obs_late_;  // per human_obs_ entry: it ended before this node began
+  HumanObservations human_obs_;  // the human's, since this node began
   std::vector<std::int32_t> visited_;
   std::vector<planner::ObservationSequence> observed_;
   double robot_cost_ = 0;

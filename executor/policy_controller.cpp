@@ -61,16 +61,7 @@ planner::Time PolicyController::planner_now() const {
 }
 
 std::vector<planner::Value> PolicyController::mapped_state() {
-  const planner::Space& space = search_->space();
-  std::vector<planner::Value> defaults = problem_->initial_states.front().values;
-  if (node_ >= 0) {
-    const auto belief = space.belief(policy_->nodes[static_cast<std::size_t>(node_)].belief);
-    if (!belief.empty()) {
-      const auto s = space.state(space.situation(belief.front().situation).state);
-      defaults.assign(s.begin(), s.end());
-    }
-  }
-  return planner_state(*problem_, sim_, options_.mapping, defaults);
+  return executor::mapped_state(*search_, *policy_, node_, sim_, options_.mapping);
 }
 
 planner::Observation PolicyController::observe(const planner::Action& a, const std::vector<planner::Value>& state,
@@ -84,7 +75,6 @@ void PolicyController::enter(std::int32_t id) {
   node_start_ = sim_.now();
   node_rt_ = search_->space().robot_time(node.belief);
   human_obs_.clear();
-  human_obs_late_.clear();
   retries_ = 0;
   stuck_waits_ = 0;
   visited_.push_back(id);
@@ -363,22 +353,12 @@ void PolicyController::activity_end(const sim::Activity& activity) {
 
 void PolicyController::report_activity_end(const std::string& action, double end_minute) {
   if (!options_.recognized_activity_ends) return;
-  const double node_start_minute = static_cast<double>(node_start_) / static_cast<double>(kMsPerMinute);
-  human_action_ended(action, end_minute < node_start_minute);
+  human_action_ended(action, ended_before(end_minute, node_start_));
 }
 
 void PolicyController::human_action_ended(const std::string& name, bool late) {
   if (!started_ || finished()) return;
-  const auto it = std::find_if(problem_->human_actions.begin(), problem_->human_actions.end(),
-                               [&](const planner::Action& a) { return a.name == name; });
-  if (it == problem_->human_actions.end()) {
-    sim_.log().record(sim_.now(), "controller-unknown-activity", kWho).with("activity", name);
-    return;
-  }
-  planner::Observation obs = observe(*it, mapped_state(), planner_now());
-  if (obs.empty()) return;
-  human_obs_.push_back(std::move(obs));
-  human_obs_late_.push_back(late);
+  human_obs_.ended(*problem_, sim_, name, late, [this] { return mapped_state(); }, planner_now());
 }
 
 void PolicyController::adopt(const PlanToFollow& plan, ReplanReason why) {
@@ -404,13 +384,9 @@ void PolicyController::action_end() {
   const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
   const planner::Action& action = problem_->robot_actions[static_cast<std::size_t>(node.action)];
   const planner::Observation own = observe(action, mapped_state(), planner_now());
-  planner::ObservationSequence seq = human_obs_;
-  seq.push_back(own);
+  const planner::ObservationSequence seq = human_obs_.seen({own});
   // Without the late detections: what the planner expects when they belong to an earlier action.
-  planner::ObservationSequence on_time;
-  for (std::size_t i = 0; i < human_obs_.size(); ++i)
-    if (!human_obs_late_[i]) on_time.push_back(human_obs_[i]);
-  on_time.push_back(own);
+  const planner::ObservationSequence on_time = human_obs_.on_time({own});
   const planner::Space& space = search_->space();
   if (replanner_) {
     // Where the human is believed to be is judged against the node the observations lead to,
@@ -659,10 +635,7 @@ double PolicyController::node_cost(const planner::PolicyNode& node) const {
   if (node.terminal()) return 0;
   const planner::Space& space = search_->space();
   const planner::Problem& p = space.problem();
-  const auto belief = space.belief(node.belief);
-  const auto best = std::max_element(belief.begin(), belief.end(),
-                                     [](const auto& a, const auto& b) { return a.probability < b.probability; });
-  const planner::Situation& sit = space.situation(best->situation);
+  const planner::Situation& sit = likely_situation(space, node);
   return std::max(0, p.pool.eval(p.robot_actions[static_cast<std::size_t>(node.action)].cost,
                                  space.state(sit.state), sit.rt, p));
 }

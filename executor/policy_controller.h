@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "executor/command_binding.h"
+#include "executor/controller_support.h"
 #include "executor/robot_controller.h"
 #include "executor/state_mapping.h"
 #include "planner/policy.h"
@@ -54,8 +55,6 @@
 
 namespace cohabit::executor {
 
-/// Planner minutes in simulated milliseconds.
-inline constexpr sim::SimTime kMsPerMinute = 60'000;
 
 /// How the controller reads the world and drives the robot.
 struct ControllerOptions {
@@ -270,8 +269,7 @@ class PolicyController : public RobotController, public ActivityEndListener {
   /// Whether `edge` leaves the current node at the end the robot's action had (always, with a
   /// fixed duration: every edge of a node then ends at the same minute).
   [[nodiscard]] bool ends_now(const planner::PolicyEdge& edge) const;
-  planner::ObservationSequence human_obs_;
-  std::vector<bool> human_obs_late_;  // per human_obs_ entry: it ended before this action began
+  HumanObservations human_obs_;  // the human's, since this action began
   int retries_ = 0;                   // drives retried in this node after being blocked
   static constexpr int kMaxDriveRetries = 3;
   static constexpr sim::SimTime kHoldMs = 60'000;  // a hold before looking again

@@ -77,7 +77,7 @@ std::vector<Value> planner_state(const Problem& problem, sim::HomeSim& sim, cons
   const bool dock_object = plan.dock && find_object(problem, mapping.dock_object) >= 0;
   auto place_of = [&](std::size_t k) {
     const sim::Vec2 at = sim.world().position(sim::Agent::robot_number(k));
-    const std::optional<sim::Vec2> bay = sim::dock_bay(plan, k);
+    const std::optional<sim::Vec2> bay = sim.dock_bay(k);
     const bool docked = dock_object && bay && sim::distance(at, *bay) < mapping.dock_radius_m;
     return docked ? mapping.dock_object : sim::room_name_at(plan, at);
   };

@@ -29,8 +29,9 @@ HomeSim::HomeSim(FloorPlan plan, HomeSimDef def)
       if (other->name() == name) throw std::invalid_argument("HomeSim: two robots named '" + name + "'");
     const RobotDef& figures = k == 0 || k > def.more_robots.size() ? def.robot : def.more_robots[k - 1];
     robots_.push_back(std::make_unique<Robot>(ctx, figures, body, std::move(name)));
+    const std::optional<Vec2> bay = sim::dock_bay(plan_, k);
+    bays_.push_back(bay);
     if (k > 0 && plan_.dock) {
-      const std::optional<Vec2> bay = dock_bay(plan_, k);
       if (!bay)
         throw std::invalid_argument("HomeSim: the dock's room has no space for a bay for robot " + std::to_string(k + 1) +
                                     " (" + robots_.back()->name() + "), " + format_number(kDockBaySpacing * static_cast<double>(k)) +

@@ -111,6 +111,11 @@ class HomeSim {
   [[nodiscard]] Robot& robot(std::size_t k) { return *robots_.at(k); }
   /// The number of robots.
   [[nodiscard]] std::size_t robot_count() const noexcept { return robots_.size(); }
+  /// Where robot `k` parks at the dock (sim::dock_bay, found once when the home is built);
+  /// nullopt without a dock or past robot_count().
+  [[nodiscard]] std::optional<Vec2> dock_bay(std::size_t k) const noexcept {
+    return k < bays_.size() ? bays_[k] : std::nullopt;
+  }
   /// The sensors.
   [[nodiscard]] Sensors& sensors() noexcept { return *sensors_; }
   /// The sensors.
@@ -145,6 +150,7 @@ class HomeSim {
   RngStreams rng_;
   std::unique_ptr<Human> human_;
   std::vector<std::unique_ptr<Robot>> robots_;
+  std::vector<std::optional<Vec2>> bays_;  // dock_bay(k): a ring search over the walls, done once
   std::unique_ptr<Sensors> sensors_;
   std::unique_ptr<Faults> faults_;
   bool started_ = false;

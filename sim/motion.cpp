@@ -31,12 +31,11 @@ void Motion::ensure_ticking() {
 void Motion::tick() {
   ticking_ = false;
   // The agents in the order they always had: the first robot, the human, then the other robots.
-  std::vector<bool> moved(handlers_.size());
-  for (std::size_t i = 0; i < handlers_.size(); ++i) moved[i] = world_.moving(agent_at(i));
+  for (std::size_t i = 0; i < handlers_.size(); ++i) moved_[i] = world_.moving(agent_at(i)) ? 1 : 0;
   world_.step(world_.step_ms());
   ++steps_;
   for (std::size_t i = 0; i < handlers_.size(); ++i) {
-    if (moved[i] && handlers_[i].on_step) {
+    if (moved_[i] != 0 && handlers_[i].on_step) {
       std::function<void()> f = handlers_[i].on_step;  // it may stop or replace the move
       f();
     }

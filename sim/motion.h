@@ -37,7 +37,8 @@ using ArrivalHandler = std::function<void(const Arrival&)>;
 class Motion {
  public:
   /// Drives `world` from `queue`; both must outlive this object.
-  Motion(EventQueue& queue, World& world) : queue_(queue), world_(world), handlers_(world.robot_count() + 1) {}
+  Motion(EventQueue& queue, World& world)
+      : queue_(queue), world_(world), handlers_(world.robot_count() + 1), moved_(handlers_.size()) {}
   Motion(const Motion&) = delete;
   Motion& operator=(const Motion&) = delete;
 
@@ -78,6 +79,7 @@ class Motion {
   static Agent agent_at(std::size_t slot) noexcept;
 
   std::vector<Handlers> handlers_;  // by World::slot()
+  std::vector<char> moved_;         // by World::slot(): moving before this tick's step (no allocation per tick)
   std::function<void(const Contact&)> on_contact_;
   std::function<void()> after_step_;
   bool ticking_ = false;

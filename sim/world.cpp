@@ -101,7 +101,9 @@ World::World(const FloorPlan& plan, const WorldDef& def)
   require(def_.stall_ms > 0, "stall_ms must be positive");
   require(robot_count() <= kMaxRobots, "at most " + std::to_string(kMaxRobots) + " robots, got " +
                                           std::to_string(robot_count()));
-  for (const Agent agent : agents()) {
+  for (std::size_t k = 0; k < robot_count(); ++k) agents_.push_back(Agent::robot_number(k));
+  agents_.push_back(Agent::human);
+  for (const Agent agent : agents_) {
     const AgentDef* a = &agent_def(agent);
     require(is_finite(a->start) && std::isfinite(a->heading), "agent start must be finite");
     require(std::isfinite(a->radius) && a->radius > 0.0, "agent radius must be positive");
@@ -127,13 +129,6 @@ World::World(const FloorPlan& plan, const WorldDef& def)
 }
 
 World::~World() = default;
-
-std::vector<Agent> World::agents() const {
-  std::vector<Agent> out;
-  for (std::size_t k = 0; k < robot_count(); ++k) out.push_back(Agent::robot_number(k));
-  out.push_back(Agent::human);
-  return out;
-}
 
 b2Body* World::make_body(Agent agent) {
   const AgentDef& ad = agent_def(agent);
@@ -288,8 +283,7 @@ void World::advance(Agent agent, SimTime h_ms) {
 
 void World::physics_step(SimTime h_ms) {
   const double h = static_cast<double>(h_ms) / 1000.0;
-  const std::vector<Agent> all = agents();
-  for (const Agent a : all) {
+  for (const Agent a : agents_) {
     if (moving(a)) {
       steer(a, h);
     } else {
@@ -305,7 +299,7 @@ void World::physics_step(SimTime h_ms) {
     ++contact_count_;
   }
   listener_->begun.clear();
-  for (const Agent a : all) advance(a, h_ms);
+  for (const Agent a : agents_) advance(a, h_ms);
 }
 
 }  // namespace cohabit::sim

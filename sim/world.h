@@ -188,7 +188,7 @@ class World {
     return agent.is_robot() ? (agent.number == 0 ? 0 : agent.number + 1u) : 1;
   }
   /// Every agent, the robots in order, then the human: the order of arrivals and contacts.
-  [[nodiscard]] std::vector<Agent> agents() const;
+  [[nodiscard]] const std::vector<Agent>& agents() const noexcept { return agents_; }
 
   /// The number of robots (1 + WorldDef::more_robots).
   [[nodiscard]] std::size_t robot_count() const noexcept { return 1 + def_.more_robots.size(); }
@@ -233,6 +233,7 @@ class World {
   std::vector<Segment> walls_;
   std::unique_ptr<b2World> world_;
   std::unique_ptr<Listener> listener_;
+  std::vector<Agent> agents_;  // agents(), fixed at construction: read every physics step
   std::vector<Mover> movers_;  // by slot()
   SimTime elapsed_ms_ = 0;
   std::vector<Arrival> arrivals_;
