@@ -186,11 +186,11 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     if (derived_) planned_ = derived_.get();  // plan() takes it over
     ActivityEndListener* listener = nullptr;  // where the recognizer's activity ends go
     if (problem.several_robots()) {
-      // Several robots (D6): the joint policy, never replanned nor guarded (JointController).
-      controller_options.guard = false;
+      // Several robots (D6): the joint policy, guarded but never replanned (JointController).
       plan(search_options, options.budget, options.plan_cache);
       auto joint = std::make_unique<JointController>(*search_, policy_, *sim_, controller_options);
       listener = joint.get();
+      joint_controller_ = joint.get();
       controller_ = std::move(joint);
     } else if (kind_ == ControllerKind::reactive) {
       controller_ = std::make_unique<ReactiveController>(problem, *sim_, controller_options.mapping,
@@ -207,6 +207,17 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     if (!def_.sensors.empty())
       recognition_ =
           std::make_unique<RecognitionRun>(problem, scenario.plan, def_, *sim_, listener, options.training_cache);
+    if (joint_controller_ != nullptr && controller_options.guard) {
+      sim::HomeSim* home = sim_.get();
+      const RecognitionRun* r = recognition_.get();
+      // As with one robot: the truth for the oracle, else the recognizer's live place (none
+      // without sensors: nothing to guard with).
+      if (kind_ == ControllerKind::oracle)
+        joint_controller_->set_human_place(
+            [home] { return sim::room_name_at(home->plan(), home->world().position(sim::Agent::human)); });
+      else if (r != nullptr)
+        joint_controller_->set_human_place([r] { return r->live_place(); });
+    }
     if (policy_controller_ != nullptr && kind_ == ControllerKind::oracle) {
       sim::HomeSim* home = sim_.get();
       policy_controller_->set_human_place(

@@ -24,6 +24,7 @@
 
 #include "executor/episode_meter.h"
 #include "executor/fault_report.h"
+#include "executor/joint_controller.h"
 #include "executor/monitor.h"
 #include "executor/policy_controller.h"
 #include "executor/recognition_run.h"
@@ -213,6 +214,7 @@ class Episode {
   std::unique_ptr<sim::HomeSim> sim_;
   std::unique_ptr<RobotController> controller_;
   PolicyController* policy_controller_ = nullptr;  // controller_, when it follows policies
+  JointController* joint_controller_ = nullptr;    // controller_, with several robots
   std::unique_ptr<RecognitionRun> recognition_;
   std::unique_ptr<Monitor> monitor_;
   std::unique_ptr<EpisodeMeter> meter_;

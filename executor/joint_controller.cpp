@@ -28,7 +28,6 @@ JointController::JointController(const planner::Search& search, const planner::P
   if (sim_.robot_count() != problem_.robots.size())
     throw std::invalid_argument("JointController: the problem has " + std::to_string(problem_.robots.size()) +
                                 " robots, the home " + std::to_string(sim_.robot_count()) + " robot bodies");
-  if (options_.guard) throw std::invalid_argument("JointController: guarding against the human is not supported yet");
   sim_.human().on_activity_end([this](const sim::Activity& a, sim::SimTime) { activity_end(a); });
 }
 
@@ -52,6 +51,10 @@ void JointController::run(sim::SimTime limit, sim::SimTime step_ms) {
   while (!finished() && sim_.now() < limit) sim_.run_until(std::min(limit, sim_.now() + step_ms));
 }
 
+sim::SimTime JointController::planned_ms(planner::Time t) const {
+  return root_ms_ + static_cast<sim::SimTime>(t - root_rt_) * kMsPerMinute;
+}
+
 planner::Time JointController::planner_now() const {
   return node_rt_ + static_cast<planner::Time>((sim_.now() - node_start_) / kMsPerMinute);
 }
@@ -66,16 +69,22 @@ void JointController::enter(std::int32_t id) {
   node_ = id;
   node_start_ = sim_.now();
   node_rt_ = space.robot_time(node.belief);
-  human_obs_.clear();
+  if (visited_.empty()) {
+    root_ms_ = node_start_;
+    root_rt_ = node_rt_;
+  }
   visited_.push_back(id);
+  human_obs_.clear();
   robot_cost_ += node_cost(node);
-  sim_.log()
-      .record(sim_.now(), "policy-node", kWho)
-      .with("node", id)
-      .with("action", planner::action_name(node, space))
-      .with("rt", node_rt_)
-      .with("terminal", node.terminal())
-      .with("plan", std::int64_t{0});
+  sim::Event& entered = sim_.log()
+                            .record(sim_.now(), "policy-node", kWho)
+                            .with("node", id)
+                            .with("action", planner::action_name(node, space))
+                            .with("rt", node_rt_)
+                            .with("terminal", node.terminal())
+                            .with("plan", std::int64_t{0});
+  if (const sim::SimTime behind = node_start_ - planned_ms(node_rt_); behind > 0)
+    entered.with("behind-ms", static_cast<std::int64_t>(behind));
   if (node.terminal()) {
     end(node.success() ? RunOutcome::success : RunOutcome::failure);
     return;
@@ -88,27 +97,50 @@ void JointController::enter(std::int32_t id) {
     if (choice[r] == planner::kChoiceStop) parts_[r].state = Part::State::stopped;
     else if (choice[r] >= 0) starts.emplace_back(r, choice[r]);
   }
-  for (const auto& [r, a] : starts) {
-    const planner::Action& act = problem_.robot_actions[static_cast<std::size_t>(a)];
-    begin(r, a, drawn_minutes(act, commands_[static_cast<std::size_t>(a)].nominal, sim_));
+  // When each command is due. On time, at the plan's own minute. A node entered late (a command
+  // ran over, or the recognizer was waited for) is caught up in the padding of its waits and
+  // moves, so that the robots keep the timeline the constraints were checked on; actions the plan
+  // ends at one minute still end together (a move arrives no sooner than the slowest move ending
+  // with it, nor than a busy robot's action ending then), so that no robot changes room in an
+  // order the planner did not check.
+  const sim::SimTime now = sim_.now();
+  std::vector<planner::Time> minutes(starts.size());
+  std::vector<sim::SimTime> due(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const auto [r, a] = starts[i];
+    const RobotCommand& cmd = commands_[static_cast<std::size_t>(a)];
+    minutes[i] = drawn_minutes(problem_.robot_actions[static_cast<std::size_t>(a)], cmd.nominal, sim_);
+    const sim::SimTime needed =
+        cmd.kind == CommandKind::go_to ? estimated_drive_ms(sim_, sim::Agent::robot_number(r), cmd.argument) : 0;
+    due[i] = std::max(planned_ms(node_rt_ + minutes[i]), now + needed);
+  }
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const planner::Time end_i = node_rt_ + minutes[i];
+    for (std::size_t j = 0; j < starts.size(); ++j)
+      if (node_rt_ + minutes[j] == end_i) due[i] = std::max(due[i], due[j]);
+    for (const Part& p : parts_)
+      if (p.state == Part::State::busy && p.end == end_i) due[i] = std::max(due[i], p.end_ms);
+  }
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    begin(starts[i].first, starts[i].second, minutes[i], due[i]);
     if (finished()) return;
   }
   maybe_decide();
 }
 
-void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes) {
+void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes, sim::SimTime due) {
   Part& part = parts_[r];
   part = Part{};
   part.state = Part::State::busy;
   part.action = a;
   part.end = node_rt_ + minutes;
   part.start_ms = sim_.now();
-  part.end_ms = part.start_ms + minutes * kMsPerMinute;
+  part.end_ms = std::max(part.start_ms, due);
   part.uncertain = problem_.robot_actions[static_cast<std::size_t>(a)].durations.size() > 1;
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(a)];
   sim::Robot& robot = sim_.robot(r);
   auto done = [this, r](bool ok, std::string why) { command_done(r, ok, why); };
-  const sim::SimTime length = minutes * kMsPerMinute;
+  const sim::SimTime length = part.end_ms - part.start_ms;
   switch (cmd.kind) {
     case CommandKind::go_to: {
       // robot-in(v) changes when the move ends: wait first, arrive when the planner's move ends.
@@ -125,7 +157,8 @@ void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes
       break;
     }
     case CommandKind::clean:
-      if (part.uncertain) robot.clean(cmd.argument, length, done);
+      // A drawn duration is how long the cleaning takes this time, caught up or not.
+      if (part.uncertain) robot.clean(cmd.argument, minutes * kMsPerMinute, done);
       else robot.clean(cmd.argument, done);
       break;
     case CommandKind::wait: robot.wait(length, done); break;
@@ -137,7 +170,46 @@ void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes
 void JointController::drive(std::size_t r) {
   if (finished()) return;
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(parts_[r].action)];
+  if (options_.guard && unsafe_move(r, cmd)) {
+    // She is believed where this move would take the robot (her activity ran long, or she came
+    // early): hold, and drive once it is safe. The robot is late, and later nodes catch it up.
+    if (parts_[r].holds++ == 0)
+      sim_.log()
+          .record(sim_.now(), "controller-hold", kWho)
+          .with("node", node_)
+          .with("robot", robot_name(r))
+          .with("action", cmd.action_name)
+          .with("human_room", human_place_ ? human_place_() : std::string());
+    sim_.robot(r).wait(kHoldMs, [this, r](bool ok, std::string why) {
+      if (!ok) return command_done(r, false, why);
+      drive(r);
+    });
+    return;
+  }
   sim_.robot(r).go_to(cmd.argument, [this, r](bool ok, std::string why) { command_done(r, ok, why); });
+}
+
+bool JointController::unsafe_move(std::size_t r, const RobotCommand& move) {
+  if (!human_place_) return false;
+  const std::string place = human_place_();
+  if (place.empty()) return false;
+  std::vector<planner::Value> state = mapped_state();
+  const StateMapping& m = options_.mapping;
+  if (!set_object(problem_, find_function(problem_, m.human_in, 0), place, state)) return false;
+  // Where the move ends: robot-in(v) of this robot (or the one robot-in of a problem without it).
+  const std::string target = move.argument == "dock" ? m.dock_object : move.argument;
+  const planner::ObjectId o = find_object(problem_, target);
+  const int robot_in_of = find_function(problem_, m.robot_in, 1);
+  if (o >= 0 && robot_in_of >= 0) {
+    const planner::Value arg[] = {problem_.robots[r]};
+    if (const planner::SlotId s = problem_.slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
+  } else {
+    set_object(problem_, find_function(problem_, m.robot_in, 0), target, state);
+  }
+  const planner::Time t = planner_now();
+  for (const planner::NamedFormula& c : problem_.constraints)
+    if (problem_.pool.progress(c.formula, state, t, problem_) == planner::FormulaPool::kFalse) return true;
+  return false;
 }
 
 void JointController::command_done(std::size_t r, bool ok, const std::string& why) {
@@ -203,7 +275,7 @@ void JointController::maybe_decide() {
   for (const Part& p : parts_)
     if (p.state == Part::State::busy && p.end == t && !p.done) return;
   deciding_ = true;
-  if (options_.recognized_activity_ends && sim_.now() % kMsPerMinute == 0) {
+  if (options_.recognized_activity_ends && sim_.now() % kMsPerMinute == 0 && recognized_ms_ != sim_.now()) {
     decision_waits_ = true;  // recognizer_minute_done() comes at this same instant
     return;
   }
@@ -211,6 +283,7 @@ void JointController::maybe_decide() {
 }
 
 void JointController::recognizer_minute_done() {
+  recognized_ms_ = sim_.now();
   if (!decision_waits_) return;
   decision_waits_ = false;
   sim_.queue().schedule(0, [this] { decision(); });
@@ -266,10 +339,20 @@ void JointController::decision() {
       if (here(edge) && (best == nullptr || edge.probability > best->probability)) best = &edge;
     if (best != nullptr) return follow(*best, space.observations(best->obs));
   } else {
+    // The recognizer reports an end minutes after it: while an edge here still expects more of
+    // the human than has been reported, what was seen may only be what was reported so far.
+    bool more_expected = false;
+    for (const planner::PolicyEdge& edge : node.edges)
+      more_expected = more_expected || (here(edge) && space.observations(edge.obs).size() > seq.size());
+    const bool may_wait = options_.recognized_activity_ends && more_expected && waited_ < kMaxRecognitionWaits;
     for (const planner::ObservationSequence* candidate : {&seq, &on_time}) {
       if (candidate == &on_time && on_time.size() == seq.size()) break;
       for (const planner::PolicyEdge& edge : node.edges) {
         if (!here(edge) || space.observations(edge.obs) != *candidate) continue;
+        if (may_wait) {
+          wait_for_recognition(seq, t, "an edge expects more of the human");
+          return;
+        }
         if (candidate == &on_time)
           sim_.log().record(sim_.now(), "late-observation", kWho).with("node", node_).with("dropped",
                                                                                             sequence_text(problem_, seq));
@@ -280,13 +363,7 @@ void JointController::decision() {
   // The recognizer reports an activity's end some minutes after it (its completion threshold):
   // the robots whose actions ended wait for it, a minute at a time, before the run gives up.
   if (options_.recognized_activity_ends && waited_ < kMaxRecognitionWaits) {
-    if (waited_++ == 0)
-      sim_.log()
-          .record(sim_.now(), "controller-wait-for-recognition", kWho)
-          .with("node", node_)
-          .with("seen", sequence_text(problem_, seq) + " at t=" + std::to_string(t));
-    deciding_ = true;
-    decision_waits_ = true;  // decided again after the next minute's recognition
+    wait_for_recognition(seq, t, "no edge matches");
     return;
   }
   waited_ = 0;
@@ -296,13 +373,38 @@ void JointController::decision() {
     if (!expected.empty()) expected += " | ";
     expected += sequence_text(problem_, space.observations(edge.obs)) + " at t=" + std::to_string(edge.end);
   }
-  sim_.log()
-      .record(sim_.now(), "unexpected-observation", kWho)
-      .with("node", node_)
-      .with("action", planner::action_name(node, space))
-      .with("seen", sequence_text(problem_, seq) + " at t=" + std::to_string(t))
-      .with("expected", expected);
+  sim::Event& unexpected = sim_.log()
+                               .record(sim_.now(), "unexpected-observation", kWho)
+                               .with("node", node_)
+                               .with("action", planner::action_name(node, space))
+                               .with("seen", sequence_text(problem_, seq) + " at t=" + std::to_string(t))
+                               .with("expected", expected);
+  if (options_.guard) {
+    // Guarded, the robots go on along the most probable edge with this time and these robots
+    // ending, rather than stop where they stand (which may be where she is about to come):
+    // their moves stay guarded. Without the guard the run ends here, as planned.
+    const planner::PolicyEdge* best = nullptr;
+    for (const planner::PolicyEdge& edge : node.edges)
+      if (here(edge) && (best == nullptr || edge.probability > best->probability)) best = &edge;
+    if (best != nullptr) {
+      unexpected.with("forced", best->target);
+      observed_.pop_back();
+      return follow(*best, seq);
+    }
+  }
   end(RunOutcome::unexpected_observation);
+}
+
+void JointController::wait_for_recognition(const planner::ObservationSequence& seen, planner::Time t,
+                                           const char* reason) {
+  if (waited_++ == 0)
+    sim_.log()
+        .record(sim_.now(), "controller-wait-for-recognition", kWho)
+        .with("node", node_)
+        .with("seen", sequence_text(problem_, seen) + " at t=" + std::to_string(t))
+        .with("reason", std::string(reason));
+  deciding_ = true;
+  decision_waits_ = true;  // decided again after the next minute's recognition
 }
 
 void JointController::activity_end(const sim::Activity& activity) {

@@ -19,22 +19,40 @@
 // recognizer's activity ends (ControllerOptions::recognized_activity_ends) a decision due at a
 // minute's end waits for that minute's recognition, as PolicyController's does.
 //
+// Keeping the plan's timeline. Every command is due at the plan's own minute (the root entered
+// at its robot time), not its duration from when its node began: a node entered late (a command
+// ran over, a hold, or the recognizer was waited for; logged as the node's `behind-ms`) is caught
+// up in the padding of the waits and moves that follow. Actions the plan ends at one minute still
+// end together (a move arrives no sooner than the slowest move ending with it), so that no robot
+// changes room in an order the planner did not check.
+//
+// Waiting for the recognizer. It reports an end minutes after it, once it is sure of it. So with
+// its activity ends, a decision waits a minute at a time (`controller-wait-for-recognition`, up
+// to 5 minutes) while no edge matches what has been reported, or while one does but another edge
+// at that time expects more of the human (the policy branches on a report that may still come).
+//
+// The guard (ControllerOptions::guard, with set_human_place()): a robot about to drive where the
+// human is believed to be, so that a constraint would break, holds (`controller-hold`, looking
+// again every 10 s) and drives once it is safe. When nothing matches after the waits, a guarded
+// controller goes on along the node's most probable edge with that time and those robots ending
+// (`unexpected-observation` with `forced`) rather than leave the robots standing wherever they
+// are; an unguarded one (no-monitor, human-unaware) ends the run `unexpected-observation`.
+//
 // What it does not do (yet): replan (the planner starts from idle robots only, so the monitor
-// cannot plan from a moment when one robot is half-way through its action), guard against a
-// human running late, or retreat. With the recognizer's activity ends, observations that match
-// no edge are waited on a minute at a time, up to 5 minutes (`controller-wait-for-recognition`):
-// the recognizer reports an end only once it is sure of it. A drive blocked by the human or by another robot is retried
-// after 10 s, three times per action; a command that fails then ends the run `command-failed`,
-// and observations that match no edge end it `unexpected-observation`. Log events (who =
-// "controller"): policy-node (with the joint `action` and `plan` 0), policy-edge (with `ended`,
-// the robots whose actions ended), controller-late, controller-retry, controller-command-failed
-// (with `robot`), controller-wait-for-recognition, unexpected-observation, late-observation,
-// controller-end.
+// cannot plan from a moment when one robot is half-way through its action), leave a room the
+// human comes into while a robot stands or works there, or retreat at the end. A drive blocked
+// by the human or by another robot is retried after 10 s, three times per action; a command that
+// fails then ends the run `command-failed`. Log events (who = "controller"): policy-node (with
+// the joint `action`, `plan` 0 and `behind-ms` when late), policy-edge (with `ended`, the robots
+// whose actions ended), controller-late, controller-retry, controller-hold (with `robot` and
+// `human_room`), controller-command-failed (with `robot`), controller-wait-for-recognition (with
+// `reason`), unexpected-observation (with `forced`), late-observation, controller-end.
 //
 // The controller owns the Human's activity-end callback while it exists.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,7 +72,7 @@ class JointController : public RobotController, public ActivityEndListener {
   /// Binds every robot action (throws BindError before anything runs) and takes over `sim`'s
   /// activity-end callback. The search's problem must declare two or more robots and `sim` have
   /// as many robot bodies (std::invalid_argument otherwise). `search`, `policy` and `sim` must
-  /// outlive it. ControllerOptions::guard is not supported (std::invalid_argument).
+  /// outlive it.
   JointController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
                   ControllerOptions options = {});
   JointController(const JointController&) = delete;
@@ -83,6 +101,13 @@ class JointController : public RobotController, public ActivityEndListener {
   [[nodiscard]] std::int32_t node() const noexcept { return node_; }
   /// Planner time now.
   [[nodiscard]] planner::Time planner_now() const;
+  /// The simulated millisecond at which planner minute `t` falls on the plan's timeline (the
+  /// root node entered at its robot time).
+  [[nodiscard]] sim::SimTime planned_ms(planner::Time t) const;
+
+  /// Where the human is believed to be (a room name, empty: unknown): the recognizer's live
+  /// place tracking, or the truth for an oracle. Read by ControllerOptions::guard.
+  void set_human_place(std::function<std::string()> place) { human_place_ = std::move(place); }
 
   void report_activity_end(const std::string& action, double end_minute) override;
   void recognizer_minute_done() override;
@@ -99,19 +124,27 @@ class JointController : public RobotController, public ActivityEndListener {
     bool done = false;             ///< busy: its command and padding are over
     bool uncertain = false;        ///< busy: its duration was drawn (D3)
     int retries = 0;               ///< blocked drives retried in this action
+    int holds = 0;                 ///< guarded holds of this action's drive
   };
 
   void enter(std::int32_t node);
-  /// Starts robot `r` on action `a` for `minutes` (its own command, padded).
-  void begin(std::size_t r, std::int32_t a, planner::Time minutes);
-  /// Drives robot `r` to its action's destination, then pads to the end.
+  /// Starts robot `r` on action `a` of `minutes` planner minutes: its own command, padded to end
+  /// at `due` (a move waits first and arrives then).
+  void begin(std::size_t r, std::int32_t a, planner::Time minutes, sim::SimTime due);
+  /// Drives robot `r` to its action's destination (holding while it is unsafe,
+  /// ControllerOptions::guard), then pads to the end.
   void drive(std::size_t r);
+  /// Whether robot `r` arriving where `move` goes breaks a constraint, with the human where she is
+  /// believed to be (set_human_place()); false without a believed place.
+  [[nodiscard]] bool unsafe_move(std::size_t r, const RobotCommand& move);
   void command_done(std::size_t r, bool ok, const std::string& why);
   /// The earliest planned end among busy robots (-1: none busy).
   [[nodiscard]] planner::Time next_end() const;
   /// Decides once every robot ending at next_end() is done.
   void maybe_decide();
   void decision();
+  /// Decides again after the next minute's recognition (the first wait at a node is logged).
+  void wait_for_recognition(const planner::ObservationSequence& seen, planner::Time t, const char* reason);
   void activity_end(const sim::Activity& activity);
   void human_action_ended(const std::string& name, bool late);
   [[nodiscard]] std::vector<planner::Value> mapped_state();
@@ -130,15 +163,20 @@ class JointController : public RobotController, public ActivityEndListener {
   bool started_ = false;
   std::int32_t node_ = -1;
   planner::Time node_rt_ = 0;
+  sim::SimTime root_ms_ = 0;    // when the root node was entered
+  planner::Time root_rt_ = 0;   // its robot time
   sim::SimTime node_start_ = 0;
   bool deciding_ = false;        // a decision event is scheduled
   bool decision_waits_ = false;  // it waits for the recognizer's minute
+  sim::SimTime recognized_ms_ = -1;  // the last minute the recognizer has done
   HumanObservations human_obs_;  // the human's, since this node began
   std::vector<std::int32_t> visited_;
   std::vector<planner::ObservationSequence> observed_;
   double robot_cost_ = 0;
   int waited_ = 0;  // minutes the current decision has waited for the recognizer
+  std::function<std::string()> human_place_;
   static constexpr int kMaxRecognitionWaits = 5;
+  static constexpr sim::SimTime kHoldMs = 10'000;  // a guarded hold before looking again
   static constexpr int kMaxDriveRetries = 3;
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
 };

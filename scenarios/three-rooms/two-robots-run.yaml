@@ -28,9 +28,8 @@ sensors:
 
 # What `cohabit test` checks: with either agenda both robots clean and dock, no constraint is
 # broken (the dock lies in r2, so a docked robot "shares" r2 with her when she crosses it), and
-# the robots' costs add up to the plan's. With the HMM recognizer (`--recognizer hmm`) her moves
-# are seen some minutes late, the robots wait for them, and in A1 they are then late for her
-# return to r2: several robots are not replanned yet (docs/executor.md, "Several robots").
+# the robots' costs add up to the plan's. With the HMM recognizer her moves are seen some
+# minutes late: two-robots-recognized.yaml.
 expect:
   - agenda: [A1, A2]
     outcome: success

@@ -125,6 +125,112 @@ TEST(JointController, TheSameSeedGivesTheSameRun) {
   EXPECT_EQ(run(options("A1")).hash, run(options("A1")).hash);
 }
 
+TEST(JointController, ALateNodeIsCaughtUpInTheWaitsThatFollow) {
+  // The HMM reports her moves to r2 and r3 two minutes late: node 6 begins 2 minutes behind the
+  // plan, and the robots' later waits and move paddings shrink until they are on its minutes
+  // again, so that v1 is docked before she comes back to r2 (A1). Before, the robots stayed 2
+  // minutes behind to the end, and v1 crossed r2 as she came in: 56 s of violation, a contact.
+  for (const char* agenda : {"A1", "A2"}) {
+    EpisodeOptions o = options(agenda);
+    o.recognizer = RecognizerConfig::Kind::hmm;
+    const Lived r = run(o);
+    EXPECT_EQ(r.result.outcome, RunOutcome::success) << agenda;
+    EXPECT_EQ(r.result.constraint_violation_seconds, 0) << agenda;
+    EXPECT_EQ(r.result.contacts, 0u) << agenda;
+    std::int64_t most_behind = 0;
+    std::int64_t last_node_behind = -1;
+    for (const sim::Event& e : r.events) {
+      if (e.kind != "policy-node") continue;
+      const std::string behind = e.detail("behind-ms");
+      last_node_behind = behind.empty() ? 0 : std::stoll(behind);
+      most_behind = std::max(most_behind, last_node_behind);
+      // Never ahead of the plan, and behind only by what the event says.
+      EXPECT_EQ(e.time, std::stoll(e.detail("rt")) * 60'000 + last_node_behind) << agenda << " " << e.detail("node");
+    }
+    EXPECT_GE(most_behind, 60'000) << agenda << ": some node began late";
+    EXPECT_EQ(last_node_behind, 0) << agenda << ": the end is on the plan's minute";
+  }
+}
+
+TEST(JointController, ABranchWaitsWhileAnEdgeExpectsMoreOfHer) {
+  // At node 11 (rt 30-32) the policy branches on whether her return to r2 is seen by minute 32;
+  // the HMM reports it minutes after it. Without waiting the robots took the "not seen" edge and
+  // met her report at the next node, where no edge expects it.
+  EpisodeOptions o = options("A1");
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  const Lived r = run(o);
+  bool waited = false;
+  std::string branch;
+  for (const sim::Event& e : r.events) {
+    if (e.kind == "controller-wait-for-recognition" && e.detail("reason") == "an edge expects more of the human")
+      waited = true;
+    if (e.kind == "policy-edge" && e.detail("branch") == "true") branch = e.detail("observations");
+    EXPECT_NE(e.kind, "unexpected-observation");
+  }
+  EXPECT_TRUE(waited);
+  EXPECT_EQ(branch, "[human-in = r2][]") << "the edge of her return, once reported";
+}
+
+TEST(JointController, GuardedMovesHoldWhileSheIsWhereTheyGo) {
+  // v1's first move (node 5) goes to r2: with the human believed in r2 it holds, looking again
+  // every 10 s, and drives once she is believed elsewhere; the unguarded controller drives.
+  const Scenario& s = two_robots();
+  planner::Search search(s.problem, planner::SearchOptions{});
+  search.solve();
+  const planner::Policy policy = planner::extract_policy(search);
+  auto live = [&](bool guard, sim::SimTime leaves_ms) {
+    sim::HomeSim home(s.plan, make_home_sim_def(s.problem, s.plan, s.def));
+    ControllerOptions o;
+    o.guard = guard;
+    JointController c(search, policy, home, o);
+    c.set_human_place([&home, leaves_ms] { return home.now() < leaves_ms ? std::string("r2") : std::string("r3"); });
+    c.run(60 * 60'000);
+    std::vector<sim::Event> holds;
+    sim::SimTime v1_drives = -1;
+    for (const sim::Event& e : home.log().events()) {
+      if (e.kind == "controller-hold") holds.push_back(e);
+      if (v1_drives < 0 && e.kind == "robot-command-start" && e.who == "v1" && e.detail("command") == "go-to" &&
+          e.detail("arg") == "r2")
+        v1_drives = e.time;
+    }
+    return std::pair(holds, v1_drives);
+  };
+  const auto [free_holds, free_drive] = live(false, 15 * 60'000);
+  EXPECT_TRUE(free_holds.empty());
+  EXPECT_GT(free_drive, 0);
+  EXPECT_LT(free_drive, 12 * 60'000) << "on the plan's time";
+  const auto [holds, drive] = live(true, 15 * 60'000);
+  ASSERT_EQ(holds.size(), 1u) << "one event per held move";
+  EXPECT_EQ(holds[0].detail("robot"), "v1");
+  EXPECT_EQ(holds[0].detail("action"), "robot-move(v1,r2)");
+  EXPECT_EQ(holds[0].detail("human_room"), "r2");
+  EXPECT_GE(drive, 15 * 60'000) << "held until she was believed gone";
+  EXPECT_LT(drive, 15 * 60'000 + 10'001);
+}
+
+TEST(JointController, GuardedRobotsGoOnAlongTheLikeliestEdgeWhenNothingMatches) {
+  // With noisy sensors the HMM misses her move to r2 (seed from a sweep row): no edge of node 5
+  // matches. Unguarded (no-monitor) the run ends there with v1 in r2, where she comes back to
+  // watch tv: 1 117 s of violation. Guarded (human-aware) the robots go on along the most
+  // probable edge, logged `forced`, and finish without breaking a constraint.
+  EpisodeOptions o = options("A1", ControllerKind::no_monitor);
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  o.noise = 1;
+  o.sigma = 0.2;
+  o.seed = 7395350406526607891ULL;
+  const Lived stopped = run(o);
+  EXPECT_EQ(stopped.result.outcome, RunOutcome::unexpected_observation);
+  EXPECT_GT(stopped.result.constraint_violation_seconds, 600);
+  o.controller = ControllerKind::human_aware;
+  const Lived went_on = run(o);
+  EXPECT_EQ(went_on.result.outcome, RunOutcome::success);
+  EXPECT_EQ(went_on.result.success_degree, 1.0);
+  EXPECT_EQ(went_on.result.constraint_violation_seconds, 0);
+  std::size_t forced = 0;
+  for (const sim::Event& e : went_on.events) forced += e.kind == "unexpected-observation" && !e.detail("forced").empty();
+  EXPECT_EQ(forced, 1u);
+}
+
 TEST(JointController, RecognizedEndsAreWaitedFor) {
   // The HMM reports her moves minutes after them: the robots wait for the report rather than
   // give up on the plan.
@@ -152,9 +258,6 @@ TEST(JointController, RefusesWhatItCannotRun) {
   planner::Search search(s.problem, planner::SearchOptions{});
   search.solve();
   const planner::Policy policy = planner::extract_policy(search);
-  ControllerOptions guarded;
-  guarded.guard = true;
-  EXPECT_THROW(JointController(search, policy, home, guarded), std::invalid_argument);
   // A home with one robot body for a problem of two.
   sim::HomeSim one(s.plan, sim::HomeSimDef{});
   EXPECT_THROW(JointController(search, policy, one), std::invalid_argument);

@@ -11,10 +11,10 @@ add_test(NAME scenarios.cohabit-test-shipped
           --suite scenarios/peis-home/test-run.yaml
           --suite scenarios/three-rooms/afternoon.yaml --suite scenarios/three-rooms/afternoon-uncertain.yaml
           --suite scenarios/three-rooms/afternoon-robot-uncertain.yaml
-          --suite scenarios/three-rooms/two-robots-run.yaml
+          --suite scenarios/three-rooms/two-robots-run.yaml --suite scenarios/three-rooms/two-robots-recognized.yaml
           --line "^PASS scenarios/three-rooms/two-robots-run.yaml \\[agenda A1 seed 3\\] robot-cost 11.000 == 11$"
           --line "^PASS scenarios/peis-home/test-run.yaml \\[agenda A1 seed 1\\] branch-taken .*relax-complete.* == relax-complete$"
-          --line "^cohabit test: [0-9]+ checks in 7 scenarios: [0-9]+ passed, 0 failed"
+          --line "^cohabit test: [0-9]+ checks in 8 scenarios: [0-9]+ passed, 0 failed"
           -- scenarios/
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scenarios.cohabit-test-shipped PROPERTIES LABELS scenarios TIMEOUT 600)
