@@ -33,7 +33,10 @@
 //
 // The guard (ControllerOptions::guard, with set_human_place()): a robot about to drive where the
 // human is believed to be, so that a constraint would break, holds (`controller-hold`, looking
-// again every 10 s) and drives once it is safe. When nothing matches after the waits, a guarded
+// again every 10 s) and drives once it is safe. The state it judges is the whole mapped one, so
+// a constraint another robot already breaks holds every drive until it is mended: conservative,
+// since a robot driving into her room while another is in it would go unseen otherwise. When
+// nothing matches after the waits, a guarded
 // controller goes on along the node's most probable edge with that time and those robots ending
 // (`unexpected-observation` with `forced`) rather than leave the robots standing wherever they
 // are; an unguarded one (no-monitor, human-unaware) ends the run `unexpected-observation`.
