@@ -227,14 +227,18 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
       policy_controller_->set_human_place([r] { return r->live_place(); });
     }
     const bool watches = kind_ == ControllerKind::human_aware || kind_ == ControllerKind::conformant;
-    if (policy_controller_ == nullptr) {
-      // No monitor: the reactive controller plans nothing, and the planner cannot replan several
-      // robots from a moment when one is half-way through its action.
+    PlanFollower* follower = policy_controller_ != nullptr ? static_cast<PlanFollower*>(policy_controller_)
+                                                            : static_cast<PlanFollower*>(joint_controller_);
+    if (follower == nullptr) {
+      // No monitor: the reactive controller plans nothing.
     } else if (watches && use_hmm && recognizer.monitor) {
+      // Several robots are replanned only where every robot is idle (JointController).
       MonitorOptions monitor_options;
       monitor_options.conformant = search_options.conformant;
-      monitor_ = std::make_unique<Monitor>(problem, *policy_controller_, *recognition_, monitor_options);
-      policy_controller_->set_replanner([m = monitor_.get()](ReplanReason why) { return (*m)(why); });
+      monitor_ = std::make_unique<Monitor>(problem, *follower, *recognition_, monitor_options);
+      Replanner replanner = [m = monitor_.get()](ReplanReason why) { return (*m)(why); };
+      if (policy_controller_ != nullptr) policy_controller_->set_replanner(std::move(replanner));
+      else joint_controller_->set_replanner(std::move(replanner));
     } else if (kind_ == ControllerKind::oracle && policy_controller_ != nullptr) {
       // Told the truth, it never replans; where the home's timing still differs from the
       // planner's whole minutes, it goes on along the most probable edge instead of stopping.
@@ -270,8 +274,10 @@ void Episode::step() {
   if (finished()) return;
   // Without an explicit end, a replan that moved the horizon (a human running late) moves the
   // end of the run with it.
-  if (!until_ && policy_controller_ != nullptr)
-    limit_ = std::max(limit_, (policy_controller_->search().space().problem().horizon + 30) * kMsPerMinute);
+  const PlanFollower* follower = policy_controller_ != nullptr ? static_cast<const PlanFollower*>(policy_controller_)
+                                                                : static_cast<const PlanFollower*>(joint_controller_);
+  if (!until_ && follower != nullptr)
+    limit_ = std::max(limit_, (follower->search().space().problem().horizon + 30) * kMsPerMinute);
   const sim::SimTime before = sim_->now();
   sim_->run_until(std::min(limit_, sim_->now() + 1000));
   if (recognition_) recognition_->after_step(sim_->now() - before);
@@ -312,7 +318,9 @@ EpisodeResult Episode::result() {
   r.planning_why = why_;
   r.planning_stop = budget_stop_;
   r.policy_nodes_visited = controller_->decisions();
-  r.replan_count = policy_controller_ != nullptr ? policy_controller_->replans() : 0;
+  r.replan_count = policy_controller_ != nullptr ? policy_controller_->replans()
+                   : joint_controller_ != nullptr ? joint_controller_->replans()
+                                                  : 0;
   r.seed = def_.seed;
   r.noise = def_.noise;
   r.true_agenda = def_.true_agenda;

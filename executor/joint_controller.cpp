@@ -16,30 +16,30 @@ constexpr const char* kWho = "controller";
 
 JointController::JointController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
                                  ControllerOptions options)
-    : search_(search),
-      problem_(search.space().problem()),
-      policy_(policy),
+    : search_(&search),
+      problem_(&search.space().problem()),
+      policy_(&policy),
       sim_(sim),
       options_(std::move(options)),
-      commands_(options_.binding.bind_all(problem_)),
-      parts_(problem_.robots.size()) {
-  if (!problem_.several_robots())
+      commands_(options_.binding.bind_all(*problem_)),
+      parts_(problem_->robots.size()) {
+  if (!problem_->several_robots())
     throw std::invalid_argument("JointController: the problem declares fewer than two robots (use PolicyController)");
-  if (sim_.robot_count() != problem_.robots.size())
-    throw std::invalid_argument("JointController: the problem has " + std::to_string(problem_.robots.size()) +
+  if (sim_.robot_count() != problem_->robots.size())
+    throw std::invalid_argument("JointController: the problem has " + std::to_string(problem_->robots.size()) +
                                 " robots, the home " + std::to_string(sim_.robot_count()) + " robot bodies");
   sim_.human().on_activity_end([this](const sim::Activity& a, sim::SimTime) { activity_end(a); });
 }
 
 const std::string& JointController::robot_name(std::size_t r) const {
-  return problem_.objects[static_cast<std::size_t>(problem_.robots[r])];
+  return problem_->objects[static_cast<std::size_t>(problem_->robots[r])];
 }
 
 void JointController::start() {
   if (started_) return;
   started_ = true;
   sim_.start();
-  if (policy_.nodes.empty()) {
+  if (policy_->nodes.empty()) {
     end(RunOutcome::failure);
     return;
   }
@@ -56,20 +56,22 @@ sim::SimTime JointController::planned_ms(planner::Time t) const {
 }
 
 planner::Time JointController::planner_now() const {
-  return node_rt_ + static_cast<planner::Time>((sim_.now() - node_start_) / kMsPerMinute);
+  // On the plan's timeline, which a late node does not shift (catching up keeps to it).
+  return root_rt_ + static_cast<planner::Time>((sim_.now() - root_ms_) / kMsPerMinute);
 }
 
 std::vector<planner::Value> JointController::mapped_state() {
-  return executor::mapped_state(search_, policy_, node_, sim_, options_.mapping);
+  return executor::mapped_state(*search_, *policy_, node_, sim_, options_.mapping);
 }
 
 void JointController::enter(std::int32_t id) {
-  const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(id)];
-  const planner::Space& space = search_.space();
+  const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(id)];
+  const planner::Space& space = search_->space();
   node_ = id;
   node_start_ = sim_.now();
   node_rt_ = space.robot_time(node.belief);
-  if (visited_.empty()) {
+  if (new_root_) {
+    new_root_ = false;
     root_ms_ = node_start_;
     root_rt_ = node_rt_;
   }
@@ -82,7 +84,7 @@ void JointController::enter(std::int32_t id) {
                             .with("action", planner::action_name(node, space))
                             .with("rt", node_rt_)
                             .with("terminal", node.terminal())
-                            .with("plan", std::int64_t{0});
+                            .with("plan", static_cast<std::int64_t>(replans_));
   if (const sim::SimTime behind = node_start_ - planned_ms(node_rt_); behind > 0)
     entered.with("behind-ms", static_cast<std::int64_t>(behind));
   if (node.terminal()) {
@@ -109,7 +111,7 @@ void JointController::enter(std::int32_t id) {
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const auto [r, a] = starts[i];
     const RobotCommand& cmd = commands_[static_cast<std::size_t>(a)];
-    minutes[i] = drawn_minutes(problem_.robot_actions[static_cast<std::size_t>(a)], cmd.nominal, sim_);
+    minutes[i] = drawn_minutes(problem_->robot_actions[static_cast<std::size_t>(a)], cmd.nominal, sim_);
     const sim::SimTime needed =
         cmd.kind == CommandKind::go_to ? estimated_drive_ms(sim_, sim::Agent::robot_number(r), cmd.argument) : 0;
     due[i] = std::max(planned_ms(node_rt_ + minutes[i]), now + needed);
@@ -136,7 +138,7 @@ void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes
   part.end = node_rt_ + minutes;
   part.start_ms = sim_.now();
   part.end_ms = std::max(part.start_ms, due);
-  part.uncertain = problem_.robot_actions[static_cast<std::size_t>(a)].durations.size() > 1;
+  part.uncertain = problem_->robot_actions[static_cast<std::size_t>(a)].durations.size() > 1;
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(a)];
   sim::Robot& robot = sim_.robot(r);
   auto done = [this, r](bool ok, std::string why) { command_done(r, ok, why); };
@@ -195,20 +197,20 @@ bool JointController::unsafe_move(std::size_t r, const RobotCommand& move) {
   if (place.empty()) return false;
   std::vector<planner::Value> state = mapped_state();
   const StateMapping& m = options_.mapping;
-  if (!set_object(problem_, find_function(problem_, m.human_in, 0), place, state)) return false;
+  if (!set_object(*problem_, find_function(*problem_, m.human_in, 0), place, state)) return false;
   // Where the move ends: robot-in(v) of this robot (or the one robot-in of a problem without it).
   const std::string target = move.argument == "dock" ? m.dock_object : move.argument;
-  const planner::ObjectId o = find_object(problem_, target);
-  const int robot_in_of = find_function(problem_, m.robot_in, 1);
+  const planner::ObjectId o = find_object(*problem_, target);
+  const int robot_in_of = find_function(*problem_, m.robot_in, 1);
   if (o >= 0 && robot_in_of >= 0) {
-    const planner::Value arg[] = {problem_.robots[r]};
-    if (const planner::SlotId s = problem_.slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
+    const planner::Value arg[] = {problem_->robots[r]};
+    if (const planner::SlotId s = problem_->slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
   } else {
-    set_object(problem_, find_function(problem_, m.robot_in, 0), target, state);
+    set_object(*problem_, find_function(*problem_, m.robot_in, 0), target, state);
   }
   const planner::Time t = planner_now();
-  for (const planner::NamedFormula& c : problem_.constraints)
-    if (problem_.pool.progress(c.formula, state, t, problem_) == planner::FormulaPool::kFalse) return true;
+  for (const planner::NamedFormula& c : problem_->constraints)
+    if (problem_->pool.progress(c.formula, state, t, *problem_) == planner::FormulaPool::kFalse) return true;
   return false;
 }
 
@@ -292,8 +294,8 @@ void JointController::recognizer_minute_done() {
 void JointController::decision() {
   deciding_ = false;
   if (finished()) return;
-  const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(node_)];
-  const planner::Space& space = search_.space();
+  const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
+  const planner::Space& space = search_->space();
   const planner::Time t = next_end();
   const std::vector<planner::Value> state = mapped_state();
   // The robots ending now, in declaration order, each with its own observation (even empty).
@@ -305,7 +307,7 @@ void JointController::decision() {
     if (p.state != Part::State::busy || p.end != t) continue;
     ended.push_back(robot_name(r));
     ending.push_back(r);
-    own.push_back(observation_of(problem_, problem_.robot_actions[static_cast<std::size_t>(p.action)], state, t));
+    own.push_back(observation_of(*problem_, problem_->robot_actions[static_cast<std::size_t>(p.action)], state, t));
   }
   const planner::ObservationSequence seq = human_obs_.seen(own);
   // Without the late detections: what the planner expects when they belong to an earlier node.
@@ -318,7 +320,7 @@ void JointController::decision() {
     sim::Event& e = sim_.log()
                         .record(sim_.now(), "policy-edge", kWho)
                         .with("node", node_)
-                        .with("observations", sequence_text(problem_, seen))
+                        .with("observations", sequence_text(*problem_, seen))
                         .with("target", edge.target)
                         .with("branch", node.edges.size() > 1)
                         .with("ended", names);
@@ -329,6 +331,8 @@ void JointController::decision() {
     if (!observed.empty()) e.with("observed", observed);
     for (const std::size_t r : ending) parts_[r] = Part{};  // idle at the next node
     waited_ = 0;
+    if (all_idle_after(t))
+      if (const auto plan = ask(ReplanReason::decision, edge.target)) return adopt(*plan, ReplanReason::decision);
     enter(edge.target);
   };
   if (!options_.observe) {
@@ -355,7 +359,7 @@ void JointController::decision() {
         }
         if (candidate == &on_time)
           sim_.log().record(sim_.now(), "late-observation", kWho).with("node", node_).with("dropped",
-                                                                                            sequence_text(problem_, seq));
+                                                                                            sequence_text(*problem_, seq));
         return follow(edge, *candidate);
       }
     }
@@ -371,14 +375,22 @@ void JointController::decision() {
   std::string expected;
   for (const planner::PolicyEdge& edge : node.edges) {
     if (!expected.empty()) expected += " | ";
-    expected += sequence_text(problem_, space.observations(edge.obs)) + " at t=" + std::to_string(edge.end);
+    expected += sequence_text(*problem_, space.observations(edge.obs)) + " at t=" + std::to_string(edge.end);
   }
+  // Every robot idle once these end: the monitor may plan from here.
+  std::optional<PlanToFollow> plan;
+  if (all_idle_after(t)) plan = ask(ReplanReason::unexpected_observation, -1);
   sim::Event& unexpected = sim_.log()
                                .record(sim_.now(), "unexpected-observation", kWho)
                                .with("node", node_)
                                .with("action", planner::action_name(node, space))
-                               .with("seen", sequence_text(problem_, seq) + " at t=" + std::to_string(t))
+                               .with("seen", sequence_text(*problem_, seq) + " at t=" + std::to_string(t))
                                .with("expected", expected);
+  if (plan) {
+    unexpected.with("replanned", true);
+    waited_ = 0;
+    return adopt(*plan, ReplanReason::unexpected_observation);
+  }
   if (options_.guard) {
     // Guarded, the robots go on along the most probable edge with this time and these robots
     // ending, rather than stop where they stand (which may be where she is about to come):
@@ -401,7 +413,7 @@ void JointController::wait_for_recognition(const planner::ObservationSequence& s
     sim_.log()
         .record(sim_.now(), "controller-wait-for-recognition", kWho)
         .with("node", node_)
-        .with("seen", sequence_text(problem_, seen) + " at t=" + std::to_string(t))
+        .with("seen", sequence_text(*problem_, seen) + " at t=" + std::to_string(t))
         .with("reason", std::string(reason));
   deciding_ = true;
   decision_waits_ = true;  // decided again after the next minute's recognition
@@ -419,7 +431,38 @@ void JointController::report_activity_end(const std::string& action, double end_
 
 void JointController::human_action_ended(const std::string& name, bool late) {
   if (!started_ || finished()) return;
-  human_obs_.ended(problem_, sim_, name, late, [this] { return mapped_state(); }, planner_now());
+  human_obs_.ended(*problem_, sim_, name, late, [this] { return mapped_state(); }, planner_now());
+}
+
+bool JointController::all_idle_after(planner::Time t) const {
+  return std::none_of(parts_.begin(), parts_.end(),
+                      [t](const Part& p) { return p.state == Part::State::busy && p.end != t; });
+}
+
+std::optional<PlanToFollow> JointController::ask(ReplanReason why, std::int32_t leads_to) {
+  if (!replanner_ || finished()) return std::nullopt;
+  leads_to_ = leads_to;
+  std::optional<PlanToFollow> plan = replanner_(why);
+  leads_to_ = -1;
+  if (finished()) return std::nullopt;
+  return plan;
+}
+
+void JointController::adopt(const PlanToFollow& plan, ReplanReason why) {
+  search_ = plan.search;
+  problem_ = &search_->space().problem();
+  policy_ = plan.policy;
+  commands_ = options_.binding.bind_all(*problem_);
+  ++replans_;
+  log_replan(sim_, why, *policy_);
+  // Every robot is idle at the new plan's root: a stopped one may get work again. The new plan
+  // starts at planner_now() on the same timeline, so planned_ms() still holds for it.
+  for (Part& p : parts_) p = Part{};
+  if (policy_->nodes.empty()) {
+    end(RunOutcome::failure);
+    return;
+  }
+  enter(0);
 }
 
 void JointController::end(RunOutcome outcome) {
@@ -430,13 +473,13 @@ void JointController::end(RunOutcome outcome) {
 
 double JointController::node_cost(const planner::PolicyNode& node) const {
   if (node.terminal()) return 0;
-  const planner::Space& space = search_.space();
+  const planner::Space& space = search_->space();
   const planner::Situation& sit = likely_situation(space, node);
   double cost = 0;
   for (const std::int32_t a : space.choice(node.action))
     if (a >= 0)
-      cost += std::max(0, problem_.pool.eval(problem_.robot_actions[static_cast<std::size_t>(a)].cost,
-                                             space.state(sit.state), sit.rt, problem_));
+      cost += std::max(0, problem_->pool.eval(problem_->robot_actions[static_cast<std::size_t>(a)].cost,
+                                             space.state(sit.state), sit.rt, *problem_));
   return cost;
 }
 
@@ -444,8 +487,8 @@ ControllerView JointController::view() const {
   ControllerView v;
   v.decisions = visited_.size();
   if (node_ >= 0) {
-    const planner::PolicyNode& node = policy_.nodes[static_cast<std::size_t>(node_)];
-    v.node = "node " + std::to_string(node_) + ": " + planner::action_name(node, search_.space());
+    const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
+    v.node = "node " + std::to_string(node_) + ": " + planner::action_name(node, search_->space());
     if (node.edges.size() > 1) v.node += " (branches on what it observes)";
   }
   if (finished()) {
@@ -457,7 +500,7 @@ ControllerView JointController::view() const {
     const Part& p = parts_[r];
     std::string part = p.state == Part::State::stopped ? "stopped"
                        : p.state == Part::State::idle  ? "idle"
-                                                       : problem_.robot_actions[static_cast<std::size_t>(p.action)].name;
+                                                       : problem_->robot_actions[static_cast<std::size_t>(p.action)].name;
     const std::string& command = sim_.robot(r).command();
     if (p.state == Part::State::busy && !command.empty() && part.find(command) == std::string::npos)
       part += " [" + command + "]";

@@ -38,24 +38,32 @@
 // since a robot driving into her room while another is in it would go unseen otherwise. When
 // nothing matches after the waits, a guarded
 // controller goes on along the node's most probable edge with that time and those robots ending
-// (`unexpected-observation` with `forced`) rather than leave the robots standing wherever they
-// are; an unguarded one (no-monitor, human-unaware) ends the run `unexpected-observation`.
+// (`unexpected-observation` with `forced`; `replanned` when the monitor gave a plan instead)
+// rather than leave the robots standing wherever they are; an unguarded one (no-monitor,
+// human-unaware) ends the run `unexpected-observation`.
 //
-// What it does not do (yet): replan (the planner starts from idle robots only, so the monitor
-// cannot plan from a moment when one robot is half-way through its action), leave a room the
-// human comes into while a robot stands or works there, or retreat at the end. A drive blocked
+// Replanning (set_replanner(), the monitor of executor/monitor.h): asked at a decision after
+// which every robot is idle, and at an unexpected observation then, before going on forced. The
+// planner starts every robot idle at the problem's robot time, so no other moment can be planned
+// from: a replan is never asked while some robot is half-way through its action. A new plan
+// starts at planner_now() on the same timeline (`replan`, then its root with `plan` k).
+//
+// What it does not do (yet): replan while a robot is busy, leave a room the human comes into
+// while a robot stands or works there, or retreat at the end. A drive blocked
 // by the human or by another robot is retried after 10 s, three times per action; a command that
 // fails then ends the run `command-failed`. Log events (who = "controller"): policy-node (with
 // the joint `action`, `plan` 0 and `behind-ms` when late), policy-edge (with `ended`, the robots
 // whose actions ended), controller-late, controller-retry, controller-hold (with `robot` and
 // `human_room`), controller-command-failed (with `robot`), controller-wait-for-recognition (with
-// `reason`), unexpected-observation (with `forced`), late-observation, controller-end.
+// `reason`), unexpected-observation (with `forced` or `replanned`), late-observation, replan,
+// controller-end.
 //
 // The controller owns the Human's activity-end callback while it exists.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,7 +78,7 @@
 namespace cohabit::executor {
 
 /// Runs one several-robot policy on one HomeSim with a body per robot of the problem.
-class JointController : public RobotController, public ActivityEndListener {
+class JointController : public RobotController, public ActivityEndListener, public PlanFollower {
  public:
   /// Binds every robot action (throws BindError before anything runs) and takes over `sim`'s
   /// activity-end callback. The search's problem must declare two or more robots and `sim` have
@@ -101,9 +109,24 @@ class JointController : public RobotController, public ActivityEndListener {
   /// The observation sequence seen at every decision after the root, in order.
   [[nodiscard]] const std::vector<planner::ObservationSequence>& observed() const noexcept { return observed_; }
   /// The current node (-1 before start()).
-  [[nodiscard]] std::int32_t node() const noexcept { return node_; }
+  [[nodiscard]] std::int32_t node() const noexcept override { return node_; }
+  /// The target of the edge being followed while the replanner is asked, else node().
+  [[nodiscard]] std::int32_t deciding_node() const noexcept override { return leads_to_ >= 0 ? leads_to_ : node_; }
+  /// The search and policy being followed now.
+  [[nodiscard]] const planner::Search& search() const noexcept override { return *search_; }
+  [[nodiscard]] const planner::Policy& policy() const noexcept override { return *policy_; }
+  /// How it reads the world and drives the robots.
+  [[nodiscard]] const ControllerOptions& options() const noexcept override { return options_; }
   /// Planner time now.
-  [[nodiscard]] planner::Time planner_now() const;
+  [[nodiscard]] planner::Time planner_now() const override;
+  /// The planner state the world is in now (mapped over the current belief's first state).
+  [[nodiscard]] std::vector<planner::Value> mapped_state() override;
+  /// Sets the monitor (executor/monitor.h), asked at a decision after which every robot is idle
+  /// (the planner starts every robot idle at the problem's robot time, so no other moment can be
+  /// planned from), and at an unexpected observation then. Without one, nothing is replanned.
+  void set_replanner(Replanner replanner) { replanner_ = std::move(replanner); }
+  /// How many times the controller switched to a new plan.
+  [[nodiscard]] std::size_t replans() const noexcept { return replans_; }
   /// The simulated millisecond at which planner minute `t` falls on the plan's timeline (the
   /// root node entered at its robot time).
   [[nodiscard]] sim::SimTime planned_ms(planner::Time t) const;
@@ -150,14 +173,20 @@ class JointController : public RobotController, public ActivityEndListener {
   void wait_for_recognition(const planner::ObservationSequence& seen, planner::Time t, const char* reason);
   void activity_end(const sim::Activity& activity);
   void human_action_ended(const std::string& name, bool late);
-  [[nodiscard]] std::vector<planner::Value> mapped_state();
+  /// Whether every robot is idle once those ending at planner minute `t` are (none busy past it).
+  [[nodiscard]] bool all_idle_after(planner::Time t) const;
+  /// Asks the replanner, every robot idle (`leads_to`: the node the run is about to enter, -1
+  /// for none): the plan to switch to, or nullopt.
+  [[nodiscard]] std::optional<PlanToFollow> ask(ReplanReason why, std::int32_t leads_to);
+  /// Switches to `plan` and enters its root.
+  void adopt(const PlanToFollow& plan, ReplanReason why);
   void end(RunOutcome outcome);
   [[nodiscard]] double node_cost(const planner::PolicyNode& node) const;
   [[nodiscard]] const std::string& robot_name(std::size_t r) const;
 
-  const planner::Search& search_;
-  const planner::Problem& problem_;
-  const planner::Policy& policy_;
+  const planner::Search* search_;    // the plan followed now (replaced by a replan)
+  const planner::Problem* problem_;
+  const planner::Policy* policy_;
   sim::HomeSim& sim_;
   ControllerOptions options_;
   std::vector<RobotCommand> commands_;  // per robot action
@@ -178,6 +207,10 @@ class JointController : public RobotController, public ActivityEndListener {
   double robot_cost_ = 0;
   int waited_ = 0;  // minutes the current decision has waited for the recognizer
   std::function<std::string()> human_place_;
+  Replanner replanner_;
+  std::size_t replans_ = 0;
+  std::int32_t leads_to_ = -1;  // deciding_node() while the replanner is asked
+  bool new_root_ = true;        // the next node entered is the first plan's root (the timeline starts)
   static constexpr int kMaxRecognitionWaits = 5;
   static constexpr sim::SimTime kHoldMs = 10'000;  // a guarded hold before looking again
   static constexpr int kMaxDriveRetries = 3;

@@ -8,7 +8,7 @@
 
 namespace cohabit::executor {
 
-Monitor::Monitor(const planner::Problem& original, PolicyController& controller, const RecognitionRun& recognition,
+Monitor::Monitor(const planner::Problem& original, PlanFollower& controller, const RecognitionRun& recognition,
                  MonitorOptions options)
     : original_(original), controller_(controller), recognition_(recognition), options_(options) {
   for (const planner::Agenda& a : original.agendas) planned_with_.push_back(a.probability);

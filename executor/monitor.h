@@ -79,11 +79,12 @@ struct ReplanRecord {
 std::vector<double> believed_agendas(const planner::Search& search, const planner::Policy& policy, std::int32_t node,
                                      const planner::Problem& library);
 
-/// The PolicyController's replanner.
+/// The replanner of a PolicyController, or of a JointController (asked only when every robot is
+/// idle: the planner starts every robot idle at the problem's robot time).
 class Monitor {
  public:
   /// `original` is the scenario's problem; the others must outlive the monitor.
-  Monitor(const planner::Problem& original, PolicyController& controller, const RecognitionRun& recognition,
+  Monitor(const planner::Problem& original, PlanFollower& controller, const RecognitionRun& recognition,
           MonitorOptions options = {});
   Monitor(const Monitor&) = delete;
   Monitor& operator=(const Monitor&) = delete;
@@ -107,7 +108,7 @@ class Monitor {
 
  private:
   const planner::Problem& original_;
-  PolicyController& controller_;
+  PlanFollower& controller_;
   const RecognitionRun& recognition_;
   MonitorOptions options_;
   std::vector<double> planned_with_;  // P(agenda) per library agenda at the last plan

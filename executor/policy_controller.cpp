@@ -361,17 +361,21 @@ void PolicyController::human_action_ended(const std::string& name, bool late) {
   human_obs_.ended(*problem_, sim_, name, late, [this] { return mapped_state(); }, planner_now());
 }
 
+void log_replan(sim::HomeSim& sim, ReplanReason why, const planner::Policy& policy) {
+  sim.log()
+      .record(sim.now(), "replan", kWho)
+      .with("reason", std::string(to_string(why)))
+      .with("nodes", static_cast<std::int64_t>(policy.nodes.size()))
+      .with("value", policy.nodes.empty() ? 0.0 : policy.root().value);
+}
+
 void PolicyController::adopt(const PlanToFollow& plan, ReplanReason why) {
   search_ = plan.search;
   problem_ = &search_->space().problem();
   policy_ = plan.policy;
   commands_ = options_.binding.bind_all(*problem_);
   ++replans_;
-  sim_.log()
-      .record(sim_.now(), "replan", kWho)
-      .with("reason", std::string(to_string(why)))
-      .with("nodes", static_cast<std::int64_t>(policy_->nodes.size()))
-      .with("value", policy_->nodes.empty() ? 0.0 : policy_->root().value);
+  log_replan(sim_, why, *policy_);
   if (policy_->nodes.empty()) {
     end(RunOutcome::failure);
     return;

@@ -88,6 +88,10 @@ enum class ReplanReason {
 /// "no-plan".
 [[nodiscard]] std::string_view to_string(ReplanReason reason) noexcept;
 
+/// Logs a plan switched to (`replan`, who = "controller": the reason, its nodes, its value), as
+/// both policy controllers do.
+void log_replan(sim::HomeSim& sim, ReplanReason why, const planner::Policy& policy);
+
 /// A policy to follow from now on; its search (and so its problem) must outlive the controller.
 struct PlanToFollow {
   const planner::Search* search = nullptr;
@@ -115,8 +119,29 @@ struct Retreat {
   bool reached = false;  ///< the drive there ended where it should
 };
 
+/// What a monitor (executor/monitor.h) reads of the controller it replans for: the plan
+/// followed, where in it the run is, and the world as a planner state. PolicyController (one
+/// robot) and JointController (several, replanned when every robot is idle) are both.
+class PlanFollower {
+ public:
+  virtual ~PlanFollower() = default;
+  /// The search and policy being followed now.
+  [[nodiscard]] virtual const planner::Search& search() const = 0;
+  [[nodiscard]] virtual const planner::Policy& policy() const = 0;
+  /// How it reads the world and drives the robots.
+  [[nodiscard]] virtual const ControllerOptions& options() const = 0;
+  /// The current node (-1 before start()).
+  [[nodiscard]] virtual std::int32_t node() const = 0;
+  /// The node a decision now leads to (the current node when none is being taken).
+  [[nodiscard]] virtual std::int32_t deciding_node() const = 0;
+  /// Planner time now.
+  [[nodiscard]] virtual planner::Time planner_now() const = 0;
+  /// The planner state the world is in now (mapped over the current belief's first state).
+  [[nodiscard]] virtual std::vector<planner::Value> mapped_state() = 0;
+};
+
 /// Runs one policy on one HomeSim.
-class PolicyController : public RobotController, public ActivityEndListener {
+class PolicyController : public RobotController, public ActivityEndListener, public PlanFollower {
  public:
   /// Binds every robot action of the search's problem (throws BindError before anything runs)
   /// and takes over `sim`'s activity-end callback. `search`, `policy` and `sim` must outlive it.
@@ -165,17 +190,17 @@ class PolicyController : public RobotController, public ActivityEndListener {
   /// How many times the controller switched to a new plan.
   [[nodiscard]] std::size_t replans() const noexcept { return replans_; }
   /// The search, problem and policy being followed now.
-  [[nodiscard]] const planner::Search& search() const noexcept { return *search_; }
-  [[nodiscard]] const planner::Policy& policy() const noexcept { return *policy_; }
+  [[nodiscard]] const planner::Search& search() const noexcept override { return *search_; }
+  [[nodiscard]] const planner::Policy& policy() const noexcept override { return *policy_; }
   /// How it reads the world and drives the robot.
-  [[nodiscard]] const ControllerOptions& options() const noexcept { return options_; }
+  [[nodiscard]] const ControllerOptions& options() const noexcept override { return options_; }
   /// The current node (-1 before start()).
-  [[nodiscard]] std::int32_t node() const noexcept { return node_; }
+  [[nodiscard]] std::int32_t node() const noexcept override { return node_; }
   /// The node a decision now leads to: the target of the edge the last observations match while
   /// the replanner is asked at the end of an action, else the current node.
-  [[nodiscard]] std::int32_t deciding_node() const noexcept { return deciding_ >= 0 ? deciding_ : node_; }
+  [[nodiscard]] std::int32_t deciding_node() const noexcept override { return deciding_ >= 0 ? deciding_ : node_; }
   /// Planner time now.
-  [[nodiscard]] planner::Time planner_now() const;
+  [[nodiscard]] planner::Time planner_now() const override;
   /// The observation sequence seen at the end of every action, in order.
   [[nodiscard]] const std::vector<planner::ObservationSequence>& observed() const noexcept { return observed_; }
 
@@ -194,7 +219,7 @@ class PolicyController : public RobotController, public ActivityEndListener {
   void recognizer_minute_done() override;
 
   /// The planner state the world is in now (mapped over the current belief's first state).
-  [[nodiscard]] std::vector<planner::Value> mapped_state();
+  [[nodiscard]] std::vector<planner::Value> mapped_state() override;
 
   /// The observation action `a` emits in `state` at planner time `t`: its rules whose `when`
   /// holds, as sorted distinct literals.

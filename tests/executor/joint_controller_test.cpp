@@ -211,8 +211,9 @@ TEST(JointController, GuardedMovesHoldWhileSheIsWhereTheyGo) {
 TEST(JointController, GuardedRobotsGoOnAlongTheLikeliestEdgeWhenNothingMatches) {
   // With noisy sensors the HMM misses her move to r2 (seed from a sweep row): no edge of node 5
   // matches. Unguarded (no-monitor) the run ends there with v1 in r2, where she comes back to
-  // watch tv: 1 117 s of violation. Guarded (human-aware) the robots go on along the most
-  // probable edge, logged `forced`, and finish without breaking a constraint.
+  // watch tv: 1 117 s of violation. Guarded without a monitor (the oracle, which never replans)
+  // the robots go on along the most probable edge, logged `forced`, and finish without breaking
+  // a constraint. (human-aware asks its monitor instead: the next test.)
   EpisodeOptions o = options("A1", ControllerKind::no_monitor);
   o.recognizer = RecognizerConfig::Kind::hmm;
   o.noise = 1;
@@ -221,14 +222,49 @@ TEST(JointController, GuardedRobotsGoOnAlongTheLikeliestEdgeWhenNothingMatches) 
   const Lived stopped = run(o);
   EXPECT_EQ(stopped.result.outcome, RunOutcome::unexpected_observation);
   EXPECT_GT(stopped.result.constraint_violation_seconds, 600);
-  o.controller = ControllerKind::human_aware;
+  o.controller = ControllerKind::oracle;
   const Lived went_on = run(o);
   EXPECT_EQ(went_on.result.outcome, RunOutcome::success);
   EXPECT_EQ(went_on.result.success_degree, 1.0);
   EXPECT_EQ(went_on.result.constraint_violation_seconds, 0);
+  EXPECT_EQ(went_on.result.replan_count, 0u);
   std::size_t forced = 0;
   for (const sim::Event& e : went_on.events) forced += e.kind == "unexpected-observation" && !e.detail("forced").empty();
-  EXPECT_EQ(forced, 1u);
+  EXPECT_GE(forced, 1u);
+}
+
+TEST(JointController, TheMonitorReplansWhenEveryRobotIsIdle) {
+  // Her tea ends early (sigma 0.2, seed from a sweep row): at minute 10 the HMM has reported her
+  // moves to r2 and r3, which node 4 does not expect. Without the monitor (no-monitor) the run
+  // ends there. human-aware asks the monitor, both robots being idle, and follows a new joint
+  // plan from minute 15 (plan 1), without breaking a constraint.
+  EpisodeOptions o = options("A1", ControllerKind::no_monitor);
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  o.sigma = 0.2;
+  o.seed = 15871068947417075085ULL;
+  const Lived alone = run(o);
+  EXPECT_EQ(alone.result.outcome, RunOutcome::unexpected_observation);
+  EXPECT_EQ(alone.result.replan_count, 0u);
+  o.controller = ControllerKind::human_aware;
+  const Lived replanned = run(o);
+  EXPECT_EQ(replanned.result.outcome, RunOutcome::success);
+  EXPECT_GE(replanned.result.replan_count, 1u);
+  EXPECT_EQ(replanned.result.constraint_violation_seconds, 0);
+  EXPECT_GT(replanned.result.success_degree, 0.0);
+  ASSERT_FALSE(replanned.result.replans.empty());
+  EXPECT_TRUE(replanned.result.replans.front().adopted);
+  // Asked only when no robot was busy: no command runs when the replan is logged.
+  std::map<std::string, bool> busy;
+  bool new_plan_entered = false;
+  for (const sim::Event& e : replanned.events) {
+    if (e.kind == "robot-command-start") busy[e.who] = true;
+    if (e.kind == "robot-command-end") busy[e.who] = false;
+    if (e.kind == "replan") {
+      for (const auto& [who, running] : busy) EXPECT_FALSE(running) << who << " busy at the replan, " << e.time;
+    }
+    if (e.kind == "policy-node" && e.detail("plan") == "1") new_plan_entered = true;
+  }
+  EXPECT_TRUE(new_plan_entered);
 }
 
 TEST(JointController, RecognizedEndsAreWaitedFor) {
