@@ -186,7 +186,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     if (derived_) planned_ = derived_.get();  // plan() takes it over
     ActivityEndListener* listener = nullptr;  // where the recognizer's activity ends go
     if (problem.several_robots()) {
-      // Several robots (D6): the joint policy, guarded but never replanned (JointController).
+      // Several robots (D6): the joint policy (JointController), replanned where every robot is idle.
       plan(search_options, options.budget, options.plan_cache);
       auto joint = std::make_unique<JointController>(*search_, policy_, *sim_, controller_options);
       listener = joint.get();
