@@ -48,13 +48,29 @@
 // from: a replan is never asked while some robot is half-way through its action. A new plan
 // starts at planner_now() on the same timeline (`replan`, then its root with `plan` k).
 //
-// What it does not do (yet): replan while a robot is busy, leave a room the human comes into
-// while a robot stands or works there, or retreat at the end. A drive blocked
+// Leaving a room she comes into (guarded): every 2 s, a robot that pauses (a wait before its
+// drive, its padding, a wait action, a hold) or stands still (stopped, or done and waiting for
+// the decision) in the room she is believed to have come into, so that a constraint breaks,
+// leaves it (`controller-escape`). About to drive, it goes by its own move, early (`early`),
+// when that keeps every constraint. Else it drives to a room one of its moves goes to that keeps
+// every constraint and that the plan does not have her in more likely than not a step or two on
+// (`expected`; not the room she is on her way to), the nearest of the least expected. Either
+// way only along a route clear of her body: trying to push past her in a door only bumps into
+// her. A pause before a drive goes on where it escaped to; any other comes back to the place it
+// left once that is safe again (`controller-escape-back`), and a decision due meanwhile waits
+// for it, so the plan's robot-in holds again when it decides (one still in its place, its way
+// out blocked, does not hold the decision up). A blocked escape drive is logged
+// `controller-escape-blocked` and tried again after 10 s.
+//
+// What it does not do (yet): replan while a robot is busy, leave a room she comes into while a
+// robot cleans or hands over there (only pauses are left), or retreat at the end. A drive blocked
 // by the human or by another robot is retried after 10 s, three times per action; a command that
 // fails then ends the run `command-failed`. Log events (who = "controller"): policy-node (with
 // the joint `action`, `plan` 0 and `behind-ms` when late), policy-edge (with `ended`, the robots
 // whose actions ended), controller-late, controller-retry, controller-hold (with `robot` and
-// `human_room`), controller-command-failed (with `robot`), controller-wait-for-recognition (with
+// `human_room`), controller-escape (with `robot`, `from`, `to`, `early` by its own move),
+// controller-escape-back, controller-escape-blocked,
+// controller-command-failed (with `robot`), controller-wait-for-recognition (with
 // `reason`), unexpected-observation (with `forced` or `replanned`), late-observation, replan,
 // controller-end.
 //
@@ -139,6 +155,9 @@ class JointController : public RobotController, public ActivityEndListener, publ
   void recognizer_minute_done() override;
 
  private:
+  /// What follows a robot's pause: its action's drive, the drive again after it was blocked, or
+  /// the rest of its action where it is.
+  enum class Then { drive, drive_again, rest };
   /// One robot's part of the run now.
   struct Part {
     enum class State { idle, busy, stopped };
@@ -151,6 +170,12 @@ class JointController : public RobotController, public ActivityEndListener, publ
     bool uncertain = false;        ///< busy: its duration was drawn (D3)
     int retries = 0;               ///< blocked drives retried in this action
     int holds = 0;                 ///< guarded holds of this action's drive
+    sim::SimTime pause_until = -1; ///< in a pause (a wait of its own): when it ends, else -1
+    std::function<void()> after_pause;  ///< what the robot does once the pause is over
+    Then then = Then::rest;        ///< what comes once the pause is over
+    bool away = false;             ///< it has left its place for her (escape) and not come back
+    std::string back_to;           ///< away: the place it left, to come back to
+    sim::SimTime look_after = 0;   ///< an escape was blocked: not tried again before then
   };
 
   void enter(std::int32_t node);
@@ -162,7 +187,42 @@ class JointController : public RobotController, public ActivityEndListener, publ
   void drive(std::size_t r);
   /// Whether robot `r` arriving where `move` goes breaks a constraint, with the human where she is
   /// believed to be (set_human_place()); false without a believed place.
-  [[nodiscard]] bool unsafe_move(std::size_t r, const RobotCommand& move);
+  [[nodiscard]] bool unsafe_move(std::size_t r, const RobotCommand& move) { return unsafe_at(r, move.argument); }
+  /// As unsafe_move(), for robot `r` at place `place` (a room, an item or "dock").
+  [[nodiscard]] bool unsafe_at(std::size_t r, const std::string& place);
+  /// Robot `r` waits `length` ms, then runs `then` (what `next` says it is): a wait it may leave
+  /// for her (escape()), unless it is the wait before a blocked drive is tried again.
+  void pause(std::size_t r, sim::SimTime length, Then next, std::function<void()> then);
+  /// Every kLookMs while guarded: a robot pausing or standing still in the room she is believed
+  /// to have come into, where that breaks a constraint, leaves it (escape()).
+  void look();
+  /// Whether robot `r` stands in the room she is believed in and a constraint breaks there.
+  [[nodiscard]] bool in_her_way(std::size_t r);
+  /// Robot `r` leaves her room (`controller-escape`): by its own move, early, when it pauses
+  /// before a drive that keeps every constraint; else to a room that keeps every constraint and
+  /// that she is not likely to come to next (expected_her_in() at most kMaxExpected), the nearest
+  /// of the least expected; only along a route clear of her (way_clear()). A pause before a drive
+  /// goes on there (resume()); any other comes back once its own place is safe again
+  /// (come_back()). False, and nothing done, when no room will do.
+  bool escape(std::size_t r);
+  /// How likely the plan has her in `room` a step or two on: over the nodes one edge on, and
+  /// over those two edges on, the probability of reaching each times that of human-in = `room`
+  /// in its belief, summed; the larger of the two (0 for a room the problem does not name).
+  [[nodiscard]] double expected_her_in(const std::string& room) const;
+  /// The rest of robot `r`'s interrupted pause, where it is now, then what follows it.
+  void resume(std::size_t r);
+  /// Robot `r`'s early escape by its own move was blocked: it pauses on (`controller-escape-blocked`).
+  void escape_blocked(std::size_t r);
+  /// Away, robot `r` drives back to the place it left once that place is safe, and takes up its
+  /// pause where it was (`controller-escape-back`); else it looks again after kHoldMs.
+  void come_back(std::size_t r);
+  /// Whether robot `r`'s route to `to` keeps clear of her body past its first 0.3 m (no route:
+  /// false). An escape that is not clear waits for the next look.
+  [[nodiscard]] bool way_clear(std::size_t r, sim::Vec2 to);
+  /// The room place `place` (a room, an item or "dock") lies in; empty for an unknown one.
+  [[nodiscard]] std::string room_of(const std::string& place) const;
+  /// The place robot `r` is at in the planner's terms now: a room, an item or "dock".
+  [[nodiscard]] std::string planned_place(std::size_t r);
   void command_done(std::size_t r, bool ok, const std::string& why);
   /// The earliest planned end among busy robots (-1: none busy).
   [[nodiscard]] planner::Time next_end() const;
@@ -215,6 +275,9 @@ class JointController : public RobotController, public ActivityEndListener, publ
   static constexpr sim::SimTime kHoldMs = 10'000;  // a guarded hold before looking again
   static constexpr int kMaxDriveRetries = 3;
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
+  static constexpr sim::SimTime kLookMs = 2'000;  // how often a pausing robot looks whether she came
+  static constexpr double kClearM = 0.05;  // an escape's route keeps this far from her body
+  static constexpr double kMaxExpected = 0.5;  // an escape's room is not likelier than this to be hers next
 };
 
 }  // namespace cohabit::executor

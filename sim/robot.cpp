@@ -156,7 +156,17 @@ void Robot::clean(const std::string& room, SimTime length, CommandDone done) {
 void Robot::wait(SimTime duration, CommandDone done) {
   if (!begin("wait", std::to_string(duration), done)) return;
   if (duration < 0) return finish(false, "negative duration");
-  finish_in(duration, true);
+  wait_event_ = ctx_.queue.schedule(duration, [this] {
+    wait_event_ = {};
+    finish(true, {});
+  });
+}
+
+bool Robot::interrupt_wait() {
+  if (!busy_ || command_ != "wait" || !ctx_.queue.cancel(wait_event_)) return false;
+  wait_event_ = {};
+  finish(false, "interrupted");
+  return true;
 }
 
 void Robot::dock_and_charge(SimTime duration, CommandDone done) {

@@ -75,6 +75,10 @@ class Robot {
 
   /// Waits `duration` ms (fails for a negative duration).
   void wait(SimTime duration, CommandDone done = {});
+  /// Ends a running wait now, as failed with why "interrupted" (its done is called): what a
+  /// controller does to leave a room before a pause is over. False, and nothing done, when the
+  /// command running is not a wait.
+  bool interrupt_wait();
 
   /// Drives to the dock and charges for `duration` ms.
   void dock_and_charge(SimTime duration, CommandDone done = {});
@@ -153,6 +157,7 @@ class Robot {
   bool driving_ = false;             // a drive_to() is under way
   std::function<void()> clean_end_;  // the end of the clean under way
   EventHandle clean_event_;          // when it is due (invalid while paused)
+  EventHandle wait_event_;           // the end of the wait under way
   SimTime clean_due_ms_ = 0;         // when it ends, while it runs
   SimTime clean_left_ms_ = 0;        // paused: how much of it is left
 };

@@ -267,6 +267,93 @@ TEST(JointController, TheMonitorReplansWhenEveryRobotIsIdle) {
   EXPECT_TRUE(new_plan_entered);
 }
 
+/// A sweep row of two-robots-recognized.yaml: the HMM recognizer, durations spread by sigma 0.2.
+EpisodeOptions recognized_row(const std::string& agenda, ControllerKind kind, std::uint64_t seed) {
+  EpisodeOptions o = options(agenda, kind);
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  o.sigma = 0.2;
+  o.seed = seed;
+  return o;
+}
+
+/// The controller-escape events of a run, and whether one came back.
+struct Escapes {
+  std::vector<const sim::Event*> escapes;
+  std::size_t back = 0;
+};
+Escapes escapes_of(const Lived& run) {
+  Escapes e;
+  for (const sim::Event& ev : run.events) {
+    if (ev.kind == "controller-escape") e.escapes.push_back(&ev);
+    e.back += ev.kind == "controller-escape-back";
+  }
+  return e;
+}
+
+TEST(JointController, ARobotAboutToLeaveHerRoomLeavesEarlyWhenSheComes) {
+  // Her morning runs long (sigma 0.2, seed from a sweep row): at minute 29 she walks into r2,
+  // where v1 waits to drive to the dock. Unguarded (no-monitor) it waits on beside her for 70 s;
+  // guarded, it leaves at once by its own move (`early`), and the run breaks the constraint only
+  // for the seconds she takes to be seen there and it takes to drive off.
+  EpisodeOptions o = recognized_row("A1", ControllerKind::no_monitor, 3102540703467264057ULL);
+  const Lived stayed = run(o);
+  EXPECT_EQ(stayed.result.outcome, RunOutcome::success);
+  EXPECT_GE(stayed.result.constraint_violation_seconds, 60);
+  EXPECT_TRUE(escapes_of(stayed).escapes.empty());
+  o.controller = ControllerKind::human_aware;
+  const Lived left = run(o);
+  EXPECT_EQ(left.result.outcome, RunOutcome::success);
+  EXPECT_EQ(left.result.success_degree, 1.0);
+  EXPECT_LE(left.result.constraint_violation_seconds, 10);
+  const Escapes e = escapes_of(left);
+  ASSERT_EQ(e.escapes.size(), 1u);
+  EXPECT_EQ(e.escapes[0]->detail("robot"), "v1");
+  EXPECT_EQ(e.escapes[0]->detail("early"), "true");
+  EXPECT_EQ(e.escapes[0]->detail("from"), e.escapes[0]->detail("human_room"));
+}
+
+TEST(JointController, ARobotPausingWhereSheComesLeavesForARoomThePlanDoesNotExpectHerIn) {
+  // A1, her tea short (seed from a sweep row): she walks into r2 as v1 drives in. Unguarded, the
+  // blocked drive fails and so does the run, after 1133 s of violation. Guarded, v1 holds in
+  // r2 (she is where it goes), leaves for r1 once its way there is clear of her (she has left
+  // r1, and the plan does not expect her back soon), pauses there, and drives to r2 after her.
+  EpisodeOptions o = recognized_row("A1", ControllerKind::no_monitor, 8855394193564467047ULL);
+  const Lived unguarded = run(o);
+  EXPECT_EQ(unguarded.result.outcome, RunOutcome::command_failed);
+  EXPECT_GT(unguarded.result.constraint_violation_seconds, 600);
+  o.controller = ControllerKind::human_aware;
+  const Lived guarded = run(o);
+  EXPECT_EQ(guarded.result.outcome, RunOutcome::success);
+  EXPECT_EQ(guarded.result.success_degree, 1.0);
+  EXPECT_LT(guarded.result.constraint_violation_seconds, 120);
+  const Escapes e = escapes_of(guarded);
+  ASSERT_EQ(e.escapes.size(), 1u);
+  EXPECT_TRUE(e.escapes[0]->detail("early").empty());
+  EXPECT_EQ(e.escapes[0]->detail("from"), "r2");
+  EXPECT_EQ(e.escapes[0]->detail("to"), "r1");
+  EXPECT_LE(std::stod(e.escapes[0]->detail("expected")), 0.5);
+  EXPECT_EQ(e.back, 0u) << "a pause before a drive goes on where the robot is";
+}
+
+TEST(JointController, ARobotThatLeftComesBackToWhereThePlanHasIt) {
+  // A1 (seed from a sweep row): v1 has moved to r2 and waits for the decision when she comes
+  // in. It leaves for r1 once its way is clear, and the decision waits for it; it comes back to
+  // r2 when she has gone on (controller-escape-back), and the plan goes on from there.
+  EpisodeOptions o = recognized_row("A1", ControllerKind::human_aware, 15887075902813844228ULL);
+  const Lived r = run(o);
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_EQ(r.result.success_degree, 1.0);
+  const Escapes e = escapes_of(r);
+  ASSERT_EQ(e.escapes.size(), 1u);
+  EXPECT_EQ(e.escapes[0]->detail("to"), "r1");
+  EXPECT_EQ(e.back, 1u);
+  for (const sim::Event& ev : r.events)
+    if (ev.kind == "controller-escape-back") {
+      EXPECT_EQ(ev.detail("room"), e.escapes[0]->detail("from"));
+      EXPECT_GT(ev.time, e.escapes[0]->time);
+    }
+}
+
 TEST(JointController, RecognizedEndsAreWaitedFor) {
   // The HMM reports her moves minutes after them: the robots wait for the report rather than
   // give up on the plan.

@@ -156,6 +156,35 @@ TEST(Robot, WaitsAndCharges) {
   EXPECT_LT(distance(sim.world().position(Agent::robot), home.dock->position), 1e-3);
 }
 
+TEST(Robot, AWaitCanBeInterruptedAndNothingElseCan) {
+  // What a controller does to leave a room before its pause is over: the wait ends at once as
+  // failed ("interrupted"), its scheduled end no longer fires, and the next command can start.
+  const FloorPlan home = test::peis_home();
+  HomeSim sim(home, idle_home());
+  Outcome o;
+  EXPECT_FALSE(sim.robot().interrupt_wait()) << "nothing runs";
+  sim.robot().wait(90000, record(sim, o));
+  sim.run_until(30000);
+  EXPECT_TRUE(sim.robot().interrupt_wait());
+  EXPECT_TRUE(o.called);
+  EXPECT_FALSE(o.ok);
+  EXPECT_EQ(o.why, "interrupted");
+  EXPECT_EQ(o.at, 30000);
+  EXPECT_FALSE(sim.robot().busy());
+  Outcome next;
+  sim.robot().wait(120000, record(sim, next));
+  sim.run_until(100000);  // past the interrupted wait's end: it does not end this one
+  EXPECT_FALSE(next.called);
+  sim.run_until(200000);
+  EXPECT_TRUE(next.ok);
+  EXPECT_EQ(next.at, 150000);
+  Outcome drive;
+  sim.robot().go_to("bedroom", record(sim, drive));
+  EXPECT_FALSE(sim.robot().interrupt_wait()) << "a drive is not a wait";
+  sim.run_until(40 * kMinute);
+  EXPECT_TRUE(drive.ok);
+}
+
 TEST(Robot, AnEmptyBatteryStopsDrivingAndCleaning) {
   const FloorPlan home = test::peis_home();
   HomeSimDef def;
