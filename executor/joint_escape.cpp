@@ -1,0 +1,306 @@
+// Several robots out of her way (executor/joint_controller.h): the guard's judgement of a place
+// with her where she is believed to be, the pauses a robot may leave, the look every 2 s, and the
+// escape from the room she comes into with its way back. The rest of the controller (nodes,
+// commands, decisions) is in joint_controller.cpp.
+#include <algorithm>
+#include <utility>
+
+#include "executor/controller_support.h"
+#include "executor/joint_controller.h"
+#include "executor/state_mapping.h"
+#include "sim/motion.h"
+
+namespace cohabit::executor {
+
+namespace {
+constexpr const char* kWho = "controller";
+}  // namespace
+
+bool JointController::unsafe_at(std::size_t r, const std::string& place_name) {
+  if (!human_place_) return false;
+  const std::string place = human_place_();
+  if (place.empty()) return false;
+  std::vector<planner::Value> state = mapped_state();
+  const StateMapping& m = options_.mapping;
+  if (!set_object(*problem_, find_function(*problem_, m.human_in, 0), place, state)) return false;
+  // Where the move ends: robot-in(v) of this robot (or the one robot-in of a problem without it).
+  const std::string target = place_name == "dock" ? m.dock_object : place_name;
+  const planner::ObjectId o = find_object(*problem_, target);
+  const int robot_in_of = find_function(*problem_, m.robot_in, 1);
+  if (o >= 0 && robot_in_of >= 0) {
+    const planner::Value arg[] = {problem_->robots[r]};
+    if (const planner::SlotId s = problem_->slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
+  } else {
+    set_object(*problem_, find_function(*problem_, m.robot_in, 0), target, state);
+  }
+  const planner::Time t = planner_now();
+  for (const planner::NamedFormula& c : problem_->constraints)
+    if (problem_->pool.progress(c.formula, state, t, *problem_) == planner::FormulaPool::kFalse) return true;
+  return false;
+}
+
+void JointController::pause(std::size_t r, sim::SimTime length, Then next, std::function<void()> then) {
+  Part& p = parts_[r];
+  p.pause_until = sim_.now() + length;
+  p.then = next;
+  p.after_pause = std::move(then);
+  sim_.robot(r).wait(length, [this, r](bool ok, std::string why) {
+    if (!ok && why == "interrupted") return;  // escape() has taken the robot over
+    Part& q = parts_[r];
+    q.pause_until = -1;
+    std::function<void()> next = std::move(q.after_pause);
+    q.after_pause = {};
+    if (!ok) return command_done(r, false, why);
+    if (next) next();
+  });
+}
+
+void JointController::look() {
+  if (finished()) return;
+  if (human_place_)
+    for (std::size_t r = 0; r < parts_.size(); ++r) {
+      const Part& p = parts_[r];
+      if (p.away) continue;
+      // A drive blocked by her is given its 10 s before it tries again (she is at the door).
+      const bool pausing = p.pause_until >= 0 && p.then != Then::drive_again && sim_.robot(r).command() == "wait";
+      if (sim_.now() < p.look_after) continue;
+      // Stopped, or done and waiting for the decision: standing still where it is.
+      const bool standing = (p.state == Part::State::stopped || (p.state == Part::State::busy && p.done)) &&
+                            !sim_.robot(r).busy();
+      if ((pausing || standing) && in_her_way(r)) escape(r);
+      if (finished()) return;
+    }
+  sim_.queue().schedule(kLookMs, [this] { look(); });
+}
+
+bool JointController::in_her_way(std::size_t r) {
+  if (!human_place_) return false;
+  const std::string place = human_place_();
+  if (place.empty() || sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot_number(r))) != place)
+    return false;
+  return unsafe_at(r, planned_place(r));
+}
+
+std::string JointController::planned_place(std::size_t r) {
+  const StateMapping& m = options_.mapping;
+  const int fn = find_function(*problem_, m.robot_in, 1);
+  if (fn >= 0) {
+    const planner::Value arg[] = {problem_->robots[r]};
+    if (const planner::SlotId s = problem_->slot_of(fn, arg); s >= 0) {
+      const planner::Value o = mapped_state()[static_cast<std::size_t>(s)];
+      if (o >= 0 && static_cast<std::size_t>(o) < problem_->objects.size()) {
+        const std::string& name = problem_->objects[static_cast<std::size_t>(o)];
+        return name == m.dock_object ? std::string("dock") : name;
+      }
+    }
+  }
+  return sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot_number(r)));
+}
+
+bool JointController::escape(std::size_t r) {
+  const sim::Agent body = sim::Agent::robot_number(r);
+  const std::string here = sim::room_name_at(sim_.plan(), sim_.world().position(body));
+  const std::string her = human_place_ ? human_place_() : std::string();
+  Part& p = parts_[r];
+  sim::Robot& robot = sim_.robot(r);
+  // A robot about to drive leaves by its own move, early, when that keeps every constraint: the
+  // plan has it there next anyway, and it pads there instead.
+  if (!p.away && p.state == Part::State::busy && !p.done && p.pause_until >= 0 && p.then == Then::drive) {
+    const RobotCommand& own = commands_[static_cast<std::size_t>(p.action)];
+    const auto spot = sim::resolve_place(sim_.plan(), own.argument);
+    if (!unsafe_move(r, own) && spot && way_clear(r, spot->at)) {
+      sim_.log()
+          .record(sim_.now(), "controller-escape", kWho)
+          .with("node", node_)
+          .with("robot", robot_name(r))
+          .with("action", own.action_name)
+          .with("from", here)
+          .with("to", own.argument)
+          .with("human_room", her)
+          .with("early", true);
+      if (robot.busy()) robot.interrupt_wait();  // its pause's callback stands aside (pause())
+      robot.go_to(own.argument, [this, r](bool ok, std::string) {
+        if (finished()) return;
+        if (!ok) return escape_blocked(r);
+        parts_[r].pause_until = -1;
+        parts_[r].after_pause = {};
+        command_done(r, true, {});  // arrived: the padding to the action's end follows
+      });
+      return true;
+    }
+  }
+  // Else a room one of its own moves goes to, where every constraint holds with her where she is
+  // believed to be: the one the plan least expects her in over the next two steps (not the room
+  // she is on her way to), the nearest by the route the robot would drive among those.
+  const RobotCommand* nearest = nullptr;
+  std::string to;
+  double shortest = 0;
+  double least = 0;
+  const auto consider = [&] {
+    for (std::size_t a = 0; a < commands_.size(); ++a) {
+      const RobotCommand& move = commands_[a];
+      if (move.kind != CommandKind::go_to || problem_->robot_actions[a].robot != static_cast<std::int32_t>(r)) continue;
+      const auto spot = sim::resolve_place(sim_.plan(), move.argument);
+      if (!spot) continue;
+      const std::string room = sim::room_name_at(sim_.plan(), spot->at);
+      if (room == here || room == her || unsafe_move(r, move)) continue;
+      const auto path = sim_.navigator().plan(sim_.world().position(body), spot->at);
+      if (!path || !way_clear(r, spot->at)) continue;
+      // Not a room she is more likely than not to be in a step or two on: she would come there next.
+      const double expected = expected_her_in(room);
+      if (expected > kMaxExpected) continue;
+      if (nearest == nullptr || expected < least - 1e-9 || (expected <= least + 1e-9 && path->length < shortest)) {
+        nearest = &move;
+        to = room;
+        shortest = path->length;
+        least = expected;
+      }
+    }
+  };
+  consider();
+  if (nearest == nullptr) return false;
+  // A pause before a drive goes on where the robot escaped to; any other comes back first, to
+  // where the plan has the robot.
+  const bool comes_back = p.state != Part::State::busy || p.done || p.then == Then::rest;
+  if (comes_back && !p.away) p.back_to = planned_place(r);
+  p.away = comes_back;
+  sim_.log()
+      .record(sim_.now(), "controller-escape", kWho)
+      .with("node", node_)
+      .with("robot", robot_name(r))
+      .with("action", nearest->action_name)
+      .with("from", here)
+      .with("to", to)
+      .with("human_room", her)
+      .with("expected", least);
+  if (robot.busy()) robot.interrupt_wait();  // its pause's callback stands aside (pause())
+  robot.go_to(nearest->argument, [this, r, comes_back](bool ok, std::string) {
+    if (finished()) return;
+    if (!ok) {
+      parts_[r].look_after = sim_.now() + kRetryWaitMs;
+      sim_.log().record(sim_.now(), "controller-escape-blocked", kWho).with("node", node_).with("robot", robot_name(r));
+    }
+    if (comes_back) return come_back(r);
+    resume(r);
+  });
+  return true;
+}
+
+bool JointController::way_clear(std::size_t r, sim::Vec2 to) {
+  // The robot sees her in its way as its bumper would, a moment sooner: every point of its route
+  // past the first 0.3 m (it may turn away from her) keeps clear of her body. Trying to drive
+  // through her only bumps into her and fails as blocked.
+  const sim::Agent body = sim::Agent::robot_number(r);
+  const sim::Vec2 from = sim_.world().position(body);
+  const auto path = sim_.navigator().plan(from, to);
+  if (!path) return false;
+  const sim::Vec2 her = sim_.world().position(sim::Agent::human);
+  const double clearance = sim_.world().radius(body) + sim_.world().radius(sim::Agent::human) + kClearM;
+  double along = 0;
+  for (std::size_t i = 1; i < path->waypoints.size(); ++i) {
+    const sim::Vec2 a = path->waypoints[i - 1];
+    const sim::Vec2 b = path->waypoints[i];
+    const double leg = sim::distance(a, b);
+    for (double s = 0; s <= leg; s += 0.1) {
+      if (along + s < 0.3) continue;
+      const double f = leg > 0 ? s / leg : 0;
+      const sim::Vec2 p{a.x + (b.x - a.x) * f, a.y + (b.y - a.y) * f};
+      if (sim::distance(p, her) < clearance) return false;
+    }
+    along += leg;
+  }
+  return true;
+}
+
+std::string JointController::room_of(const std::string& place) const {
+  const auto spot = sim::resolve_place(sim_.plan(), place);
+  return spot ? sim::room_name_at(sim_.plan(), spot->at) : std::string();
+}
+
+double JointController::expected_her_in(const std::string& room) const {
+  const int fn = find_function(*problem_, options_.mapping.human_in, 0);
+  const planner::ObjectId o = find_object(*problem_, room);
+  if (fn < 0 || o < 0 || node_ < 0) return 0;
+  const auto slot = static_cast<std::size_t>(problem_->functions[static_cast<std::size_t>(fn)].first_slot);
+  const planner::Space& space = search_->space();
+  const auto here_in = [&](std::int32_t n) {
+    double p = 0;
+    for (const planner::Weighted& w : space.belief(policy_->nodes[static_cast<std::size_t>(n)].belief))
+      if (space.state(space.situation(w.situation).state)[slot] == o) p += w.probability;
+    return p;
+  };
+  // The nodes one and two edges on, each with the probability of getting there: where the plan
+  // has her next (the current node's belief still holds where she has been).
+  double most = 0;
+  std::vector<std::pair<std::int32_t, double>> level{{node_, 1.0}};
+  for (int step = 0; step < 2; ++step) {
+    std::vector<std::pair<std::int32_t, double>> next;
+    double p = 0;
+    for (const auto& [n, reach] : level)
+      for (const planner::PolicyEdge& e : policy_->nodes[static_cast<std::size_t>(n)].edges) {
+        next.emplace_back(e.target, reach * e.probability);
+        p += reach * e.probability * here_in(e.target);
+      }
+    most = std::max(most, p);
+    level = std::move(next);
+  }
+  return most;
+}
+
+void JointController::escape_blocked(std::size_t r) {
+  // She stands in its way out: the rest of the pause where it is, looking again in 10 s; the
+  // action's own retries are kept for its drive.
+  Part& p = parts_[r];
+  p.look_after = sim_.now() + kRetryWaitMs;
+  sim_.log().record(sim_.now(), "controller-escape-blocked", kWho).with("node", node_).with("robot", robot_name(r));
+  resume(r);
+}
+
+void JointController::resume(std::size_t r) {
+  Part& p = parts_[r];
+  std::function<void()> then = std::move(p.after_pause);
+  p.after_pause = {};
+  const sim::SimTime left = p.pause_until - sim_.now();
+  p.pause_until = -1;
+  if (p.state != Part::State::busy || !then) return;  // a stopped robot stays idle
+  if (left > 0) pause(r, left, p.then, std::move(then));
+  else then();
+}
+
+void JointController::come_back(std::size_t r) {
+  if (finished() || !parts_[r].away) return;
+  sim::Robot& robot = sim_.robot(r);
+  if (parts_[r].done && sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot_number(r))) ==
+                            room_of(parts_[r].back_to)) {
+    // Done, and still in its place (the way out was blocked): the decision it is due at goes on
+    // without waiting for the way to clear.
+    parts_[r].away = false;
+    return maybe_decide();
+  }
+  // She came after it: leave again (not at once after a blocked escape). Else back once the place
+  // it left is safe.
+  if (sim_.now() >= parts_[r].look_after && in_her_way(r)) {
+    if (escape(r)) return;
+  } else if (!unsafe_at(r, parts_[r].back_to)) {
+    robot.go_to(parts_[r].back_to, [this, r](bool ok, std::string) {
+      if (finished() || !parts_[r].away) return;
+      if (!ok) {
+        // Blocked on the way back (her, or another robot): look again.
+        sim_.robot(r).wait(kRetryWaitMs, [this, r](bool, std::string) { come_back(r); });
+        return;
+      }
+      parts_[r].away = false;
+      sim_.log()
+          .record(sim_.now(), "controller-escape-back", kWho)
+          .with("node", node_)
+          .with("robot", robot_name(r))
+          .with("room", parts_[r].back_to);
+      if (parts_[r].done) return maybe_decide();  // the decision waited for it
+      resume(r);
+    });
+    return;
+  }
+  robot.wait(kHoldMs, [this, r](bool, std::string) { come_back(r); });
+}
+
+}  // namespace cohabit::executor
