@@ -11,6 +11,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,17 @@ class HumanObservations {
 
 /// `[human-in = kitchen][]`: each observation of `seq` in brackets, its literals by slot name.
 [[nodiscard]] std::string sequence_text(const planner::Problem& problem, const planner::ObservationSequence& seq);
+
+/// Whether `state` (the world mapped) breaks one of `problem`'s constraints at planner time `t`,
+/// each judged afresh from that one state, once the human stands at `human_place` (a room; false
+/// when the problem cannot put her there) and, for a non-empty `robot_place` (a room, an item or
+/// "dock", the mapping's dock object), the robot there: robot-in(v) of declared robot `robot`
+/// (an index into Problem::robots) when the problem has it, else the one 0-ary robot-in.
+/// What the guards of both controllers judge a place by.
+[[nodiscard]] bool breaks_constraint(const planner::Problem& problem, const StateMapping& mapping,
+                                     std::vector<planner::Value> state, planner::Time t,
+                                     const std::string& human_place, std::optional<std::size_t> robot,
+                                     const std::string& robot_place);
 
 /// How long robot `robot` driving to `place` from where it is should take: the navigator's route
 /// at its speed, plus one physics step per waypoint (the world rounds each leg up to whole

@@ -20,23 +20,7 @@ bool JointController::unsafe_at(std::size_t r, const std::string& place_name) {
   if (!human_place_) return false;
   const std::string place = human_place_();
   if (place.empty()) return false;
-  std::vector<planner::Value> state = mapped_state();
-  const StateMapping& m = options_.mapping;
-  if (!set_object(*problem_, find_function(*problem_, m.human_in, 0), place, state)) return false;
-  // Where the move ends: robot-in(v) of this robot (or the one robot-in of a problem without it).
-  const std::string target = place_name == "dock" ? m.dock_object : place_name;
-  const planner::ObjectId o = find_object(*problem_, target);
-  const int robot_in_of = find_function(*problem_, m.robot_in, 1);
-  if (o >= 0 && robot_in_of >= 0) {
-    const planner::Value arg[] = {problem_->robots[r]};
-    if (const planner::SlotId s = problem_->slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
-  } else {
-    set_object(*problem_, find_function(*problem_, m.robot_in, 0), target, state);
-  }
-  const planner::Time t = planner_now();
-  for (const planner::NamedFormula& c : problem_->constraints)
-    if (problem_->pool.progress(c.formula, state, t, *problem_) == planner::FormulaPool::kFalse) return true;
-  return false;
+  return breaks_constraint(*problem_, options_.mapping, mapped_state(), planner_now(), place, r, place_name);
 }
 
 void JointController::pause(std::size_t r, sim::SimTime length, Then next, std::function<void()> then) {

@@ -201,17 +201,8 @@ bool PolicyController::unsafe_here(const RobotCommand* move) {
   if (!human_place_) return false;
   const std::string place = human_place_();
   if (place.empty()) return false;
-  std::vector<planner::Value> state = mapped_state();
-  const StateMapping& m = options_.mapping;
-  if (!set_object(*problem_, find_function(*problem_, m.human_in, 0), place, state)) return false;
-  if (move != nullptr) {
-    const std::string target = move->argument == "dock" ? m.dock_object : move->argument;
-    set_object(*problem_, find_function(*problem_, m.robot_in, 0), target, state);
-  }
-  const planner::Time t = planner_now();
-  for (const planner::NamedFormula& c : problem_->constraints)
-    if (problem_->pool.progress(c.formula, state, t, *problem_) == planner::FormulaPool::kFalse) return true;
-  return false;
+  return breaks_constraint(*problem_, options_.mapping, mapped_state(), planner_now(), place, std::nullopt,
+                           move != nullptr ? move->argument : std::string());
 }
 
 bool PolicyController::escape(std::int32_t id) {
