@@ -15,42 +15,31 @@ namespace {
 constexpr const char* kWho = "controller";
 }  // namespace
 
+namespace {
+/// `search`, once its problem is checked against `sim` (so that nothing is bound or listened to
+/// for a problem this controller cannot run).
+const planner::Search& checked(const planner::Search& search, const sim::HomeSim& sim) {
+  const planner::Problem& problem = search.space().problem();
+  if (!problem.several_robots())
+    throw std::invalid_argument("JointController: the problem declares fewer than two robots (use PolicyController)");
+  if (sim.robot_count() != problem.robots.size())
+    throw std::invalid_argument("JointController: the problem has " + std::to_string(problem.robots.size()) +
+                                " robots, the home " + std::to_string(sim.robot_count()) + " robot bodies");
+  return search;
+}
+}  // namespace
+
 JointController::JointController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
                                  ControllerOptions options)
-    : search_(&search),
-      problem_(&search.space().problem()),
-      policy_(&policy),
-      sim_(sim),
-      options_(std::move(options)),
-      commands_(options_.binding.bind_all(*problem_)),
-      parts_(problem_->robots.size()) {
-  if (!problem_->several_robots())
-    throw std::invalid_argument("JointController: the problem declares fewer than two robots (use PolicyController)");
-  if (sim_.robot_count() != problem_->robots.size())
-    throw std::invalid_argument("JointController: the problem has " + std::to_string(problem_->robots.size()) +
-                                " robots, the home " + std::to_string(sim_.robot_count()) + " robot bodies");
-  sim_.human().on_activity_end([this](const sim::Activity& a, sim::SimTime) { activity_end(a); });
-}
+    : PlanFollowingController(checked(search, sim), policy, sim, std::move(options)),
+      parts_(problem_->robots.size()) {}
 
 const std::string& JointController::robot_name(std::size_t r) const {
   return problem_->objects[static_cast<std::size_t>(problem_->robots[r])];
 }
 
-void JointController::start() {
-  if (started_) return;
-  started_ = true;
-  sim_.start();
-  if (policy_->nodes.empty()) {
-    end(RunOutcome::failure);
-    return;
-  }
-  enter(0);
+void JointController::started() {
   if (options_.guard) sim_.queue().schedule(kLookMs, [this] { look(); });
-}
-
-void JointController::run(sim::SimTime limit, sim::SimTime step_ms) {
-  start();
-  while (!finished() && sim_.now() < limit) sim_.run_until(std::min(limit, sim_.now() + step_ms));
 }
 
 sim::SimTime JointController::planned_ms(planner::Time t) const {
@@ -60,10 +49,6 @@ sim::SimTime JointController::planned_ms(planner::Time t) const {
 planner::Time JointController::planner_now() const {
   // On the plan's timeline, which a late node does not shift (catching up keeps to it).
   return root_rt_ + static_cast<planner::Time>((sim_.now() - root_ms_) / kMsPerMinute);
-}
-
-std::vector<planner::Value> JointController::mapped_state() {
-  return executor::mapped_state(*search_, *policy_, node_, sim_, options_.mapping);
 }
 
 void JointController::enter(std::int32_t id) {
@@ -392,21 +377,6 @@ void JointController::wait_for_recognition(const planner::ObservationSequence& s
   decision_waits_ = true;  // decided again after the next minute's recognition
 }
 
-void JointController::activity_end(const sim::Activity& activity) {
-  if (options_.recognized_activity_ends || !activity.observable) return;
-  human_action_ended(activity.name, false);
-}
-
-void JointController::report_activity_end(const std::string& action, double end_minute) {
-  if (!options_.recognized_activity_ends) return;
-  human_action_ended(action, ended_before(end_minute, node_start_));
-}
-
-void JointController::human_action_ended(const std::string& name, bool late) {
-  if (!started_ || finished()) return;
-  human_obs_.ended(*problem_, sim_, name, late, [this] { return mapped_state(); }, planner_now());
-}
-
 bool JointController::all_idle_after(planner::Time t) const {
   return std::none_of(parts_.begin(), parts_.end(),
                       [t](const Part& p) { return p.state == Part::State::busy && p.end != t; });
@@ -423,39 +393,10 @@ std::optional<PlanToFollow> JointController::ask(ReplanReason why, std::int32_t 
   return plan;
 }
 
-void JointController::adopt(const PlanToFollow& plan, ReplanReason why) {
-  search_ = plan.search;
-  problem_ = &search_->space().problem();
-  policy_ = plan.policy;
-  commands_ = options_.binding.bind_all(*problem_);
-  ++replans_;
-  log_replan(sim_, why, *policy_);
-  // Every robot is idle at the new plan's root: a stopped one may get work again. The new plan
-  // starts at planner_now() on the same timeline, so planned_ms() still holds for it.
+void JointController::adopting() {
+  // A stopped robot may get work again. The new plan starts at planner_now() on the same
+  // timeline, so planned_ms() still holds for it.
   for (Part& p : parts_) p = Part{};
-  if (policy_->nodes.empty()) {
-    end(RunOutcome::failure);
-    return;
-  }
-  enter(0);
-}
-
-void JointController::end(RunOutcome outcome) {
-  outcome_ = outcome;
-  sim_.log().record(sim_.now(), "controller-end", kWho).with("outcome", std::string(to_string(outcome))).with("node",
-                                                                                                               node_);
-}
-
-double JointController::node_cost(const planner::PolicyNode& node) const {
-  if (node.terminal()) return 0;
-  const planner::Space& space = search_->space();
-  const planner::Situation& sit = likely_situation(space, node);
-  double cost = 0;
-  for (const std::int32_t a : space.choice(node.action))
-    if (a >= 0)
-      cost += std::max(0, problem_->pool.eval(problem_->robot_actions[static_cast<std::size_t>(a)].cost,
-                                             space.state(sit.state), sit.rt, *problem_));
-  return cost;
 }
 
 ControllerView JointController::view() const {

@@ -85,73 +85,35 @@
 
 #include "executor/command_binding.h"
 #include "executor/controller_support.h"
-#include "executor/policy_controller.h"
-#include "executor/robot_controller.h"
+#include "executor/plan_following.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "sim/home_sim.h"
 
 namespace cohabit::executor {
 
-/// Runs one several-robot policy on one HomeSim with a body per robot of the problem.
-class JointController : public RobotController, public ActivityEndListener, public PlanFollower {
+/// Runs one several-robot policy on one HomeSim with a body per robot of the problem. Its
+/// replanner (set_replanner()) is asked at a decision after which every robot is idle, and at an
+/// unexpected observation then; without one, nothing is replanned.
+class JointController : public PlanFollowingController {
  public:
   /// Binds every robot action (throws BindError before anything runs) and takes over `sim`'s
   /// activity-end callback. The search's problem must declare two or more robots and `sim` have
-  /// as many robot bodies (std::invalid_argument otherwise). `search`, `policy` and `sim` must
-  /// outlive it.
+  /// as many robot bodies (std::invalid_argument otherwise, checked first). `search`, `policy`
+  /// and `sim` must outlive it.
   JointController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
                   ControllerOptions options = {});
-  JointController(const JointController&) = delete;
-  JointController& operator=(const JointController&) = delete;
 
-  /// Starts the simulation (HomeSim::start()) and enters the root node. Call once.
-  void start() override;
-  /// start() if needed, then runs the simulation in `step_ms` slices until the run has finished
-  /// or the clock reaches `limit`.
-  void run(sim::SimTime limit, sim::SimTime step_ms = 1000);
-
-  [[nodiscard]] bool finished() const noexcept override { return outcome_ != RunOutcome::running; }
-  [[nodiscard]] RunOutcome outcome() const noexcept override { return outcome_; }
   /// The node being followed and what each robot is doing.
   [[nodiscard]] ControllerView view() const override;
-  /// Each started action's cost, in the state the planner expected at its node (the most likely
-  /// situation of the node's belief), summed over robots.
-  [[nodiscard]] double robot_cost() const override { return robot_cost_; }
-  /// Policy nodes entered.
-  [[nodiscard]] std::size_t decisions() const override { return visited_.size(); }
-  /// The policy node ids entered, in order (the root first).
-  [[nodiscard]] const std::vector<std::int32_t>& nodes_visited() const noexcept { return visited_; }
-  /// The observation sequence seen at every decision after the root, in order.
-  [[nodiscard]] const std::vector<planner::ObservationSequence>& observed() const noexcept { return observed_; }
-  /// The current node (-1 before start()).
-  [[nodiscard]] std::int32_t node() const noexcept override { return node_; }
   /// The target of the edge being followed while the replanner is asked, else node().
   [[nodiscard]] std::int32_t deciding_node() const noexcept override { return leads_to_ >= 0 ? leads_to_ : node_; }
-  /// The search and policy being followed now.
-  [[nodiscard]] const planner::Search& search() const noexcept override { return *search_; }
-  [[nodiscard]] const planner::Policy& policy() const noexcept override { return *policy_; }
-  /// How it reads the world and drives the robots.
-  [[nodiscard]] const ControllerOptions& options() const noexcept override { return options_; }
   /// Planner time now.
   [[nodiscard]] planner::Time planner_now() const override;
-  /// The planner state the world is in now (mapped over the current belief's first state).
-  [[nodiscard]] std::vector<planner::Value> mapped_state() override;
-  /// Sets the monitor (executor/monitor.h), asked at a decision after which every robot is idle
-  /// (the planner starts every robot idle at the problem's robot time, so no other moment can be
-  /// planned from), and at an unexpected observation then. Without one, nothing is replanned.
-  void set_replanner(Replanner replanner) { replanner_ = std::move(replanner); }
-  /// How many times the controller switched to a new plan.
-  [[nodiscard]] std::size_t replans() const noexcept { return replans_; }
   /// The simulated millisecond at which planner minute `t` falls on the plan's timeline (the
   /// root node entered at its robot time).
   [[nodiscard]] sim::SimTime planned_ms(planner::Time t) const;
 
-  /// Where the human is believed to be (a room name, empty: unknown): the recognizer's live
-  /// place tracking, or the truth for an oracle. Read by ControllerOptions::guard.
-  void set_human_place(std::function<std::string()> place) { human_place_ = std::move(place); }
-
-  void report_activity_end(const std::string& action, double end_minute) override;
   void recognizer_minute_done() override;
 
  private:
@@ -178,7 +140,11 @@ class JointController : public RobotController, public ActivityEndListener, publ
     sim::SimTime look_after = 0;   ///< an escape was blocked: not tried again before then
   };
 
-  void enter(std::int32_t node);
+  void enter(std::int32_t node) override;
+  /// Guarded: the first look (look()) after the root is entered.
+  void started() override;
+  /// Every robot is idle at a new plan's root.
+  void adopting() override;
   /// Starts robot `r` on action `a` of `minutes` planner minutes: its own command, padded to end
   /// at `due` (a move waits first and arrives then).
   void begin(std::size_t r, std::int32_t a, planner::Time minutes, sim::SimTime due);
@@ -231,44 +197,21 @@ class JointController : public RobotController, public ActivityEndListener, publ
   void decision();
   /// Decides again after the next minute's recognition (the first wait at a node is logged).
   void wait_for_recognition(const planner::ObservationSequence& seen, planner::Time t, const char* reason);
-  void activity_end(const sim::Activity& activity);
-  void human_action_ended(const std::string& name, bool late);
   /// Whether every robot is idle once those ending at planner minute `t` are (none busy past it).
   [[nodiscard]] bool all_idle_after(planner::Time t) const;
   /// Asks the replanner, every robot idle (`leads_to`: the node the run is about to enter, -1
   /// for none): the plan to switch to, or nullopt.
   [[nodiscard]] std::optional<PlanToFollow> ask(ReplanReason why, std::int32_t leads_to);
-  /// Switches to `plan` and enters its root.
-  void adopt(const PlanToFollow& plan, ReplanReason why);
-  void end(RunOutcome outcome);
-  [[nodiscard]] double node_cost(const planner::PolicyNode& node) const;
   [[nodiscard]] const std::string& robot_name(std::size_t r) const;
 
-  const planner::Search* search_;    // the plan followed now (replaced by a replan)
-  const planner::Problem* problem_;
-  const planner::Policy* policy_;
-  sim::HomeSim& sim_;
-  ControllerOptions options_;
-  std::vector<RobotCommand> commands_;  // per robot action
   std::vector<Part> parts_;             // per robot, declaration order
-  RunOutcome outcome_ = RunOutcome::running;
-  bool started_ = false;
-  std::int32_t node_ = -1;
   planner::Time node_rt_ = 0;
   sim::SimTime root_ms_ = 0;    // when the root node was entered
   planner::Time root_rt_ = 0;   // its robot time
-  sim::SimTime node_start_ = 0;
   bool deciding_ = false;        // a decision event is scheduled
   bool decision_waits_ = false;  // it waits for the recognizer's minute
   sim::SimTime recognized_ms_ = -1;  // the last minute the recognizer has done
-  HumanObservations human_obs_;  // the human's, since this node began
-  std::vector<std::int32_t> visited_;
-  std::vector<planner::ObservationSequence> observed_;
-  double robot_cost_ = 0;
   int waited_ = 0;  // minutes the current decision has waited for the recognizer
-  std::function<std::string()> human_place_;
-  Replanner replanner_;
-  std::size_t replans_ = 0;
   std::int32_t leads_to_ = -1;  // deciding_node() while the replanner is asked
   bool new_root_ = true;        // the next node entered is the first plan's root (the timeline starts)
   static constexpr int kMaxRecognitionWaits = 5;

@@ -12,45 +12,9 @@ namespace {
 constexpr const char* kWho = "controller";
 }  // namespace
 
-std::string_view to_string(ReplanReason reason) noexcept {
-  switch (reason) {
-    case ReplanReason::decision: return "decision";
-    case ReplanReason::unexpected_observation: return "unexpected-observation";
-    case ReplanReason::command_failed: return "command-failed";
-    case ReplanReason::human_in_the_way: return "human-in-the-way";
-    case ReplanReason::human_elsewhere: return "human-elsewhere";
-    case ReplanReason::no_plan: return "no-plan";
-  }
-  return "?";
-}
-
 PolicyController::PolicyController(const planner::Search& search, const planner::Policy& policy,
                                    sim::HomeSim& sim, ControllerOptions options)
-    : search_(&search),
-      problem_(&search.space().problem()),
-      policy_(&policy),
-      sim_(sim),
-      options_(std::move(options)),
-      commands_(options_.binding.bind_all(*problem_)),
-      first_{&search, &policy} {
-  sim_.human().on_activity_end([this](const sim::Activity& a, sim::SimTime) { activity_end(a); });
-}
-
-void PolicyController::start() {
-  if (started_) return;
-  started_ = true;
-  sim_.start();
-  if (policy_->nodes.empty()) {
-    end(RunOutcome::failure);
-    return;
-  }
-  enter(0);
-}
-
-void PolicyController::run(sim::SimTime limit, sim::SimTime step_ms) {
-  start();
-  while (!finished() && sim_.now() < limit) sim_.run_until(std::min(limit, sim_.now() + step_ms));
-}
+    : PlanFollowingController(search, policy, sim, std::move(options)), first_{&search, &policy} {}
 
 bool PolicyController::ends_now(const planner::PolicyEdge& edge) const {
   return edge.end == node_rt_ + drawn_;
@@ -58,10 +22,6 @@ bool PolicyController::ends_now(const planner::PolicyEdge& edge) const {
 
 planner::Time PolicyController::planner_now() const {
   return node_rt_ + static_cast<planner::Time>((sim_.now() - node_start_) / kMsPerMinute);
-}
-
-std::vector<planner::Value> PolicyController::mapped_state() {
-  return executor::mapped_state(*search_, *policy_, node_, sim_, options_.mapping);
 }
 
 planner::Observation PolicyController::observe(const planner::Action& a, const std::vector<planner::Value>& state,
@@ -337,43 +297,6 @@ void PolicyController::recognizer_minute_done() {
   sim_.queue().schedule(0, [this] { action_end(); });
 }
 
-void PolicyController::activity_end(const sim::Activity& activity) {
-  if (options_.recognized_activity_ends || !activity.observable) return;
-  human_action_ended(activity.name, false);
-}
-
-void PolicyController::report_activity_end(const std::string& action, double end_minute) {
-  if (!options_.recognized_activity_ends) return;
-  human_action_ended(action, ended_before(end_minute, node_start_));
-}
-
-void PolicyController::human_action_ended(const std::string& name, bool late) {
-  if (!started_ || finished()) return;
-  human_obs_.ended(*problem_, sim_, name, late, [this] { return mapped_state(); }, planner_now());
-}
-
-void log_replan(sim::HomeSim& sim, ReplanReason why, const planner::Policy& policy) {
-  sim.log()
-      .record(sim.now(), "replan", kWho)
-      .with("reason", std::string(to_string(why)))
-      .with("nodes", static_cast<std::int64_t>(policy.nodes.size()))
-      .with("value", policy.nodes.empty() ? 0.0 : policy.root().value);
-}
-
-void PolicyController::adopt(const PlanToFollow& plan, ReplanReason why) {
-  search_ = plan.search;
-  problem_ = &search_->space().problem();
-  policy_ = plan.policy;
-  commands_ = options_.binding.bind_all(*problem_);
-  ++replans_;
-  log_replan(sim_, why, *policy_);
-  if (policy_->nodes.empty()) {
-    end(RunOutcome::failure);
-    return;
-  }
-  enter(0);
-}
-
 void PolicyController::action_end() {
   if (finished()) return;
   const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(node_)];
@@ -579,12 +502,6 @@ void PolicyController::keep_away() {
   sim_.robot().wait(kRetryWaitMs, [this](bool, std::string) { keep_away(); });
 }
 
-void PolicyController::end(RunOutcome outcome) {
-  outcome_ = outcome;
-  sim_.log().record(sim_.now(), "controller-end", kWho).with("outcome", std::string(to_string(outcome))).with(
-      "node", node_);
-}
-
 bool PolicyController::human_elsewhere(std::int32_t at) {
   if (!human_place_) return false;
   const std::string place = human_place_();
@@ -622,17 +539,6 @@ ControllerView PolicyController::view() const {
   if (finished()) v.action = std::string(to_string(outcome_));
   else if (!command.empty() && v.action.find(command) == std::string::npos) v.action += " [" + command + "]";
   return v;
-}
-
-double PolicyController::robot_cost() const { return robot_cost_; }
-
-double PolicyController::node_cost(const planner::PolicyNode& node) const {
-  if (node.terminal()) return 0;
-  const planner::Space& space = search_->space();
-  const planner::Problem& p = space.problem();
-  const planner::Situation& sit = likely_situation(space, node);
-  return std::max(0, p.pool.eval(p.robot_actions[static_cast<std::size_t>(node.action)].cost,
-                                 space.state(sit.state), sit.rt, p));
 }
 
 std::string PolicyController::sequence_text(const planner::ObservationSequence& seq) const {

@@ -47,61 +47,12 @@
 
 #include "executor/command_binding.h"
 #include "executor/controller_support.h"
-#include "executor/robot_controller.h"
-#include "executor/state_mapping.h"
+#include "executor/plan_following.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "sim/home_sim.h"
 
 namespace cohabit::executor {
-
-
-/// How the controller reads the world and drives the robot.
-struct ControllerOptions {
-  StateMapping mapping;     ///< world -> planner state
-  CommandBinding binding;   ///< planner action -> robot command
-  /// Where activity ends come from. false (the oracle): the simulated human's own activity-end
-  /// events, exact and on time. true: only what report_activity_end() is told (the recognizer's
-  /// completion detections), so they can be late, missing or wrong.
-  bool recognized_activity_ends = false;
-  /// false: blind to observations (a conformant or human-unaware policy): at the end of an action
-  /// the node's most probable edge is followed, whatever was seen, and nothing is unexpected.
-  bool observe = true;
-  /// Keep the constraints when the human's timing drifts from the plan's (needs a human place,
-  /// set_human_place()): never drive into a room where the human is believed to be (hold, ask
-  /// the replanner, drive once it is safe), and ask the replanner when the human is believed
-  /// somewhere the current belief does not allow for.
-  bool guard = false;
-};
-
-/// Why the controller asks its replanner.
-enum class ReplanReason {
-  decision,                ///< an action ended; the next node is about to be chosen
-  unexpected_observation,  ///< the observations match no edge of the node
-  command_failed,          ///< the robot could not carry out the node's action (e.g. blocked)
-  human_in_the_way,        ///< the next step would take the robot where the human is believed to be
-  human_elsewhere,         ///< the human is believed in a room the current belief does not allow for
-  no_plan                  ///< the policy can only fail; the robot waits for a better one
-};
-
-/// "decision", "unexpected-observation", "command-failed", "human-in-the-way", "human-elsewhere",
-/// "no-plan".
-[[nodiscard]] std::string_view to_string(ReplanReason reason) noexcept;
-
-/// Logs a plan switched to (`replan`, who = "controller": the reason, its nodes, its value), as
-/// both policy controllers do.
-void log_replan(sim::HomeSim& sim, ReplanReason why, const planner::Policy& policy);
-
-/// A policy to follow from now on; its search (and so its problem) must outlive the controller.
-struct PlanToFollow {
-  const planner::Search* search = nullptr;
-  const planner::Policy* policy = nullptr;
-};
-
-/// Asked at every decision point and at an unexpected observation: a plan to switch to (its root
-/// is entered at once), or nullopt to go on with the current one (at an unexpected observation:
-/// along the node's most probable edge, logged with `forced`).
-using Replanner = std::function<std::optional<PlanToFollow>(ReplanReason)>;
 
 /// One policy node entered. Plans are numbered by adoption: 0 is the first plan (the
 /// controller's constructor's), k the k-th replan adopted. Only the first plan and the current one
@@ -119,59 +70,18 @@ struct Retreat {
   bool reached = false;  ///< the drive there ended where it should
 };
 
-/// What a monitor (executor/monitor.h) reads of the controller it replans for: the plan
-/// followed, where in it the run is, and the world as a planner state. PolicyController (one
-/// robot) and JointController (several, replanned when every robot is idle) are both.
-class PlanFollower {
- public:
-  virtual ~PlanFollower() = default;
-  /// The search and policy being followed now.
-  [[nodiscard]] virtual const planner::Search& search() const = 0;
-  [[nodiscard]] virtual const planner::Policy& policy() const = 0;
-  /// How it reads the world and drives the robots.
-  [[nodiscard]] virtual const ControllerOptions& options() const = 0;
-  /// The current node (-1 before start()).
-  [[nodiscard]] virtual std::int32_t node() const = 0;
-  /// The node a decision now leads to (the current node when none is being taken).
-  [[nodiscard]] virtual std::int32_t deciding_node() const = 0;
-  /// Planner time now.
-  [[nodiscard]] virtual planner::Time planner_now() const = 0;
-  /// The planner state the world is in now (mapped over the current belief's first state).
-  [[nodiscard]] virtual std::vector<planner::Value> mapped_state() = 0;
-};
-
 /// Runs one policy on one HomeSim.
-class PolicyController : public RobotController, public ActivityEndListener, public PlanFollower {
+class PolicyController : public PlanFollowingController {
  public:
   /// Binds every robot action of the search's problem (throws BindError before anything runs)
   /// and takes over `sim`'s activity-end callback. `search`, `policy` and `sim` must outlive it.
   PolicyController(const planner::Search& search, const planner::Policy& policy, sim::HomeSim& sim,
                    ControllerOptions options = {});
-  PolicyController(const PolicyController&) = delete;
-  PolicyController& operator=(const PolicyController&) = delete;
 
-  /// Starts the simulation (HomeSim::start()) and enters the root node. Call once.
-  void start() override;
-
-  /// start() if needed, then runs the simulation in `step_ms` slices until the run has
-  /// finished or the clock reaches `limit`.
-  void run(sim::SimTime limit, sim::SimTime step_ms = 1000);
-
-  /// True once the run has ended.
-  [[nodiscard]] bool finished() const noexcept override { return outcome_ != RunOutcome::running; }
-  /// How it ended.
-  [[nodiscard]] RunOutcome outcome() const noexcept override { return outcome_; }
   /// The node being followed and the command carrying it out.
   [[nodiscard]] ControllerView view() const override;
-  /// The executed actions' costs, each in the state the planner expected at its node (the most
-  /// likely situation of the node's belief).
-  [[nodiscard]] double robot_cost() const override;
-  /// Policy nodes entered.
-  [[nodiscard]] std::size_t decisions() const override { return visited_.size(); }
-  /// The policy node ids entered, in order (the root first), of whichever policy was followed
-  /// then (see visits()).
-  [[nodiscard]] const std::vector<std::int32_t>& nodes_visited() const noexcept { return visited_; }
-  /// The nodes entered with the plan each belongs to (they differ after a replan).
+  /// The nodes entered with the plan each belongs to (they differ after a replan; see
+  /// nodes_visited()).
   [[nodiscard]] const std::vector<Visit>& visits() const noexcept { return visits_; }
   /// The number of the plan followed now (0 before any replan is adopted; see Visit).
   [[nodiscard]] std::size_t plan_number() const noexcept { return replans_; }
@@ -179,47 +89,24 @@ class PolicyController : public RobotController, public ActivityEndListener, pub
   [[nodiscard]] const planner::Search& first_search() const noexcept { return *first_.search; }
   [[nodiscard]] const planner::Policy& first_policy() const noexcept { return *first_.policy; }
 
-  /// Where the robot believes the human is (a room name, "" when unknown): the recognizer's
-  /// place tracking, or the truth for an oracle. Read by ControllerOptions::guard.
-  void set_human_place(std::function<std::string()> place) { human_place_ = std::move(place); }
-  /// Sets the monitor asked at decision points (executor/monitor.h). Without one an unexpected
-  /// observation ends the run.
-  void set_replanner(Replanner replanner) { replanner_ = std::move(replanner); }
   /// The retreat that ended the run, if it ended so.
   [[nodiscard]] const std::optional<Retreat>& retreat() const noexcept { return retreat_; }
-  /// How many times the controller switched to a new plan.
-  [[nodiscard]] std::size_t replans() const noexcept { return replans_; }
-  /// The search, problem and policy being followed now.
-  [[nodiscard]] const planner::Search& search() const noexcept override { return *search_; }
-  [[nodiscard]] const planner::Policy& policy() const noexcept override { return *policy_; }
-  /// How it reads the world and drives the robot.
-  [[nodiscard]] const ControllerOptions& options() const noexcept override { return options_; }
-  /// The current node (-1 before start()).
-  [[nodiscard]] std::int32_t node() const noexcept override { return node_; }
   /// The node a decision now leads to: the target of the edge the last observations match while
   /// the replanner is asked at the end of an action, else the current node.
   [[nodiscard]] std::int32_t deciding_node() const noexcept override { return deciding_ >= 0 ? deciding_ : node_; }
   /// Planner time now.
   [[nodiscard]] planner::Time planner_now() const override;
-  /// The observation sequence seen at the end of every action, in order.
-  [[nodiscard]] const std::vector<planner::ObservationSequence>& observed() const noexcept { return observed_; }
-
-  /// The recognizer detected that the human finished planner human action `action` (only
-  /// listened to with ControllerOptions::recognized_activity_ends). A detection too late for
-  /// the action it belongs to may arrive while the next one runs: if the sequence seen at the
-  /// end of an action matches no edge, the controller retries without the detections that came
-  /// from earlier actions' time (logged as `late-observation`) before giving up.
-  void report_activity_end(const std::string& action, double end_minute) override;
 
   /// The recognizer has taken in the planner minute that ends now (after its completions were
   /// reported). A decision due at this same instant waits for it: the slice ending at minute m
   /// is computed once everything that happened up to m has, after the robot's action that also
   /// ends at m, so deciding first would branch without the last minute of evidence (the end of
-  /// an activity at m - 1 is then seen one action late, as an unexpected observation).
+  /// an activity at m - 1 is then seen one action late, as an unexpected observation). A
+  /// detection too late for the action it belongs to may arrive while the next one runs: if the
+  /// sequence seen at the end of an action matches no edge, the controller retries without the
+  /// detections that came from earlier actions' time (logged as `late-observation`) before
+  /// giving up.
   void recognizer_minute_done() override;
-
-  /// The planner state the world is in now (mapped over the current belief's first state).
-  [[nodiscard]] std::vector<planner::Value> mapped_state() override;
 
   /// The observation action `a` emits in `state` at planner time `t`: its rules whose `when`
   /// holds, as sorted distinct literals.
@@ -229,7 +116,7 @@ class PolicyController : public RobotController, public ActivityEndListener, pub
  private:
   /// How long driving to `place` from where the robot is should take.
   [[nodiscard]] sim::SimTime estimated_drive_ms(const std::string& place) const;
-  void enter(std::int32_t node);
+  void enter(std::int32_t node) override;
   void command_done(bool ok, const std::string& why);
   /// At a failing terminal node: wait a minute where it is safe, ask for a plan, again.
   void wait_for_plan(std::int32_t id);
@@ -252,10 +139,6 @@ class PolicyController : public RobotController, public ActivityEndListener, pub
   void action_end();
   /// Schedules action_end(), after the recognizer's slice when one ends at this instant.
   void decide();
-  void activity_end(const sim::Activity& activity);
-  /// Adds the observation of human action `name` ending now to the current action's.
-  void human_action_ended(const std::string& name, bool late);
-  void end(RunOutcome outcome);
   /// The run cannot go on after `action` failed (`why`): retreats from the human's room when the
   /// robot stands where she is believed to be and a safe room is in reach, else ends
   /// `command-failed`. A retreat blocked by her is tried again after 10 s (`attempt` counts),
@@ -269,22 +152,8 @@ class PolicyController : public RobotController, public ActivityEndListener, pub
   void keep_away();
   /// Logs `policy-edge` for edge `index` of `node`, taken after `seen`.
   void log_edge(const planner::PolicyNode& node, std::size_t index, const planner::ObservationSequence& seen);
-  /// Switches to `plan` and enters its root.
-  void adopt(const PlanToFollow& plan, ReplanReason why);
   [[nodiscard]] std::string sequence_text(const planner::ObservationSequence& seq) const;
-  /// The cost of `node`'s action in the state the planner expected there (its belief's most likely situation).
-  [[nodiscard]] double node_cost(const planner::PolicyNode& node) const;
 
-  const planner::Search* search_;  // the policy being followed; a replan swaps all three
-  const planner::Problem* problem_;
-  const planner::Policy* policy_;
-  sim::HomeSim& sim_;
-  ControllerOptions options_;
-  std::vector<RobotCommand> commands_;  // per robot action
-  RunOutcome outcome_ = RunOutcome::running;
-  bool started_ = false;
-  std::int32_t node_ = -1;
-  sim::SimTime node_start_ = 0;
   std::int32_t deciding_ = -1;   // see deciding_node()
   bool decision_waits_ = false;  // an action ended at a minute's end: decide after its slice
   planner::Time node_rt_ = 0;
@@ -294,23 +163,16 @@ class PolicyController : public RobotController, public ActivityEndListener, pub
   /// Whether `edge` leaves the current node at the end the robot's action had (always, with a
   /// fixed duration: every edge of a node then ends at the same minute).
   [[nodiscard]] bool ends_now(const planner::PolicyEdge& edge) const;
-  HumanObservations human_obs_;  // the human's, since this action began
   int retries_ = 0;                   // drives retried in this node after being blocked
   static constexpr int kMaxDriveRetries = 3;
   static constexpr sim::SimTime kHoldMs = 60'000;  // a hold before looking again
   static constexpr int kMaxStuckWaits = 5;          // waits after a failed command before giving up
   int stuck_waits_ = 0;
-  std::function<std::string()> human_place_;
   bool holding_replan_ = false;
   sim::SimTime last_human_replan_ms_ = -1;
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
-  std::vector<std::int32_t> visited_;
   std::vector<Visit> visits_;
   PlanToFollow first_;
-  double robot_cost_ = 0;  // accumulated on entering each node: superseded plans may be gone
-  Replanner replanner_;
-  std::size_t replans_ = 0;
-  std::vector<planner::ObservationSequence> observed_;
   std::optional<Retreat> retreat_;
   sim::SimTime last_failed_replan_ms_ = -1;  // a command-failed replan once per moment
 };
