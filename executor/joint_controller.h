@@ -189,6 +189,8 @@ class JointController : public PlanFollowingController {
   [[nodiscard]] std::string room_of(const std::string& place) const;
   /// The place robot `r` is at in the planner's terms now: a room, an item or "dock".
   [[nodiscard]] std::string planned_place(std::size_t r);
+  /// As planned_place(r), read from `state` (the world mapped).
+  [[nodiscard]] std::string planned_place(std::size_t r, const std::vector<planner::Value>& state) const;
   void command_done(std::size_t r, bool ok, const std::string& why);
   /// The earliest planned end among busy robots (-1: none busy).
   [[nodiscard]] planner::Time next_end() const;

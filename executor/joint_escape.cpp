@@ -62,16 +62,21 @@ bool JointController::in_her_way(std::size_t r) {
   const std::string place = human_place_();
   if (place.empty() || sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot_number(r))) != place)
     return false;
-  return unsafe_at(r, planned_place(r));
+  // One mapped state for both where the plan has the robot and what breaks there.
+  std::vector<planner::Value> state = mapped_state();
+  const std::string here = planned_place(r, state);
+  return breaks_constraint(*problem_, options_.mapping, std::move(state), planner_now(), place, r, here);
 }
 
-std::string JointController::planned_place(std::size_t r) {
+std::string JointController::planned_place(std::size_t r) { return planned_place(r, mapped_state()); }
+
+std::string JointController::planned_place(std::size_t r, const std::vector<planner::Value>& state) const {
   const StateMapping& m = options_.mapping;
   const int fn = find_function(*problem_, m.robot_in, 1);
   if (fn >= 0) {
     const planner::Value arg[] = {problem_->robots[r]};
     if (const planner::SlotId s = problem_->slot_of(fn, arg); s >= 0) {
-      const planner::Value o = mapped_state()[static_cast<std::size_t>(s)];
+      const planner::Value o = state[static_cast<std::size_t>(s)];
       if (o >= 0 && static_cast<std::size_t>(o) < problem_->objects.size()) {
         const std::string& name = problem_->objects[static_cast<std::size_t>(o)];
         return name == m.dock_object ? std::string("dock") : name;
