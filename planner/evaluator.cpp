@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <utility>
 
 #include "planner/evaluator_robots.h"
@@ -38,6 +40,7 @@ class Checker {
       : problem_(problem),
         doc_(doc),
         model_(problem, use_control),
+        use_control_(use_control),
         out_(out),
         with_humans_(!problem.humans.empty()),
         several_(problem.several_robots()),
@@ -54,6 +57,22 @@ class Checker {
       if (!nodes_.emplace(id, &n).second) report("node id " + std::to_string(id) + " appears twice");
     }
     const int root = doc_.at("root").get<int>();
+    if (root == -1 && nodes_.empty()) {
+      // No policy: right only where b0 is a dead end, which the reference's own brute force
+      // decides (only a robot under way at the start can make it one).
+      out_.value = -std::numeric_limits<double>::infinity();
+      if (problem_.under_way.empty()) {
+        report("the policy is empty, but with every robot idle at the start b0's terminal stop is open");
+        return;
+      }
+      try {
+        ReferenceSolver solver(problem_, use_control_);
+        if (solver.solve_root()) report("the policy is empty, but b0 has a value (it is no dead end)");
+      } catch (const std::runtime_error& e) {
+        report(std::string("the policy is empty and b0 too large to check it is a dead end: ") + e.what());
+      }
+      return;
+    }
     if (!nodes_.count(root)) {
       report("the root node " + std::to_string(root) + " does not exist");
       return;
@@ -550,6 +569,7 @@ class Checker {
   const Problem& problem_;
   const json& doc_;
   ReferenceModel model_;
+  bool use_control_;
   PolicyCheck& out_;
   std::map<int, const json*> nodes_;
   std::map<std::string, std::int32_t> actions_;

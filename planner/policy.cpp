@@ -40,6 +40,8 @@ Policy extract_policy(Search& search) {
     queue.push_back(b);
     return id;
   };
+  // A root with a robot under way and no admissible choice (D6) has no policy at all.
+  if (search.node(search.root()).action == kDeadEnd) return p;
   id_of(search.root());
   while (!queue.empty()) {
     const BeliefId b = queue.front();
@@ -170,9 +172,10 @@ std::string policy_json(const Policy& policy, const Search& search, const Explan
   json doc;
   doc["problem"] = prob.name;
   doc["status"] = to_string(search.status());
-  doc["root"] = 0;
-  doc["value"] = policy.root().value;
-  doc["cost"] = policy.root().cost;
+  // No policy (a robot under way leaves b0 no admissible choice, D6): root -1, no value or cost.
+  doc["root"] = policy.nodes.empty() ? -1 : 0;
+  doc["value"] = policy.nodes.empty() ? json() : json(policy.root().value);
+  doc["cost"] = policy.nodes.empty() ? json() : json(policy.root().cost);
   doc["expanded"] = search.stats().expanded;
   // The drawn duration is written only when it can differ: fixed problems keep today's JSON.
   const bool show_d = has_uncertain_durations(prob.human_actions, prob.agendas);

@@ -1,6 +1,7 @@
 #include "planner/problem.h"
 
 #include <algorithm>
+#include <string>
 
 namespace cohabit::planner {
 
@@ -117,6 +118,38 @@ std::int64_t Problem::longest_agenda_end_exact() const {
   std::int64_t longest = human_time;
   for (const Agenda& a : agendas) longest = std::max(longest, a.start_or(human_time) + a.duration(human_actions));
   return longest;
+}
+
+std::string Problem::under_way_error() const {
+  if (under_way.empty()) return "";
+  if (!several_robots()) return "a robot under way at robot-time needs two or more declared robots";
+  std::vector<bool> seen(robots.size(), false);
+  for (const RobotUnderWay& u : under_way) {
+    if (u.robot < 0 || static_cast<std::size_t>(u.robot) >= robots.size())
+      return "robot under way: no robot " + std::to_string(u.robot);
+    const std::string& who = objects[static_cast<std::size_t>(robots[static_cast<std::size_t>(u.robot)])];
+    if (seen[static_cast<std::size_t>(u.robot)]) return "robot " + who + " is under way twice";
+    seen[static_cast<std::size_t>(u.robot)] = true;
+    if (u.action < 0 || static_cast<std::size_t>(u.action) >= robot_actions.size())
+      return "robot " + who + " under way: no robot action " + std::to_string(u.action);
+    const Action& a = robot_actions[static_cast<std::size_t>(u.action)];
+    if (a.robot != u.robot) return "robot " + who + " under way with " + a.name + ", another robot's action";
+    if (u.start < 0 || u.start > robot_time)
+      return "robot " + who + " under way with " + a.name + " from minute " + std::to_string(u.start) +
+             ": it must have begun by robot-time (" + std::to_string(robot_time) + ")";
+    if (u.end <= robot_time)
+      return "robot " + who + " under way with " + a.name + " until minute " + std::to_string(u.end) +
+             ": it must end after robot-time (" + std::to_string(robot_time) + ")";
+    // The end is a point of the action's duration: the robot knows what it drew.
+    const std::int64_t took = std::int64_t{u.end} - u.start;
+    const bool point = a.durations.empty() ? took == a.duration
+                                           : std::any_of(a.durations.begin(), a.durations.end(),
+                                                         [&](const DurationPoint& d) { return d.minutes == took; });
+    if (!point)
+      return "robot " + who + " under way with " + a.name + " from minute " + std::to_string(u.start) + " to " +
+             std::to_string(u.end) + ": " + std::to_string(took) + " minutes is not one of its durations";
+  }
+  return "";
 }
 
 std::vector<JointAgenda> Problem::initial_agendas() const {

@@ -152,6 +152,17 @@ struct NamedFormula {
   std::string text;
 };
 
+/// A robot busy at robot-time (D6, a plan made mid-action): its action began at `start` and
+/// ends at `end`, when its outcome is drawn and applied as for any busy robot. Its cost was
+/// paid when it began, so the plan's cost leaves it out.
+struct RobotUnderWay {
+  std::int32_t robot = 0;   ///< an index into Problem::robots
+  std::int32_t action = 0;  ///< an index into Problem::robot_actions; that robot's action
+  Time start = 0;           ///< when it began: at most robot-time
+  Time end = 0;             ///< when it ends: after robot-time
+  friend bool operator==(const RobotUnderWay&, const RobotUnderWay&) = default;
+};
+
 /// The grounded problem.
 class Problem : public SlotResolver, public FormulaPool::Namer {
  public:
@@ -170,6 +181,9 @@ class Problem : public SlotResolver, public FormulaPool::Namer {
   /// The robots (D6): the objects of type `robot` in declaration order; empty = one implicit
   /// robot, the paper's model. One declared robot is that model too.
   std::vector<ObjectId> robots;
+  /// Robots busy at robot-time (several robots only; at most one entry per robot, any order):
+  /// every other robot is idle then. Empty in a problem file's plan: every robot starts idle.
+  std::vector<RobotUnderWay> under_way;
   /// The file's `joint-agendas` (D5); empty = each human's agendas are independent.
   std::vector<JointAgenda> joint_agendas;
   std::vector<InitialState> initial_states;
@@ -203,6 +217,10 @@ class Problem : public SlotResolver, public FormulaPool::Namer {
   [[nodiscard]] std::size_t robot_count() const { return robots.empty() ? 1 : robots.size(); }
   /// Whether joint choices of several robots are planned (D6): two or more robots declared.
   [[nodiscard]] bool several_robots() const { return robots.size() > 1; }
+  /// What is wrong with `under_way` ("" when nothing): an entry without several robots, for an
+  /// unknown robot or action, an action of another robot, a robot twice, a start after
+  /// robot-time or an end not after it (or more than the action's longest duration after its start).
+  [[nodiscard]] std::string under_way_error() const;
   /// The agenda combinations the initial belief ranges over (D5): the file's joint agendas, or
   /// else the product of each human's agendas (the first human varying slowest, each human's in
   /// file order; probabilities multiplied, names joined by "+"); with one human each agenda alone,

@@ -57,8 +57,15 @@ std::vector<std::pair<RefSituation, double>> ReferenceModel::initial() const {
             s.agenda_of(h) = own[h]->actions;
             earliest = std::min(earliest, s.ht_of(h));
           }
-          // Several robots (D6): every one idle at robot-time.
+          // Several robots (D6): every one idle at robot-time, but those the problem has under way.
           if (problem_.several_robots()) s.robots.assign(problem_.robots.size(), RefRobot{});
+          for (const RobotUnderWay& u : problem_.under_way) {
+            RefRobot& r = s.robots.at(static_cast<std::size_t>(u.robot));
+            r.state = RefRobotState::Busy;
+            r.action = u.action;
+            r.start = u.start;
+            r.end = u.end;
+          }
           s.ic = problem_.constraint;
           // The initial state is taken to have begun when the earliest of the agents' clocks starts.
           s.since = timed_ ? earliest : 0;

@@ -379,7 +379,10 @@ class ReferenceSolver {
   ReferenceSolver(const Problem& problem, bool use_control, std::size_t max_beliefs = 1'000'000);
   /// The value of `b`, or nullopt for a dead end (D6: some robot busy, no admissible choice).
   std::optional<RefValue> solve(const RefBelief& b);
-  /// The value of b0 (never a dead end: every robot is idle there).
+  /// The value of b0, or nullopt for a dead end (possible only with a robot under way at the
+  /// start, Problem::under_way: with every robot idle the terminal stop is open).
+  std::optional<RefValue> solve_root();
+  /// The value of b0; std::runtime_error when it is a dead end (see solve_root()).
   RefValue solve_initial();
   [[nodiscard]] const ReferenceModel& model() const { return model_; }
   /// Distinct beliefs valued so far.

@@ -190,11 +190,18 @@ std::optional<RefValue> ReferenceSolver::solve(const RefBelief& b) {
   }
 }
 
-RefValue ReferenceSolver::solve_initial() {
+std::optional<RefValue> ReferenceSolver::solve_root() {
   const RefBelief b0 = canonical_belief(model_.initial());
   if (b0.empty()) throw std::runtime_error("the problem has no initial situation");
   const std::optional<RefValue> r = solve(b0);
-  if (!r) throw std::logic_error("b0 has no value, but its terminal stop is always open");
+  // With every robot idle the terminal stop is open at b0; only a robot under way can close it.
+  if (!r && model_.problem().under_way.empty()) throw std::logic_error("b0 has no value, but its terminal stop is always open");
+  return r;
+}
+
+RefValue ReferenceSolver::solve_initial() {
+  const std::optional<RefValue> r = solve_root();
+  if (!r) throw std::runtime_error("b0 is a dead end: a robot under way leaves no admissible choice");
   return *r;
 }
 

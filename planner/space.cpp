@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace cohabit::planner {
 namespace {
@@ -320,6 +321,7 @@ void Space::observe(const Action& a, std::span<const Value> state, Time t, std::
 }
 
 BeliefId Space::initial_belief(std::string* why) {
+  if (const std::string wrong = problem_.under_way_error(); !wrong.empty()) throw std::invalid_argument(wrong);
   std::vector<Weighted> entries;
   const std::size_t n = problem_.human_count();
   const std::vector<JointAgenda> joints = problem_.initial_agendas();
@@ -366,10 +368,16 @@ BeliefId Space::initial_belief(std::string* why) {
         sit.rest = parts[0].rest;
         for (std::size_t h = 1; h < n; ++h) sit.others = with_other(sit.others, h, parts[h]);
         if (problem_.several_robots()) {
-          // Every robot is idle at robot-time (D6).
-          std::vector<std::int32_t> idle;
-          for (std::size_t r = 0; r < problem_.robots.size(); ++r) idle.insert(idle.end(), {RobotPart::kIdle, 0, 0});
-          sit.robots = robots_rows_.intern(idle);
+          // Every robot is idle at robot-time (D6) but those under way.
+          std::vector<std::int32_t> row;
+          for (std::size_t r = 0; r < problem_.robots.size(); ++r) row.insert(row.end(), {RobotPart::kIdle, 0, 0});
+          for (const RobotUnderWay& u : problem_.under_way) {
+            const std::size_t k = 3 * static_cast<std::size_t>(u.robot);
+            row[k] = u.action;
+            row[k + 1] = u.start;
+            row[k + 2] = u.end;
+          }
+          sit.robots = robots_rows_.intern(row);
         }
         sit.ic = constraint_;
         sit.since = ic_timed_ ? earliest : 0;

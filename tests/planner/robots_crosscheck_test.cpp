@@ -916,6 +916,125 @@ TEST(RobotsCrosscheck, TheEvaluatorSeesABrokenRobotsPart) {
   EXPECT_GE(choices, kEach);
 }
 
+// --- Robots under way at the start ------------------------------------------------------------
+
+/// `p` with robot `seed % robots` under way at robot-time: one of its actions (by `seed`), begun
+/// `back` minutes before robot-time (robot-time moved on by `back`, the humans' clock with it), at
+/// one of its duration's points; nullopt when that point ends by the new robot-time.
+std::optional<RobotUnderWay> put_under_way(Problem& p, std::uint64_t seed, Time back) {
+  const auto r = static_cast<std::int32_t>(seed % p.robots.size());
+  std::vector<std::int32_t> own;
+  for (std::size_t a = 0; a < p.robot_actions.size(); ++a)
+    if (p.robot_actions[a].robot == r) own.push_back(static_cast<std::int32_t>(a));
+  const std::int32_t a = own[(seed / 7) % own.size()];
+  const Action& act = p.robot_actions[static_cast<std::size_t>(a)];
+  const Time took = act.durations.empty() ? act.duration : act.durations[(seed / 3) % act.durations.size()].minutes;
+  const Time start = p.robot_time;
+  if (took <= back) return std::nullopt;
+  p.robot_time += back;
+  p.human_time += back;
+  p.horizon += back;
+  p.under_way = {{r, a, start, start + took}};
+  return p.under_way.front();
+}
+
+TEST(RobotsCrosscheck, RobotsUnderWayAtTheStart) {
+  // A plan made while a robot is half-way through its action (the monitor replanning a joint
+  // run, docs/planner.md D6): the generated problems with one robot under way at robot-time,
+  // begun then or a minute earlier. (a) to (c) as for the problems themselves, and the
+  // reference's brute force on every other one; where no choice is admissible at b0 (the busy
+  // robot's action cannot end without breaking a constraint), brute force and pruned search
+  // both find no policy, the reference agrees and the evaluator accepts the empty policy.
+  int solved = 0, dead = 0, earlier = 0, referenced = 0, busy_root = 0;
+  const int n = problem_count() / 4;
+  for (int i = 0; i < n; ++i) {
+    const std::uint64_t seed = first_seed() + static_cast<std::uint64_t>(i);
+    SCOPED_TRACE("random problem " + std::to_string(i) + " (seed " + std::to_string(seed) + ") under way");
+    auto p = testing::problem_from_yaml(render(random_draw(seed)));
+    ASSERT_TRUE(p);
+    const Time back = i % 3 == 2 ? 1 : 0;
+    const std::optional<RobotUnderWay> u = put_under_way(*p, seed, back);
+    if (!u) continue;
+    ASSERT_EQ(p->under_way_error(), "");
+    earlier += back > 0 ? 1 : 0;
+    SearchOptions brute_options;
+    brute_options.prune = false;
+    Search brute(*p, brute_options), pruned(*p, {});
+    ASSERT_EQ(brute.solve(), SearchStatus::Optimal);
+    ASSERT_EQ(pruned.solve(), SearchStatus::Optimal);
+    const bool brute_dead = brute.node(brute.root()).action == kDeadEnd;
+    ASSERT_EQ(pruned.node(pruned.root()).action == kDeadEnd, brute_dead);
+    if (brute_dead) {
+      ++dead;
+      const Policy none = extract_policy(pruned);
+      EXPECT_TRUE(none.nodes.empty());
+      const json doc = json::parse(policy_json(none, pruned));
+      EXPECT_EQ(doc["root"], -1);
+      const PolicyCheck c = check_policy(*p, doc, false);
+      EXPECT_TRUE(c.ok) << check_report(c);
+      ReferenceSolver reference(*p, false, 200000);
+      EXPECT_FALSE(reference.solve_root().has_value()) << "the reference finds a value at b0";
+      continue;
+    }
+    ++solved;
+    const Result r = check_problem(*p, false, seed, mc_runs(300));
+    const json& first = r.policy["nodes"][0]["belief"][0]["robots"][static_cast<std::size_t>(u->robot)];
+    if (first["state"] == "busy" && first["end"] == u->end) ++busy_root;
+    if (i % 2 == 0) {
+      try {
+        ReferenceSolver reference(*p, false, 200000);
+        const RefValue v = reference.solve_initial();
+        ++referenced;
+        EXPECT_NEAR(v.value, r.value, 1e-9) << "the reference's optimum";
+        if (std::fabs(v.value - r.value) <= 1e-9) {
+          EXPECT_NEAR(v.cost, r.cost, 1e-9) << "the reference's optimum";
+        }
+      } catch (const std::runtime_error&) {
+      }
+    }
+  }
+  std::printf("under way: %d problems solved (%d begun a minute before robot-time), %d with no admissible choice at "
+              "b0, %d checked by the reference's brute force\n",
+              solved, earlier, dead, referenced);
+  EXPECT_EQ(busy_root, solved);
+  EXPECT_GE(solved, n / 2);
+  EXPECT_GE(earlier, n / 8);
+  EXPECT_GE(referenced, n / 5);
+}
+
+TEST(RobotsCrosscheck, AnUnderWayRobotIsChecked) {
+  auto p = testing::problem_from_yaml(render(random_draw(first_seed())));
+  ASSERT_TRUE(p);
+  const Problem fresh = *p;
+  ASSERT_TRUE(put_under_way(*p, first_seed(), 0).has_value());
+  const RobotUnderWay good = p->under_way.front();
+  EXPECT_EQ(p->under_way_error(), "");
+  auto error_with = [&](RobotUnderWay u) {
+    p->under_way = {u};
+    return p->under_way_error();
+  };
+  RobotUnderWay u = good;
+  u.robot = static_cast<std::int32_t>(p->robots.size());
+  EXPECT_NE(error_with(u).find("no robot"), std::string::npos);
+  u = good;
+  u.robot = (good.robot + 1) % static_cast<std::int32_t>(p->robots.size());
+  EXPECT_NE(error_with(u).find("another robot's action"), std::string::npos);
+  u = good;
+  u.start = p->robot_time + 1;
+  u.end = good.end + 1;
+  EXPECT_NE(error_with(u).find("must have begun by robot-time"), std::string::npos);
+  u = good;
+  u.end = u.start + p->robot_actions[static_cast<std::size_t>(u.action)].duration + 1;
+  EXPECT_NE(error_with(u).find("is not one of its durations"), std::string::npos);
+  p->under_way = {good, good};
+  EXPECT_NE(p->under_way_error().find("under way twice"), std::string::npos);
+  p->under_way = {good};
+  p->robot_time = good.end;
+  EXPECT_NE(p->under_way_error().find("must end after robot-time"), std::string::npos);
+  EXPECT_THROW(Search(*p, {}).solve(), std::invalid_argument);
+  EXPECT_EQ(fresh.under_way_error(), "");
+}
+
 // --- One declared robot ----------------------------------------------------------------------------
 
 /// `s` with the robot's name `b1` taken out of action and variable names: `move-k1(b1,r2)` is
