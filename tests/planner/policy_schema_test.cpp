@@ -156,6 +156,33 @@ TEST_F(PolicySchemaTest, PoliciesWithSeveralRobotsConform) {
   EXPECT_NE(errors(no_ended), "") << "some robot's action ended at every edge's target";
 }
 
+TEST_F(PolicySchemaTest, NoPolicyConforms) {
+  // What extract_policy gives where a robot under way leaves b0 a dead end (D6): no nodes.
+  json doc = plan_shipped("scenarios/three-rooms/two-robots.yaml");
+  ASSERT_FALSE(doc.empty());
+  const auto p = [] {
+    std::ifstream in(std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-robots.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    return testing::problem_from_yaml(text.str());
+  }();
+  ASSERT_TRUE(p);
+  Search s(*p, {});
+  s.solve();
+  const json none = json::parse(policy_json(Policy{}, s));
+  EXPECT_EQ(none["root"], -1);
+  EXPECT_EQ(errors(none), "");
+  json half = none;
+  half["value"] = 0;
+  EXPECT_NE(errors(half), "") << "no policy has no value";
+  json nodes = none;
+  nodes["nodes"] = doc["nodes"];
+  EXPECT_NE(errors(nodes), "") << "no policy has no nodes";
+  json null_value = doc;
+  null_value["value"] = nullptr;
+  EXPECT_NE(errors(null_value), "") << "a policy has a value";
+}
+
 TEST_F(PolicySchemaTest, RejectsWhatThePlannerNeverWrites) {
   const auto p = fixtures::ground_or_throw(fixtures::vacuum_example().spec);
   const json good = plan(*p, SearchOptions{});
