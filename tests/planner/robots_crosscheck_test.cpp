@@ -752,6 +752,22 @@ TEST(RobotsCrosscheck, TheGeneratedRobotsAndTheirActionsAreGrounded) {
   EXPECT_GE(plain, 1);
 }
 
+/// (d): the reference's own brute force (no Space, no Search) finds `r`'s value and cost at b0;
+/// false, nothing checked, when b0 reaches more beliefs than it takes.
+bool reference_agrees(const Problem& p, const Result& r) {
+  try {
+    ReferenceSolver reference(p, false, 200000);
+    const RefValue v = reference.solve_initial();
+    EXPECT_NEAR(v.value, r.value, 1e-9) << "the reference's optimum";
+    if (std::fabs(v.value - r.value) <= 1e-9) {
+      EXPECT_NEAR(v.cost, r.cost, 1e-9) << "the reference's optimum";
+    }
+    return true;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+}
+
 TEST(RobotsCrosscheck, RandomProblems) {
   const auto t0 = std::chrono::steady_clock::now();
   int acting = 0, concurrent = 0, together = 0, observes = 0, acts_on_observations = 0, tie = 0, busy_tie = 0;
@@ -782,17 +798,8 @@ TEST(RobotsCrosscheck, RandomProblems) {
     }
     // (d) the reference's brute force, on some of the problems.
     if (i % 5 == 0) {
-      try {
-        ReferenceSolver reference(*p, false, 200000);
-        const RefValue v = reference.solve_initial();
-        ++referenced;
-        EXPECT_NEAR(v.value, r.value, 1e-9) << "the reference's optimum";
-        if (std::fabs(v.value - r.value) <= 1e-9) {
-          EXPECT_NEAR(v.cost, r.cost, 1e-9) << "the reference's optimum";
-        }
-      } catch (const std::runtime_error&) {
-        ++too_big;  // more beliefs than the reference's brute force takes
-      }
+      if (reference_agrees(*p, r)) ++referenced;
+      else ++too_big;  // more beliefs than the reference's brute force takes
     }
 
     const Shape s = shape_of(r.policy);
@@ -980,18 +987,7 @@ TEST(RobotsCrosscheck, RobotsUnderWayAtTheStart) {
     const Result r = check_problem(*p, false, seed, mc_runs(300));
     const json& first = r.policy["nodes"][0]["belief"][0]["robots"][static_cast<std::size_t>(u->robot)];
     if (first["state"] == "busy" && first["end"] == u->end) ++busy_root;
-    if (i % 2 == 0) {
-      try {
-        ReferenceSolver reference(*p, false, 200000);
-        const RefValue v = reference.solve_initial();
-        ++referenced;
-        EXPECT_NEAR(v.value, r.value, 1e-9) << "the reference's optimum";
-        if (std::fabs(v.value - r.value) <= 1e-9) {
-          EXPECT_NEAR(v.cost, r.cost, 1e-9) << "the reference's optimum";
-        }
-      } catch (const std::runtime_error&) {
-      }
-    }
+    if (i % 2 == 0 && reference_agrees(*p, r)) ++referenced;
   }
   std::printf("under way: %d problems solved (%d begun a minute before robot-time), %d with no admissible choice at "
               "b0, %d checked by the reference's brute force\n",
