@@ -122,6 +122,7 @@ void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes
   part = Part{};
   part.state = Part::State::busy;
   part.action = a;
+  part.start = node_rt_;
   part.end = node_rt_ + minutes;
   part.start_ms = sim_.now();
   part.end_ms = std::max(part.start_ms, due);
@@ -289,8 +290,13 @@ void JointController::decision() {
     if (!observed.empty()) e.with("observed", observed);
     for (const std::size_t r : ending) parts_[r] = Part{};  // idle at the next node
     waited_ = 0;
-    if (all_idle_after(t))
-      if (const auto plan = ask(ReplanReason::decision, edge.target)) return adopt(*plan, ReplanReason::decision);
+    // The monitor may plan from here, the robots still busy under way in its problem; it must
+    // when she is believed where the plan does not have her (her activity ran short or long).
+    if (replanner_) {
+      const ReplanReason why =
+          options_.guard && human_elsewhere(edge.target) ? ReplanReason::human_elsewhere : ReplanReason::decision;
+      if (const auto plan = ask(why, edge.target)) return adopt(*plan, why);
+    }
     enter(edge.target);
   };
   if (!options_.observe) {
@@ -335,9 +341,9 @@ void JointController::decision() {
     if (!expected.empty()) expected += " | ";
     expected += sequence_text(*problem_, space.observations(edge.obs)) + " at t=" + std::to_string(edge.end);
   }
-  // Every robot idle once these end: the monitor may plan from here.
-  std::optional<PlanToFollow> plan;
-  if (all_idle_after(t)) plan = ask(ReplanReason::unexpected_observation, -1);
+  // The monitor may plan from here: the robots ending now idle, the others under way.
+  for (const std::size_t r : ending) parts_[r] = Part{};
+  std::optional<PlanToFollow> plan = ask(ReplanReason::unexpected_observation, -1);
   sim::Event& unexpected = sim_.log()
                                .record(sim_.now(), "unexpected-observation", kWho)
                                .with("node", node_)
@@ -377,11 +383,6 @@ void JointController::wait_for_recognition(const planner::ObservationSequence& s
   decision_waits_ = true;  // decided again after the next minute's recognition
 }
 
-bool JointController::all_idle_after(planner::Time t) const {
-  return std::none_of(parts_.begin(), parts_.end(),
-                      [t](const Part& p) { return p.state == Part::State::busy && p.end != t; });
-}
-
 std::optional<PlanToFollow> JointController::ask(ReplanReason why, std::int32_t leads_to) {
   // A robot away from its place for her is not where any plan would start it.
   if (!replanner_ || finished() || std::any_of(parts_.begin(), parts_.end(), [](const Part& p) { return p.away; }))
@@ -394,9 +395,21 @@ std::optional<PlanToFollow> JointController::ask(ReplanReason why, std::int32_t 
 }
 
 void JointController::adopting() {
-  // A stopped robot may get work again. The new plan starts at planner_now() on the same
-  // timeline, so planned_ms() still holds for it.
-  for (Part& p : parts_) p = Part{};
+  // A stopped robot may get work again; a busy one goes on with its action, which the new plan
+  // has under way. The new plan starts at planner_now() on the same timeline, so planned_ms()
+  // and the busy robots' ends still hold for it.
+  for (Part& p : parts_)
+    if (p.state != Part::State::busy) p = Part{};
+}
+
+std::vector<planner::RobotUnderWay> JointController::under_way() const {
+  // At a decision the robots ending there are idle already (decision() resets them first).
+  std::vector<planner::RobotUnderWay> out;
+  for (std::size_t r = 0; r < parts_.size(); ++r) {
+    const Part& p = parts_[r];
+    if (p.state == Part::State::busy) out.push_back({static_cast<std::int32_t>(r), p.action, p.start, p.end});
+  }
+  return out;
 }
 
 ControllerView JointController::view() const {

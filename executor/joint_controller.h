@@ -42,10 +42,11 @@
 // rather than leave the robots standing wherever they are; an unguarded one (no-monitor,
 // human-unaware) ends the run `unexpected-observation`.
 //
-// Replanning (set_replanner(), the monitor of executor/monitor.h): asked at a decision after
-// which every robot is idle, and at an unexpected observation then, before going on forced. The
-// planner starts every robot idle at the problem's robot time, so no other moment can be planned
-// from: a replan is never asked while some robot is half-way through its action. A new plan
+// Replanning (set_replanner(), the monitor of executor/monitor.h): asked at every decision (and
+// at once, reason `human-elsewhere`, when she is believed in a room no situation of the next
+// node has her in), and at an unexpected observation, before going on forced. The robots still
+// busy past the decision are under way in the monitor's problem (under_way(), Problem::under_way,
+// D6): the new plan lets them finish, and only the idle ones get actions at its root. A new plan
 // starts at planner_now() on the same timeline (`replan`, then its root with `plan` k).
 //
 // Leaving a room she comes into (guarded): every 2 s, a robot that pauses (a wait before its
@@ -93,8 +94,8 @@
 namespace cohabit::executor {
 
 /// Runs one several-robot policy on one HomeSim with a body per robot of the problem. Its
-/// replanner (set_replanner()) is asked at a decision after which every robot is idle, and at an
-/// unexpected observation then; without one, nothing is replanned.
+/// replanner (set_replanner()) is asked at every decision and at an unexpected observation, the
+/// robots busy past it under way in its problem; without one, nothing is replanned.
 class JointController : public PlanFollowingController {
  public:
   /// Binds every robot action (throws BindError before anything runs) and takes over `sim`'s
@@ -110,6 +111,9 @@ class JointController : public PlanFollowingController {
   [[nodiscard]] std::int32_t deciding_node() const noexcept override { return leads_to_ >= 0 ? leads_to_ : node_; }
   /// Planner time now.
   [[nodiscard]] planner::Time planner_now() const override;
+  /// The robots busy with their actions past the decision being taken (those ending at it are
+  /// idle by then), each with its action, the planner minute it began and the one it ends.
+  [[nodiscard]] std::vector<planner::RobotUnderWay> under_way() const override;
   /// The simulated millisecond at which planner minute `t` falls on the plan's timeline (the
   /// root node entered at its robot time).
   [[nodiscard]] sim::SimTime planned_ms(planner::Time t) const;
@@ -125,6 +129,7 @@ class JointController : public PlanFollowingController {
     enum class State { idle, busy, stopped };
     State state = State::idle;
     std::int32_t action = -1;      ///< busy: the robot action (index into Problem::robot_actions)
+    planner::Time start = 0;       ///< busy: the planner minute its action began
     planner::Time end = 0;         ///< busy: the planner minute its action ends
     sim::SimTime start_ms = 0;     ///< busy: when it began
     sim::SimTime end_ms = 0;       ///< busy: when its padded command is due to end
@@ -143,7 +148,8 @@ class JointController : public PlanFollowingController {
   void enter(std::int32_t node) override;
   /// Guarded: the first look (look()) after the root is entered.
   void started() override;
-  /// Every robot is idle at a new plan's root.
+  /// At a new plan's root every robot is idle but those busy past it, which go on (the plan
+  /// was made with them under way).
   void adopting() override;
   /// Starts robot `r` on action `a` of `minutes` planner minutes: its own command, padded to end
   /// at `due` (a move waits first and arrives then).
@@ -199,10 +205,9 @@ class JointController : public PlanFollowingController {
   void decision();
   /// Decides again after the next minute's recognition (the first wait at a node is logged).
   void wait_for_recognition(const planner::ObservationSequence& seen, planner::Time t, const char* reason);
-  /// Whether every robot is idle once those ending at planner minute `t` are (none busy past it).
-  [[nodiscard]] bool all_idle_after(planner::Time t) const;
-  /// Asks the replanner, every robot idle (`leads_to`: the node the run is about to enter, -1
-  /// for none): the plan to switch to, or nullopt.
+  /// Asks the replanner, the robots still busy under way (`leads_to`: the node the run is about
+  /// to enter, -1 for none): the plan to switch to, or nullopt. Not while a robot is away from
+  /// its place for her (no plan would start it there).
   [[nodiscard]] std::optional<PlanToFollow> ask(ReplanReason why, std::int32_t leads_to);
   [[nodiscard]] const std::string& robot_name(std::size_t r) const;
 

@@ -96,6 +96,25 @@ std::unique_ptr<planner::Problem> Monitor::problem_now(HumanPlace place, Variant
     if (!belief.empty()) state[slot] = space.state(space.situation(belief.front().situation).state)[slot];
     if (place == HumanPlace::recognized) set_object(original_, human_in, recognition_.live_place(), state);
   }
+  // Robots busy past this moment go on with their actions in the new plan (D6). A busy move has
+  // not changed robot-in(v) yet in the plan's terms, whatever the robot's wheels are doing (it
+  // drives last): that robot's place is the plan's.
+  p->under_way = controller_.under_way();
+  if (!p->under_way.empty()) {
+    const int robot_in = find_function(original_, controller_.options().mapping.robot_in, 1);
+    const planner::Space& space = controller_.search().space();
+    const planner::PolicyNode& node =
+        controller_.policy().nodes[static_cast<std::size_t>(std::max(0, controller_.deciding_node()))];
+    const auto belief = space.belief(node.belief);
+    for (const planner::RobotUnderWay& u : p->under_way) {
+      const planner::Value who[] = {original_.robots[static_cast<std::size_t>(u.robot)]};
+      const planner::SlotId slot = robot_in >= 0 ? original_.slot_of(robot_in, who) : -1;
+      if (slot >= 0 && !belief.empty())
+        state[static_cast<std::size_t>(slot)] = space.state(space.situation(belief.front().situation).state)[static_cast<std::size_t>(slot)];
+    }
+    // A decision taken late may find a busy robot's end passed: no plan can start from there.
+    if (!p->under_way_error().empty()) return nullptr;
+  }
   p->initial_states = {{1.0, std::move(state)}};
 
   p->agendas.clear();

@@ -79,7 +79,7 @@ using Replanner = std::function<std::optional<PlanToFollow>(ReplanReason)>;
 
 /// What a monitor (executor/monitor.h) reads of the controller it replans for: the plan
 /// followed, where in it the run is, and the world as a planner state. PolicyController (one
-/// robot) and JointController (several, replanned when every robot is idle) are both.
+/// robot) and JointController (several, some of them perhaps busy when it replans) are both.
 class PlanFollower {
  public:
   virtual ~PlanFollower() = default;
@@ -96,6 +96,9 @@ class PlanFollower {
   [[nodiscard]] virtual planner::Time planner_now() const = 0;
   /// The planner state the world is in now (mapped over the current belief's first state).
   [[nodiscard]] virtual std::vector<planner::Value> mapped_state() = 0;
+  /// The robots busy now with an action of the plan's problem that a plan made now must let
+  /// finish (Problem::under_way, D6): none with one robot, whose plans start it idle.
+  [[nodiscard]] virtual std::vector<planner::RobotUnderWay> under_way() const { return {}; }
 };
 
 /// The plan followed, the human's observations gathered and the replanner asked, for a
@@ -173,6 +176,9 @@ class PlanFollowingController : public RobotController, public ActivityEndListen
   /// The cost of `node`'s action, its robots' actions summed, in the state the planner expected
   /// there (its belief's most likely situation); 0 at a terminal node.
   [[nodiscard]] double node_cost(const planner::PolicyNode& node) const;
+  /// Is the human believed (set_human_place()) in a room that no situation of node `at` (of
+  /// the current policy) or of its successors has? Logs `human-elsewhere` when so.
+  [[nodiscard]] bool human_elsewhere(std::int32_t at);
   /// Adds the observation of human action `name` ending now to those since the node began.
   void human_action_ended(const std::string& name, bool late);
 

@@ -502,26 +502,6 @@ void PolicyController::keep_away() {
   sim_.robot().wait(kRetryWaitMs, [this](bool, std::string) { keep_away(); });
 }
 
-bool PolicyController::human_elsewhere(std::int32_t at) {
-  if (!human_place_) return false;
-  const std::string place = human_place_();
-  const planner::ObjectId seen = place.empty() ? -1 : find_object(*problem_, place);
-  const int fn = find_function(*problem_, options_.mapping.human_in, 0);
-  if (seen < 0 || fn < 0) return false;
-  const auto slot = static_cast<std::size_t>(problem_->functions[static_cast<std::size_t>(fn)].first_slot);
-  // Where the plan has the human now or after this action, in any situation it allows for.
-  const planner::Space& space = search_->space();
-  const planner::PolicyNode& node = policy_->nodes[static_cast<std::size_t>(at)];
-  std::vector<planner::BeliefId> beliefs{node.belief};
-  for (const planner::PolicyEdge& e : node.edges)
-    beliefs.push_back(policy_->nodes[static_cast<std::size_t>(e.target)].belief);
-  for (const planner::BeliefId b : beliefs)
-    for (const planner::Weighted& w : space.belief(b))
-      if (space.state(space.situation(w.situation).state)[slot] == seen) return false;
-  sim_.log().record(sim_.now(), "human-elsewhere", kWho).with("node", at).with("human_room", place);
-  return true;
-}
-
 ControllerView PolicyController::view() const {
   ControllerView v;
   v.decisions = visited_.size();

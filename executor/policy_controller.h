@@ -133,9 +133,6 @@ class PolicyController : public PlanFollowingController {
   /// the first neighbouring place (robot action order) whose move is admissible and safe
   /// (`controller-escape`), then asks for a plan; false when there is none (or no replanner).
   bool escape(std::int32_t id);
-  /// Is the human believed in a room that no situation of node `at` (of the current policy) or
-  /// of its successors has?
-  [[nodiscard]] bool human_elsewhere(std::int32_t at);
   void action_end();
   /// Schedules action_end(), after the recognizer's slice when one ends at this instant.
   void decide();

@@ -21,16 +21,18 @@
 namespace cohabit::executor {
 namespace {
 
+/// The scenario at `path` (from the source tree's root), loaded with its home and problem.
+Scenario load(const std::string& path) {
+  planner::Diagnostics diags;
+  auto bundle = app::load_scenario_bundle(std::string(COHABIT_SOURCE_DIR) + "/" + path, diags);
+  EXPECT_TRUE(bundle.has_value()) << diags.format();
+  if (!bundle) return Scenario{};
+  return Scenario{bundle->scenario.name, *bundle->problem, bundle->plan, bundle->scenario.def,
+                  bundle->scenario.until_minutes, bundle->scenario.clock_minutes};
+}
+
 const Scenario& two_robots() {
-  static const Scenario s = [] {
-    planner::Diagnostics diags;
-    auto bundle = app::load_scenario_bundle(
-        std::string(COHABIT_SOURCE_DIR) + "/scenarios/three-rooms/two-robots-run.yaml", diags);
-    EXPECT_TRUE(bundle.has_value()) << diags.format();
-    if (!bundle) return Scenario{};
-    return Scenario{bundle->scenario.name, *bundle->problem, bundle->plan, bundle->scenario.def,
-                    bundle->scenario.until_minutes, bundle->scenario.clock_minutes};
-  }();
+  static const Scenario s = load("scenarios/three-rooms/two-robots-run.yaml");
   return s;
 }
 
@@ -48,8 +50,8 @@ struct Lived {
   std::vector<sim::Vec2> robots;  // where each robot ended
 };
 
-Lived run(const EpisodeOptions& o) {
-  Episode e(two_robots(), o);
+Lived run(const EpisodeOptions& o, const Scenario& scenario = two_robots()) {
+  Episode e(scenario, o);
   e.start();
   while (!e.finished()) e.step();
   Lived r;
@@ -233,11 +235,14 @@ TEST(JointController, GuardedRobotsGoOnAlongTheLikeliestEdgeWhenNothingMatches) 
   EXPECT_GE(forced, 1u);
 }
 
-TEST(JointController, TheMonitorReplansWhenEveryRobotIsIdle) {
-  // Her tea ends early (sigma 0.2, seed from a sweep row): at minute 10 the HMM has reported her
-  // moves to r2 and r3, which node 4 does not expect. Without the monitor (no-monitor) the run
-  // ends there. human-aware asks the monitor, both robots being idle, and follows a new joint
-  // plan from minute 15 (plan 1), without breaking a constraint.
+TEST(JointController, TheMonitorReplansWhenSheIsBelievedElsewhere) {
+  // Her tea ends early (sigma 0.2, seed from a sweep row): at minute 8 the recognizer has her in
+  // r2, where no situation of node 4 or its successors has her. Without the monitor (no-monitor)
+  // the run ends at minute 10 on her moves, which node 4 does not expect. human-aware asks the
+  // monitor at that decision (`human-elsewhere`) and follows a new joint plan from minute 8
+  // (plan 1). The only seconds of violation come at minute 26.7, when her reading ends early too
+  // and she walks into r2 as v1 waits there to dock: it leaves by its own move (`early`) as soon
+  // as she is seen (the recognizer's delay and the drive out, under 10 s).
   EpisodeOptions o = options("A1", ControllerKind::no_monitor);
   o.recognizer = RecognizerConfig::Kind::hmm;
   o.sigma = 0.2;
@@ -248,23 +253,63 @@ TEST(JointController, TheMonitorReplansWhenEveryRobotIsIdle) {
   o.controller = ControllerKind::human_aware;
   const Lived replanned = run(o);
   EXPECT_EQ(replanned.result.outcome, RunOutcome::success);
-  EXPECT_GE(replanned.result.replan_count, 1u);
-  EXPECT_EQ(replanned.result.constraint_violation_seconds, 0);
-  EXPECT_GT(replanned.result.success_degree, 0.0);
+  EXPECT_EQ(replanned.result.success_degree, 1.0);
+  EXPECT_LE(replanned.result.constraint_violation_seconds, 10);
   ASSERT_FALSE(replanned.result.replans.empty());
   EXPECT_TRUE(replanned.result.replans.front().adopted);
-  // Asked only when no robot was busy: no command runs when the replan is logged.
-  std::map<std::string, bool> busy;
+  EXPECT_EQ(replanned.result.replans.front().reason, ReplanReason::human_elsewhere);
+  EXPECT_EQ(replanned.result.replans.front().minute, 8.0);
+  bool elsewhere = false;
   bool new_plan_entered = false;
+  bool left_early = false;
   for (const sim::Event& e : replanned.events) {
-    if (e.kind == "robot-command-start") busy[e.who] = true;
-    if (e.kind == "robot-command-end") busy[e.who] = false;
-    if (e.kind == "replan") {
-      for (const auto& [who, running] : busy) EXPECT_FALSE(running) << who << " busy at the replan, " << e.time;
-    }
-    if (e.kind == "policy-node" && e.detail("plan") == "1") new_plan_entered = true;
+    elsewhere |= e.kind == "human-elsewhere" && e.time == 8 * 60'000 && e.detail("human_room") == "r2";
+    new_plan_entered |= e.kind == "policy-node" && e.detail("plan") == "1" && e.time == 8 * 60'000;
+    left_early |= e.kind == "controller-escape" && e.detail("early") == "true" && e.detail("robot") == "v1";
   }
+  EXPECT_TRUE(elsewhere);
   EXPECT_TRUE(new_plan_entered);
+  EXPECT_TRUE(left_early);
+}
+
+/// tests/data/executor/two-robots-apart-run.yaml: the robots' actions end at different minutes.
+const Scenario& two_robots_apart() {
+  static const Scenario s = load("tests/data/executor/two-robots-apart-run.yaml");
+  return s;
+}
+
+TEST(JointController, ABusyRobotGoesOnWithItsActionAcrossAReplan) {
+  // v2 cleans r2 from minute 11 to 21 (it drives slowly, so the robots' actions end apart). Her
+  // reading ends 14 minutes early (sigma 0.4, seed from a sweep row) and she is back in r2 at
+  // minute 18.5. At minute 20 v1's action ends and the recognizer has her in r2, where the plan
+  // does not: the monitor plans from there with v2 still cleaning, under way in its problem
+  // (Problem::under_way, D6). The new plan gives v1 alone an action; v2's one clean command goes
+  // on to its end at minute 21, where the next decision is v2's own. (The seconds she shares r2
+  // with the cleaning v2 are a limit of the model: an action under way is never interrupted.)
+  EpisodeOptions o = options("A1");
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  o.sigma = 0.4;
+  o.seed = 11893373367354957807ULL;
+  const Lived r = run(o, two_robots_apart());
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  ASSERT_GE(r.result.replans.size(), 2u);
+  const ReplanRecord* busy = nullptr;
+  for (const ReplanRecord& rec : r.result.replans)
+    if (rec.minute == 20.0) busy = &rec;
+  ASSERT_NE(busy, nullptr) << "a replan at minute 20, v2 cleaning";
+  EXPECT_TRUE(busy->adopted);
+  EXPECT_EQ(busy->reason, ReplanReason::human_elsewhere);
+  std::size_t v2_cleans = 0;
+  sim::SimTime v2_clean_end = -1;
+  std::string root_action;
+  for (const sim::Event& e : r.events) {
+    if (e.who == "v2" && e.kind == "robot-command-start" && e.detail("command") == "clean") ++v2_cleans;
+    if (e.who == "v2" && e.kind == "robot-command-end" && v2_cleans == 1 && v2_clean_end < 0) v2_clean_end = e.time;
+    if (e.kind == "policy-node" && e.time == 20 * 60'000 && e.detail("node") == "0") root_action = e.detail("action");
+  }
+  EXPECT_EQ(v2_cleans, 1u) << "the clean is not started again";
+  EXPECT_EQ(v2_clean_end, 21 * 60'000) << "it ends when it was planned to";
+  EXPECT_EQ(root_action, "robot-wait(v1)") << "the new plan's root leaves the busy v2 out";
 }
 
 /// A sweep row of two-robots-recognized.yaml: the HMM recognizer, durations spread by sigma 0.2.
