@@ -145,8 +145,8 @@ void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes
     }
     case CommandKind::clean:
       // A drawn duration is how long the cleaning takes this time, caught up or not.
-      if (part.uncertain) robot.clean(cmd.argument, minutes * kMsPerMinute, done);
-      else robot.clean(cmd.argument, done);
+      if (part.uncertain) robot.clean(cmd.argument, minutes * kMsPerMinute, clean_done(r));
+      else robot.clean(cmd.argument, clean_done(r));
       break;
     case CommandKind::wait: pause(r, length, Then::rest, [this, r] { command_done(r, true, {}); }); break;
     case CommandKind::get_drink: robot.get_drink(done); break;
@@ -171,6 +171,14 @@ void JointController::drive(std::size_t r) {
     return;
   }
   sim_.robot(r).go_to(cmd.argument, [this, r](bool ok, std::string why) { command_done(r, ok, why); });
+}
+
+sim::CommandDone JointController::clean_done(std::size_t r) {
+  // A clean cut short for her (escape()) is taken up again when the robot is back.
+  return [this, r](bool ok, std::string why) {
+    if (!ok && why == "interrupted") return;
+    command_done(r, ok, why);
+  };
 }
 
 void JointController::command_done(std::size_t r, bool ok, const std::string& why) {
@@ -293,8 +301,10 @@ void JointController::decision() {
     // The monitor may plan from here, the robots still busy under way in its problem; it must
     // when she is believed where the plan does not have her (her activity ran short or long).
     if (replanner_) {
-      const ReplanReason why =
+      // A clean given up for her leaves the world other than the plan has it: always replan.
+      ReplanReason why =
           options_.guard && human_elsewhere(edge.target) ? ReplanReason::human_elsewhere : ReplanReason::decision;
+      if (std::exchange(gave_up_, false)) why = ReplanReason::command_failed;
       if (const auto plan = ask(why, edge.target)) return adopt(*plan, why);
     }
     enter(edge.target);
@@ -330,7 +340,8 @@ void JointController::decision() {
   }
   // The recognizer reports an activity's end some minutes after it (its completion threshold):
   // the robots whose actions ended wait for it, a minute at a time, before the run gives up.
-  if (options_.recognized_activity_ends && waited_ < kMaxRecognitionWaits) {
+  // Not after a clean given up for her: the world is off the plan, and the monitor is asked now.
+  if (options_.recognized_activity_ends && waited_ < kMaxRecognitionWaits && !gave_up_) {
     wait_for_recognition(seq, t, "no edge matches");
     return;
   }
@@ -343,6 +354,7 @@ void JointController::decision() {
   }
   // The monitor may plan from here: the robots ending now idle, the others under way.
   for (const std::size_t r : ending) parts_[r] = Part{};
+  gave_up_ = false;
   std::optional<PlanToFollow> plan = ask(ReplanReason::unexpected_observation, -1);
   sim::Event& unexpected = sim_.log()
                                .record(sim_.now(), "unexpected-observation", kWho)
@@ -399,15 +411,16 @@ void JointController::adopting() {
   // has under way. The new plan starts at planner_now() on the same timeline, so planned_ms()
   // and the busy robots' ends still hold for it.
   for (Part& p : parts_)
-    if (p.state != Part::State::busy) p = Part{};
+    if (p.state != Part::State::busy || p.done) p = Part{};
 }
 
 std::vector<planner::RobotUnderWay> JointController::under_way() const {
-  // At a decision the robots ending there are idle already (decision() resets them first).
+  // At a decision the robots ending there are idle already (decision() resets them first); one
+  // done before its end gave its clean up for her (give_up_clean()) and is idle too.
   std::vector<planner::RobotUnderWay> out;
   for (std::size_t r = 0; r < parts_.size(); ++r) {
     const Part& p = parts_[r];
-    if (p.state == Part::State::busy) out.push_back({static_cast<std::int32_t>(r), p.action, p.start, p.end});
+    if (p.state == Part::State::busy && !p.done) out.push_back({static_cast<std::int32_t>(r), p.action, p.start, p.end});
   }
   return out;
 }

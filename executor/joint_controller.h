@@ -63,14 +63,22 @@
 // out blocked, does not hold the decision up). A blocked escape drive is logged
 // `controller-escape-blocked` and tried again after 10 s.
 //
-// What it does not do (yet): replan while a robot is busy, leave a room she comes into while a
-// robot cleans or hands over there (only pauses are left), or retreat at the end. A drive blocked
+// A robot cleaning where she comes in cuts its clean short (sim::Robot::interrupt_clean(), no
+// dirt removed) and leaves as a pausing one does (`controller-escape` with `cut: clean` and
+// `left_ms`); back in time, it cleans again for the ms it had left, late, and the decision waits
+// for it. Still away when the clean would have ended, it gives the clean up there
+// (`controller-clean-given-up`): its action is over, the room still dirty, and the next decision
+// replans (`command-failed`), the world being off the plan.
+//
+// What it does not do (yet): leave a room she comes into while a robot hands over there, or
+// retreat at the end. A drive blocked
 // by the human or by another robot is retried after 10 s, three times per action; a command that
 // fails then ends the run `command-failed`. Log events (who = "controller"): policy-node (with
 // the joint `action`, `plan` 0 and `behind-ms` when late), policy-edge (with `ended`, the robots
 // whose actions ended), controller-late, controller-retry, controller-hold (with `robot` and
-// `human_room`), controller-escape (with `robot`, `from`, `to`, `early` by its own move),
-// controller-escape-back, controller-escape-blocked,
+// `human_room`), controller-escape (with `robot`, `from`, `to`, `early` by its own move, `cut`
+// and `left_ms` for a clean cut short), controller-escape-back, controller-escape-blocked,
+// controller-clean-given-up (with `robot`, `action`, `at`),
 // controller-command-failed (with `robot`), controller-wait-for-recognition (with
 // `reason`), unexpected-observation (with `forced` or `replanned`), late-observation, replan,
 // controller-end.
@@ -141,6 +149,8 @@ class JointController : public PlanFollowingController {
     std::function<void()> after_pause;  ///< what the robot does once the pause is over
     Then then = Then::rest;        ///< what comes once the pause is over
     bool away = false;             ///< it has left its place for her (escape) and not come back
+    sim::SimTime clean_left = 0;   ///< away from a clean cut short for her: the ms it had left
+    std::uint32_t cuts = 0;        ///< cleans cut short so far (give_up_clean() knows its own)
     std::string back_to;           ///< away: the place it left, to come back to
     sim::SimTime look_after = 0;   ///< an escape was blocked: not tried again before then
   };
@@ -198,6 +208,12 @@ class JointController : public PlanFollowingController {
   /// As planned_place(r), read from `state` (the world mapped).
   [[nodiscard]] std::string planned_place(std::size_t r, const std::vector<planner::Value>& state) const;
   void command_done(std::size_t r, bool ok, const std::string& why);
+  /// Robot `r`, away from clean `cut` cut short for her, is not back by when it would have
+  /// ended: the action is over, its dirt left (`controller-clean-given-up`), and the next
+  /// decision replans (reason `command-failed`). Waits for a drive under way to end first.
+  void give_up_clean(std::size_t r, std::uint32_t cut);
+  /// What ends robot `r`'s clean: command_done(), unless escape() cut it short for her.
+  [[nodiscard]] sim::CommandDone clean_done(std::size_t r);
   /// The earliest planned end among busy robots (-1: none busy).
   [[nodiscard]] planner::Time next_end() const;
   /// Decides once every robot ending at next_end() is done.
@@ -216,6 +232,7 @@ class JointController : public PlanFollowingController {
   sim::SimTime root_ms_ = 0;    // when the root node was entered
   planner::Time root_rt_ = 0;   // its robot time
   bool deciding_ = false;        // a decision event is scheduled
+  bool gave_up_ = false;         // a clean was given up: the next decision replans
   bool decision_waits_ = false;  // it waits for the recognizer's minute
   sim::SimTime recognized_ms_ = -1;  // the last minute the recognizer has done
   int waited_ = 0;  // minutes the current decision has waited for the recognizer

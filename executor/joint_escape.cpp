@@ -47,11 +47,13 @@ void JointController::look() {
       if (p.away) continue;
       // A drive blocked by her is given its 10 s before it tries again (she is at the door).
       const bool pausing = p.pause_until >= 0 && p.then != Then::drive_again && sim_.robot(r).command() == "wait";
+      // Cleaning: the clean is cut short, and taken up again for what it had left once back.
+      const bool cleaning = p.state == Part::State::busy && !p.done && sim_.robot(r).command() == "clean";
       if (sim_.now() < p.look_after) continue;
       // Stopped, or done and waiting for the decision: standing still where it is.
       const bool standing = (p.state == Part::State::stopped || (p.state == Part::State::busy && p.done)) &&
                             !sim_.robot(r).busy();
-      if ((pausing || standing) && in_her_way(r)) escape(r);
+      if ((pausing || standing || cleaning) && in_her_way(r)) escape(r);
       if (finished()) return;
     }
   sim_.queue().schedule(kLookMs, [this] { look(); });
@@ -132,7 +134,10 @@ bool JointController::escape(std::size_t r) {
       const auto spot = sim::resolve_place(sim_.plan(), move.argument);
       if (!spot) continue;
       const std::string room = sim::room_name_at(sim_.plan(), spot->at);
-      if (room == here || room == her || unsafe_move(r, move)) continue;
+      // Not the room it is in or hers, but a place of its own there (the dock in r2) where every
+      // constraint holds will do.
+      if (unsafe_move(r, move) || (move.argument == room && (room == here || room == her))) continue;
+      if (move.argument == planned_place(r)) continue;
       const auto path = sim_.navigator().plan(sim_.world().position(body), spot->at);
       if (!path || !way_clear(r, spot->at)) continue;
       // Not a room she is more likely than not to be in a step or two on: she would come there next.
@@ -140,7 +145,7 @@ bool JointController::escape(std::size_t r) {
       if (expected > kMaxExpected) continue;
       if (nearest == nullptr || expected < least - 1e-9 || (expected <= least + 1e-9 && path->length < shortest)) {
         nearest = &move;
-        to = room;
+        to = move.argument;
         shortest = path->length;
         least = expected;
       }
@@ -148,21 +153,30 @@ bool JointController::escape(std::size_t r) {
   };
   consider();
   if (nearest == nullptr) return false;
-  // A pause before a drive goes on where the robot escaped to; any other comes back first, to
-  // where the plan has the robot.
-  const bool comes_back = p.state != Part::State::busy || p.done || p.then == Then::rest;
+  // A pause before a drive goes on where the robot escaped to; any other, and a clean, comes back
+  // first, to where the plan has the robot.
+  const bool cleaning = robot.command() == "clean";
+  const bool comes_back = cleaning || p.state != Part::State::busy || p.done || p.then == Then::rest;
   if (comes_back && !p.away) p.back_to = planned_place(r);
   p.away = comes_back;
-  sim_.log()
-      .record(sim_.now(), "controller-escape", kWho)
-      .with("node", node_)
-      .with("robot", robot_name(r))
-      .with("action", nearest->action_name)
-      .with("from", here)
-      .with("to", to)
-      .with("human_room", her)
-      .with("expected", least);
-  if (robot.busy()) robot.interrupt_wait();  // its pause's callback stands aside (pause())
+  sim::Event& event = sim_.log()
+                          .record(sim_.now(), "controller-escape", kWho)
+                          .with("node", node_)
+                          .with("robot", robot_name(r))
+                          .with("action", nearest->action_name)
+                          .with("from", here)
+                          .with("to", to)
+                          .with("human_room", her)
+                          .with("expected", least);
+  if (cleaning) {
+    // Its callback stands aside (clean_done()); come_back() cleans again for the time left.
+    p.clean_left = std::max<sim::SimTime>(1, robot.interrupt_clean());
+    event.with("cut", "clean").with("left_ms", p.clean_left);
+    const std::uint32_t cut = ++p.cuts;
+    sim_.queue().schedule(p.clean_left, [this, r, cut] { give_up_clean(r, cut); });
+  } else if (robot.busy()) {
+    robot.interrupt_wait();  // its pause's callback stands aside (pause())
+  }
   robot.go_to(nearest->argument, [this, r, comes_back](bool ok, std::string) {
     if (finished()) return;
     if (!ok) {
@@ -173,6 +187,29 @@ bool JointController::escape(std::size_t r) {
     resume(r);
   });
   return true;
+}
+
+void JointController::give_up_clean(std::size_t r, std::uint32_t cut) {
+  Part& p = parts_[r];
+  if (finished() || !p.away || p.cuts != cut || p.clean_left <= 0) return;
+  sim::Robot& robot = sim_.robot(r);
+  if (robot.busy() && robot.command() != "wait") {
+    // Driving (away, or on its way back): once it stands, so that the next command can start.
+    sim_.queue().schedule(kLookMs, [this, r, cut] { give_up_clean(r, cut); });
+    return;
+  }
+  p.clean_left = 0;
+  p.away = false;
+  gave_up_ = true;
+  sim_.log()
+      .record(sim_.now(), "controller-clean-given-up", kWho)
+      .with("node", node_)
+      .with("robot", robot_name(r))
+      .with("action", commands_[static_cast<std::size_t>(p.action)].action_name)
+      .with("at", planned_place(r));
+  if (robot.busy()) robot.interrupt_wait();  // come_back()'s wait: its callback finds it not away
+  p.done = true;
+  maybe_decide();
 }
 
 bool JointController::way_clear(std::size_t r, sim::Vec2 to) {
@@ -259,8 +296,7 @@ void JointController::resume(std::size_t r) {
 void JointController::come_back(std::size_t r) {
   if (finished() || !parts_[r].away) return;
   sim::Robot& robot = sim_.robot(r);
-  if (parts_[r].done && sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot_number(r))) ==
-                            room_of(parts_[r].back_to)) {
+  if (parts_[r].done && planned_place(r) == parts_[r].back_to) {
     // Done, and still in its place (the way out was blocked): the decision it is due at goes on
     // without waiting for the way to clear.
     parts_[r].away = false;
@@ -285,6 +321,12 @@ void JointController::come_back(std::size_t r) {
           .with("robot", robot_name(r))
           .with("room", parts_[r].back_to);
       if (parts_[r].done) return maybe_decide();  // the decision waited for it
+      if (parts_[r].clean_left > 0) {
+        // The clean cut short for her, for the time it had left: late, and the decision waits.
+        const sim::SimTime left = std::exchange(parts_[r].clean_left, 0);
+        const RobotCommand& cmd = commands_[static_cast<std::size_t>(parts_[r].action)];
+        return sim_.robot(r).clean(cmd.argument, left, clean_done(r));
+      }
       resume(r);
     });
     return;

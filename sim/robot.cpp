@@ -1,5 +1,6 @@
 #include "sim/robot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -138,6 +139,7 @@ void Robot::clean(const std::string& room, SimTime length, CommandDone done) {
         std::floor(battery() / def_.drain_per_clean_minute * kMsPerMinute));
     ok = false;
   }
+  clean_length_ms_ = duration;
   clean_end_ = [this, room, duration, ok, full] {
     const double share = full > 0 ? static_cast<double>(duration) / full : 1.0;
     ctx_.state.add_dirt(room, -def_.dirt_per_clean * share);
@@ -167,6 +169,21 @@ bool Robot::interrupt_wait() {
   wait_event_ = {};
   finish(false, "interrupted");
   return true;
+}
+
+SimTime Robot::interrupt_clean() {
+  if (!busy_ || command_ != "clean" || !clean_end_) return -1;
+  SimTime left = clean_left_ms_;  // paused by stalled wheels
+  if (clean_event_.valid()) {
+    left = clean_due_ms_ - ctx_.queue.now();
+    ctx_.queue.cancel(clean_event_);
+    clean_event_ = {};
+  }
+  clean_end_ = {};
+  const SimTime ran = std::max<SimTime>(0, clean_length_ms_ - left);
+  ctx_.state.change_battery_of(agent_.number, -def_.drain_per_clean_minute * static_cast<double>(ran) / kMsPerMinute);
+  finish(false, "interrupted");
+  return left;
 }
 
 void Robot::dock_and_charge(SimTime duration, CommandDone done) {

@@ -79,6 +79,12 @@ class Robot {
   /// controller does to leave a room before a pause is over. False, and nothing done, when the
   /// command running is not a wait.
   bool interrupt_wait();
+  /// Ends a running clean now, as failed with why "interrupted" (its done is called): what a
+  /// controller does to leave a room she comes into. The clean removes no dirt (it did not
+  /// finish; cleaning again for the time it had left removes the unit); the battery is drained
+  /// for the minutes it ran. Returns the ms it had left, or -1, and nothing done, when the
+  /// command running is not a clean.
+  SimTime interrupt_clean();
 
   /// Drives to the dock and charges for `duration` ms.
   void dock_and_charge(SimTime duration, CommandDone done = {});
@@ -160,6 +166,7 @@ class Robot {
   EventHandle wait_event_;           // the end of the wait under way
   SimTime clean_due_ms_ = 0;         // when it ends, while it runs
   SimTime clean_left_ms_ = 0;        // paused: how much of it is left
+  SimTime clean_length_ms_ = 0;      // how long the clean under way runs in all
 };
 
 }  // namespace cohabit::sim

@@ -278,49 +278,6 @@ const Scenario& two_robots_apart() {
   return s;
 }
 
-TEST(JointController, ABusyRobotGoesOnWithItsActionAcrossAReplan) {
-  // v2 cleans r2 from minute 11 to 21 (it drives slowly, so the robots' actions end apart). Her
-  // reading ends 14 minutes early (sigma 0.4, seed from a sweep row) and she is back in r2 at
-  // minute 18.5. At minute 20 v1's action ends and the recognizer has her in r2, where the plan
-  // does not: the monitor plans from there with v2 still cleaning, under way in its problem
-  // (Problem::under_way, D6). The new plan gives v1 alone an action; v2's one clean command goes
-  // on to its end at minute 21, where the next decision is v2's own. (The seconds she shares r2
-  // with the cleaning v2 are a limit of the model: an action under way is never interrupted.)
-  EpisodeOptions o = options("A1");
-  o.recognizer = RecognizerConfig::Kind::hmm;
-  o.sigma = 0.4;
-  o.seed = 11893373367354957807ULL;
-  const Lived r = run(o, two_robots_apart());
-  EXPECT_EQ(r.result.outcome, RunOutcome::success);
-  ASSERT_GE(r.result.replans.size(), 2u);
-  const ReplanRecord* busy = nullptr;
-  for (const ReplanRecord& rec : r.result.replans)
-    if (rec.minute == 20.0) busy = &rec;
-  ASSERT_NE(busy, nullptr) << "a replan at minute 20, v2 cleaning";
-  EXPECT_TRUE(busy->adopted);
-  EXPECT_EQ(busy->reason, ReplanReason::human_elsewhere);
-  std::size_t v2_cleans = 0;
-  sim::SimTime v2_clean_end = -1;
-  std::string root_action;
-  for (const sim::Event& e : r.events) {
-    if (e.who == "v2" && e.kind == "robot-command-start" && e.detail("command") == "clean") ++v2_cleans;
-    if (e.who == "v2" && e.kind == "robot-command-end" && v2_cleans == 1 && v2_clean_end < 0) v2_clean_end = e.time;
-    if (e.kind == "policy-node" && e.time == 20 * 60'000 && e.detail("node") == "0") root_action = e.detail("action");
-  }
-  EXPECT_EQ(v2_cleans, 1u) << "the clean is not started again";
-  EXPECT_EQ(v2_clean_end, 21 * 60'000) << "it ends when it was planned to";
-  EXPECT_EQ(root_action, "robot-wait(v1)") << "the new plan's root leaves the busy v2 out";
-}
-
-/// A sweep row of two-robots-recognized.yaml: the HMM recognizer, durations spread by sigma 0.2.
-EpisodeOptions recognized_row(const std::string& agenda, ControllerKind kind, std::uint64_t seed) {
-  EpisodeOptions o = options(agenda, kind);
-  o.recognizer = RecognizerConfig::Kind::hmm;
-  o.sigma = 0.2;
-  o.seed = seed;
-  return o;
-}
-
 /// The controller-escape events of a run, and whether one came back.
 struct Escapes {
   std::vector<const sim::Event*> escapes;
@@ -333,6 +290,130 @@ Escapes escapes_of(const Lived& run) {
     e.back += ev.kind == "controller-escape-back";
   }
   return e;
+}
+
+/// A sweep row of two-robots-apart-run.yaml under human-aware (A1, the HMM recognizer, noise 0,
+/// durations spread by `sigma`): it ends `success`, breaking a constraint for 10 s at most.
+Lived run_apart(double sigma, std::uint64_t seed) {
+  EpisodeOptions o = options("A1");
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  o.sigma = sigma;
+  o.seed = seed;
+  Lived r = run(o, two_robots_apart());
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_LE(r.result.constraint_violation_seconds, 10);
+  return r;
+}
+
+TEST(JointController, ABusyRobotGoesOnWithItsActionAcrossAReplan) {
+  // tests/data/executor/two-robots-apart.yaml: v2 drives slowly, so the robots' actions end
+  // apart. Her reading ends early (sigma 0.6, seed from a sweep row) and she walks into r2 at
+  // minute 22.3, where v2 is cleaning: it cuts the clean short and leaves for the dock, and gives
+  // the clean up at minute 23, when it would have ended. The monitor replans there (reason
+  // `command-failed`, the world being off the plan) with v1 still busy with its wait until
+  // minute 24, under way in its problem (Problem::under_way, D6): the new plan's root gives v2
+  // alone an action, and v1's one wait command goes on to its planned end.
+  const Lived r = run_apart(0.6, 12987548802241967490ULL);
+  const ReplanRecord* busy = nullptr;
+  for (const ReplanRecord& rec : r.result.replans)
+    if (rec.minute == 23.0) busy = &rec;
+  ASSERT_NE(busy, nullptr) << "a replan at minute 23, v1 waiting";
+  EXPECT_TRUE(busy->adopted);
+  EXPECT_EQ(busy->reason, ReplanReason::command_failed);
+  std::size_t v1_starts = 0;
+  sim::SimTime v1_end = -1;
+  std::string root_action;
+  for (const sim::Event& e : r.events) {
+    // v1's wait runs from minute 22 to 24 (the replan at 23 falls inside it).
+    if (e.time >= 22 * 60'000 && e.time < 24 * 60'000 && e.who == "v1" && e.kind == "robot-command-start") ++v1_starts;
+    if (e.time > 22 * 60'000 && e.who == "v1" && e.kind == "robot-command-end" && v1_end < 0) v1_end = e.time;
+    if (e.kind == "policy-node" && e.time == 23 * 60'000 && e.detail("node") == "0") root_action = e.detail("action");
+  }
+  EXPECT_EQ(v1_starts, 1u) << "v1's wait is not started again";
+  EXPECT_EQ(v1_end, 24 * 60'000) << "it ends when it was planned to";
+  EXPECT_EQ(root_action, "stop(v2)") << "the new plan's root leaves the busy v1 out";
+}
+
+TEST(JointController, ARobotCleaningWhereSheComesCutsTheCleanShortAndLeaves) {
+  // Her reading ends 14 minutes early (two-robots-apart.yaml, sigma 0.4, seed from a sweep row)
+  // and she is back in r2 at minute 18.5, where v2 cleans until minute 21. It cuts the clean
+  // short as soon as she is believed there (`controller-escape` with `cut: clean` and the ms
+  // left), leaves for the dock, and gives the clean up at minute 21 with her still in r2
+  // (`controller-clean-given-up`); the monitor replans from there, r2 still dirty. Before the
+  // robots could leave a clean, v2 cleaned on beside her for 152 s.
+  const Lived r = run_apart(0.4, 11893373367354957807ULL);
+  const Escapes e = escapes_of(r);
+  ASSERT_GE(e.escapes.size(), 1u);
+  const sim::Event& cut = *e.escapes[0];
+  EXPECT_EQ(cut.detail("robot"), "v2");
+  EXPECT_EQ(cut.detail("cut"), "clean");
+  EXPECT_EQ(cut.detail("from"), "r2");
+  EXPECT_EQ(cut.detail("to"), "dock");
+  EXPECT_EQ(std::stoll(cut.detail("left_ms")), 150'000);
+  const sim::Event* given_up = nullptr;
+  for (const sim::Event& ev : r.events)
+    if (ev.kind == "controller-clean-given-up") given_up = &ev;
+  ASSERT_NE(given_up, nullptr);
+  EXPECT_EQ(given_up->time, cut.time + 150'000) << "when the clean would have ended";
+  EXPECT_EQ(given_up->detail("at"), "dock");
+  ASSERT_FALSE(r.result.replans.empty());
+  EXPECT_EQ(r.result.replans.back().minute, 21.0);
+  EXPECT_TRUE(r.result.replans.back().adopted);
+}
+
+TEST(JointController, ACleanCutShortIsTakenUpAgainWhenSheHasGone) {
+  // two-robots-run.yaml (A2): v2 cleans r2 from minute 14 to 24. She is believed in r2 from
+  // minute 16 to 18 (a false belief: the guard acts on it all the same): v2 cuts its clean short
+  // and leaves for the dock, comes back once she is believed gone (`controller-escape-back`),
+  // and cleans again for the time it had left, late; the decision waits for it, the run ends
+  // `success` and r2 is clean.
+  const Scenario& s = two_robots();
+  planner::Search search(s.problem, planner::SearchOptions{});
+  search.solve();
+  const planner::Policy policy = planner::extract_policy(search);
+  sim::HomeSim home(s.plan, make_home_sim_def(s.problem, s.plan, s.def));
+  ControllerOptions guarded;
+  guarded.guard = true;
+  JointController c(search, policy, home, guarded);
+  c.set_human_place([&home] {
+    const sim::SimTime t = home.now();
+    if (t < 10 * 60'000) return std::string("r1");
+    return t >= 16 * 60'000 && t < 18 * 60'000 ? std::string("r2") : std::string("r3");
+  });
+  c.run(90 * 60'000);
+  EXPECT_EQ(c.outcome(), RunOutcome::success);
+  EXPECT_EQ(home.state().dirt_in("r2"), 0.0);
+  const sim::Event* cut = nullptr;
+  const sim::Event* back = nullptr;
+  std::vector<const sim::Event*> cleans;
+  for (const sim::Event& e : home.log().events()) {
+    if (e.kind == "controller-escape" && e.detail("cut") == "clean") cut = &e;
+    if (e.kind == "controller-escape-back") back = &e;
+    if (e.kind == "robot-command-start" && e.who == "v2" && e.detail("command") == "clean") cleans.push_back(&e);
+    EXPECT_NE(e.kind, "controller-clean-given-up");
+  }
+  ASSERT_NE(cut, nullptr);
+  ASSERT_NE(back, nullptr);
+  EXPECT_EQ(cut->detail("robot"), "v2");
+  EXPECT_GE(cut->time, 16 * 60'000);
+  EXPECT_LT(cut->time, 16 * 60'000 + 3'000) << "at the next look";
+  EXPECT_EQ(back->detail("room"), "r2");
+  EXPECT_GE(back->time, 18 * 60'000);
+  ASSERT_EQ(cleans.size(), 2u) << "the clean, and the rest of it";
+  EXPECT_GE(cleans[1]->time, back->time);
+  sim::SimTime second_end = -1;
+  for (const sim::Event& e : home.log().events())
+    if (e.kind == "robot-command-end" && e.who == "v2" && e.time > cleans[1]->time && second_end < 0) second_end = e.time;
+  EXPECT_EQ(second_end - cleans[1]->time, std::stoll(cut->detail("left_ms")));
+}
+
+/// A sweep row of two-robots-recognized.yaml: the HMM recognizer, durations spread by sigma 0.2.
+EpisodeOptions recognized_row(const std::string& agenda, ControllerKind kind, std::uint64_t seed) {
+  EpisodeOptions o = options(agenda, kind);
+  o.recognizer = RecognizerConfig::Kind::hmm;
+  o.sigma = 0.2;
+  o.seed = seed;
+  return o;
 }
 
 TEST(JointController, ARobotAboutToLeaveHerRoomLeavesEarlyWhenSheComes) {
@@ -360,8 +441,9 @@ TEST(JointController, ARobotAboutToLeaveHerRoomLeavesEarlyWhenSheComes) {
 TEST(JointController, ARobotPausingWhereSheComesLeavesForARoomThePlanDoesNotExpectHerIn) {
   // A1, her tea short (seed from a sweep row): she walks into r2 as v1 drives in. Unguarded, the
   // blocked drive fails and so does the run, after 1133 s of violation. Guarded, v1 holds in
-  // r2 (she is where it goes), leaves for r1 once its way there is clear of her (she has left
-  // r1, and the plan does not expect her back soon), pauses there, and drives to r2 after her.
+  // r2 (she is where it goes), leaves for the dock (a place of its own in r2 where the
+  // constraints hold, and the plan never expects her there) 14 s after she came, pauses there,
+  // and drives to r2 after her: 20 s of violation (64 s when it could only leave for r1).
   EpisodeOptions o = recognized_row("A1", ControllerKind::no_monitor, 8855394193564467047ULL);
   const Lived unguarded = run(o);
   EXPECT_EQ(unguarded.result.outcome, RunOutcome::command_failed);
@@ -370,27 +452,29 @@ TEST(JointController, ARobotPausingWhereSheComesLeavesForARoomThePlanDoesNotExpe
   const Lived guarded = run(o);
   EXPECT_EQ(guarded.result.outcome, RunOutcome::success);
   EXPECT_EQ(guarded.result.success_degree, 1.0);
-  EXPECT_LT(guarded.result.constraint_violation_seconds, 120);
+  EXPECT_LT(guarded.result.constraint_violation_seconds, 30);
   const Escapes e = escapes_of(guarded);
   ASSERT_EQ(e.escapes.size(), 1u);
   EXPECT_TRUE(e.escapes[0]->detail("early").empty());
   EXPECT_EQ(e.escapes[0]->detail("from"), "r2");
-  EXPECT_EQ(e.escapes[0]->detail("to"), "r1");
+  EXPECT_EQ(e.escapes[0]->detail("to"), "dock");
   EXPECT_LE(std::stod(e.escapes[0]->detail("expected")), 0.5);
   EXPECT_EQ(e.back, 0u) << "a pause before a drive goes on where the robot is";
 }
 
 TEST(JointController, ARobotThatLeftComesBackToWhereThePlanHasIt) {
   // A1 (seed from a sweep row): v1 has moved to r2 and waits for the decision when she comes
-  // in. It leaves for r1 once its way is clear, and the decision waits for it; it comes back to
-  // r2 when she has gone on (controller-escape-back), and the plan goes on from there.
+  // in. It leaves for the dock (in r2, but where the constraints hold), and the decision waits
+  // for it; it comes back to r2 when she has gone on (controller-escape-back), and the plan goes
+  // on from there. 7 s of violation (47 s when it could only leave for r1).
   EpisodeOptions o = recognized_row("A1", ControllerKind::human_aware, 15887075902813844228ULL);
   const Lived r = run(o);
   EXPECT_EQ(r.result.outcome, RunOutcome::success);
   EXPECT_EQ(r.result.success_degree, 1.0);
+  EXPECT_LT(r.result.constraint_violation_seconds, 15);
   const Escapes e = escapes_of(r);
   ASSERT_EQ(e.escapes.size(), 1u);
-  EXPECT_EQ(e.escapes[0]->detail("to"), "r1");
+  EXPECT_EQ(e.escapes[0]->detail("to"), "dock");
   EXPECT_EQ(e.back, 1u);
   for (const sim::Event& ev : r.events)
     if (ev.kind == "controller-escape-back") {

@@ -185,6 +185,45 @@ TEST(Robot, AWaitCanBeInterruptedAndNothingElseCan) {
   EXPECT_TRUE(drive.ok);
 }
 
+TEST(Robot, ACleanCanBeInterruptedAndCleanedAgainForWhatWasLeft) {
+  // What a controller does to leave a room she comes into while it cleans: the clean ends at
+  // once as failed ("interrupted"), removes no dirt, drains the battery for the minutes it ran,
+  // and its scheduled end no longer fires. Cleaning again for the time it had left removes the
+  // unit. A wait is not a clean.
+  const FloorPlan home = test::peis_home();
+  HomeSimDef def;
+  def.initial_state = HomeState::for_plan(home);
+  def.initial_state->dirt["hall"] = 1.0;
+  HomeSim sim(home, def);
+  EXPECT_EQ(sim.robot().interrupt_clean(), -1) << "nothing runs";
+  Outcome o;
+  sim.robot().clean("hall", record(sim, o));  // the dock is in the hall
+  sim.run_until(4 * kMinute);
+  EXPECT_EQ(sim.robot().interrupt_clean(), 6 * kMinute);
+  EXPECT_TRUE(o.called);
+  EXPECT_FALSE(o.ok);
+  EXPECT_EQ(o.why, "interrupted");
+  EXPECT_EQ(o.at, 4 * kMinute);
+  EXPECT_FALSE(sim.robot().busy());
+  EXPECT_DOUBLE_EQ(sim.state().dirt_in("hall"), 1.0);
+  EXPECT_NEAR(sim.battery(), 1.0 - 4 * 0.005, 1e-12);
+  Outcome again;
+  sim.run_until(5 * kMinute);
+  sim.robot().clean("hall", 6 * kMinute, record(sim, again));
+  sim.run_until(10 * kMinute + 1);  // past the interrupted clean's end: it does not end this one
+  EXPECT_FALSE(again.called);
+  sim.run_until(20 * kMinute);
+  EXPECT_TRUE(again.ok);
+  EXPECT_EQ(again.at, 11 * kMinute);
+  EXPECT_DOUBLE_EQ(sim.state().dirt_in("hall"), 0.0);
+  EXPECT_NEAR(sim.battery(), 1.0 - 10 * 0.005, 1e-12);
+  Outcome w;
+  sim.robot().wait(60000, record(sim, w));
+  EXPECT_EQ(sim.robot().interrupt_clean(), -1) << "a wait is not a clean";
+  sim.run_until(30 * kMinute);
+  EXPECT_TRUE(w.ok);
+}
+
 TEST(Robot, AnEmptyBatteryStopsDrivingAndCleaning) {
   const FloorPlan home = test::peis_home();
   HomeSimDef def;
