@@ -127,6 +127,7 @@ bool JointController::escape(std::size_t r) {
   std::string to;
   double shortest = 0;
   double least = 0;
+  const std::string at = planned_place(r);  // the world mapped once, not per move
   const auto consider = [&] {
     for (std::size_t a = 0; a < commands_.size(); ++a) {
       const RobotCommand& move = commands_[a];
@@ -137,7 +138,7 @@ bool JointController::escape(std::size_t r) {
       // Not the room it is in or hers, but a place of its own there (the dock in r2) where every
       // constraint holds will do.
       if (unsafe_move(r, move) || (move.argument == room && (room == here || room == her))) continue;
-      if (move.argument == planned_place(r)) continue;
+      if (move.argument == at) continue;
       const auto path = sim_.navigator().plan(sim_.world().position(body), spot->at);
       if (!path || !way_clear(r, spot->at)) continue;
       // Not a room she is more likely than not to be in a step or two on: she would come there next.
