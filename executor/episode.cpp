@@ -232,7 +232,7 @@ Episode::Episode(const Scenario& scenario, const EpisodeOptions& options)
     if (follower == nullptr) {
       // No monitor: the reactive controller plans nothing.
     } else if (watches && use_hmm && recognizer.monitor) {
-      // Several robots are replanned only where every robot is idle (JointController).
+      // Several robots are replanned at every decision, the busy ones under way (JointController).
       MonitorOptions monitor_options;
       monitor_options.conformant = search_options.conformant;
       monitor_ = std::make_unique<Monitor>(problem, *follower, *recognition_, monitor_options);

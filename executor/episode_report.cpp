@@ -234,6 +234,13 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
     } else if (e.kind == "controller-retreat") {
       lines.push_back(when(e.time, r.clock_minutes) + " retreat " + e.detail("from") + " -> " + e.detail("to") + ": " +
                       e.detail("reason"));
+    } else if (e.kind == "controller-keep-away-start") {
+      lines.push_back(when(e.time, r.clock_minutes) +
+                      " stranded (no edge for what it saw, no replanner): keeps away from her until the horizon" +
+                      (e.detail("place").empty() ? std::string() : ", back to " + e.detail("place") + " once she has gone"));
+    } else if (e.kind == "controller-keep-away" || e.kind == "controller-keep-away-back") {
+      lines.push_back(when(e.time, r.clock_minutes) + (e.kind == "controller-keep-away" ? " keep away: " : " back: ") +
+                      e.detail("action") + " (she is in " + e.detail("human_room") + ")");
     }
   }
   return lines;

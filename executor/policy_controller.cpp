@@ -378,6 +378,29 @@ void PolicyController::action_end() {
     return;
   }
   log_unexpected();
+  if (options_.guard && human_place_) {
+    // Nothing to go on with (no monitor, no edge), but the robot is guarded: the plan is over,
+    // not its care for her. Until the horizon it leaves every room she is believed to come
+    // into (the first of them, often, the one it stands in now), then the run ends as it would
+    // have here.
+    stranded_ = true;
+    // The place the plan last drove it to is where it goes back once she has gone: the plan
+    // put it there for the end of the run (the dock, often), and leaving it was only for her.
+    for (auto it = visited_.rbegin(); it != visited_.rend(); ++it) {
+      const std::int32_t action = policy_->nodes[static_cast<std::size_t>(*it)].action;
+      if (action < 0) continue;
+      const RobotCommand& c = commands_[static_cast<std::size_t>(action)];
+      if (c.kind != CommandKind::go_to) continue;
+      stranded_place_ = &c;
+      break;
+    }
+    sim_.log()
+        .record(sim_.now(), "controller-keep-away-start", kWho)
+        .with("node", node_)
+        .with("place", stranded_place_ != nullptr ? stranded_place_->argument : std::string());
+    keep_away();
+    return;
+  }
   end(RunOutcome::unexpected_observation);
 }
 
@@ -484,10 +507,11 @@ const RobotCommand* PolicyController::nearest_safe_move() {
 
 void PolicyController::keep_away() {
   if (finished()) return;
-  // Retreated, the robot has given up its goals, not the human: until the end of the morning it
-  // leaves every room she is believed to come into.
+  // Retreated (or stranded by an observation nothing expected), the robot has given up its
+  // goals, not the human: until the end of the morning it leaves every room she is believed to
+  // come into.
   if (planner_now() >= problem_->horizon) {
-    end(RunOutcome::retreated);
+    end(stranded_ ? RunOutcome::unexpected_observation : RunOutcome::retreated);
     return;
   }
   if (unsafe_here(nullptr))
@@ -496,9 +520,24 @@ void PolicyController::keep_away() {
           .record(sim_.now(), "controller-keep-away", kWho)
           .with("action", move->action_name)
           .with("human_room", human_place_ ? human_place_() : std::string());
+      if (stranded_) away_from_place_ = true;
       sim_.robot().go_to(move->argument, [this](bool, std::string) { keep_away(); });
       return;
     }
+  if (away_from_place_ && stranded_place_ != nullptr && !unsafe_here(nullptr) && !unsafe_here(stranded_place_)) {
+    const std::size_t a = static_cast<std::size_t>(stranded_place_ - commands_.data());
+    if (problem_->pool.holds(problem_->robot_actions[a].precondition, mapped_state(), planner_now(), *problem_)) {
+      sim_.log()
+          .record(sim_.now(), "controller-keep-away-back", kWho)
+          .with("action", stranded_place_->action_name)
+          .with("human_room", human_place_ ? human_place_() : std::string());
+      sim_.robot().go_to(stranded_place_->argument, [this](bool ok, std::string) {
+        if (ok) away_from_place_ = false;
+        keep_away();
+      });
+      return;
+    }
+  }
   sim_.robot().wait(kRetryWaitMs, [this](bool, std::string) { keep_away(); });
 }
 

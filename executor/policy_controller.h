@@ -21,7 +21,9 @@
 //
 // A terminal node ends the run (success or failure); no matching edge ends it with
 // `unexpected-observation`, unless a replanner (executor/monitor.h) gives a new plan or
-// declines (then the most probable edge is followed). A drive blocked by the human is retried
+// declines (then the most probable edge is followed); a guarded controller with no replanner
+// keeps away from her until the horizon first (controller-keep-away-start), since ending where
+// it stands may be in the room she comes into. A drive blocked by the human is retried
 // after 10 s, up to three times per node (logged `controller-retry`); a failed command asks the
 // replanner, and ends the run with `command-failed` when there is none or it has no plan, unless
 // the robot stands where the human is believed to be: then it retreats to the nearest room that
@@ -33,7 +35,7 @@
 // goes), human-elsewhere (the human is believed where the plan does not allow for),
 // controller-wait-for-plan (the policy can only fail: waiting for the recognizer to narrow),
 // controller-retreat (with `reason`), controller-retreat-failed, controller-retreat-done (she left
-// its room first), controller-keep-away, controller-end. The log says enough to draw the run without the policies themselves.
+// its room first), controller-keep-away-start, controller-keep-away, controller-keep-away-back, controller-end. The log says enough to draw the run without the policies themselves.
 //
 // The controller owns the Human's activity-end callback while it exists.
 #pragma once
@@ -144,8 +146,9 @@ class PolicyController : public PlanFollowingController {
   /// The admissible move to the nearest other room (by route length) that keeps every
   /// constraint with the human where she is believed to be; nullptr when there is none.
   [[nodiscard]] const RobotCommand* nearest_safe_move();
-  /// After a retreat: every 10 s until the horizon, leave the room if she is believed in it;
-  /// then the run ends `retreated`.
+  /// After a retreat, or stranded (stranded_): every 10 s until the horizon, leave the room if
+  /// she is believed in it (stranded: and go back to the plan's last place once that is safe
+  /// again); then the run ends `retreated` (stranded: `unexpected-observation`).
   void keep_away();
   /// Logs `policy-edge` for edge `index` of `node`, taken after `seen`.
   void log_edge(const planner::PolicyNode& node, std::size_t index, const planner::ObservationSequence& seen);
@@ -171,6 +174,13 @@ class PolicyController : public PlanFollowingController {
   std::vector<Visit> visits_;
   PlanToFollow first_;
   std::optional<Retreat> retreat_;
+  /// An unexpected observation left the guarded robot nothing to follow (no monitor, no
+  /// edge): it keeps away from her (keep_away()) and the run ends `unexpected-observation`.
+  bool stranded_ = false;
+  /// Stranded: the plan's last move (where it stood for the rest of the run), and whether
+  /// keeping away has taken it from there; it drives back once that is safe.
+  const RobotCommand* stranded_place_ = nullptr;
+  bool away_from_place_ = false;
   sim::SimTime last_failed_replan_ms_ = -1;  // a command-failed replan once per moment
 };
 

@@ -147,6 +147,55 @@ TEST(Episode, ReactiveCleansInOrderAndLeavesTheHumansRoom) {
   EXPECT_EQ(e.policy_controller(), nullptr);
 }
 
+// With the oracle recognizer there is no monitor: an observation the policy has no edge for
+// leaves the robot nothing to follow. On this seed (A1, durations N(d, (0.4 d)^2)) she walks into
+// r2 at 14.6 minutes, earlier than any agenda has her, while the robot waits at the dock there.
+// Ending where it stood left it docked beside her until she went back to r3 at 41 minutes (1603 s
+// of violation). Guarded, it keeps away from her instead: it leaves for r1 at the first look and
+// drives back to the dock, the plan's last place, once she has gone, so every goal still holds.
+TEST(Episode, StrandedByAnUnexpectedObservationTheRobotKeepsAwayFromHer) {
+  EpisodeOptions options;
+  options.recognizer = RecognizerConfig::Kind::oracle;
+  options.sigma = 0.4;
+  options.seed = 7218128897164089489ULL;
+  options.true_agenda = "A1";
+  Episode e(afternoon(), options);
+  e.start();
+  while (!e.finished()) e.step();
+  const EpisodeResult r = e.result();
+  EXPECT_EQ(r.outcome, RunOutcome::unexpected_observation);  // the plan did end there
+  EXPECT_FALSE(r.monitor);
+  sim::SimTime stranded = -1;
+  sim::SimTime left = -1;
+  sim::SimTime back = -1;
+  std::string back_to;
+  for (const sim::Event& ev : e.sim().log().events()) {
+    if (ev.kind == "controller-keep-away-start" && stranded < 0) {
+      stranded = ev.time;
+      EXPECT_EQ(ev.detail("place"), "dock");
+    }
+    if (ev.kind == "controller-keep-away" && left < 0) left = ev.time;
+    if (ev.kind == "controller-keep-away-back" && back < 0) back = ev.time;
+    if (back >= 0 && back_to.empty() && ev.kind == "robot-command-start") back_to = ev.detail("arg");
+  }
+  ASSERT_GE(stranded, 0) << "no keep-away after the unexpected observation";
+  ASSERT_GE(left, 0) << "the stranded robot never left her room";
+  EXPECT_LE(left - stranded, 10'000);  // at the first look, not at the horizon
+  ASSERT_GT(back, left) << "it never went back once she had gone";
+  EXPECT_EQ(back_to, "dock");
+  EXPECT_LT(r.constraint_violation_seconds, 200);
+  EXPECT_EQ(r.success_degree, 1.0);
+  // The story tells it: stranded, away, back.
+  const std::vector<std::string> lines = story(r, e.sim().log());
+  std::string told;
+  for (const std::string& l : lines) told += l + "\n";
+  EXPECT_NE(told.find("0:16 stranded (no edge for what it saw, no replanner): keeps away from her until the horizon, "
+                      "back to dock once she has gone\n0:16 keep away: robot-move(r1) (she is in r2)"),
+            std::string::npos)
+      << told;
+  EXPECT_NE(told.find("0:41 back: robot-move(dock) (she is in r3)"), std::string::npos) << told;
+}
+
 TEST(Episode, OracleIsToldTheTrueAgendaAndDurations) {
   EpisodeOptions options;
   options.sigma = 0.3;
