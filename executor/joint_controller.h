@@ -187,10 +187,6 @@ class JointController : public PlanFollowingController {
   /// goes on there (resume()); any other comes back once its own place is safe again
   /// (come_back()). False, and nothing done, when no room will do.
   bool escape(std::size_t r);
-  /// How likely the plan has her in `room` a step or two on: over the nodes one edge on, and
-  /// over those two edges on, the probability of reaching each times that of human-in = `room`
-  /// in its belief, summed; the larger of the two (0 for a room the problem does not name).
-  [[nodiscard]] double expected_her_in(const std::string& room) const;
   /// The rest of robot `r`'s interrupted pause, where it is now, then what follows it.
   void resume(std::size_t r);
   /// Robot `r`'s early escape by its own move was blocked: it pauses on (`controller-escape-blocked`).
@@ -244,7 +240,6 @@ class JointController : public PlanFollowingController {
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
   static constexpr sim::SimTime kLookMs = 2'000;  // how often a pausing robot looks whether she came
   static constexpr double kClearM = 0.05;  // an escape's route keeps this far from her body
-  static constexpr double kMaxExpected = 0.5;  // an escape's room is not likelier than this to be hers next
 };
 
 }  // namespace cohabit::executor

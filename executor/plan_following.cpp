@@ -114,6 +114,36 @@ double PlanFollowingController::node_cost(const planner::PolicyNode& node) const
   return cost;
 }
 
+double PlanFollowingController::expected_her_in(const std::string& room) const {
+  const int fn = find_function(*problem_, options_.mapping.human_in, 0);
+  const planner::ObjectId o = find_object(*problem_, room);
+  if (fn < 0 || o < 0 || node_ < 0) return 0;
+  const auto slot = static_cast<std::size_t>(problem_->functions[static_cast<std::size_t>(fn)].first_slot);
+  const planner::Space& space = search_->space();
+  const auto here_in = [&](std::int32_t n) {
+    double p = 0;
+    for (const planner::Weighted& w : space.belief(policy_->nodes[static_cast<std::size_t>(n)].belief))
+      if (space.state(space.situation(w.situation).state)[slot] == o) p += w.probability;
+    return p;
+  };
+  // The nodes one and two edges on, each with the probability of getting there: where the plan
+  // has her next (the current node's belief still holds where she has been).
+  double most = 0;
+  std::vector<std::pair<std::int32_t, double>> level{{node_, 1.0}};
+  for (int step = 0; step < 2; ++step) {
+    std::vector<std::pair<std::int32_t, double>> next;
+    double p = 0;
+    for (const auto& [n, reach] : level)
+      for (const planner::PolicyEdge& e : policy_->nodes[static_cast<std::size_t>(n)].edges) {
+        next.emplace_back(e.target, reach * e.probability);
+        p += reach * e.probability * here_in(e.target);
+      }
+    most = std::max(most, p);
+    level = std::move(next);
+  }
+  return most;
+}
+
 bool PlanFollowingController::human_elsewhere(std::int32_t at) {
   if (!human_place_) return false;
   const std::string place = human_place_();

@@ -179,6 +179,12 @@ class PlanFollowingController : public RobotController, public ActivityEndListen
   /// Is the human believed (set_human_place()) in a room that no situation of node `at` (of
   /// the current policy) or of its successors has? Logs `human-elsewhere` when so.
   [[nodiscard]] bool human_elsewhere(std::int32_t at);
+  /// How likely the plan has her in `room` a step or two on: over the nodes one edge on, and
+  /// over those two edges on, the probability of reaching each times that of human-in = `room`
+  /// in its belief, summed; the larger of the two (0 for a room the problem does not name).
+  [[nodiscard]] double expected_her_in(const std::string& room) const;
+  /// An escape's room is not likelier than this to be hers next (expected_her_in()).
+  static constexpr double kMaxExpected = 0.5;
   /// Adds the observation of human action `name` ending now to those since the node began.
   void human_action_ended(const std::string& name, bool late);
 

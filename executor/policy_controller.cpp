@@ -73,6 +73,7 @@ void PolicyController::enter(std::int32_t id) {
   }
   auto done = [this](bool ok, std::string why) { command_done(ok, why); };
   sim::Robot& robot = sim_.robot();
+  pause_ = Pause::none;
   switch (cmd.kind) {
     case CommandKind::go_to: {
       // The planner changes robot-in when a move ends, so the robot stays where it is until the
@@ -80,7 +81,9 @@ void PolicyController::enter(std::int32_t id) {
       // navigator's route), and arrive when the planner's move ends.
       const sim::SimTime wait_first = std::max<sim::SimTime>(0, drawn_ * kMsPerMinute - estimated_drive_ms(cmd.argument));
       if (wait_first > 0) {
+        pause_ = Pause::before_drive;
         robot.wait(wait_first, [this, id, done](bool ok, std::string why) {
+          pause_ = Pause::none;
           if (!ok) {
             done(false, why);
             return;
@@ -93,11 +96,15 @@ void PolicyController::enter(std::int32_t id) {
       break;
     }
     case CommandKind::clean:
+      pause_ = Pause::cleaning;
       // A clean of uncertain length (D3) lasts, in the world, the minutes drawn for it.
       if (uncertain) robot.clean(cmd.argument, drawn_ * kMsPerMinute, done);
       else robot.clean(cmd.argument, done);
       break;
-    case CommandKind::wait: robot.wait(drawn_ * kMsPerMinute, done); break;
+    case CommandKind::wait:
+      pause_ = Pause::waiting;
+      robot.wait(drawn_ * kMsPerMinute, done);
+      break;
     case CommandKind::get_drink: robot.get_drink(done); break;
     case CommandKind::deliver: robot.deliver(done); break;
   }
@@ -165,34 +172,6 @@ bool PolicyController::unsafe_here(const RobotCommand* move) {
                            move != nullptr ? move->argument : std::string());
 }
 
-bool PolicyController::escape(std::int32_t id) {
-  if (!replanner_) return false;
-  const std::vector<planner::Value> state = mapped_state();
-  const planner::Time t = planner_now();
-  for (std::size_t a = 0; a < commands_.size(); ++a) {
-    const RobotCommand& move = commands_[a];
-    if (move.kind != CommandKind::go_to) continue;
-    if (!problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_)) continue;
-    if (unsafe_here(&move)) continue;
-    sim_.log()
-        .record(sim_.now(), "controller-escape", kWho)
-        .with("node", id)
-        .with("action", move.action_name)
-        .with("human_room", human_place_ ? human_place_() : std::string());
-    sim_.robot().go_to(move.argument, [this, id](bool, std::string) {
-      if (finished() || node_ != id) return;
-      if (planner_now() < problem_->horizon)
-        if (const auto plan = replanner_(ReplanReason::human_in_the_way)) {
-          adopt(*plan, ReplanReason::human_in_the_way);
-          return;
-        }
-      wait_for_plan(id);
-    });
-    return true;
-  }
-  return false;
-}
-
 bool PolicyController::replan_for_human(std::int32_t id) {
   // Once per moment: a new plan whose first step is unsafe as well holds instead of replanning
   // again at the same millisecond.
@@ -212,6 +191,8 @@ sim::SimTime PolicyController::estimated_drive_ms(const std::string& place) cons
 
 void PolicyController::command_done(bool ok, const std::string& why) {
   if (finished()) return;
+  pause_ = Pause::none;
+  if (cutting_ && !ok && why == "interrupted") return;  // look() has taken the robot over
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(policy_->nodes[static_cast<std::size_t>(node_)].action)];
   if (!ok && why == "blocked" && cmd.kind == CommandKind::go_to && retries_ < kMaxDriveRetries) {
     // Someone (the human) stands in the way: a real robot waits for the way to clear and tries
@@ -264,7 +245,9 @@ void PolicyController::command_done(bool ok, const std::string& why) {
   }
   const sim::SimTime remaining = node_start_ + drawn_ * kMsPerMinute - sim_.now();
   if (remaining > 0) {
+    pause_ = Pause::padding;
     sim_.robot().wait(remaining, [this](bool wait_ok, std::string wait_why) {
+      pause_ = Pause::none;
       if (!wait_ok) {
         command_done(false, wait_why);
         return;

@@ -132,9 +132,27 @@ class PolicyController : public PlanFollowingController {
   /// Asks the replanner for a plan around the human and adopts it; false if none was taken.
   bool replan_for_human(std::int32_t id);
   /// The robot stands where the human is believed to be and no plan takes it out: drives to
-  /// the first neighbouring place (robot action order) whose move is admissible and safe
-  /// (`controller-escape`), then asks for a plan; false when there is none (or no replanner).
-  bool escape(std::int32_t id);
+  /// the first place (robot action order) whose move is admissible and safe, other than `avoid`
+  /// if there is one (`controller-escape`), then asks for a plan; false when there is none (or
+  /// no replanner). A drive she blocks (`controller-escape-blocked`) waits 10 s,
+  /// then escapes another way if she is still there, else asks for the plan.
+  bool escape(std::int32_t id, const RobotCommand* avoid = nullptr);
+  /// The move escape() would take (nullptr: none, or no replanner).
+  [[nodiscard]] const RobotCommand* escape_move(const RobotCommand* avoid = nullptr);
+  /// The room `move` goes to ("" for a place the plan does not know).
+  [[nodiscard]] std::string room_of(const RobotCommand& move) const;
+  /// Escaped: a plan from here (human-in-the-way), else wait_for_plan().
+  void replan_after_escape(std::int32_t id);
+  void started() override;
+  /// Every kLookMs while guarded, following a plan: a robot pausing (before its move's drive,
+  /// padding to its action's end, in a wait action) or cleaning where a constraint breaks with
+  /// her where she is believed to be (she came in) leaves. About to drive, it takes its own move
+  /// early when the move's end keeps every constraint (`controller-escape` with `early`), and
+  /// pads there (unless the plan has her likely to come there next); else, with a replanner and
+  /// a way out, its command is cut (`controller-cut`;
+  /// a clean cut short removes no dirt, so the plan from the new room cleans again) and it
+  /// escapes (escape()).
+  void look();
   void action_end();
   /// Schedules action_end(), after the recognizer's slice when one ends at this instant.
   void decide();
@@ -182,6 +200,11 @@ class PolicyController : public PlanFollowingController {
   const RobotCommand* stranded_place_ = nullptr;
   bool away_from_place_ = false;
   sim::SimTime last_failed_replan_ms_ = -1;  // a command-failed replan once per moment
+  /// What the robot's command is now, for look(): the parts it may cut short for her.
+  enum class Pause { none, before_drive, padding, waiting, cleaning };
+  Pause pause_ = Pause::none;
+  bool cutting_ = false;  // look() interrupts the command: its callback stands aside
+  static constexpr sim::SimTime kLookMs = 2'000;
 };
 
 }  // namespace cohabit::executor

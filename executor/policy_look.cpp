@@ -1,0 +1,135 @@
+// One robot out of her way (executor/policy_controller.h): the look every 2 s while the robot
+// pauses or cleans, the early drive by its own move, and the escape from the room she comes into.
+// The guard on a drive about to start, the retreat and the keep-away are in policy_controller.cpp.
+//
+// Why a look: the guard judges a place only when a command starts. A clean of ten minutes, a
+// wait, or the wait before a move's drive (the robot waits first so as to arrive when the
+// planner's move ends) used to run to its end with her in the room: on the PEIS-Home morning at
+// sigma 0.4 she sat down in the living room while the robot cleaned it, for 166 s, and the
+// replanned move out of it then waited another 24 s before it drove.
+#include <string>
+
+#include "executor/controller_support.h"
+#include "executor/policy_controller.h"
+#include "sim/motion.h"
+
+namespace cohabit::executor {
+
+namespace {
+constexpr const char* kWho = "controller";
+}  // namespace
+
+void PolicyController::started() {
+  if (options_.guard && human_place_) sim_.queue().schedule(kLookMs, [this] { look(); });
+}
+
+void PolicyController::look() {
+  if (finished()) return;
+  // After a retreat or stranded, keep_away() looks after her on its own.
+  if (pause_ != Pause::none && !retreat_ && !stranded_ && node_ >= 0 && unsafe_here(nullptr)) {
+    const std::int32_t id = node_;
+    const RobotCommand& cmd = commands_[static_cast<std::size_t>(policy_->nodes[static_cast<std::size_t>(id)].action)];
+    sim::Robot& robot = sim_.robot();
+    const std::string here = sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot));
+    const std::string her = human_place_();
+    if (pause_ == Pause::before_drive && !unsafe_here(&cmd) && expected_her_in(room_of(cmd)) <= kMaxExpected) {
+      // The plan has it there next anyway: it drives now and pads there instead of here (unless
+      // the plan has her likely to come there next: she is on her way, it would lead her).
+      sim_.log()
+          .record(sim_.now(), "controller-escape", kWho)
+          .with("node", id)
+          .with("action", cmd.action_name)
+          .with("from", here)
+          .with("to", cmd.argument)
+          .with("human_room", her)
+          .with("early", true);
+      cutting_ = true;
+      robot.interrupt_wait();
+      cutting_ = false;
+      pause_ = Pause::none;
+      drive_when_safe(id);
+    } else if (escape_move() != nullptr) {
+      // Cut the command short and leave; the plan from the room it reaches starts afresh
+      // (escape() asks for it), with the dirt a cut clean has left where it was.
+      sim::Event& event = sim_.log()
+                              .record(sim_.now(), "controller-cut", kWho)
+                              .with("node", id)
+                              .with("action", cmd.action_name)
+                              .with("human_room", her);
+      cutting_ = true;
+      if (pause_ == Pause::cleaning) event.with("left_ms", robot.interrupt_clean());
+      else robot.interrupt_wait();
+      cutting_ = false;
+      pause_ = Pause::none;
+      escape(id);
+    }
+    if (finished()) return;
+  }
+  sim_.queue().schedule(kLookMs, [this] { look(); });
+}
+
+std::string PolicyController::room_of(const RobotCommand& move) const {
+  const auto spot = sim::resolve_place(sim_.plan(), move.argument);
+  return spot ? sim::room_name_at(sim_.plan(), spot->at) : std::string();
+}
+
+const RobotCommand* PolicyController::escape_move(const RobotCommand* avoid) {
+  if (!replanner_) return nullptr;
+  const std::vector<planner::Value> state = mapped_state();
+  const planner::Time t = planner_now();
+  // The first in robot-action order; ranking by route length, or by how likely the plan has her
+  // in the room next, measured worse (docs/executor.md, "Looking while it pauses").
+  const RobotCommand* found = nullptr;
+  for (std::size_t a = 0; a < commands_.size(); ++a) {
+    const RobotCommand& move = commands_[a];
+    if (move.kind != CommandKind::go_to) continue;
+    if (!problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_)) continue;
+    if (unsafe_here(&move)) continue;
+    if (&move != avoid) return &move;
+    found = &move;  // the way she blocked, only if there is no other
+  }
+  return found;
+}
+
+bool PolicyController::escape(std::int32_t id, const RobotCommand* avoid) {
+  const RobotCommand* move = escape_move(avoid);
+  if (move == nullptr) return false;
+  sim_.log()
+      .record(sim_.now(), "controller-escape", kWho)
+      .with("node", id)
+      .with("action", move->action_name)
+      .with("human_room", human_place_ ? human_place_() : std::string());
+  // A plan adopted meanwhile rebinds commands_ (and may start at the same node id): then `move`
+  // is not this plan's, and the callbacks stand aside.
+  const std::size_t plan = replans();
+  sim_.robot().go_to(move->argument, [this, id, move, plan](bool ok, std::string) {
+    if (finished() || node_ != id || replans() != plan) return;
+    if (!ok) {
+      // She is in the way (at the door, most likely, coming in): give her the 10 s a blocked
+      // drive gets, then leave by another way if she is still here; else plan from here.
+      sim_.log().record(sim_.now(), "controller-escape-blocked", kWho).with("node", id).with("action", move->action_name);
+      sim_.robot().wait(kRetryWaitMs, [this, id, move, plan](bool, std::string) {
+        if (finished() || node_ != id || replans() != plan) return;
+        if (unsafe_here(nullptr) && escape(id, move)) return;
+        replan_after_escape(id);
+      });
+      return;
+    }
+    replan_after_escape(id);
+  });
+  return true;
+}
+
+void PolicyController::replan_after_escape(std::int32_t id) {
+  if (planner_now() < problem_->horizon) {
+    // The new plan's first node judges its place at this same moment: no second plan for that.
+    last_human_replan_ms_ = sim_.now();
+    if (const auto plan = replanner_(ReplanReason::human_in_the_way)) {
+      adopt(*plan, ReplanReason::human_in_the_way);
+      return;
+    }
+  }
+  wait_for_plan(id);
+}
+
+}  // namespace cohabit::executor
