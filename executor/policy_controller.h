@@ -35,7 +35,10 @@
 // goes), human-elsewhere (the human is believed where the plan does not allow for),
 // controller-wait-for-plan (the policy can only fail: waiting for the recognizer to narrow),
 // controller-retreat (with `reason`), controller-retreat-failed, controller-retreat-done (she left
-// its room first), controller-keep-away-start, controller-keep-away, controller-keep-away-back, controller-end. The log says enough to draw the run without the policies themselves.
+// its room first), controller-keep-away-start, controller-keep-away, controller-keep-away-back,
+// controller-cut and controller-escape (with `early` for its own move; see look()),
+// controller-escape-blocked, controller-end. The log says enough to draw the run without the
+// policies themselves.
 //
 // The controller owns the Human's activity-end callback while it exists.
 #pragma once
@@ -147,11 +150,10 @@ class PolicyController : public PlanFollowingController {
   /// Every kLookMs while guarded, following a plan: a robot pausing (before its move's drive,
   /// padding to its action's end, in a wait action) or cleaning where a constraint breaks with
   /// her where she is believed to be (she came in) leaves. About to drive, it takes its own move
-  /// early when the move's end keeps every constraint (`controller-escape` with `early`), and
-  /// pads there (unless the plan has her likely to come there next); else, with a replanner and
-  /// a way out, its command is cut (`controller-cut`;
-  /// a clean cut short removes no dirt, so the plan from the new room cleans again) and it
-  /// escapes (escape()).
+  /// early when the move's end keeps every constraint and the plan does not have her likely to
+  /// come there next (`controller-escape` with `early`), and pads there; else, with a replanner
+  /// and a way out, its command is cut (`controller-cut`; a clean cut short removes no dirt, so
+  /// the plan from the new room cleans again) and it escapes (escape()).
   void look();
   void action_end();
   /// Schedules action_end(), after the recognizer's slice when one ends at this instant.
