@@ -197,8 +197,6 @@ class JointController : public PlanFollowingController {
   /// Whether robot `r`'s route to `to` keeps clear of her body past its first 0.3 m (no route:
   /// false). An escape that is not clear waits for the next look.
   [[nodiscard]] bool way_clear(std::size_t r, sim::Vec2 to);
-  /// The room place `place` (a room, an item or "dock") lies in; empty for an unknown one.
-  [[nodiscard]] std::string room_of(const std::string& place) const;
   /// The place robot `r` is at in the planner's terms now: a room, an item or "dock".
   [[nodiscard]] std::string planned_place(std::size_t r);
   /// As planned_place(r), read from `state` (the world mapped).

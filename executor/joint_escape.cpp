@@ -239,11 +239,6 @@ bool JointController::way_clear(std::size_t r, sim::Vec2 to) {
   return true;
 }
 
-std::string JointController::room_of(const std::string& place) const {
-  const auto spot = sim::resolve_place(sim_.plan(), place);
-  return spot ? sim::room_name_at(sim_.plan(), spot->at) : std::string();
-}
-
 void JointController::escape_blocked(std::size_t r) {
   // She stands in its way out: the rest of the pause where it is, looking again in 10 s; the
   // action's own retries are kept for its drive.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "sim/motion.h"
+
 namespace cohabit::executor {
 
 namespace {
@@ -112,6 +114,11 @@ double PlanFollowingController::node_cost(const planner::PolicyNode& node) const
   for (const std::int32_t a : space.choice(node.action))
     if (a >= 0) cost += cost_of(a);
   return cost;
+}
+
+std::string PlanFollowingController::room_of(const std::string& place) const {
+  const auto spot = sim::resolve_place(sim_.plan(), place);
+  return spot ? sim::room_name_at(sim_.plan(), spot->at) : std::string();
 }
 
 double PlanFollowingController::expected_her_in(const std::string& room) const {

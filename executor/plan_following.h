@@ -185,6 +185,8 @@ class PlanFollowingController : public RobotController, public ActivityEndListen
   [[nodiscard]] double expected_her_in(const std::string& room) const;
   /// An escape's room is not likelier than this to be hers next (expected_her_in()).
   static constexpr double kMaxExpected = 0.5;
+  /// The room place `place` (a room, an item or "dock") lies in; empty for an unknown one.
+  [[nodiscard]] std::string room_of(const std::string& place) const;
   /// Adds the observation of human action `name` ending now to those since the node began.
   void human_action_ended(const std::string& name, bool late);
 

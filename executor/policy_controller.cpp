@@ -472,10 +472,8 @@ const RobotCommand* PolicyController::nearest_safe_move() {
   const RobotCommand* nearest = nullptr;
   double shortest = 0;
   for (std::size_t a = 0; a < commands_.size(); ++a) {
+    if (!safe_move(a, state, t)) continue;
     const RobotCommand& move = commands_[a];
-    if (move.kind != CommandKind::go_to) continue;
-    if (!problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_)) continue;
-    if (unsafe_here(&move)) continue;
     const auto spot = sim::resolve_place(sim_.plan(), move.argument);
     if (!spot || sim::room_name_at(sim_.plan(), spot->at) == here) continue;
     const auto path = sim_.navigator().plan(sim_.world().position(sim::Agent::robot), spot->at);
@@ -507,9 +505,9 @@ void PolicyController::keep_away() {
       sim_.robot().go_to(move->argument, [this](bool, std::string) { keep_away(); });
       return;
     }
-  if (away_from_place_ && stranded_place_ != nullptr && !unsafe_here(nullptr) && !unsafe_here(stranded_place_)) {
+  if (away_from_place_ && stranded_place_ != nullptr && !unsafe_here(nullptr)) {
     const std::size_t a = static_cast<std::size_t>(stranded_place_ - commands_.data());
-    if (problem_->pool.holds(problem_->robot_actions[a].precondition, mapped_state(), planner_now(), *problem_)) {
+    if (safe_move(a, mapped_state(), planner_now())) {
       sim_.log()
           .record(sim_.now(), "controller-keep-away-back", kWho)
           .with("action", stranded_place_->action_name)

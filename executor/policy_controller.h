@@ -142,8 +142,11 @@ class PolicyController : public PlanFollowingController {
   bool escape(std::int32_t id, const RobotCommand* avoid = nullptr);
   /// The move escape() would take (nullptr: none, or no replanner).
   [[nodiscard]] const RobotCommand* escape_move(const RobotCommand* avoid = nullptr);
-  /// The room `move` goes to ("" for a place the plan does not know).
-  [[nodiscard]] std::string room_of(const RobotCommand& move) const;
+  /// escape() by `move` (one of commands_, found by escape_move()).
+  void escape_by(std::int32_t id, const RobotCommand& move);
+  /// Is robot action `a` a move admissible in `state` at `t` whose end keeps every constraint
+  /// with her where she is believed to be (unsafe_here())?
+  [[nodiscard]] bool safe_move(std::size_t a, const std::vector<planner::Value>& state, planner::Time t);
   /// Escaped: a plan from here (human-in-the-way), else wait_for_plan().
   void replan_after_escape(std::int32_t id);
   void started() override;

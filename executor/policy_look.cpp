@@ -32,7 +32,7 @@ void PolicyController::look() {
     sim::Robot& robot = sim_.robot();
     const std::string here = sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot));
     const std::string her = human_place_();
-    if (pause_ == Pause::before_drive && !unsafe_here(&cmd) && expected_her_in(room_of(cmd)) <= kMaxExpected) {
+    if (pause_ == Pause::before_drive && !unsafe_here(&cmd) && expected_her_in(room_of(cmd.argument)) <= kMaxExpected) {
       // The plan has it there next anyway: it drives now and pads there instead of here (unless
       // the plan has her likely to come there next: she is on her way, it would lead her).
       sim_.log()
@@ -48,7 +48,7 @@ void PolicyController::look() {
       cutting_ = false;
       pause_ = Pause::none;
       drive_when_safe(id);
-    } else if (escape_move() != nullptr) {
+    } else if (const RobotCommand* move = escape_move()) {
       // Cut the command short and leave; the plan from the room it reaches starts afresh
       // (escape() asks for it), with the dirt a cut clean has left where it was.
       sim::Event& event = sim_.log()
@@ -61,16 +61,11 @@ void PolicyController::look() {
       else robot.interrupt_wait();
       cutting_ = false;
       pause_ = Pause::none;
-      escape(id);
+      escape_by(id, *move);
     }
     if (finished()) return;
   }
   sim_.queue().schedule(kLookMs, [this] { look(); });
-}
-
-std::string PolicyController::room_of(const RobotCommand& move) const {
-  const auto spot = sim::resolve_place(sim_.plan(), move.argument);
-  return spot ? sim::room_name_at(sim_.plan(), spot->at) : std::string();
 }
 
 const RobotCommand* PolicyController::escape_move(const RobotCommand* avoid) {
@@ -81,19 +76,29 @@ const RobotCommand* PolicyController::escape_move(const RobotCommand* avoid) {
   // in the room next, measured worse (docs/executor.md, "Looking while it pauses").
   const RobotCommand* found = nullptr;
   for (std::size_t a = 0; a < commands_.size(); ++a) {
+    if (!safe_move(a, state, t)) continue;
     const RobotCommand& move = commands_[a];
-    if (move.kind != CommandKind::go_to) continue;
-    if (!problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_)) continue;
-    if (unsafe_here(&move)) continue;
     if (&move != avoid) return &move;
     found = &move;  // the way she blocked, only if there is no other
   }
   return found;
 }
 
+bool PolicyController::safe_move(std::size_t a, const std::vector<planner::Value>& state, planner::Time t) {
+  const RobotCommand& move = commands_[a];
+  return move.kind == CommandKind::go_to &&
+         problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_) && !unsafe_here(&move);
+}
+
 bool PolicyController::escape(std::int32_t id, const RobotCommand* avoid) {
   const RobotCommand* move = escape_move(avoid);
   if (move == nullptr) return false;
+  escape_by(id, *move);
+  return true;
+}
+
+void PolicyController::escape_by(std::int32_t id, const RobotCommand& chosen) {
+  const RobotCommand* move = &chosen;
   sim_.log()
       .record(sim_.now(), "controller-escape", kWho)
       .with("node", id)
@@ -117,7 +122,6 @@ bool PolicyController::escape(std::int32_t id, const RobotCommand* avoid) {
     }
     replan_after_escape(id);
   });
-  return true;
 }
 
 void PolicyController::replan_after_escape(std::int32_t id) {
