@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "sim/sidestep.h"
+
 namespace cohabit::sim {
 
 namespace {
@@ -91,16 +93,38 @@ void Robot::schedule_clean_end(SimTime after) {
 void Robot::drive_to(Vec2 goal, std::function<void()> then) {
   if (stalled_) return finish(false, "wheels stalled");
   if (battery_empty()) return finish(false, "battery empty");
-  const std::optional<Path> path = ctx_.nav.plan(ctx_.world.position(agent_), goal);
+  std::optional<Path> path = ctx_.nav.plan(ctx_.world.position(agent_), goal);
   if (!path) return finish(false, "no route");
   mark_ = ctx_.world.distance_travelled(agent_);
+  drive_along(std::move(path->waypoints), goal, std::move(then), true);
+}
+
+void Robot::drive_along(std::vector<Vec2> waypoints, Vec2 goal, std::function<void()> then, bool may_sidestep) {
   driving_ = true;
   ctx_.motion.move(
-      agent_, path->waypoints,
-      [this, then = std::move(then)](const Arrival& a) {
+      agent_, std::move(waypoints),
+      [this, goal, may_sidestep, then = std::move(then)](const Arrival& a) mutable {
         driving_ = false;
         drain_driving();
-        if (!a.reached) return finish(false, "blocked");
+        if (!a.reached) {
+          // Her, standing where the route runs (she walked to the spot it waited on): a robot
+          // goes around a person standing still rather than pushing on. One walking is let by
+          // (she pushes a robot beside her along); a wall, a robot or a door she fills leaves no
+          // way round.
+          const Obstacle her{ctx_.world.position(Agent::human), ctx_.world.radius(Agent::human)};
+          const Vec2 here = ctx_.world.position(agent_);
+          std::optional<std::vector<Vec2>> around;
+          if (may_sidestep && !stalled_ && !battery_empty() && !ctx_.world.moving(Agent::human))
+            around = sidestep_route(ctx_.plan, ctx_.nav, here, ctx_.world.radius(agent_), goal, her);
+          if (!around) return finish(false, "blocked");
+          ctx_.log.record(ctx_.queue.now(), "robot-sidestep", name_)
+              .with("command", command_)
+              .with("x", here.x)
+              .with("y", here.y)
+              .with("human-x", her.at.x)
+              .with("human-y", her.at.y);
+          return drive_along(std::move(*around), goal, std::move(then), false);
+        }
         then();
       },
       [this] {

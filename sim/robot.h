@@ -23,7 +23,9 @@
 // Failures, reported as ok = false with a reason: "busy" (a command is
 // running; it is not affected and no start/end is logged, only
 // robot-command-rejected), an unknown place or room, "no route", "blocked"
-// (the World reports reached == false: a wall or the human in the way),
+// (the World reports reached == false: a wall, another robot or the human in the way; stopped
+// by her standing ahead, a drive first goes around her once if the room leaves space, logging
+// robot-sidestep, sim/sidestep.h),
 // a precondition not met ("not in room r2", "not at the fridge", "no drink
 // in the fridge", "not carrying the drink", "not in the human's room"),
 // "battery empty" (at the start of a command, or when the battery runs
@@ -137,6 +139,10 @@ class Robot {
 
   /// Drives to `goal`, then runs `then`; fails the command on the way.
   void drive_to(Vec2 goal, std::function<void()> then);
+  /// Drives along `waypoints` to `goal`, then runs `then`. Stopped by the human standing in its
+  /// way, it tries once (while `may_sidestep`) to go around her (sim/sidestep.h,
+  /// `robot-sidestep`) before it fails "blocked".
+  void drive_along(std::vector<Vec2> waypoints, Vec2 goal, std::function<void()> then, bool may_sidestep);
 
   /// Drains the battery for the distance moved since the last call.
   void drain_driving();

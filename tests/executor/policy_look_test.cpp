@@ -2,7 +2,7 @@
 // waits, or waits before its move's drive, it leaves the room she is believed to have come into.
 // The seeds are PEIS-Home mornings (scenarios/peis-home/morning.yaml) with the hmm recognizer,
 // the monitor, sensor noise 0 (unless said) and activity durations drawn from N(d, (0.4 d)^2),
-// agenda A1.
+// agenda A1 (unless said).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -20,7 +20,8 @@ struct Morning {
   std::vector<sim::Event> events;  ///< the controller's and the robot's
 };
 
-Morning morning(std::uint64_t seed, ControllerKind controller = ControllerKind::human_aware, double noise = 0) {
+Morning morning(std::uint64_t seed, ControllerKind controller = ControllerKind::human_aware, double noise = 0,
+                const std::string& agenda = "A1") {
   planner::Diagnostics diags;
   auto bundle = app::load_scenario_bundle(std::string(COHABIT_SOURCE_DIR) + "/scenarios/peis-home/morning.yaml", diags);
   EXPECT_TRUE(bundle.has_value()) << diags.format();
@@ -32,7 +33,7 @@ Morning morning(std::uint64_t seed, ControllerKind controller = ControllerKind::
   options.seed = seed;
   options.noise = noise;
   options.sigma = 0.4;
-  options.true_agenda = "A1";
+  options.true_agenda = agenda;
   Episode e(scenario, options);
   e.start();
   while (!e.finished()) e.step();
@@ -92,15 +93,45 @@ TEST(PolicyLook, AboutToDriveItTakesItsOwnMoveEarly) {
   EXPECT_LE(r.result.constraint_violation_seconds, 20);
 }
 
-// Noise 1: she comes out of the living room into the hall the robot is cleaning, and stands at
-// the door it would leave by. The escape to the living room is blocked; it used to replan at
-// once, adopt a plan that cleans the hall again, escape again and be blocked again, every 3 s for
-// twenty seconds (robot cost 51 instead of 20). Now it gives her 10 s and leaves the other way.
-TEST(PolicyLook, AnEscapeSheBlocksWaitsThenLeavesAnotherWay) {
+// Noise 1: she comes out of the living room into the hall the robot is cleaning, and stands
+// between it and the door it would leave by. The escape to the living room was blocked: it waited
+// 10 s and left by the bathroom (before that look, it replanned every 3 s, robot cost 51). Now
+// the drive goes around her (sim/sidestep.h) and reaches the living room.
+TEST(PolicyLook, AnEscapeSheStandsInTheWayOfGoesAroundHer) {
   const Morning r = morning(17725432339062670609ULL, ControllerKind::human_aware, 1.0);
   const sim::Event* cut = first(r, "controller-cut");
   ASSERT_NE(cut, nullptr);
   EXPECT_EQ(cut->detail("action"), "robot-clean(hall)");
+  const sim::Event* escape = first(r, "controller-escape");
+  ASSERT_NE(escape, nullptr);
+  EXPECT_EQ(escape->detail("action"), "robot-move(livingroom)");
+  const sim::Event* around = first(r, "robot-sidestep");
+  ASSERT_NE(around, nullptr);
+  EXPECT_GT(around->time, escape->time);
+  EXPECT_EQ(first(r, "controller-escape-blocked"), nullptr);
+  const sim::Event* arrived = nullptr;
+  for (const sim::Event& e : r.events)
+    if (e.kind == "robot-command-end" && e.time > around->time) {
+      arrived = &e;
+      break;
+    }
+  ASSERT_NE(arrived, nullptr);
+  EXPECT_EQ(arrived->detail("ok"), "true");
+  EXPECT_EQ(arrived->detail("room"), "livingroom");
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_LE(r.result.robot_cost, 25.0);
+  EXPECT_LE(r.result.constraint_violation_seconds, 25);  // 28 s when it left by the bathroom
+}
+
+// Noise 2, agenda A2: the recognizer has her in the kitchen the robot waits in while she stands
+// in the middle of the hall, the room it escapes to. A drive can go around her, not onto the
+// spot she stands on: the escape is blocked. It used to replan at once, adopt a plan that
+// escaped the same way and be blocked again, every 3 s. Now it gives her 10 s and leaves the
+// other way.
+TEST(PolicyLook, AnEscapeSheBlocksWaitsThenLeavesAnotherWay) {
+  const Morning r = morning(60, ControllerKind::human_aware, 2.0, "A2");
+  const sim::Event* cut = first(r, "controller-cut");
+  ASSERT_NE(cut, nullptr);
   const sim::Event* blocked = first(r, "controller-escape-blocked");
   ASSERT_NE(blocked, nullptr);
   std::vector<std::string> escapes;
@@ -110,10 +141,9 @@ TEST(PolicyLook, AnEscapeSheBlocksWaitsThenLeavesAnotherWay) {
     if (e.kind == "controller-escape") escapes.push_back(e.detail("action"));
     replans_while_blocked += e.kind == "replan";
   }
-  EXPECT_EQ(escapes, (std::vector<std::string>{"robot-move(livingroom)", "robot-move(bathroom)"}));
+  EXPECT_EQ(escapes, (std::vector<std::string>{"robot-move(hall)", "robot-move(livingroom)"}));
   EXPECT_EQ(replans_while_blocked, 0u);
   EXPECT_EQ(r.result.outcome, RunOutcome::success);
-  EXPECT_LE(r.result.robot_cost, 25.0);
 }
 
 // The first policy alone is not guarded: it does not look.
