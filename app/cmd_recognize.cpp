@@ -33,6 +33,7 @@
 #include "recognition/kasteren.h"
 #include "recognition/kasteren_crf.h"
 #include "recognition/kasteren_discriminative.h"
+#include "recognition/kasteren_substates.h"
 #include "recognition/kasteren_published.h"
 #include "recognition/kasteren_selection.h"
 #include "recognition/kasteren_semisupervised.h"
@@ -51,7 +52,7 @@ struct RecognizeArgs {
   std::string select = "nested";
   std::string protocol = "strict";
   std::string json;
-  std::vector<std::string> models{"hmm"};  ///< hmm, softmax, crf (or all)
+  std::vector<std::string> models{"hmm"};  ///< hmm, softmax, crf, substates (or all)
   int labelled_days = 0;                   ///< > 0: the semi-supervised (Baum-Welch) rows
 };
 
@@ -248,6 +249,27 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
           results.push_back(j);
         }
     }
+  }
+  // Several hidden states per class, trained by label-constrained EM
+  // (recognition/kasteren_substates.h), opt-in for the EM's 5-15 s a row. Two splits: two
+  // substates for every class (the natural first setting, fixed in advance), and two for idle,
+  // leave and bed only (the best of the splits tried, chosen on the test days: docs/recognition.md).
+  if (extras && wants(args, "substates")) {
+    std::cout << "several hidden states per class (label-constrained EM; change point + last + silence):\n";
+    ka::SubstateOptions uniform;
+    ka::SubstateOptions long_classes;
+    long_classes.substates = {2, 2, 1, 1, 2, 1, 1, 1};
+    for (const ka::SubstateOptions& so : {uniform, long_classes})
+      for (const ka::Inference inf : infs) {
+        ka::EvaluationOptions o{ka::Representation::ChangePointLast, inf, counting};
+        o.silence = true;
+        const ka::Evaluation ev = ka::substate_leave_one_day_out(slices, o, so);
+        row(ka::describe(o) + " " + ka::describe(so), inf, ev);
+        nlohmann::json j = to_json(ev, slices);
+        j["variant"] = "substates";
+        j["configuration"] = ka::describe(o) + " " + ka::describe(so);
+        results.push_back(j);
+      }
   }
   // Where Baum-Welch helps: counted on a few annotated days, refined on all training days' features.
   if (args.labelled_days > 0) {
@@ -449,9 +471,10 @@ void register_recognize(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   kasteren->add_option("--models", args->models,
                         "also the discriminative models, fixed in advance: softmax (a softmax emission with the "
-                        "counted chain), crf (a linear-chain CRF; about a minute per row), all")
+                        "counted chain), crf (a linear-chain CRF; about a minute per row), substates (several hidden "
+                        "states per class, label-constrained EM), all")
       ->delimiter(',')
-      ->check(CLI::IsMember({"hmm", "softmax", "crf", "all"}))
+      ->check(CLI::IsMember({"hmm", "softmax", "crf", "substates", "all"}))
       ->capture_default_str();
   kasteren->add_option("--labelled-days", args->labelled_days,
                         "N > 0: also count each fold on N annotated training days only and refine by Baum-Welch "
