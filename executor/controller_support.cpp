@@ -2,6 +2,7 @@
 #include "executor/controller_support.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "sim/motion.h"
 #include "sim/navigation.h"
@@ -127,21 +128,26 @@ planner::Time drawn_minutes(const planner::Action& a, planner::Time nominal, sim
   return a.durations.back().minutes;
 }
 
+std::vector<planner::Value> with_robot_at(const planner::Problem& problem, const StateMapping& mapping,
+                                          std::vector<planner::Value> state, std::optional<std::size_t> robot,
+                                          const std::string& robot_place) {
+  const std::string target = robot_place == "dock" ? mapping.dock_object : robot_place;
+  const planner::ObjectId o = find_object(problem, target);
+  const int robot_in_of = robot ? find_function(problem, mapping.robot_in, 1) : -1;
+  if (o >= 0 && robot_in_of >= 0 && *robot < problem.robots.size()) {
+    const planner::Value arg[] = {problem.robots[*robot]};
+    if (const planner::SlotId s = problem.slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
+  } else {
+    set_object(problem, find_function(problem, mapping.robot_in, 0), target, state);
+  }
+  return state;
+}
+
 bool breaks_constraint(const planner::Problem& problem, const StateMapping& mapping, std::vector<planner::Value> state,
                        planner::Time t, const std::string& human_place, std::optional<std::size_t> robot,
                        const std::string& robot_place) {
   if (!set_object(problem, find_function(problem, mapping.human_in, 0), human_place, state)) return false;
-  if (!robot_place.empty()) {
-    const std::string target = robot_place == "dock" ? mapping.dock_object : robot_place;
-    const planner::ObjectId o = find_object(problem, target);
-    const int robot_in_of = robot ? find_function(problem, mapping.robot_in, 1) : -1;
-    if (o >= 0 && robot_in_of >= 0 && *robot < problem.robots.size()) {
-      const planner::Value arg[] = {problem.robots[*robot]};
-      if (const planner::SlotId s = problem.slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
-    } else {
-      set_object(problem, find_function(problem, mapping.robot_in, 0), target, state);
-    }
-  }
+  if (!robot_place.empty()) state = with_robot_at(problem, mapping, std::move(state), robot, robot_place);
   for (const planner::NamedFormula& c : problem.constraints)
     if (problem.pool.progress(c.formula, state, t, problem) == planner::FormulaPool::kFalse) return true;
   return false;

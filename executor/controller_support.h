@@ -71,12 +71,17 @@ class HumanObservations {
 /// `[human-in = kitchen][]`: each observation of `seq` in brackets, its literals by slot name.
 [[nodiscard]] std::string sequence_text(const planner::Problem& problem, const planner::ObservationSequence& seq);
 
+/// `state` with the robot at `robot_place` (a room, an item or "dock", the mapping's dock object):
+/// robot-in(v) of declared robot `robot` (an index into Problem::robots) when the problem has it,
+/// else the one 0-ary robot-in; unchanged for a place the problem has no object for.
+[[nodiscard]] std::vector<planner::Value> with_robot_at(const planner::Problem& problem, const StateMapping& mapping,
+                                                        std::vector<planner::Value> state, std::optional<std::size_t> robot,
+                                                        const std::string& robot_place);
+
 /// Whether `state` (the world mapped) breaks one of `problem`'s constraints at planner time `t`,
 /// each judged afresh from that one state, once the human stands at `human_place` (a room; false
 /// when the problem cannot put her there) and, for a non-empty `robot_place` (a room, an item or
-/// "dock", the mapping's dock object), the robot there: robot-in(v) of declared robot `robot`
-/// (an index into Problem::robots) when the problem has it, else the one 0-ary robot-in.
-/// What the guards of both controllers judge a place by.
+/// "dock"), the robot there (with_robot_at). What the guards of both controllers judge a place by.
 [[nodiscard]] bool breaks_constraint(const planner::Problem& problem, const StateMapping& mapping,
                                      std::vector<planner::Value> state, planner::Time t,
                                      const std::string& human_place, std::optional<std::size_t> robot,

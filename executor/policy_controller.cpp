@@ -68,8 +68,9 @@ void PolicyController::enter(std::int32_t id) {
   if (options_.guard && cmd.kind != CommandKind::go_to && unsafe_here(nullptr)) {
     if (replan_for_human(id)) return;
     // No plan gets it out (a plan from a state that already breaks a constraint is worth 0, so
-    // the monitor plans for where it expected her, and that plan stays): leave first.
-    if (escape(id)) return;
+    // the monitor plans for where it expected her, and that plan stays): leave first (a wait
+    // comes back once she has gone, if no plan does better meanwhile).
+    if (escape(id, nullptr, cmd.kind == CommandKind::wait)) return;
   }
   auto done = [this](bool ok, std::string why) { command_done(ok, why); };
   sim::Robot& robot = sim_.robot();
@@ -123,6 +124,7 @@ void PolicyController::wait_for_plan(std::int32_t id) {
       end(RunOutcome::failure);
       return;
     }
+    if (come_back(id)) return;
     wait_for_plan(id);
   });
 }
@@ -165,11 +167,14 @@ void PolicyController::drive_when_safe(std::int32_t id) {
 }
 
 bool PolicyController::unsafe_here(const RobotCommand* move) {
+  return unsafe_at(move != nullptr ? move->argument : std::string());
+}
+
+bool PolicyController::unsafe_at(const std::string& robot_place) {
   if (!human_place_) return false;
   const std::string place = human_place_();
   if (place.empty()) return false;
-  return breaks_constraint(*problem_, options_.mapping, mapped_state(), planner_now(), place, std::nullopt,
-                           move != nullptr ? move->argument : std::string());
+  return breaks_constraint(*problem_, options_.mapping, mapped_state(), planner_now(), place, std::nullopt, robot_place);
 }
 
 bool PolicyController::replan_for_human(std::int32_t id) {

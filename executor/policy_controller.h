@@ -36,8 +36,9 @@
 // controller-wait-for-plan (the policy can only fail: waiting for the recognizer to narrow),
 // controller-retreat (with `reason`), controller-retreat-failed, controller-retreat-done (she left
 // its room first), controller-keep-away-start, controller-keep-away, controller-keep-away-back,
-// controller-cut and controller-escape (with `early` for its own move; see look()),
-// controller-escape-blocked, controller-end. The log says enough to draw the run without the
+// controller-cut and controller-escape (with `early` for its own move, `through` for the room
+// it passes when no move of its own leaves hers; see look()), controller-escape-blocked,
+// controller-escape-back (back to a wait it left, no plan being better), controller-end. The log says enough to draw the run without the
 // policies themselves.
 //
 // The controller owns the Human's activity-end callback while it exists.
@@ -136,14 +137,31 @@ class PolicyController : public PlanFollowingController {
   bool replan_for_human(std::int32_t id);
   /// The robot stands where the human is believed to be and no plan takes it out: drives to
   /// the first place (robot action order) whose move is admissible and safe, other than `avoid`
-  /// if there is one (`controller-escape`), then asks for a plan; false when there is none (or
+  /// if there is one (else through her room, EscapeMove) (`controller-escape`), then asks for a plan; false when there is none (or
   /// no replanner). A drive she blocks (`controller-escape-blocked`) waits 10 s,
   /// then escapes another way if she is still there, else asks for the plan.
-  bool escape(std::int32_t id, const RobotCommand* avoid = nullptr);
-  /// The move escape() would take (nullptr: none, or no replanner).
-  [[nodiscard]] const RobotCommand* escape_move(const RobotCommand* avoid = nullptr);
-  /// escape() by `move` (one of commands_, found by escape_move()).
-  void escape_by(std::int32_t id, const RobotCommand& move);
+  bool escape(std::int32_t id, const RobotCommand* avoid = nullptr, bool come_back = false);
+  /// A way out of her room: the move whose place the robot drives to and, when no admissible
+  /// move leaves her room (the dock is a spot in the hall), the admissible one into her room
+  /// that `move` is admissible after, the two driven in one go.
+  struct EscapeMove {
+    const RobotCommand* move = nullptr;     ///< nullptr: no way out
+    const RobotCommand* through = nullptr;  ///< nullptr: `move` is admissible from here
+  };
+  /// The way escape() would take (no move: none, or no replanner).
+  [[nodiscard]] EscapeMove escape_move(const RobotCommand* avoid = nullptr);
+  /// escape() by `way` (found by escape_move(); its move is one of commands_). With
+  /// `come_back` (the robot was waiting, or padding to its action's end, where the plan put it),
+  /// an escape after which no plan is adopted returns there once it is safe (come_back()).
+  void escape_by(std::int32_t id, const EscapeMove& way, bool come_back = false);
+  /// Escaped from node `id` and no plan adopted since: drives back to the place it left once
+  /// that is safe again (`controller-escape-back`) and takes up its action where it was, padding
+  /// to the action's end; false (nothing done) while that place is unsafe or nothing to return to.
+  bool come_back(std::int32_t id);
+  /// The robot's place in the planner's terms now: a room, an item or "dock".
+  [[nodiscard]] std::string planned_place();
+  /// unsafe_here() for the robot at `place` (a room, an item or "dock"; empty: where it is).
+  [[nodiscard]] bool unsafe_at(const std::string& place);
   /// Is robot action `a` a move admissible in `state` at `t` whose end keeps every constraint
   /// with her where she is believed to be (unsafe_here())?
   [[nodiscard]] bool safe_move(std::size_t a, const std::vector<planner::Value>& state, planner::Time t);
@@ -206,6 +224,13 @@ class PolicyController : public PlanFollowingController {
   bool away_from_place_ = false;
   sim::SimTime last_failed_replan_ms_ = -1;  // a command-failed replan once per moment
   /// What the robot's command is now, for look(): the parts it may cut short for her.
+  /// Where an escape left from (escape_by() with come_back): node, plan and place.
+  struct Away {
+    std::int32_t node = -1;
+    std::size_t plan = 0;
+    std::string back_to;
+  };
+  std::optional<Away> away_;
   enum class Pause { none, before_drive, padding, waiting, cleaning };
   Pause pause_ = Pause::none;
   bool cutting_ = false;  // look() interrupts the command: its callback stands aside

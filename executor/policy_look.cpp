@@ -7,7 +7,9 @@
 // planner's move ends) used to run to its end with her in the room: on the PEIS-Home morning at
 // sigma 0.4 she sat down in the living room while the robot cleaned it, for 166 s, and the
 // replanned move out of it then waited another 24 s before it drove.
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "executor/controller_support.h"
 #include "executor/policy_controller.h"
@@ -48,7 +50,7 @@ void PolicyController::look() {
       cutting_ = false;
       pause_ = Pause::none;
       drive_when_safe(id);
-    } else if (const RobotCommand* move = escape_move()) {
+    } else if (const EscapeMove way = escape_move(); way.move != nullptr) {
       // Cut the command short and leave; the plan from the room it reaches starts afresh
       // (escape() asks for it), with the dirt a cut clean has left where it was.
       sim::Event& event = sim_.log()
@@ -56,20 +58,22 @@ void PolicyController::look() {
                               .with("node", id)
                               .with("action", cmd.action_name)
                               .with("human_room", her);
+      // A wait, or the pad after its command, is where the plan put it: it may come back to it.
+      const bool come_back = pause_ == Pause::waiting || pause_ == Pause::padding;
       cutting_ = true;
       if (pause_ == Pause::cleaning) event.with("left_ms", robot.interrupt_clean());
       else robot.interrupt_wait();
       cutting_ = false;
       pause_ = Pause::none;
-      escape_by(id, *move);
+      escape_by(id, way, come_back);
     }
     if (finished()) return;
   }
   sim_.queue().schedule(kLookMs, [this] { look(); });
 }
 
-const RobotCommand* PolicyController::escape_move(const RobotCommand* avoid) {
-  if (!replanner_) return nullptr;
+PolicyController::EscapeMove PolicyController::escape_move(const RobotCommand* avoid) {
+  if (!replanner_) return {};
   const std::vector<planner::Value> state = mapped_state();
   const planner::Time t = planner_now();
   // The first in robot-action order; ranking by route length, or by how likely the plan has her
@@ -78,10 +82,28 @@ const RobotCommand* PolicyController::escape_move(const RobotCommand* avoid) {
   for (std::size_t a = 0; a < commands_.size(); ++a) {
     if (!safe_move(a, state, t)) continue;
     const RobotCommand& move = commands_[a];
-    if (&move != avoid) return &move;
+    if (&move != avoid) return {&move, nullptr};
     found = &move;  // the way she blocked, only if there is no other
   }
-  return found;
+  if (found != nullptr) return {found, nullptr};
+  // No move of its own leaves her room: the dock is a spot in the hall, and its one move is into
+  // the hall she has come into. A move from where that one ends, to a place that keeps every
+  // constraint, is driven in one go instead (the route passes through her room, for seconds
+  // rather than for as long as she stays).
+  for (std::size_t a = 0; a < commands_.size(); ++a) {
+    const RobotCommand& via = commands_[a];
+    if (via.kind != CommandKind::go_to || !problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_))
+      continue;
+    const std::vector<planner::Value> after = with_robot_at(*problem_, options_.mapping, state, std::nullopt, via.argument);
+    for (std::size_t b = 0; b < commands_.size(); ++b) {
+      const RobotCommand& move = commands_[b];
+      if (b == a || &move == avoid || move.kind != CommandKind::go_to || unsafe_here(&move) ||
+          !problem_->pool.holds(problem_->robot_actions[b].precondition, after, t, *problem_))
+        continue;
+      return {&move, &via};
+    }
+  }
+  return {};
 }
 
 bool PolicyController::safe_move(std::size_t a, const std::vector<planner::Value>& state, planner::Time t) {
@@ -90,20 +112,27 @@ bool PolicyController::safe_move(std::size_t a, const std::vector<planner::Value
          problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_) && !unsafe_here(&move);
 }
 
-bool PolicyController::escape(std::int32_t id, const RobotCommand* avoid) {
-  const RobotCommand* move = escape_move(avoid);
-  if (move == nullptr) return false;
-  escape_by(id, *move);
+bool PolicyController::escape(std::int32_t id, const RobotCommand* avoid, bool come_back) {
+  const EscapeMove way = escape_move(avoid);
+  if (way.move == nullptr) return false;
+  escape_by(id, way, come_back);
   return true;
 }
 
-void PolicyController::escape_by(std::int32_t id, const RobotCommand& chosen) {
-  const RobotCommand* move = &chosen;
-  sim_.log()
-      .record(sim_.now(), "controller-escape", kWho)
-      .with("node", id)
-      .with("action", move->action_name)
-      .with("human_room", human_place_ ? human_place_() : std::string());
+void PolicyController::escape_by(std::int32_t id, const EscapeMove& way, bool come_back) {
+  const RobotCommand* move = way.move;
+  // The first escape from this node of this plan says where it came from; one blocked and taken
+  // another way keeps it.
+  if (!away_ || away_->node != id || away_->plan != replans()) {
+    away_.reset();
+    if (come_back) away_ = Away{id, replans(), planned_place()};
+  }
+  sim::Event& event = sim_.log()
+                          .record(sim_.now(), "controller-escape", kWho)
+                          .with("node", id)
+                          .with("action", move->action_name)
+                          .with("human_room", human_place_ ? human_place_() : std::string());
+  if (way.through != nullptr) event.with("through", way.through->argument);
   // A plan adopted meanwhile rebinds commands_ (and may start at the same node id): then `move`
   // is not this plan's, and the callbacks stand aside.
   const std::size_t plan = replans();
@@ -115,7 +144,7 @@ void PolicyController::escape_by(std::int32_t id, const RobotCommand& chosen) {
       sim_.log().record(sim_.now(), "controller-escape-blocked", kWho).with("node", id).with("action", move->action_name);
       sim_.robot().wait(kRetryWaitMs, [this, id, move, plan](bool, std::string) {
         if (finished() || node_ != id || replans() != plan) return;
-        if (unsafe_here(nullptr) && escape(id, move)) return;
+        if (unsafe_here(nullptr) && escape(id, move, away_.has_value())) return;
         replan_after_escape(id);
       });
       return;
@@ -134,6 +163,42 @@ void PolicyController::replan_after_escape(std::int32_t id) {
     }
   }
   wait_for_plan(id);
+}
+
+
+bool PolicyController::come_back(std::int32_t id) {
+  if (!away_ || away_->node != id || away_->plan != replans() || unsafe_at(away_->back_to)) return false;
+  const std::string back_to = away_->back_to;
+  const std::size_t plan = replans();
+  sim_.log()
+      .record(sim_.now(), "controller-escape-back", kWho)
+      .with("node", id)
+      .with("to", back_to)
+      .with("human_room", human_place_ ? human_place_() : std::string());
+  sim_.robot().go_to(back_to, [this, id, plan](bool ok, std::string) {
+    if (finished() || node_ != id || replans() != plan) return;
+    if (!ok) {
+      wait_for_plan(id);  // blocked on the way back: her again; look in a minute
+      return;
+    }
+    away_.reset();
+    command_done(true, "");  // where the plan has it: pad to the action's end, then decide
+  });
+  return true;
+}
+
+std::string PolicyController::planned_place() {
+  const StateMapping& m = options_.mapping;
+  const int fn = find_function(*problem_, m.robot_in, 0);
+  if (fn >= 0)
+    if (const planner::SlotId s = problem_->slot_of(fn, {}); s >= 0) {
+      const planner::Value o = mapped_state()[static_cast<std::size_t>(s)];
+      if (o >= 0 && static_cast<std::size_t>(o) < problem_->objects.size()) {
+        const std::string& name = problem_->objects[static_cast<std::size_t>(o)];
+        return name == m.dock_object ? std::string("dock") : name;
+      }
+    }
+  return sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot));
 }
 
 }  // namespace cohabit::executor

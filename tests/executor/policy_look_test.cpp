@@ -146,6 +146,49 @@ TEST(PolicyLook, AnEscapeSheBlocksWaitsThenLeavesAnotherWay) {
   EXPECT_EQ(r.result.outcome, RunOutcome::success);
 }
 
+// Agenda A2, noise 0: she walks into the hall at 265:55 and stays 54 s while the robot waits at
+// the dock, a spot in the hall. The dock's one move is into the hall she is in, so no escape was
+// found and the robot sat beside her for 58 s. Now it drives through the hall to a room that
+// keeps every constraint, in one go (`through`), and plans from there.
+TEST(PolicyLook, FromTheDockItEscapesThroughHerRoom) {
+  const Morning r = morning(1395872310677105682ULL, ControllerKind::human_aware, 0.0, "A2");
+  const sim::Event* escape = nullptr;
+  for (const sim::Event& e : r.events)
+    if (e.kind == "controller-escape" && !e.detail("through").empty()) {
+      escape = &e;
+      break;
+    }
+  ASSERT_NE(escape, nullptr);
+  EXPECT_EQ(escape->detail("through"), "hall");
+  EXPECT_EQ(escape->detail("human_room"), "hall");
+  EXPECT_NE(escape->detail("action"), "robot-move(hall)");
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_LE(r.result.constraint_violation_seconds, 15);  // 58 s when it stayed
+}
+
+// Agenda A2, noise 1: at 306:20 the recognizer has her in the hall (she is at lunch in the
+// kitchen) while the robot waits at the dock for the end of the morning. It escapes through the
+// hall; from the living room no plan is worth anything (her agenda cannot be completed before the
+// horizon any more), so it used to wait there for a plan until the end, away from the dock: the
+// run failed its back-at-dock goal. Now, once the dock is safe again, it drives back and waits
+// out its action where the plan had it.
+TEST(PolicyLook, AWaitItLeftForHerIsTakenUpAgainWhenNoPlanIsBetter) {
+  const Morning r = morning(2699677478211242619ULL, ControllerKind::human_aware, 1.0, "A2");
+  const sim::Event* escape = nullptr;
+  const sim::Event* back = nullptr;
+  for (const sim::Event& e : r.events) {
+    if (e.kind == "controller-escape" && escape == nullptr) escape = &e;
+    if (e.kind == "controller-escape-back") back = &e;
+  }
+  ASSERT_NE(escape, nullptr);
+  ASSERT_NE(back, nullptr);
+  EXPECT_GT(back->time, escape->time);
+  EXPECT_EQ(back->detail("to"), "dock");
+  EXPECT_EQ(back->detail("node"), escape->detail("node"));
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_DOUBLE_EQ(r.result.success_degree, 1.0);
+}
+
 // The first policy alone is not guarded: it does not look.
 TEST(PolicyLook, TheFirstPolicyAloneDoesNotLook) {
   const Morning r = morning(8472196415647795960ULL, ControllerKind::no_monitor);
