@@ -174,7 +174,7 @@ bool PolicyController::unsafe_at(const std::string& robot_place) {
   if (!human_place_) return false;
   const std::string place = human_place_();
   if (place.empty()) return false;
-  return breaks_constraint(*problem_, options_.mapping, mapped_state(), planner_now(), place, std::nullopt, robot_place);
+  return breaks_constraint(*problem_, options_.mapping, mapped_state(), planner_now(), place, the_robot(), robot_place);
 }
 
 bool PolicyController::replan_for_human(std::int32_t id) {

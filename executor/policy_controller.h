@@ -162,6 +162,11 @@ class PolicyController : public PlanFollowingController {
   [[nodiscard]] std::string planned_place();
   /// unsafe_here() for the robot at `place` (a room, an item or "dock"; empty: where it is).
   [[nodiscard]] bool unsafe_at(const std::string& place);
+  /// The robot as breaks_constraint() and with_robot_at() name it: declared robot 0 when the
+  /// problem declares one (its robot-in may take it as a parameter), else the implicit robot.
+  [[nodiscard]] std::optional<std::size_t> the_robot() const {
+    return problem_->robots.empty() ? std::nullopt : std::optional<std::size_t>{0};
+  }
   /// Is robot action `a` a move admissible in `state` at `t` whose end keeps every constraint
   /// with her where she is believed to be (unsafe_here())?
   [[nodiscard]] bool safe_move(std::size_t a, const std::vector<planner::Value>& state, planner::Time t);

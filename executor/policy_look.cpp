@@ -94,7 +94,7 @@ PolicyController::EscapeMove PolicyController::escape_move(const RobotCommand* a
     const RobotCommand& via = commands_[a];
     if (via.kind != CommandKind::go_to || !problem_->pool.holds(problem_->robot_actions[a].precondition, state, t, *problem_))
       continue;
-    const std::vector<planner::Value> after = with_robot_at(*problem_, options_.mapping, state, std::nullopt, via.argument);
+    const std::vector<planner::Value> after = with_robot_at(*problem_, options_.mapping, state, the_robot(), via.argument);
     for (std::size_t b = 0; b < commands_.size(); ++b) {
       const RobotCommand& move = commands_[b];
       if (b == a || &move == avoid || move.kind != CommandKind::go_to || unsafe_here(&move) ||
@@ -189,9 +189,15 @@ bool PolicyController::come_back(std::int32_t id) {
 
 std::string PolicyController::planned_place() {
   const StateMapping& m = options_.mapping;
-  const int fn = find_function(*problem_, m.robot_in, 0);
+  // robot-in, or robot-in(r) of the one declared robot.
+  int fn = find_function(*problem_, m.robot_in, 0);
+  std::vector<planner::Value> args;
+  if (fn < 0 && !problem_->robots.empty()) {
+    fn = find_function(*problem_, m.robot_in, 1);
+    args.push_back(problem_->robots.front());
+  }
   if (fn >= 0)
-    if (const planner::SlotId s = problem_->slot_of(fn, {}); s >= 0) {
+    if (const planner::SlotId s = problem_->slot_of(fn, args); s >= 0) {
       const planner::Value o = mapped_state()[static_cast<std::size_t>(s)];
       if (o >= 0 && static_cast<std::size_t>(o) < problem_->objects.size()) {
         const std::string& name = problem_->objects[static_cast<std::size_t>(o)];

@@ -85,6 +85,37 @@ TEST(Episode, HumanAwareCleansWithoutSharingARoom) {
   EXPECT_EQ(r.true_agenda, "A1");
 }
 
+// With the robot declared (type robot, robot-in(robot)) the problem is the one-robot model, and
+// its runs must be the implicit robot's. The one-robot controller's guards used to judge a move
+// by the 0-ary robot-in only, so with a declared robot no move ever looked unsafe: on the
+// afternoon sweep (160 runs) 17 runs differed, up to 1 868 s in her room against 0.
+TEST(Episode, OneDeclaredRobotRunsAsTheImplicitOne) {
+  static const Scenario declared = load("tests/data/executor/afternoon-declared-robot.yaml");
+  struct Case {
+    ControllerKind controller;
+    std::uint64_t seed;
+    double noise;
+    double sigma;
+  };
+  for (const Case& c : {Case{ControllerKind::human_aware, 15887075902813844228ULL, 0.0, 0.2},
+                        Case{ControllerKind::human_aware, 11818421563954709215ULL, 0.0, 0.4},
+                        Case{ControllerKind::oracle, 18420076662479282004ULL, 1.0, 0.2}}) {
+    EpisodeOptions o;
+    o.controller = c.controller;
+    o.seed = c.seed;
+    o.noise = c.noise;
+    o.sigma = c.sigma;
+    o.true_agenda = "A1";
+    const EpisodeResult a = run_episode(afternoon(), o);
+    const EpisodeResult b = run_episode(declared, o);
+    EXPECT_EQ(b.outcome, a.outcome) << c.seed;
+    EXPECT_EQ(b.constraint_violation_seconds, a.constraint_violation_seconds) << c.seed;
+    EXPECT_DOUBLE_EQ(b.success_degree, a.success_degree) << c.seed;
+    EXPECT_DOUBLE_EQ(b.robot_cost, a.robot_cost) << c.seed;
+    EXPECT_EQ(b.replans.size(), a.replans.size()) << c.seed;
+  }
+}
+
 TEST(Episode, NoMonitorFollowsTheFirstPolicyOnly) {
   EpisodeOptions options;
   options.recognizer = RecognizerConfig::Kind::hmm;

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "executor/command_binding.h"
+#include "executor/controller_support.h"
 #include "tests/executor/three_rooms_problem.h"
 #include "tests/planner/yaml_problem.h"
 #include "tests/sim/homes.h"
@@ -191,6 +193,47 @@ TEST(CommandBinding, UnknownActionIsAnErrorNamingIt) {
   // An override can also pick another parameter, and a missing one is an error.
   const CommandBinding bad({{"robot-clean", {CommandKind::clean, 1}}});
   EXPECT_THROW((void)bad.bind_all(*p), BindError);
+}
+
+TEST(ControllerSupport, WithOneDeclaredRobotItsPlaceIsItsRobotInSlot) {
+  // One declared robot whose robot-in takes it as a parameter (D6): the one-robot controller's
+  // guards judge a move by putting robot 0 at the move's end (with_robot_at); without the robot
+  // the 0-ary robot-in the mapping looks for does not exist, and the state would stay as it is.
+  std::string text = test::kThreeRoomsVacuum;
+  auto replace_all = [&](const std::string& from, const std::string& to) {
+    std::size_t at = 0;
+    bool found = false;
+    while ((at = text.find(from, at)) != std::string::npos) {
+      text.replace(at, from.size(), to);
+      at += to.size();
+      found = true;
+    }
+    ASSERT_TRUE(found) << from;
+  };
+  replace_all("types:\n", "types:\n  robot: {}\n");
+  replace_all("objects:\n", "objects:\n  robot: [rob]\n");
+  replace_all("robot-in: location", "robot-in(robot): location");
+  replace_all("robot-in", "robot-in(b)");
+  replace_all("robot-in(b)(robot): location", "robot-in(robot): location");
+  replace_all("\"robot-move(to: location)\"", "\"robot-move(b: robot, to: location)\"");
+  replace_all("\"robot-clean(r: room)\"", "\"robot-clean(b: robot, r: room)\"");
+  replace_all("action: robot-wait", "action: \"robot-wait(b: robot)\"");
+  replace_all("  robot-in(b): dock\n", "  robot-in(rob): dock\n");
+  replace_all("(robot-in(b)=r)", "(robot-in(rob)=r)");
+  replace_all("robot-in(b) = dock and", "robot-in(rob) = dock and");
+  replace_all("formula: \"robot-in(b) = dock\"", "formula: \"robot-in(rob) = dock\"");
+  auto p = problem_from_yaml(text);
+  ASSERT_TRUE(p) << text;
+  ASSERT_EQ(p->robots.size(), 1u);
+  const StateMapping m;
+  const std::vector<planner::Value> start = p->initial_states.front().values;
+  const std::vector<planner::Value> moved = with_robot_at(*p, m, start, 0, "r3");
+  EXPECT_NE(moved, start);
+  EXPECT_EQ(with_robot_at(*p, m, start, std::nullopt, "r3"), start);
+  // Her in r3: the robot at r3 breaks never-in-the-same-room, at the dock it does not.
+  EXPECT_TRUE(breaks_constraint(*p, m, start, 0, "r3", 0, "r3"));
+  EXPECT_FALSE(breaks_constraint(*p, m, start, 0, "r3", 0, "dock"));
+  EXPECT_FALSE(breaks_constraint(*p, m, start, 0, "r3", std::nullopt, "r3"));  // the slip the controller avoids
 }
 
 }  // namespace
