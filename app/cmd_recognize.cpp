@@ -52,7 +52,7 @@ struct RecognizeArgs {
   std::string select = "nested";
   std::string protocol = "strict";
   std::string json;
-  std::vector<std::string> models{"hmm"};  ///< hmm, softmax, crf, substates (or all)
+  std::vector<std::string> models{"hmm"};  ///< hmm, softmax, crf, substates, last-without (or all)
   int labelled_days = 0;                   ///< > 0: the semi-supervised (Baum-Welch) rows
 };
 
@@ -295,6 +295,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   std::vector<std::pair<ka::Inference, ka::NestedEvaluation>> selections;
   std::vector<bool> hsmm_selected;  // per selection: with the HSMM candidates
   std::vector<bool> timeslice_scored;  // per selection: chosen by inner timeslice accuracy alone
+  std::vector<bool> last_without_selected;  // per selection: among "last" without one sensor
   if (nested) {
     const std::vector<ka::EvaluationOptions> grid = ka::default_selection_grid();
     std::vector<ka::EvaluationOptions> grid_hsmm = grid;  // the HMM candidates plus the HSMM ones
@@ -314,6 +315,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       bool with_hsmm;
       double timeslice_weight;
       ka::NestedEvaluation result;
+      bool last_without = false;  // the candidates of ka::last_without_grid()
     };
     std::vector<Run> runs;
     for (const ka::Inference inf : infs) runs.push_back({inf, false, 0.5, {}});
@@ -321,11 +323,15 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     // may also chase timeslice accuracy alone; still chosen on training days only.
     if (protocol == ka::Protocol::Paper)
       for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}});
+    // "last" with one sensor left out, or none, chosen by the inner folds' timeslice accuracy
+    // (opt-in: 60 candidates).
+    if (wants(args, "last-without"))
+      for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}, true});
     if (hsmm) runs.push_back({ka::Inference::Viterbi, true, 0.5, {}});
     const auto run = [&](std::size_t k) {
       ka::NestedOptions no;
       no.inference = runs[k].inference;
-      no.grid = runs[k].with_hsmm ? grid_hsmm : grid;
+      no.grid = runs[k].with_hsmm ? grid_hsmm : runs[k].last_without ? ka::last_without_grid() : grid;
       no.timeslice_weight = runs[k].timeslice_weight;
       runs[k].result = ka::nested_leave_one_day_out(slices, no);
     };
@@ -346,6 +352,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       const ka::Inference inf = r.inference;
       ka::NestedEvaluation ne = std::move(r.result);
       const std::string name = r.with_hsmm                 ? "nested selection +hsmm"
+                               : r.last_without            ? "nested selection, last without a sensor"
                                : r.timeslice_weight == 1.0 ? "nested selection, timeslice score"
                                                            : "nested selection";
       row(name, inf, ne.evaluation);
@@ -360,7 +367,8 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       results.push_back(j);
       selections.emplace_back(inf, std::move(ne));
       hsmm_selected.push_back(r.with_hsmm);
-      timeslice_scored.push_back(r.timeslice_weight == 1.0);
+      timeslice_scored.push_back(r.timeslice_weight == 1.0 && !r.last_without);
+      last_without_selected.push_back(r.last_without);
     }
     for (std::size_t s = 0; s < selections.size(); ++s) {
       const auto& [inf, ne] = selections[s];
@@ -370,7 +378,8 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       std::vector<std::pair<std::string, int>> sorted(tally.begin(), tally.end());
       std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
       std::cout << "  chosen with " << ka::to_string(inf) << (hsmm_selected[s] ? " +hsmm" : "")
-                << (timeslice_scored[s] ? ", timeslice score" : "") << ":";
+                << (timeslice_scored[s] ? ", timeslice score" : "")
+                << (last_without_selected[s] ? ", last without a sensor (timeslice score)" : "") << ":";
       for (std::size_t k = 0; k < sorted.size(); ++k)
         std::cout << (k ? "," : "") << ' ' << sorted[k].first << " (" << sorted[k].second << " folds)";
       std::cout << '\n';
@@ -386,10 +395,11 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   if (!plain_best.empty())
     compared.push_back({"HMM change point + last (the paper's model)", find(plain_best, ka::Inference::Viterbi),
                         find(plain_best, ka::Inference::Forward)});
-  std::map<ka::Inference, ka::Evaluation> nested_hmm, nested_timeslice;
+  std::map<ka::Inference, ka::Evaluation> nested_hmm, nested_timeslice, nested_last_without;
   const ka::Evaluation* nested_hsmm = nullptr;
   for (std::size_t s = 0; s < selections.size(); ++s) {
     if (hsmm_selected[s]) nested_hsmm = &selections[s].second.evaluation;
+    else if (last_without_selected[s]) nested_last_without[selections[s].first] = selections[s].second.evaluation;
     else if (timeslice_scored[s]) nested_timeslice[selections[s].first] = selections[s].second.evaluation;
     else nested_hmm[selections[s].first] = selections[s].second.evaluation;
   }
@@ -399,6 +409,9 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
     compared.push_back({"nested selection, timeslice score", find(nested_timeslice, ka::Inference::Viterbi),
                         find(nested_timeslice, ka::Inference::Forward)});
   if (nested_hsmm != nullptr) compared.push_back({"nested selection +hsmm", nested_hsmm, nullptr});
+  if (!nested_last_without.empty())
+    compared.push_back({"nested selection, last without a sensor", find(nested_last_without, ka::Inference::Viterbi),
+                        find(nested_last_without, ka::Inference::Forward)});
   if (!crf_plain.empty())
     compared.push_back({"CRF change point + last", find(crf_plain, ka::Inference::Viterbi), find(crf_plain, ka::Inference::Forward)});
   if (!crf_silence.empty())
@@ -472,9 +485,10 @@ void register_recognize(CLI::App& app, int& exit_code) {
   kasteren->add_option("--models", args->models,
                         "also the discriminative models, fixed in advance: softmax (a softmax emission with the "
                         "counted chain), crf (a linear-chain CRF; about a minute per row), substates (several hidden "
-                        "states per class, label-constrained EM), all")
+                        "states per class, label-constrained EM), last-without (nested selection of \"last\" with one "
+                        "sensor left out, or none; 60 candidates), all")
       ->delimiter(',')
-      ->check(CLI::IsMember({"hmm", "softmax", "crf", "substates", "all"}))
+      ->check(CLI::IsMember({"hmm", "softmax", "crf", "substates", "last-without", "all"}))
       ->capture_default_str();
   kasteren->add_option("--labelled-days", args->labelled_days,
                         "N > 0: also count each fold on N annotated training days only and refine by Baum-Welch "

@@ -158,6 +158,10 @@ struct Slices {
   FeatureMatrix raw;        ///< slices x 14
   FeatureMatrix changepoint;
   FeatureMatrix last;
+  /// Per slice, the feature indices of the sensors changing in it, in the protocol's "last"
+  /// order (the last of them is the slice's `last`): what "last" without a sensor is computed
+  /// from (EvaluationOptions::last_without). Empty for slices built by hand.
+  std::vector<std::vector<int>> changes;
 
   /// The total number of slices.
   [[nodiscard]] std::size_t size() const { return labels.size(); }
@@ -223,7 +227,16 @@ struct EvaluationOptions {
   /// over 28 or more correlated features (a sensor's change point and last columns move together)
   /// is overconfident per slice; a weight below 1 lets the counted chain smooth over slivers.
   double emission_weight = 1.0;
+  /// A sensor ID (House A numbering) left out of "last" (0: none): where it is a slice's last
+  /// change, the protocol's next one in that slice is, else the previous slice's. A toilet flush
+  /// says she used the toilet, not where she went next, yet under the paper protocol it outranks
+  /// the door she leaves by in the same slice (the higher sensor number) and stays "last" through
+  /// hours of quiet. Needs Slices::changes; throws std::invalid_argument for an unknown sensor.
+  int last_without = 0;
 };
+
+/// "last" with sensor `sensor_id` left out (EvaluationOptions::last_without), slices x 14.
+[[nodiscard]] FeatureMatrix last_without(const Slices& slices, int sensor_id);
 
 /// The first slice count of each silence bin (0 = a change in this slice); the last bin is open.
 /// Roughly a factor 3 apart, fixed before any measurement.

@@ -95,9 +95,13 @@ Slices discretise_paper(const HouseData& data, int slice_seconds) {
     mark(off, k);
   }
   int current = -1;
+  s.changes.assign(static_cast<std::size_t>(count), {});
   for (Eigen::Index k = 0; k < total; ++k) {
     if (changed[static_cast<std::size_t>(k)] >= 0) current = changed[static_cast<std::size_t>(k)];
     if (current >= 0) s.last(k, current) = 1.0;
+    // The sensors changing here in rule 4's order: by sensor number, the highest last.
+    for (Eigen::Index f = 0; f < sensors; ++f)
+      if (s.changepoint(k, f) != 0.0) s.changes[static_cast<std::size_t>(k)].push_back(static_cast<int>(f));
   }
 
   s.labels.assign(static_cast<std::size_t>(count), 0);

@@ -133,9 +133,13 @@ Slices discretise(const HouseData& data, int slice_seconds) {
             [](const Change& a, const Change& b) { return std::tie(a.time, a.sensor) < std::tie(b.time, b.sensor); });
   std::size_t next = 0;
   int current = -1;
+  s.changes.assign(static_cast<std::size_t>(total), {});
   for (Eigen::Index k = 0; k < total; ++k) {
     const std::int64_t slice_end = s.start + (k + 1) * slice_seconds;
-    while (next < changes.size() && changes[next].time < slice_end) current = changes[next++].sensor;
+    for (; next < changes.size() && changes[next].time < slice_end; ++next) {
+      current = changes[next].sensor;
+      s.changes[static_cast<std::size_t>(k)].push_back(current);
+    }
     if (current >= 0) s.last(k, current) = 1.0;
   }
 
@@ -191,7 +195,14 @@ double class_accuracy(const Eigen::MatrixXi& confusion) {
 }
 
 FeatureMatrix feature_matrix(const Slices& slices, const EvaluationOptions& options) {
-  const FeatureMatrix base = slices.features(options.representation);
+  FeatureMatrix base = slices.features(options.representation);
+  FeatureMatrix last_columns;  // slices.last, or last without options.last_without
+  if (options.last_without != 0) {
+    last_columns = last_without(slices, options.last_without);
+    if (options.representation == Representation::Last) base = last_columns;
+    if (options.representation == Representation::ChangePointLast) base.rightCols(last_columns.cols()) = last_columns;
+  }
+  const FeatureMatrix& last_of = options.last_without != 0 ? last_columns : slices.last;
   if (options.hour_bins < 0 || (options.hour_bins > 0 && slices.slices_per_day % options.hour_bins != 0))
     throw std::invalid_argument("hour bins must divide the " + std::to_string(slices.slices_per_day) +
                                 " slices of a day, got " + std::to_string(options.hour_bins));
@@ -217,8 +228,8 @@ FeatureMatrix feature_matrix(const Slices& slices, const EvaluationOptions& opti
       if (options.silence) x(t, col0 + bin) = 1.0;
       if (options.last_silence) {
         Eigen::Index last = sensors;  // no sensor has changed yet
-        slices.last.row(t).maxCoeff(&last);
-        if (slices.last.row(t).sum() == 0.0) last = sensors;
+        last_of.row(t).maxCoeff(&last);
+        if (last_of.row(t).sum() == 0.0) last = sensors;
         x(t, pair0 + last * silence_bins + bin) = 1.0;
       }
     }
@@ -226,11 +237,31 @@ FeatureMatrix feature_matrix(const Slices& slices, const EvaluationOptions& opti
   return x;
 }
 
+FeatureMatrix last_without(const Slices& slices, int sensor_id) {
+  const int left_out = sensor_index(sensor_id);
+  if (left_out < 0) throw std::invalid_argument("last without sensor " + std::to_string(sensor_id) + ": not a House A sensor");
+  if (slices.changes.size() != slices.size())
+    throw std::invalid_argument("last without a sensor needs the slices' changes (Slices::changes)");
+  FeatureMatrix out = FeatureMatrix::Zero(slices.last.rows(), slices.last.cols());
+  int current = -1;
+  for (std::size_t t = 0; t < slices.size(); ++t) {
+    const std::vector<int>& c = slices.changes[t];
+    for (auto it = c.rbegin(); it != c.rend(); ++it)
+      if (*it != left_out) {
+        current = *it;
+        break;
+      }
+    if (current >= 0) out(static_cast<Eigen::Index>(t), current) = 1.0;
+  }
+  return out;
+}
+
 std::string describe(const EvaluationOptions& o) {
   std::string s(to_string(o.representation));
   if (o.hour_bins > 0) s += "+hour" + std::to_string(o.hour_bins);
   if (o.silence) s += "+silence";
   if (o.last_silence) s += "+lastxsilence";
+  if (o.last_without != 0) s += " last-without-" + std::to_string(o.last_without);
   if (o.emission_weight != 1.0) {
     char buf[32];
     std::snprintf(buf, sizeof buf, " w=%g", o.emission_weight);

@@ -18,8 +18,8 @@ Eigen::MatrixXi confusion_of(const std::vector<int>& truth, const std::vector<in
 }
 
 /// The features of a candidate, which decide which DayCounts it uses.
-std::tuple<int, int, bool, bool> feature_key(const EvaluationOptions& o) {
-  return {static_cast<int>(o.representation), o.hour_bins, o.silence, o.last_silence};
+std::tuple<int, int, bool, bool, int> feature_key(const EvaluationOptions& o) {
+  return {static_cast<int>(o.representation), o.hour_bins, o.silence, o.last_silence, o.last_without};
 }
 
 }  // namespace
@@ -110,6 +110,24 @@ std::vector<EvaluationOptions> selection_grid(const std::vector<Representation>&
   return grid;
 }
 
+std::vector<EvaluationOptions> last_without_grid() {
+  std::vector<EvaluationOptions> grid;
+  std::vector<int> left_out{0};
+  left_out.insert(left_out.end(), kSensorIds.begin(), kSensorIds.end());
+  for (const int sensor : left_out)
+    for (const double a : {1.0, 0.1})
+      for (const int hours : {0, 24}) {
+        EvaluationOptions o;
+        o.representation = Representation::ChangePointLast;
+        o.counting.initial_pseudocount = o.counting.transition_pseudocount = o.counting.emission_pseudocount = a;
+        o.hour_bins = hours;
+        o.silence = true;
+        o.last_without = sensor;
+        grid.push_back(o);
+      }
+  return grid;
+}
+
 std::vector<EvaluationOptions> hsmm_selection_grid() {
   std::vector<EvaluationOptions> grid;
   for (const double a : {1.0, 0.1})
@@ -145,7 +163,7 @@ NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOpti
   if (slices.days < 3) throw std::invalid_argument("nested leave-one-day-out needs at least three days");
   if (options.grid.empty()) throw std::invalid_argument("nested selection needs at least one candidate");
   // One DayCounts per distinct feature configuration; candidates differing in pseudocounts share it.
-  std::map<std::tuple<int, int, bool, bool>, DayCounts> counts;
+  std::map<std::tuple<int, int, bool, bool, int>, DayCounts> counts;
   for (const EvaluationOptions& c : options.grid)
     if (counts.find(feature_key(c)) == counts.end()) counts.emplace(feature_key(c), DayCounts(slices, c));
 

@@ -68,6 +68,11 @@ using FoldObserver = std::function<void(int outer, int evaluated, const std::vec
 /// without and with the silence feature, pseudocount 1 or 0.1 (initial, transition and emission
 /// alike); 20 per representation, simplest first (ties go to the first).
 [[nodiscard]] std::vector<EvaluationOptions> selection_grid(const std::vector<Representation>& representations);
+/// "last" with one sensor left out, or none (EvaluationOptions::last_without): changepoint+last
+/// with silence (every fold of House A chooses it), hour bins 0 or 24, pseudocount 1 or 0.1, and
+/// none or each of the 14 sensors left out of last: 60 candidates, the full last first (ties go
+/// to it). Which sensor, if any, is for the inner folds to say.
+[[nodiscard]] std::vector<EvaluationOptions> last_without_grid();
 /// The explicit-duration candidates: changepoint+last with silence, hour bins 0 or 24, pseudocount 1
 /// or 0.1, each with Inference::HsmmViterbi (4 candidates: the HSMM decodes cost about 20 times an
 /// HMM Viterbi, so the hour-bin menu is cut to none or the hour of day, fixed before measuring).

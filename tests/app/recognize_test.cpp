@@ -64,6 +64,15 @@ TEST(RecognizeCommand, BadOptionsAreBadInput) {
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.output, "--representation")) << r.output;
   EXPECT_EQ(run_cohabit("recognize kasteren . --inference smoothing").code, 2);
+  const CliResult model = run_cohabit("recognize kasteren . --models last-withou");
+  EXPECT_EQ(model.code, 2);
+  EXPECT_TRUE(contains(model.output, "--models")) << model.output;
+  // Every model the help lists is accepted (the folder is what is wrong here).
+  for (const char* m : {"hmm", "softmax", "crf", "substates", "last-without", "all"}) {
+    const CliResult ok = run_cohabit(std::string("recognize kasteren /nonexistent/kasteren-house-a --models ") + m);
+    EXPECT_EQ(ok.code, 2) << m;
+    EXPECT_EQ(ok.output, "/nonexistent/kasteren-house-a: error: no such folder\n") << m;
+  }
 }
 
 TEST(RecognizeCommand, HelpNamesTheOptions) {

@@ -134,6 +134,59 @@ TEST(KasterenPaper, LastTakesTheHighestSensorNumberOfASlice) {
   EXPECT_EQ(last_id(strict, (23 * 60 + 57)), 5);
 }
 
+/// The ID of the sensor set in row t of a last-like matrix, or 0.
+int id_in(const FeatureMatrix& m, Eigen::Index t) {
+  for (Eigen::Index k = 0; k < m.cols(); ++k)
+    if (m(t, k) != 0.0) return kSensorIds[static_cast<std::size_t>(k)];
+  return 0;
+}
+
+TEST(KasterenPaper, LastWithoutASensorTakesTheNextChangeOfItsSliceOrKeepsThePrevious) {
+  const Slices s = discretise_paper(two_days());
+  ASSERT_EQ(s.changes.size(), s.size());
+  EXPECT_EQ(s.changes[6], (std::vector<int>{sensor_index(5), sensor_index(14)}));  // rule 4's order
+  const FeatureMatrix no_flush = last_without(s, 14);
+  const FeatureMatrix no_fridge = last_without(s, 8);
+  const FeatureMatrix no_bedroom = last_without(s, 24);
+  for (Eigen::Index t = 0; t < 56; ++t) {
+    const int last = last_id(s, t);
+    // The flush shared slice 6 with the toilet door: without it, the door.
+    EXPECT_EQ(id_in(no_flush, t), last == 14 ? 5 : last) << t;
+    // The fridge was alone in its slices: without it, the flush before it stays last.
+    EXPECT_EQ(id_in(no_fridge, t), last == 8 ? 14 : last) << t;
+    // The bedroom door was the first change: without it, nothing until slice 6.
+    EXPECT_EQ(id_in(no_bedroom, t), last == 24 ? 0 : last) << t;
+  }
+  // A sensor that never changes leaves last as it is.
+  EXPECT_EQ(last_without(s, 1), s.last);
+  // In the features: only the last columns change, and the (last, silence) pair follows them.
+  EvaluationOptions o{Representation::ChangePointLast, Inference::Viterbi, {}};
+  o.last_silence = true;
+  const FeatureMatrix plain = feature_matrix(s, o);
+  o.last_without = 14;
+  const FeatureMatrix x = feature_matrix(s, o);
+  EXPECT_EQ(x.leftCols(14), plain.leftCols(14));
+  EXPECT_EQ(x.middleCols(14, 14), no_flush);
+  EXPECT_EQ(x(6, 28 + static_cast<Eigen::Index>(sensor_index(5)) * 7 + 0), 1.0);  // (toilet door, a change now)
+  EXPECT_EQ(describe(o), "changepoint+last+lastxsilence last-without-14");
+  // The strict protocol keeps its changes in time order: the door after the flush.
+  const Slices strict = discretise(two_days());
+  const auto minute = static_cast<std::size_t>(23 * 60 + 56);
+  EXPECT_EQ(strict.changes[minute], (std::vector<int>{sensor_index(14), sensor_index(14)}));
+  EXPECT_EQ(strict.changes[minute + 1], (std::vector<int>{sensor_index(5), sensor_index(5)}));
+  EXPECT_EQ(id_in(last_without(strict, 5), static_cast<Eigen::Index>(minute + 1)), 14);
+  // Bad input.
+  EXPECT_THROW((void)last_without(s, 2), std::invalid_argument);
+  Slices by_hand = s;
+  by_hand.changes.clear();
+  EXPECT_THROW((void)last_without(by_hand, 14), std::invalid_argument);
+  // The selection family: none first, then each sensor, 60 candidates with silence on.
+  const std::vector<EvaluationOptions> grid = last_without_grid();
+  ASSERT_EQ(grid.size(), 60u);
+  EXPECT_EQ(grid.front().last_without, 0);
+  for (const EvaluationOptions& c : grid) EXPECT_TRUE(c.silence);
+}
+
 TEST(KasterenPaper, PartialDaysGoThroughLeaveOneDayOut) {
   const Slices s = discretise(two_days(), Protocol::Paper);
   const Evaluation ev = leave_one_day_out(s, {Representation::ChangePointLast, Inference::Forward, {}});
@@ -208,6 +261,18 @@ TEST(KasterenPaper, RealDataSpanAndThePlainModel) {
   // An independent re-implementation with the authors' slicing gets 91.6 / 79.3 (issue 16).
   EXPECT_NEAR(ev.timeslice_accuracy, 0.916, 0.01);
   EXPECT_NEAR(ev.class_accuracy, 0.793, 0.015);
+  // docs/recognition.md: with silence, and the toilet flush left out of last, 94.85 / 81.69
+  // offline and 94.30 / 79.47 online (with the flush in last: 93.84 / 81.57, 93.25 / 79.55).
+  EvaluationOptions o{Representation::ChangePointLast, Inference::Viterbi, {}};
+  o.silence = true;
+  o.last_without = 14;
+  const Evaluation offline = leave_one_day_out(s, o);
+  EXPECT_NEAR(offline.timeslice_accuracy, 0.9485, 0.0005);
+  EXPECT_NEAR(offline.class_accuracy, 0.8169, 0.0005);
+  o.inference = Inference::Forward;
+  const Evaluation online = leave_one_day_out(s, o);
+  EXPECT_NEAR(online.timeslice_accuracy, 0.9430, 0.0005);
+  EXPECT_NEAR(online.class_accuracy, 0.7947, 0.0005);
 }
 
 }  // namespace
