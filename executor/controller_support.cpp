@@ -143,6 +143,22 @@ std::vector<planner::Value> with_robot_at(const planner::Problem& problem, const
   return state;
 }
 
+std::string robot_place_in(const planner::Problem& problem, const StateMapping& mapping,
+                           const std::vector<planner::Value>& state, std::optional<std::size_t> robot) {
+  const int robot_in_of = robot ? find_function(problem, mapping.robot_in, 1) : -1;
+  const bool per_robot = robot_in_of >= 0 && *robot < problem.robots.size();
+  const int fn = per_robot ? robot_in_of : find_function(problem, mapping.robot_in, 0);
+  if (fn < 0) return {};
+  std::vector<planner::Value> args;
+  if (per_robot) args.push_back(problem.robots[*robot]);
+  const planner::SlotId s = problem.slot_of(fn, args);
+  if (s < 0) return {};
+  const planner::Value o = state[static_cast<std::size_t>(s)];
+  if (o < 0 || static_cast<std::size_t>(o) >= problem.objects.size()) return {};
+  const std::string& name = problem.objects[static_cast<std::size_t>(o)];
+  return name == mapping.dock_object ? std::string("dock") : name;
+}
+
 bool breaks_constraint(const planner::Problem& problem, const StateMapping& mapping, std::vector<planner::Value> state,
                        planner::Time t, const std::string& human_place, std::optional<std::size_t> robot,
                        const std::string& robot_place) {

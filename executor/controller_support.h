@@ -78,6 +78,12 @@ class HumanObservations {
                                                         std::vector<planner::Value> state, std::optional<std::size_t> robot,
                                                         const std::string& robot_place);
 
+/// Where `state` has the robot, in the planner's terms: its robot-in object's name ("dock" for
+/// the mapping's dock object), read as with_robot_at() writes it; "" when the problem has no such
+/// slot or value.
+[[nodiscard]] std::string robot_place_in(const planner::Problem& problem, const StateMapping& mapping,
+                                         const std::vector<planner::Value>& state, std::optional<std::size_t> robot);
+
 /// Whether `state` (the world mapped) breaks one of `problem`'s constraints at planner time `t`,
 /// each judged afresh from that one state, once the human stands at `human_place` (a room; false
 /// when the problem cannot put her there) and, for a non-empty `robot_place` (a room, an item or

@@ -73,18 +73,7 @@ bool JointController::in_her_way(std::size_t r) {
 std::string JointController::planned_place(std::size_t r) { return planned_place(r, mapped_state()); }
 
 std::string JointController::planned_place(std::size_t r, const std::vector<planner::Value>& state) const {
-  const StateMapping& m = options_.mapping;
-  const int fn = find_function(*problem_, m.robot_in, 1);
-  if (fn >= 0) {
-    const planner::Value arg[] = {problem_->robots[r]};
-    if (const planner::SlotId s = problem_->slot_of(fn, arg); s >= 0) {
-      const planner::Value o = state[static_cast<std::size_t>(s)];
-      if (o >= 0 && static_cast<std::size_t>(o) < problem_->objects.size()) {
-        const std::string& name = problem_->objects[static_cast<std::size_t>(o)];
-        return name == m.dock_object ? std::string("dock") : name;
-      }
-    }
-  }
+  if (std::string place = robot_place_in(*problem_, options_.mapping, state, r); !place.empty()) return place;
   return sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot_number(r)));
 }
 

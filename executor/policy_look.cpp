@@ -188,22 +188,8 @@ bool PolicyController::come_back(std::int32_t id) {
 }
 
 std::string PolicyController::planned_place() {
-  const StateMapping& m = options_.mapping;
-  // robot-in, or robot-in(r) of the one declared robot.
-  int fn = find_function(*problem_, m.robot_in, 0);
-  std::vector<planner::Value> args;
-  if (fn < 0 && !problem_->robots.empty()) {
-    fn = find_function(*problem_, m.robot_in, 1);
-    args.push_back(problem_->robots.front());
-  }
-  if (fn >= 0)
-    if (const planner::SlotId s = problem_->slot_of(fn, args); s >= 0) {
-      const planner::Value o = mapped_state()[static_cast<std::size_t>(s)];
-      if (o >= 0 && static_cast<std::size_t>(o) < problem_->objects.size()) {
-        const std::string& name = problem_->objects[static_cast<std::size_t>(o)];
-        return name == m.dock_object ? std::string("dock") : name;
-      }
-    }
+  if (std::string place = robot_place_in(*problem_, options_.mapping, mapped_state(), the_robot()); !place.empty())
+    return place;
   return sim::room_name_at(sim_.plan(), sim_.world().position(sim::Agent::robot));
 }
 

@@ -34,6 +34,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -311,5 +312,11 @@ struct Evaluation {
 /// Fills a confusion matrix, the pooled and fold-mean figures of `ev` from its folds' confusion
 /// matrices (`fold_confusions[k]` belongs to ev.folds[k]).
 void summarise(Evaluation& ev, const std::vector<Eigen::MatrixXi>& fold_confusions);
+
+/// Leave one day out with any model: `infer(d)` trains on every day but d and returns day d's
+/// inferred classes; the result is summarised with `options` as its configuration. The fold loop
+/// every model shares (the counted HMM, substates, the softmax hybrid, the CRF).
+[[nodiscard]] Evaluation evaluate_folds(const Slices& slices, const EvaluationOptions& options,
+                                        const std::function<std::vector<int>(int day)>& infer);
 
 }  // namespace cohabit::recognition::kasteren

@@ -302,21 +302,13 @@ double crf_objective(const Slices& slices, const SparseRows& x, const CrfModel& 
 Evaluation crf_leave_one_day_out(const Slices& slices, const CrfOptions& options, Inference inference) {
   if (slices.days < 2) throw std::invalid_argument("leave one day out needs at least two days");
   const SparseRows x = discriminative_features(slices, options.features);
-  Evaluation ev;
-  ev.options = options.features.features;
-  ev.options.inference = inference;
-  std::vector<Eigen::MatrixXi> confusions;
-  for (int day = 0; day < slices.days; ++day) {
-    const std::vector<int> train = all_days_but(slices, day);
+  EvaluationOptions described = options.features.features;
+  described.inference = inference;
+  return evaluate_folds(slices, described, [&](int day) {
     // Every fold starts from zero: a start trained on other folds would have seen this test day.
-    const CrfModel m = train_crf(slices, x, train, options);
-    confusions.push_back(day_confusion(slices, day, crf_infer(slices, x, m, day, inference, options.bias_power)));
-    FoldResult r;
-    r.day = day;
-    ev.folds.push_back(r);
-  }
-  summarise(ev, confusions);
-  return ev;
+    const CrfModel m = train_crf(slices, x, all_days_but(slices, day), options);
+    return crf_infer(slices, x, m, day, inference, options.bias_power);
+  });
 }
 
 }  // namespace cohabit::recognition::kasteren

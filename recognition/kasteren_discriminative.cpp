@@ -239,22 +239,15 @@ Evaluation leave_one_day_out(const Slices& slices, const DiscriminativeOptions& 
   if (slices.days < 2) throw std::invalid_argument("leave one day out needs at least two days");
   const SparseRows x = discriminative_features(slices, options);
   const DayCounts chain_counts(slices, EvaluationOptions{});
-  Evaluation ev;
-  ev.options = options.features;
-  ev.options.inference = inference;
-  std::vector<Eigen::MatrixXi> confusions;
-  for (int day = 0; day < slices.days; ++day) {
+  EvaluationOptions described = options.features;
+  described.inference = inference;
+  return evaluate_folds(slices, described, [&](int day) {
     const std::vector<int> train = all_days_but(slices, day);
     // Every fold starts from zero: a start trained on other folds would have seen this test day.
     const SoftmaxModel m = train_softmax(slices, x, train, options);
     const BernoulliHmm chain = chain_counts.model(train, options.features.counting);
-    confusions.push_back(day_confusion(slices, day, infer_weighted(chain.hmm, hybrid_scores(slices, x, m, day, options.prior_power), inference)));
-    FoldResult r;
-    r.day = day;
-    ev.folds.push_back(r);
-  }
-  summarise(ev, confusions);
-  return ev;
+    return infer_weighted(chain.hmm, hybrid_scores(slices, x, m, day, options.prior_power), inference);
+  });
 }
 
 std::vector<DiscriminativeOptions> discriminative_grid() {

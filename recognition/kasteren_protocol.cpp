@@ -353,13 +353,30 @@ void summarise(Evaluation& ev, const std::vector<Eigen::MatrixXi>& fold_confusio
   }
 }
 
-Evaluation leave_one_day_out(const Slices& slices, const EvaluationOptions& options) {
+Evaluation evaluate_folds(const Slices& slices, const EvaluationOptions& options,
+                          const std::function<std::vector<int>(int day)>& infer) {
   if (slices.days < 2) throw std::invalid_argument("leave-one-day-out needs at least two days");
-  const FeatureMatrix x = feature_matrix(slices, options);
   Evaluation ev;
   ev.options = options;
   std::vector<Eigen::MatrixXi> confusions;
   for (int test = 0; test < slices.days; ++test) {
+    const std::vector<int> inferred = infer(test);
+    Eigen::MatrixXi fold = Eigen::MatrixXi::Zero(kClasses, kClasses);
+    const std::size_t first = slices.day_begin(test);
+    for (std::size_t t = 0; t < inferred.size(); ++t) ++fold(slices.labels[first + t], inferred[t]);
+    FoldResult r;
+    r.day = test;
+    ev.folds.push_back(r);
+    confusions.push_back(fold);
+  }
+  summarise(ev, confusions);
+  return ev;
+}
+
+Evaluation leave_one_day_out(const Slices& slices, const EvaluationOptions& options) {
+  if (slices.days < 2) throw std::invalid_argument("leave-one-day-out needs at least two days");
+  const FeatureMatrix x = feature_matrix(slices, options);
+  return evaluate_folds(slices, options, [&](int test) {
     std::vector<LabelledSequence> train;
     for (int d = 0; d < slices.days; ++d)
       if (d != test) train.push_back({&slices.labels, slices.day_begin(d), slices.day_length(d), &x});
@@ -368,25 +385,12 @@ Evaluation leave_one_day_out(const Slices& slices, const EvaluationOptions& opti
     const std::size_t per_day = slices.day_length(test);
     const auto first = static_cast<Eigen::Index>(slices.day_begin(test));
     const FeatureMatrix day = x.middleRows(first, static_cast<Eigen::Index>(per_day));
-    std::vector<int> inferred;
-    if (options.inference == Inference::HsmmViterbi) {
-      std::vector<int> days;
-      for (int d = 0; d < slices.days; ++d)
-        if (d != test) days.push_back(d);
-      inferred = infer_day_hsmm(model, count_hsmm(slices, days, hsmm_options(options.counting, slices.slices_per_day)), day);
-    } else {
-      inferred = infer_day(model, day, options.inference, options.emission_weight);
-    }
-    Eigen::MatrixXi fold = Eigen::MatrixXi::Zero(kClasses, kClasses);
-    for (std::size_t t = 0; t < per_day; ++t)
-      ++fold(slices.labels[static_cast<std::size_t>(first) + t], inferred[t]);
-    FoldResult r;
-    r.day = test;
-    ev.folds.push_back(r);
-    confusions.push_back(fold);
-  }
-  summarise(ev, confusions);
-  return ev;
+    if (options.inference != Inference::HsmmViterbi) return infer_day(model, day, options.inference, options.emission_weight);
+    std::vector<int> days;
+    for (int d = 0; d < slices.days; ++d)
+      if (d != test) days.push_back(d);
+    return infer_day_hsmm(model, count_hsmm(slices, days, hsmm_options(options.counting, slices.slices_per_day)), day);
+  });
 }
 
 }  // namespace cohabit::recognition::kasteren

@@ -138,20 +138,12 @@ std::vector<int> infer_classes(const SubstateModel& m, const FeatureMatrix& day,
 Evaluation substate_leave_one_day_out(const Slices& slices, const EvaluationOptions& features, const SubstateOptions& options) {
   if (slices.days < 2) throw std::invalid_argument("leave-one-day-out needs at least two days");
   const FeatureMatrix x = feature_matrix(slices, features);
-  Evaluation ev;
-  ev.options = features;
-  std::vector<Eigen::MatrixXi> confusions;
-  for (int test = 0; test < slices.days; ++test) {
+  return evaluate_folds(slices, features, [&](int test) {
     const SubstateModel model = train_substates(slices, x, all_days_but(slices, test), features.counting, options);
     const auto first = static_cast<Eigen::Index>(slices.day_begin(test));
     const auto length = static_cast<Eigen::Index>(slices.day_length(test));
-    confusions.push_back(day_confusion(slices, test, infer_classes(model, x.middleRows(first, length), features.inference)));
-    FoldResult r;
-    r.day = test;
-    ev.folds.push_back(r);
-  }
-  summarise(ev, confusions);
-  return ev;
+    return infer_classes(model, x.middleRows(first, length), features.inference);
+  });
 }
 
 }  // namespace cohabit::recognition::kasteren
