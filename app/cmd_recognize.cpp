@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <tuple>
@@ -33,6 +34,7 @@
 #include "recognition/kasteren.h"
 #include "recognition/kasteren_crf.h"
 #include "recognition/kasteren_discriminative.h"
+#include "recognition/kasteren_substate_selection.h"
 #include "recognition/kasteren_substates.h"
 #include "recognition/kasteren_published.h"
 #include "recognition/kasteren_selection.h"
@@ -52,7 +54,9 @@ struct RecognizeArgs {
   std::string select = "nested";
   std::string protocol = "strict";
   std::string json;
-  std::vector<std::string> models{"hmm"};  ///< hmm, softmax, crf, substates, last-without (or all)
+  /// hmm, softmax, crf, substates, last-without, nested-substates (or all); empty: hmm, and under
+  /// the paper protocol nested-substates too (resolved in run_recognize_kasteren)
+  std::vector<std::string> models;
   int labelled_days = 0;                   ///< > 0: the semi-supervised (Baum-Welch) rows
 };
 
@@ -88,8 +92,13 @@ nlohmann::json to_json(const ka::Evaluation& ev, const ka::Slices& slices) {
   return j;
 }
 
-int run_recognize_kasteren(const RecognizeArgs& args) {
+int run_recognize_kasteren(RecognizeArgs args) {
   const auto started = std::chrono::steady_clock::now();
+  // Under the paper protocol the default shows the model that beats the published HMM as well.
+  if (args.models.empty()) {
+    args.models = {"hmm"};
+    if (args.protocol == "paper") args.models.emplace_back("nested-substates");
+  }
   ka::HouseData data;
   try {
     data = ka::load_house_a(args.dir);
@@ -135,7 +144,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
             << "HMM over " << ka::kClasses << " states (idle + 7 activities), naive-Bayes Bernoulli emissions, "
             << "parameters by counting (pseudocount " << args.pseudocount << ");\n"
             << "leave one day out: " << slices.days << " folds, each test day unseen in training\n\n";
-  std::cout << pad("configuration", 34) << pad("inference", 10) << pad("timeslice", 11, true) << pad("class", 8, true)
+  std::cout << pad("configuration", 46) << pad("inference", 10) << pad("timeslice", 11, true) << pad("class", 8, true)
             << "   (mean over folds: timeslice, class)   published HMM\n";
 
   recognition::CountingOptions counting;
@@ -145,7 +154,7 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   // `plain`: the row has a published counterpart, of `model` (Tables 3 and 6), printed beside it.
   const auto row = [](const std::string& name, ka::Inference inf, const ka::Evaluation& ev, bool plain = false,
                       std::string_view model = "HMM") {
-    std::cout << pad(name + " ", 34) << pad(std::string(ka::to_string(inf)) + " ", 10) << pad(percent(ev.timeslice_accuracy), 11, true)
+    std::cout << pad(name + " ", 46) << pad(std::string(ka::to_string(inf)) + " ", 10) << pad(percent(ev.timeslice_accuracy), 11, true)
               << pad(percent(ev.class_accuracy), 8, true) << "   (" << percent(ev.fold_mean_timeslice) << ", "
               << percent(ev.fold_mean_class) << ")";
     // Only the plain representations have a published counterpart (Tables 3 and 6).
@@ -296,6 +305,9 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   std::vector<bool> hsmm_selected;  // per selection: with the HSMM candidates
   std::vector<bool> timeslice_scored;  // per selection: chosen by inner timeslice accuracy alone
   std::vector<bool> last_without_selected;  // per selection: among "last" without one sensor
+  // The two-stage selections (last without a sensor, then a class split), by inference.
+  std::map<ka::Inference, ka::Evaluation> nested_split;
+  std::vector<std::pair<ka::Inference, std::vector<std::vector<int>>>> split_choices;
   if (nested) {
     const std::vector<ka::EvaluationOptions> grid = ka::default_selection_grid();
     std::vector<ka::EvaluationOptions> grid_hsmm = grid;  // the HMM candidates plus the HSMM ones
@@ -316,6 +328,8 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       double timeslice_weight;
       ka::NestedEvaluation result;
       bool last_without = false;  // the candidates of ka::last_without_grid()
+      bool split = false;         // and then a class split (ka::nested_substates)
+      ka::NestedSubstateEvaluation two_stage{};
     };
     std::vector<Run> runs;
     for (const ka::Inference inf : infs) runs.push_back({inf, false, 0.5, {}});
@@ -325,28 +339,43 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}});
     // "last" with one sensor left out, or none, chosen by the inner folds' timeslice accuracy
     // (opt-in: 60 candidates).
-    if (wants(args, "last-without"))
-      for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}, true});
+    // With a class split after it (nested-substates), the first stage is the same selection, so
+    // its row comes from the two-stage run.
+    const bool split = wants(args, "nested-substates");
+    if (split || wants(args, "last-without"))
+      for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}, true, split});
     if (hsmm) runs.push_back({ka::Inference::Viterbi, true, 0.5, {}});
     const auto run = [&](std::size_t k) {
       ka::NestedOptions no;
       no.inference = runs[k].inference;
       no.grid = runs[k].with_hsmm ? grid_hsmm : runs[k].last_without ? ka::last_without_grid() : grid;
       no.timeslice_weight = runs[k].timeslice_weight;
-      runs[k].result = ka::nested_leave_one_day_out(slices, no);
+      if (runs[k].split) {
+        ka::NestedSubstateOptions so;
+        so.features = no;
+        runs[k].two_stage = ka::nested_substates(slices, so);
+        runs[k].result = runs[k].two_stage.features;
+      } else {
+        runs[k].result = ka::nested_leave_one_day_out(slices, no);
+      }
     };
-    const auto run_range = [&](std::size_t from, std::size_t to) {
-      for (std::size_t k = from; k < to; ++k) run(k);
+    // Two workers take the runs longest first (the two-stage ones, then the HSMM one, then the
+    // rest, by index); each writes only its own run, so the output does not depend on the
+    // scheduling.
+    std::vector<std::size_t> order(runs.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    const auto cost = [&](std::size_t k) { return runs[k].split ? 2 : runs[k].with_hsmm ? 1 : 0; };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t i = next++; i < order.size(); i = next++) run(order[i]);
     };
-    // Thread split: the HSMM run (last) alone if there is one, else the last run alone.
-    const std::size_t split = runs.size() > 1 ? runs.size() - 1 : runs.size();
     std::vector<std::thread> workers;
     try {
-      if (split < runs.size()) workers.emplace_back(run_range, split, runs.size());
-    } catch (const std::system_error&) {  // no threads here: run it in this one
-      run_range(split, runs.size());
+      workers.emplace_back(work);
+    } catch (const std::system_error&) {  // no threads here: this one does it all
     }
-    run_range(0, split);
+    work();
     for (std::thread& w : workers) w.join();
     for (Run& r : runs) {
       const ka::Inference inf = r.inference;
@@ -365,6 +394,21 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
         j["folds"][k]["inner_score"] = ne.inner_score[k];
       }
       results.push_back(j);
+      if (r.split) {
+        const std::string two = "nested, last without a sensor + class split";
+        row(two, inf, r.two_stage.evaluation);
+        nlohmann::json t = to_json(r.two_stage.evaluation, slices);
+        t["variant"] = two;
+        t["configuration"] = two;
+        for (std::size_t k = 0; k < r.two_stage.split.size(); ++k) {
+          t["folds"][k]["chosen"] = ka::describe(r.two_stage.features.chosen[k]);
+          t["folds"][k]["chosen_split"] = r.two_stage.split[k];
+          t["folds"][k]["inner_score"] = r.two_stage.inner_score[k];
+        }
+        results.push_back(t);
+        nested_split[inf] = r.two_stage.evaluation;
+        split_choices.emplace_back(inf, r.two_stage.split);
+      }
       selections.emplace_back(inf, std::move(ne));
       hsmm_selected.push_back(r.with_hsmm);
       timeslice_scored.push_back(r.timeslice_weight == 1.0 && !r.last_without);
@@ -380,6 +424,17 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
       std::cout << "  chosen with " << ka::to_string(inf) << (hsmm_selected[s] ? " +hsmm" : "")
                 << (timeslice_scored[s] ? ", timeslice score" : "")
                 << (last_without_selected[s] ? ", last without a sensor (timeslice score)" : "") << ":";
+      for (std::size_t k = 0; k < sorted.size(); ++k)
+        std::cout << (k ? "," : "") << ' ' << sorted[k].first << " (" << sorted[k].second << " folds)";
+      std::cout << '\n';
+    }
+    for (const auto& [inf, chosen] : split_choices) {
+      std::map<std::string, int> tally;
+      for (const std::vector<int>& c : chosen) ++tally[ka::describe_split(c)];
+      std::vector<std::pair<std::string, int>> sorted(tally.begin(), tally.end());
+      std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+      std::cout << "  class split chosen with " << ka::to_string(inf) << " (timeslice score, " << ka::substate_split_grid().size()
+                << " splits):";
       for (std::size_t k = 0; k < sorted.size(); ++k)
         std::cout << (k ? "," : "") << ' ' << sorted[k].first << " (" << sorted[k].second << " folds)";
       std::cout << '\n';
@@ -412,6 +467,9 @@ int run_recognize_kasteren(const RecognizeArgs& args) {
   if (!nested_last_without.empty())
     compared.push_back({"nested selection, last without a sensor", find(nested_last_without, ka::Inference::Viterbi),
                         find(nested_last_without, ka::Inference::Forward)});
+  if (!nested_split.empty())
+    compared.push_back({"nested, last without a sensor + class split", find(nested_split, ka::Inference::Viterbi),
+                        find(nested_split, ka::Inference::Forward)});
   if (!crf_plain.empty())
     compared.push_back({"CRF change point + last", find(crf_plain, ka::Inference::Viterbi), find(crf_plain, ka::Inference::Forward)});
   if (!crf_silence.empty())
@@ -486,10 +544,11 @@ void register_recognize(CLI::App& app, int& exit_code) {
                         "also the discriminative models, fixed in advance: softmax (a softmax emission with the "
                         "counted chain), crf (a linear-chain CRF; about a minute per row), substates (several hidden "
                         "states per class, label-constrained EM), last-without (nested selection of \"last\" with one "
-                        "sensor left out, or none; 60 candidates), all")
+                        "sensor left out, or none; 60 candidates), nested-substates (the same, then per fold a class "
+                        "split into substates among 10, both chosen on the training days only), all; default: hmm, "
+                        "and with --protocol paper nested-substates too (the model that beats the published HMM)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"hmm", "softmax", "crf", "substates", "last-without", "all"}))
-      ->capture_default_str();
+      ->check(CLI::IsMember({"hmm", "softmax", "crf", "substates", "last-without", "nested-substates", "all"}));
   kasteren->add_option("--labelled-days", args->labelled_days,
                         "N > 0: also count each fold on N annotated training days only and refine by Baum-Welch "
                         "on all its training days' features (where Baum-Welch helps)")

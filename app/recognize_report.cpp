@@ -26,13 +26,19 @@ std::string published_percent(double p) {
 
 std::string signed_points(double points) {
   char buf[24];
-  std::snprintf(buf, sizeof buf, "%+.1f", points);
+  std::snprintf(buf, sizeof buf, "%+.2f", points);
   return buf;
 }
 
 std::string pair_cells(const ka::Evaluation* ev) {
+  // Two decimals: one slice of the 40 004 is 0.0025 points, and some margins are a few hundredths.
+  const auto two = [](double fraction) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%.2f%%", 100.0 * fraction);
+    return std::string(buf);
+  };
   if (ev == nullptr) return pad("-", 10, true) + pad("-", 8, true);
-  return pad(percent(ev->timeslice_accuracy), 10, true) + pad(percent(ev->class_accuracy), 8, true);
+  return pad(two(ev->timeslice_accuracy), 10, true) + pad(two(ev->class_accuracy), 8, true);
 }
 
 }  // namespace
@@ -73,13 +79,13 @@ void print_published_comparison(std::ostream& out, const std::vector<OfflineOnli
     bool all = o.offline != nullptr && o.online != nullptr;
     const auto cell = [&](const ka::Evaluation* ev, double ts, double cl) {
       if (ev == nullptr) {
-        out << "    -     -";
+        out << "      -      -";
         return;
       }
       const double dts = 100.0 * ev->timeslice_accuracy - ts;
       const double dcl = 100.0 * ev->class_accuracy - cl;
       all = all && dts >= 0.0 && dcl >= 0.0;
-      out << pad(signed_points(dts), 6, true) << pad(signed_points(dcl), 6, true);
+      out << pad(signed_points(dts), 7, true) << pad(signed_points(dcl), 7, true);
     };
     cell(o.offline, hmm_off.timeslice, hmm_off.class_accuracy);
     out << "   ";

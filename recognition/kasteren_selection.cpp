@@ -17,12 +17,11 @@ Eigen::MatrixXi confusion_of(const std::vector<int>& truth, const std::vector<in
   return c;
 }
 
-/// The features of a candidate, which decide which DayCounts it uses.
-std::tuple<int, int, bool, bool, int> feature_key(const EvaluationOptions& o) {
+}  // namespace
+
+FeatureKey feature_key(const EvaluationOptions& o) {
   return {static_cast<int>(o.representation), o.hour_bins, o.silence, o.last_silence, o.last_without};
 }
-
-}  // namespace
 
 DayCounts::DayCounts(const Slices& slices, const EvaluationOptions& options)
     : slices_(&slices), x_(feature_matrix(slices, options)) {
@@ -159,11 +158,37 @@ std::size_t most_chosen(const std::vector<int>& times_chosen) {
   return mode;
 }
 
+std::pair<std::size_t, double> best_by_inner_folds(const Slices& slices, int outer, const std::vector<int>& pool,
+                                                   std::size_t candidates, double timeslice_weight,
+                                                   const FoldObserver& observer, const CandidateInfer& infer) {
+  std::size_t best = 0;
+  double best_score = -1.0;
+  for (std::size_t k = 0; k < candidates; ++k) {
+    Eigen::MatrixXi pooled = Eigen::MatrixXi::Zero(kClasses, kClasses);
+    for (const int inner : pool) {
+      std::vector<int> train;
+      train.reserve(pool.size() - 1);
+      for (const int d : pool)
+        if (d != inner) train.push_back(d);
+      if (observer) observer(outer, inner, train);
+      const auto first = slices.labels.begin() + static_cast<std::ptrdiff_t>(slices.day_begin(inner));
+      const std::vector<int> truth(first, first + static_cast<std::ptrdiff_t>(slices.day_length(inner)));
+      pooled += confusion_of(truth, infer(k, train, inner));
+    }
+    const double score = selection_score(pooled, timeslice_weight);
+    if (score > best_score) {
+      best_score = score;
+      best = k;
+    }
+  }
+  return {best, best_score};
+}
+
 NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOptions& options) {
   if (slices.days < 3) throw std::invalid_argument("nested leave-one-day-out needs at least three days");
   if (options.grid.empty()) throw std::invalid_argument("nested selection needs at least one candidate");
   // One DayCounts per distinct feature configuration; candidates differing in pseudocounts share it.
-  std::map<std::tuple<int, int, bool, bool, int>, DayCounts> counts;
+  std::map<FeatureKey, DayCounts> counts;
   for (const EvaluationOptions& c : options.grid)
     if (counts.find(feature_key(c)) == counts.end()) counts.emplace(feature_key(c), DayCounts(slices, c));
 
@@ -191,26 +216,12 @@ NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOpti
     std::vector<int> pool;  // the outer fold's training days: all that selection may see
     for (int d = 0; d < slices.days; ++d)
       if (d != outer) pool.push_back(d);
-    std::size_t best = 0;
-    double best_score = -1.0;
-    for (std::size_t k = 0; k < options.grid.size(); ++k) {
-      const EvaluationOptions& cand = options.grid[k];
-      const DayCounts& dc = counts.at(feature_key(cand));
-      Eigen::MatrixXi pooled = Eigen::MatrixXi::Zero(kClasses, kClasses);
-      for (const int inner : pool) {
-        std::vector<int> train;
-        train.reserve(pool.size() - 1);
-        for (const int d : pool)
-          if (d != inner) train.push_back(d);
-        if (options.observer) options.observer(outer, inner, train);
-        pooled += confusion_of(dc.labels(inner), infer(dc, cand, train, inner));
-      }
-      const double score = selection_score(pooled, options.timeslice_weight);
-      if (score > best_score) {
-        best_score = score;
-        best = k;
-      }
-    }
+    const auto [best, best_score] = best_by_inner_folds(
+        slices, outer, pool, options.grid.size(), options.timeslice_weight, options.observer,
+        [&](std::size_t k, const std::vector<int>& train, int inner) {
+          const EvaluationOptions& cand = options.grid[k];
+          return infer(counts.at(feature_key(cand)), cand, train, inner);
+        });
     EvaluationOptions chosen = options.grid[best];
     if (chosen.inference != Inference::HsmmViterbi) chosen.inference = options.inference;
     const DayCounts& dc = counts.at(feature_key(chosen));

@@ -17,6 +17,8 @@
 #pragma once
 
 #include <functional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -60,6 +62,12 @@ class DayCounts {
   std::vector<int> active_;             // row_start_[t + 1])
 };
 
+/// What decides a configuration's feature matrix (not its counting or inference): representation,
+/// hour bins, silence, (last, silence) pair, the sensor left out of last.
+using FeatureKey = std::tuple<int, int, bool, bool, int>;
+/// The feature key of `options`: candidates with equal keys share their feature matrix.
+[[nodiscard]] FeatureKey feature_key(const EvaluationOptions& options);
+
 /// Called for every fold evaluated: the outer test day, the day being inferred (an inner day, or
 /// `outer` itself for the final inference) and the days the model was counted on.
 using FoldObserver = std::function<void(int outer, int evaluated, const std::vector<int>& training)>;
@@ -92,6 +100,17 @@ using FoldObserver = std::function<void(int outer, int evaluated, const std::vec
 /// The candidate chosen by the most outer folds (the first of those tied): what nested selection
 /// reports as "the" configuration, though each fold used its own choice.
 [[nodiscard]] std::size_t most_chosen(const std::vector<int>& times_chosen);
+
+/// Infers `day` with candidate `candidate` trained on `training` (an inner fold of nested selection).
+using CandidateInfer = std::function<std::vector<int>(std::size_t candidate, const std::vector<int>& training, int day)>;
+
+/// The inner loop of every nested selection: candidates 0 .. candidates - 1 are each scored on the
+/// outer fold's training days `pool` by leaving one of them out at a time (`infer` trains on the
+/// rest and infers it), the pooled confusion scored by selection_score(timeslice_weight). Returns
+/// the first best candidate and its score; `observer` (if set) sees each (outer, inner, training).
+[[nodiscard]] std::pair<std::size_t, double> best_by_inner_folds(const Slices& slices, int outer, const std::vector<int>& pool,
+                                                                 std::size_t candidates, double timeslice_weight,
+                                                                 const FoldObserver& observer, const CandidateInfer& infer);
 
 /// Nested selection's settings.
 struct NestedOptions {

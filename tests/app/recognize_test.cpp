@@ -127,7 +127,7 @@ TEST(RecognizeCommand, SelectNoneKeepsTheFixedConfigurations) {
   EXPECT_TRUE(contains(r.output, "confusion matrix, changepoint+last + viterbi")) << r.output;
   EXPECT_TRUE(contains(r.output, "changepoint+last+silence ")) << r.output;
   EXPECT_FALSE(contains(r.output, "nested")) << r.output;
-  EXPECT_TRUE(contains(r.output, "changepoint+last+silence          hsmm-viterbi")) << r.output;
+  EXPECT_TRUE(contains(r.output, "changepoint+last+silence                      hsmm-viterbi")) << r.output;
   EXPECT_EQ(run_cohabit("recognize kasteren . --select best").code, 2);
 }
 
@@ -141,8 +141,8 @@ TEST(RecognizeCommand, TheSoftmaxAndTheSemiSupervisedRowsOnRequest) {
   EXPECT_TRUE(contains(r.output, "discriminative models (fixed in advance")) << r.output;
   EXPECT_TRUE(contains(r.output, "softmax changepoint+last+silence l2=1e-05 b=0 k=1 forward")) << r.output;
   EXPECT_FALSE(contains(r.output, "crf ")) << r.output;
-  EXPECT_TRUE(contains(r.output, "counted on 2 annotated days       forward")) << r.output;
-  EXPECT_TRUE(contains(r.output, "  + Baum-Welch                    forward")) << r.output;
+  EXPECT_TRUE(contains(r.output, "counted on 2 annotated days                   forward")) << r.output;
+  EXPECT_TRUE(contains(r.output, "  + Baum-Welch                                forward")) << r.output;
   const nlohmann::json doc = nlohmann::json::parse(slurp(json));
   int softmax = 0, semi = 0;
   for (const auto& res : doc["results"]) {
@@ -169,8 +169,11 @@ TEST(RecognizeCommand, BadModelOrLabelledDaysAreBadInput) {
 TEST(RecognizeCommand, ThePaperProtocolPrintsBothFiguresBesideThePublishedOnes) {
   if (!kd::kasteren_present()) GTEST_SKIP() << kd::kasteren_missing();
   const std::string json = temp_dir("paper") + "/results.json";
-  const CliResult r = run_cohabit("recognize kasteren '" + kd::kasteren_dir() + "' --protocol paper --json '" + json + "'");
+  // --models hmm: the paper protocol's default adds the two-stage selection, tested below.
+  const CliResult r =
+      run_cohabit("recognize kasteren '" + kd::kasteren_dir() + "' --protocol paper --models hmm --json '" + json + "'");
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(contains(r.output, "class split")) << r.output;
   for (const char* part : {"protocol paper", "25-Feb-2008 00:22:46", "40004 slices", "published HMM", "94.5%", "79.4%",
                            "94.4%", "73.3%", "95.6%", "70.8%", "HMM change point + last (the paper's model)",
                            "nested selection, offline", "nested selection, online", "60.9"})
@@ -181,6 +184,45 @@ TEST(RecognizeCommand, ThePaperProtocolPrintsBothFiguresBesideThePublishedOnes) 
   EXPECT_EQ(doc["protocol"], "paper");
   EXPECT_EQ(doc["slices"], 40004);
   EXPECT_EQ(run_cohabit("recognize kasteren . --protocol authors").code, 2);
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define COHABIT_RECOGNIZE_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define COHABIT_RECOGNIZE_SANITIZED 1
+#endif
+#endif
+
+TEST(RecognizeCommand, ThePaperProtocolsDefaultBeatsThePublishedHmmOnAllFourFigures) {
+#if defined(COHABIT_RECOGNIZE_SANITIZED)
+  // About a minute in a release build, ten times that under AddressSanitizer; the two-stage
+  // selection's code runs sanitized in tests/recognition/kasteren_substate_selection_test.cpp.
+  GTEST_SKIP() << "the whole data set's two-stage selection is too slow under sanitizers";
+#endif
+  if (!kd::kasteren_present()) GTEST_SKIP() << kd::kasteren_missing();
+  const std::string json = temp_dir("paper-default") + "/results.json";
+  const CliResult r = run_cohabit("recognize kasteren '" + kd::kasteren_dir() + "' --protocol paper --json '" + json + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  // docs/recognition.md: offline 94.87 / 81.53, online 94.43 / 78.57 against 94.5 / 79.4 and
+  // 94.4 / 73.3; the folds' choices as printed.
+  for (const char* part :
+       {"nested, last without a sensor + class split         94.87%  81.53%               94.43%  78.57%",
+        "nested, last without a sensor + class split           +0.37  +2.13     +0.03  +5.27   all four at or above",
+        "class split chosen with viterbi (timeslice score, 10 splits): 2 for idle (23 folds)",
+        "class split chosen with forward (timeslice score, 10 splits): 2 for idle (23 folds)",
+        "nested selection, last without a sensor             94.93%  81.86%               94.36%  78.70%"})
+    EXPECT_TRUE(contains(r.output, part)) << part << "\n" << r.output;
+  const auto doc = nlohmann::json::parse(slurp(json));
+  int two_stage = 0;
+  for (const auto& res : doc["results"])
+    if (res["variant"] == "nested, last without a sensor + class split") {
+      ++two_stage;
+      ASSERT_EQ(res["folds"].size(), 28u);
+      EXPECT_EQ(res["folds"][0]["chosen_split"].size(), 8u);
+      EXPECT_TRUE(res["folds"][0].contains("chosen"));
+    }
+  EXPECT_EQ(two_stage, 2);
 }
 
 TEST(RecognizeCommand, OneConfigurationShowsItsOwnConfusionMatrix) {

@@ -9,47 +9,14 @@
 #include <vector>
 
 #include "tests/recognition/kasteren_dir.h"
+#include "tests/recognition/phased_days.h"
 
 namespace cohabit::recognition::kasteren {
 namespace {
 
-constexpr int kLeave = 1;
-constexpr int kBed = 4;
-
-/// Four days of 24 hourly slices: idle 0-5, leave 6-11, idle 12-17, bed 18-23. An absence opens
-/// with sensor 0 changing (hours 6-8) and closes with sensor 1 (hours 9-11); a night is sensor 2
-/// throughout. Day 3's evening is idle with sensor 2 (a late night up), so the data is not all
-/// one pattern.
-Slices phased_days() {
-  Slices s;
-  s.start = 1203897600;  // 25-Feb-2008 00:00:00
-  s.slice_seconds = 3600;
-  s.slices_per_day = 24;
-  s.days = 4;
-  for (int d = 0; d <= s.days; ++d) s.day_starts.push_back(static_cast<std::size_t>(24 * d));
-  const Eigen::Index n = 24 * s.days;
-  s.raw = FeatureMatrix::Zero(n, 14);
-  s.changepoint = FeatureMatrix::Zero(n, 14);
-  s.last = FeatureMatrix::Zero(n, 14);
-  for (int d = 0; d < s.days; ++d)
-    for (int h = 0; h < 24; ++h) {
-      const Eigen::Index t = 24 * d + h;
-      int label = 0;
-      if (h >= 6 && h < 12) {
-        label = kLeave;
-        s.changepoint(t, h < 9 ? 0 : 1) = 1.0;
-      } else if (h >= 18) {
-        label = d == 3 && h < 21 ? 0 : kBed;
-        s.changepoint(t, 2) = 1.0;
-      }
-      s.labels.push_back(label);
-    }
-  return s;
-}
-
-EvaluationOptions changepoint_only(Inference inference) {
-  return {Representation::ChangePoint, inference, {}};
-}
+using testing::changepoint_only;
+using testing::kBed;
+using testing::phased_days;
 
 TEST(Substates, OneSubstatePerClassIsThePlainCountedModel) {
   const Slices s = phased_days();
