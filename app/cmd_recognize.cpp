@@ -94,10 +94,30 @@ nlohmann::json to_json(const ka::Evaluation& ev, const ka::Slices& slices) {
 
 int run_recognize_kasteren(RecognizeArgs args) {
   const auto started = std::chrono::steady_clock::now();
-  // Under the paper protocol the default shows the model that beats the published HMM as well.
+  // Every model but the plain HMM is built on changepoint+last, and the last two are nested
+  // selections: asked for by name under options that leave no room for them, that is an error,
+  // not an empty table ("all" takes whatever the other options allow).
+  const bool with_extras = args.representation == "all" || args.representation == "changepoint+last";
+  for (const std::string& m : args.models) {
+    if (m == "hmm" || m == "all") continue;
+    if (!with_extras) {
+      std::cerr << "cohabit recognize: error: --models " << m
+                << " needs changepoint+last among the representations (--representation changepoint+last or all), got "
+                   "--representation "
+                << args.representation << '\n';
+      return kExitBadInput;
+    }
+    if ((m == "last-without" || m == "nested-substates") && args.select != "nested") {
+      std::cerr << "cohabit recognize: error: --models " << m << " is a nested selection and needs --select nested, got --select "
+                << args.select << '\n';
+      return kExitBadInput;
+    }
+  }
+  // Under the paper protocol the default shows the model that beats the published HMM as well,
+  // where the other options allow it.
   if (args.models.empty()) {
     args.models = {"hmm"};
-    if (args.protocol == "paper") args.models.emplace_back("nested-substates");
+    if (args.protocol == "paper" && with_extras && args.select == "nested") args.models.emplace_back("nested-substates");
   }
   ka::HouseData data;
   try {
@@ -541,12 +561,14 @@ void register_recognize(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"strict", "paper"}))
       ->capture_default_str();
   kasteren->add_option("--models", args->models,
-                        "also the discriminative models, fixed in advance: softmax (a softmax emission with the "
+                        "models beyond the counted HMM (hmm): softmax (a softmax emission with the "
                         "counted chain), crf (a linear-chain CRF; about a minute per row), substates (several hidden "
                         "states per class, label-constrained EM), last-without (nested selection of \"last\" with one "
                         "sensor left out, or none; 60 candidates), nested-substates (the same, then per fold a class "
                         "split into substates among 10, both chosen on the training days only), all; default: hmm, "
-                        "and with --protocol paper nested-substates too (the model that beats the published HMM)")
+                        "and with --protocol paper nested-substates too (the model that beats the published HMM). All but hmm "
+                        "need changepoint+last among the representations; last-without and nested-substates need --select "
+                        "nested")
       ->delimiter(',')
       ->check(CLI::IsMember({"hmm", "softmax", "crf", "substates", "last-without", "nested-substates", "all"}));
   kasteren->add_option("--labelled-days", args->labelled_days,

@@ -68,11 +68,26 @@ TEST(RecognizeCommand, BadOptionsAreBadInput) {
   EXPECT_EQ(model.code, 2);
   EXPECT_TRUE(contains(model.output, "--models")) << model.output;
   // Every model the help lists is accepted (the folder is what is wrong here).
-  for (const char* m : {"hmm", "softmax", "crf", "substates", "last-without", "all"}) {
+  for (const char* m : {"hmm", "softmax", "crf", "substates", "last-without", "nested-substates", "all"}) {
     const CliResult ok = run_cohabit(std::string("recognize kasteren /nonexistent/kasteren-house-a --models ") + m);
     EXPECT_EQ(ok.code, 2) << m;
     EXPECT_EQ(ok.output, "/nonexistent/kasteren-house-a: error: no such folder\n") << m;
   }
+  // A model asked for by name where the other options leave it no room is refused, not dropped.
+  const CliResult rep = run_cohabit("recognize kasteren . --representation last --models crf");
+  EXPECT_EQ(rep.code, 2);
+  EXPECT_EQ(rep.output,
+            "cohabit recognize: error: --models crf needs changepoint+last among the representations (--representation "
+            "changepoint+last or all), got --representation last\n");
+  const CliResult sel = run_cohabit("recognize kasteren . --select none --models hmm,nested-substates");
+  EXPECT_EQ(sel.code, 2);
+  EXPECT_EQ(sel.output,
+            "cohabit recognize: error: --models nested-substates is a nested selection and needs --select nested, got "
+            "--select none\n");
+  EXPECT_EQ(run_cohabit("recognize kasteren . --select none --models last-without").code, 2);
+  // "all" takes what the options allow: here the folder is what is wrong.
+  EXPECT_EQ(run_cohabit("recognize kasteren /nonexistent/kasteren-house-a --select none --representation raw --models all").output,
+            "/nonexistent/kasteren-house-a: error: no such folder\n");
 }
 
 TEST(RecognizeCommand, HelpNamesTheOptions) {
