@@ -17,8 +17,10 @@
 #include <utility>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -135,6 +137,16 @@ int run_recognize_kasteren(RecognizeArgs args) {
     return kExitBadInput;
   }
 
+  // Leave one day out needs a day to train on; nested selection an outer day and two inner ones.
+  if (slices.days < 2) {
+    std::cerr << args.dir << ": error: leave one day out needs at least 2 days of data, got " << slices.days << '\n';
+    return kExitBadInput;
+  }
+  if (args.select == "nested" && slices.days < 3) {
+    std::cerr << args.dir << ": error: nested selection needs at least 3 days of data (a test day and two to choose on), got "
+              << slices.days << "; --select none measures the fixed configurations alone\n";
+    return kExitBadInput;
+  }
   if (args.labelled_days > slices.days - 1) {
     std::cerr << "cohabit recognize: error: --labelled-days must be at most " << slices.days - 1
               << " (the training days of a fold), got " << args.labelled_days << '\n';
@@ -333,7 +345,7 @@ int run_recognize_kasteren(RecognizeArgs args) {
     std::vector<ka::EvaluationOptions> grid_hsmm = grid;  // the HMM candidates plus the HSMM ones
     for (const ka::EvaluationOptions& c : ka::hsmm_selection_grid()) grid_hsmm.push_back(c);
     std::cout << "nested selection (each fold chooses among " << grid.size()
-              << " configurations by leave-one-day-out on its own 27 training days; outer figures";
+              << " configurations by leave-one-day-out on its own " << slices.days - 1 << " training days; outer figures";
     if (hsmm) std::cout << "; \"+hsmm\": " << grid_hsmm.size() - grid.size() << " HSMM candidates added";
     if (protocol == ka::Protocol::Paper)
       std::cout << "; \"timeslice score\": the inner folds maximise timeslice accuracy alone";
@@ -387,8 +399,18 @@ int run_recognize_kasteren(RecognizeArgs args) {
     const auto cost = [&](std::size_t k) { return runs[k].split ? 2 : runs[k].with_hsmm ? 1 : 0; };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
     std::atomic<std::size_t> next{0};
+    // A worker's exception is carried to this thread (the first one wins; the others stop taking
+    // runs), so it reaches the command's error handling instead of std::terminate.
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
     const auto work = [&] {
-      for (std::size_t i = next++; i < order.size(); i = next++) run(order[i]);
+      try {
+        for (std::size_t i = next++; i < order.size(); i = next++) run(order[i]);
+      } catch (...) {
+        next = order.size();
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
     };
     std::vector<std::thread> workers;
     try {
@@ -397,6 +419,7 @@ int run_recognize_kasteren(RecognizeArgs args) {
     }
     work();
     for (std::thread& w : workers) w.join();
+    if (failure) std::rethrow_exception(failure);
     for (Run& r : runs) {
       const ka::Inference inf = r.inference;
       ka::NestedEvaluation ne = std::move(r.result);

@@ -57,6 +57,46 @@ TEST(RecognizeCommand, MalformedRowIsBadInputAtItsLineAndColumn) {
   EXPECT_EQ(r.output, dir + "/sensorData.txt:4:22: error: expected an end time `DD-Mon-YYYY HH:MM:SS`\n");
 }
 
+/// A hand-made House A folder with one sensor change and one activity on each of `days` days
+/// from 25 Feb 2008.
+std::string few_days(const std::string& name, int days) {
+  const std::string dir = temp_dir(name);
+  std::string sensors = "Start time\tEnd time\tID\tVal\r\n--\t--\t--\t--\r\n";
+  std::string activities = "Start time\tEnd time\tID\r\n--\t--\t--\r\n";
+  for (int d = 0; d < days; ++d) {
+    const std::string day = std::to_string(25 + d) + "-Feb-2008 ";
+    sensors += day + "08:00:00\t" + day + "08:01:00\t24\t1\r\n";
+    activities += day + "08:00:00\t" + day + "08:30:00\t13\r\n";
+  }
+  write(dir + "/sensorData.txt", sensors + "Length: " + std::to_string(days));
+  write(dir + "/activitiesData.txt", activities + "Length: " + std::to_string(days));
+  return dir;
+}
+
+TEST(RecognizeCommand, TooFewDaysAreBadInputNotACrash) {
+  const std::string one = few_days("one-day", 1);
+  for (const char* protocol : {"strict", "paper"}) {
+    const CliResult r = run_cohabit("recognize kasteren '" + one + "' --protocol " + protocol);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, one + ": error: leave one day out needs at least 2 days of data, got 1\n")) << r.output;
+  }
+  // Two days: a fold to test, none left to choose on.
+  const std::string two = few_days("two-days", 2);
+  const CliResult r = run_cohabit("recognize kasteren '" + two + "'");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, two + ": error: nested selection needs at least 3 days of data (a test day and two to "
+                                       "choose on), got 2; --select none measures the fixed configurations alone\n"))
+      << r.output;
+  const CliResult fixed = run_cohabit("recognize kasteren '" + two + "' --select none --inference viterbi");
+  EXPECT_EQ(fixed.code, 0) << fixed.output;
+  EXPECT_TRUE(contains(fixed.output, "2 days from 25-Feb-2008")) << fixed.output;
+  // Three days: every nested selection runs, the paper protocol's two-stage one included.
+  const CliResult three = run_cohabit("recognize kasteren '" + few_days("three-days", 3) + "' --protocol paper");
+  EXPECT_EQ(three.code, 0) << three.output;
+  EXPECT_TRUE(contains(three.output, "class split chosen with forward")) << three.output;
+  EXPECT_TRUE(contains(three.output, "on its own 2 training days")) << three.output;
+}
+
 TEST(RecognizeCommand, BadOptionsAreBadInput) {
   EXPECT_EQ(run_cohabit("recognize").code, 2);
   EXPECT_EQ(run_cohabit("recognize kasteren").code, 2);
