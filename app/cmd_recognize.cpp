@@ -333,13 +333,27 @@ int run_recognize_kasteren(RecognizeArgs args) {
     }
   }
   const bool nested = extras && args.select == "nested";
-  std::vector<std::pair<ka::Inference, ka::NestedEvaluation>> selections;
-  std::vector<bool> hsmm_selected;  // per selection: with the HSMM candidates
-  std::vector<bool> timeslice_scored;  // per selection: chosen by inner timeslice accuracy alone
-  std::vector<bool> last_without_selected;  // per selection: among "last" without one sensor
-  // The two-stage selections (last without a sensor, then a class split), by inference.
-  std::map<ka::Inference, ka::Evaluation> nested_split;
-  std::vector<std::pair<ka::Inference, std::vector<std::vector<int>>>> split_choices;
+  // One nested selection per (kind, inference); a last-without run with `split` also holds the
+  // two-stage selection whose first stage it is. Everything printed afterwards is read off them.
+  enum class Kind { balanced, timeslice, last_without, hsmm };
+  struct Run {
+    Kind kind;
+    ka::Inference inference;
+    bool split = false;  // then a class split (ka::nested_substates)
+    ka::NestedEvaluation result{};
+    ka::NestedSubstateEvaluation two_stage{};
+  };
+  const auto name_of = [](Kind k) -> std::string {
+    switch (k) {
+      case Kind::balanced: return "nested selection";
+      case Kind::timeslice: return "nested selection, timeslice score";
+      case Kind::last_without: return "nested selection, last without a sensor";
+      case Kind::hsmm: return "nested selection +hsmm";
+    }
+    return {};
+  };
+  const std::string two_stage_name = "nested, last without a sensor + class split";
+  std::vector<Run> runs;
   if (nested) {
     const std::vector<ka::EvaluationOptions> grid = ka::default_selection_grid();
     std::vector<ka::EvaluationOptions> grid_hsmm = grid;  // the HMM candidates plus the HSMM ones
@@ -350,45 +364,31 @@ int run_recognize_kasteren(RecognizeArgs args) {
     if (protocol == ka::Protocol::Paper)
       std::cout << "; \"timeslice score\": the inner folds maximise timeslice accuracy alone";
     std::cout << "):\n";
-    // One run per inference, and one with the HSMM candidates if Viterbi is chosen; they share
-    // nothing but the read-only slices. The HSMM run is the longest, so it gets a thread of its
-    // own and the others share the second. Results are gathered by index, so the output does not
-    // depend on the scheduling.
-    struct Run {
-      ka::Inference inference;
-      bool with_hsmm;
-      double timeslice_weight;
-      ka::NestedEvaluation result;
-      bool last_without = false;  // the candidates of ka::last_without_grid()
-      bool split = false;         // and then a class split (ka::nested_substates)
-      ka::NestedSubstateEvaluation two_stage{};
-    };
-    std::vector<Run> runs;
-    for (const ka::Inference inf : infs) runs.push_back({inf, false, 0.5, {}});
+    for (const ka::Inference inf : infs) runs.push_back({Kind::balanced, inf});
     // Against the published figures, which favour the long activities (Table 2), the inner folds
     // may also chase timeslice accuracy alone; still chosen on training days only.
     if (protocol == ka::Protocol::Paper)
-      for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}});
+      for (const ka::Inference inf : infs) runs.push_back({Kind::timeslice, inf});
     // "last" with one sensor left out, or none, chosen by the inner folds' timeslice accuracy
-    // (opt-in: 60 candidates).
-    // With a class split after it (nested-substates), the first stage is the same selection, so
-    // its row comes from the two-stage run.
+    // (opt-in: 60 candidates). With a class split after it (nested-substates), the first stage is
+    // the same selection, so its row comes from the two-stage run.
     const bool split = wants(args, "nested-substates");
     if (split || wants(args, "last-without"))
-      for (const ka::Inference inf : infs) runs.push_back({inf, false, 1.0, {}, true, split});
-    if (hsmm) runs.push_back({ka::Inference::Viterbi, true, 0.5, {}});
+      for (const ka::Inference inf : infs) runs.push_back({Kind::last_without, inf, split});
+    if (hsmm) runs.push_back({Kind::hsmm, ka::Inference::Viterbi});
     const auto run = [&](std::size_t k) {
+      Run& r = runs[k];
       ka::NestedOptions no;
-      no.inference = runs[k].inference;
-      no.grid = runs[k].with_hsmm ? grid_hsmm : runs[k].last_without ? ka::last_without_grid() : grid;
-      no.timeslice_weight = runs[k].timeslice_weight;
-      if (runs[k].split) {
+      no.inference = r.inference;
+      no.grid = r.kind == Kind::hsmm ? grid_hsmm : r.kind == Kind::last_without ? ka::last_without_grid() : grid;
+      no.timeslice_weight = r.kind == Kind::timeslice || r.kind == Kind::last_without ? 1.0 : 0.5;
+      if (r.split) {
         ka::NestedSubstateOptions so;
         so.features = no;
-        runs[k].two_stage = ka::nested_substates(slices, so);
-        runs[k].result = runs[k].two_stage.features;
+        r.two_stage = ka::nested_substates(slices, so);
+        r.result = r.two_stage.features;
       } else {
-        runs[k].result = ka::nested_leave_one_day_out(slices, no);
+        r.result = ka::nested_leave_one_day_out(slices, no);
       }
     };
     // Two workers take the runs longest first (the two-stage ones, then the HSMM one, then the
@@ -396,7 +396,7 @@ int run_recognize_kasteren(RecognizeArgs args) {
     // scheduling.
     std::vector<std::size_t> order(runs.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    const auto cost = [&](std::size_t k) { return runs[k].split ? 2 : runs[k].with_hsmm ? 1 : 0; };
+    const auto cost = [&](std::size_t k) { return runs[k].split ? 2 : runs[k].kind == Kind::hsmm ? 1 : 0; };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
     std::atomic<std::size_t> next{0};
     // A worker's exception is carried to this thread (the first one wins; the others stop taking
@@ -420,14 +420,10 @@ int run_recognize_kasteren(RecognizeArgs args) {
     work();
     for (std::thread& w : workers) w.join();
     if (failure) std::rethrow_exception(failure);
-    for (Run& r : runs) {
-      const ka::Inference inf = r.inference;
-      ka::NestedEvaluation ne = std::move(r.result);
-      const std::string name = r.with_hsmm                 ? "nested selection +hsmm"
-                               : r.last_without            ? "nested selection, last without a sensor"
-                               : r.timeslice_weight == 1.0 ? "nested selection, timeslice score"
-                                                           : "nested selection";
-      row(name, inf, ne.evaluation);
+    for (const Run& r : runs) {
+      const ka::NestedEvaluation& ne = r.result;
+      const std::string name = name_of(r.kind);
+      row(name, r.inference, ne.evaluation);
       nlohmann::json j = to_json(ne.evaluation, slices);
       j["variant"] = name;
       j["configuration"] = name;
@@ -437,50 +433,46 @@ int run_recognize_kasteren(RecognizeArgs args) {
         j["folds"][k]["inner_score"] = ne.inner_score[k];
       }
       results.push_back(j);
-      if (r.split) {
-        const std::string two = "nested, last without a sensor + class split";
-        row(two, inf, r.two_stage.evaluation);
-        nlohmann::json t = to_json(r.two_stage.evaluation, slices);
-        t["variant"] = two;
-        t["configuration"] = two;
-        for (std::size_t k = 0; k < r.two_stage.split.size(); ++k) {
-          t["folds"][k]["chosen"] = ka::describe(r.two_stage.features.chosen[k]);
-          t["folds"][k]["chosen_split"] = r.two_stage.split[k];
-          t["folds"][k]["inner_score"] = r.two_stage.inner_score[k];
-        }
-        results.push_back(t);
-        nested_split[inf] = r.two_stage.evaluation;
-        split_choices.emplace_back(inf, r.two_stage.split);
+      if (!r.split) continue;
+      row(two_stage_name, r.inference, r.two_stage.evaluation);
+      nlohmann::json t = to_json(r.two_stage.evaluation, slices);
+      t["variant"] = two_stage_name;
+      t["configuration"] = two_stage_name;
+      for (std::size_t k = 0; k < r.two_stage.split.size(); ++k) {
+        t["folds"][k]["chosen"] = ka::describe(r.two_stage.features.chosen[k]);
+        t["folds"][k]["chosen_split"] = r.two_stage.split[k];
+        t["folds"][k]["inner_score"] = r.two_stage.inner_score[k];
       }
-      selections.emplace_back(inf, std::move(ne));
-      hsmm_selected.push_back(r.with_hsmm);
-      timeslice_scored.push_back(r.timeslice_weight == 1.0 && !r.last_without);
-      last_without_selected.push_back(r.last_without);
+      results.push_back(t);
     }
-    for (std::size_t s = 0; s < selections.size(); ++s) {
-      const auto& [inf, ne] = selections[s];
-      std::map<std::string, int> tally;
-      for (const ka::EvaluationOptions& c : ne.chosen)
-        ++tally[ka::describe(c) + (c.inference == ka::Inference::HsmmViterbi ? " hsmm" : "")];
-      std::vector<std::pair<std::string, int>> sorted(tally.begin(), tally.end());
+    // What the folds chose, most chosen first.
+    const auto tally = [](const std::string& label, const std::vector<std::string>& choices) {
+      std::map<std::string, int> counted;
+      for (const std::string& c : choices) ++counted[c];
+      std::vector<std::pair<std::string, int>> sorted(counted.begin(), counted.end());
       std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-      std::cout << "  chosen with " << ka::to_string(inf) << (hsmm_selected[s] ? " +hsmm" : "")
-                << (timeslice_scored[s] ? ", timeslice score" : "")
-                << (last_without_selected[s] ? ", last without a sensor (timeslice score)" : "") << ":";
+      std::cout << label << ":";
       for (std::size_t k = 0; k < sorted.size(); ++k)
         std::cout << (k ? "," : "") << ' ' << sorted[k].first << " (" << sorted[k].second << " folds)";
       std::cout << '\n';
+    };
+    for (const Run& r : runs) {
+      std::vector<std::string> choices;
+      for (const ka::EvaluationOptions& c : r.result.chosen)
+        choices.push_back(ka::describe(c) + (c.inference == ka::Inference::HsmmViterbi ? " hsmm" : ""));
+      const char* suffix = r.kind == Kind::hsmm           ? " +hsmm"
+                           : r.kind == Kind::timeslice    ? ", timeslice score"
+                           : r.kind == Kind::last_without ? ", last without a sensor (timeslice score)"
+                                                          : "";
+      tally("  chosen with " + std::string(ka::to_string(r.inference)) + suffix, choices);
     }
-    for (const auto& [inf, chosen] : split_choices) {
-      std::map<std::string, int> tally;
-      for (const std::vector<int>& c : chosen) ++tally[ka::describe_split(c)];
-      std::vector<std::pair<std::string, int>> sorted(tally.begin(), tally.end());
-      std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-      std::cout << "  class split chosen with " << ka::to_string(inf) << " (timeslice score, " << ka::substate_split_grid().size()
-                << " splits):";
-      for (std::size_t k = 0; k < sorted.size(); ++k)
-        std::cout << (k ? "," : "") << ' ' << sorted[k].first << " (" << sorted[k].second << " folds)";
-      std::cout << '\n';
+    for (const Run& r : runs) {
+      if (!r.split) continue;
+      std::vector<std::string> choices;
+      for (const std::vector<int>& c : r.two_stage.split) choices.push_back(ka::describe_split(c));
+      tally("  class split chosen with " + std::string(ka::to_string(r.inference)) + " (timeslice score, " +
+                std::to_string(ka::substate_split_grid().size()) + " splits)",
+            choices);
     }
   }
   // Beside the published figures: the paper's own model and the honest best, offline and online
@@ -493,26 +485,19 @@ int run_recognize_kasteren(RecognizeArgs args) {
   if (!plain_best.empty())
     compared.push_back({"HMM change point + last (the paper's model)", find(plain_best, ka::Inference::Viterbi),
                         find(plain_best, ka::Inference::Forward)});
-  std::map<ka::Inference, ka::Evaluation> nested_hmm, nested_timeslice, nested_last_without;
-  const ka::Evaluation* nested_hsmm = nullptr;
-  for (std::size_t s = 0; s < selections.size(); ++s) {
-    if (hsmm_selected[s]) nested_hsmm = &selections[s].second.evaluation;
-    else if (last_without_selected[s]) nested_last_without[selections[s].first] = selections[s].second.evaluation;
-    else if (timeslice_scored[s]) nested_timeslice[selections[s].first] = selections[s].second.evaluation;
-    else nested_hmm[selections[s].first] = selections[s].second.evaluation;
-  }
-  if (!nested_hmm.empty())
-    compared.push_back({"nested selection", find(nested_hmm, ka::Inference::Viterbi), find(nested_hmm, ka::Inference::Forward)});
-  if (!nested_timeslice.empty())
-    compared.push_back({"nested selection, timeslice score", find(nested_timeslice, ka::Inference::Viterbi),
-                        find(nested_timeslice, ka::Inference::Forward)});
-  if (nested_hsmm != nullptr) compared.push_back({"nested selection +hsmm", nested_hsmm, nullptr});
-  if (!nested_last_without.empty())
-    compared.push_back({"nested selection, last without a sensor", find(nested_last_without, ka::Inference::Viterbi),
-                        find(nested_last_without, ka::Inference::Forward)});
-  if (!nested_split.empty())
-    compared.push_back({"nested, last without a sensor + class split", find(nested_split, ka::Inference::Viterbi),
-                        find(nested_split, ka::Inference::Forward)});
+  // The nested runs of one kind (or their two-stage selections), offline and online.
+  const auto nested_row = [&](Kind kind, bool two_stage) {
+    const ka::Evaluation* by[2] = {nullptr, nullptr};
+    for (const Run& r : runs)
+      if (r.kind == kind && (!two_stage || r.split))
+        by[r.inference == ka::Inference::Viterbi ? 0 : 1] = two_stage ? &r.two_stage.evaluation : &r.result.evaluation;
+    if (by[0] != nullptr || by[1] != nullptr) compared.push_back({two_stage ? two_stage_name : name_of(kind), by[0], by[1]});
+  };
+  nested_row(Kind::balanced, false);
+  nested_row(Kind::timeslice, false);
+  nested_row(Kind::hsmm, false);
+  nested_row(Kind::last_without, false);
+  nested_row(Kind::last_without, true);
   if (!crf_plain.empty())
     compared.push_back({"CRF change point + last", find(crf_plain, ka::Inference::Viterbi), find(crf_plain, ka::Inference::Forward)});
   if (!crf_silence.empty())
@@ -524,8 +509,10 @@ int run_recognize_kasteren(RecognizeArgs args) {
   }
   // The confusion matrices of the honest best, nested selection, offline and online; else of the
   // one plain configuration chosen.
-  if (!nested_hmm.empty() && (reps.size() > 1 || infs.size() > 1)) {
-    for (const auto& [inf, ev] : nested_hmm) print_confusion(std::cout, ev, "nested selection + " + std::string(ka::to_string(inf)));
+  if (!runs.empty() && (reps.size() > 1 || infs.size() > 1)) {
+    for (const Run& r : runs)
+      if (r.kind == Kind::balanced)
+        print_confusion(std::cout, r.result.evaluation, "nested selection + " + std::string(ka::to_string(r.inference)));
   } else {
     print_confusion(std::cout, shown, ka::describe(shown.options) + " + " + std::string(ka::to_string(shown.options.inference)));
   }

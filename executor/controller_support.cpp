@@ -128,15 +128,27 @@ planner::Time drawn_minutes(const planner::Action& a, planner::Time nominal, sim
   return a.durations.back().minutes;
 }
 
+namespace {
+
+/// The robot's robot-in slot when robot-in takes a robot and `robot` is one of the problem's
+/// (-1 if the problem has no such slot); nullopt when the 0-ary robot-in is the robot's. The one
+/// rule with_robot_at() writes by and robot_place_in() reads by.
+std::optional<planner::SlotId> per_robot_slot(const planner::Problem& problem, const StateMapping& mapping,
+                                              std::optional<std::size_t> robot) {
+  const int robot_in_of = robot ? find_function(problem, mapping.robot_in, 1) : -1;
+  if (robot_in_of < 0 || *robot >= problem.robots.size()) return std::nullopt;
+  const planner::Value arg[] = {problem.robots[*robot]};
+  return problem.slot_of(robot_in_of, arg);
+}
+
+}  // namespace
+
 std::vector<planner::Value> with_robot_at(const planner::Problem& problem, const StateMapping& mapping,
                                           std::vector<planner::Value> state, std::optional<std::size_t> robot,
                                           const std::string& robot_place) {
   const std::string target = robot_place == "dock" ? mapping.dock_object : robot_place;
-  const planner::ObjectId o = find_object(problem, target);
-  const int robot_in_of = robot ? find_function(problem, mapping.robot_in, 1) : -1;
-  if (o >= 0 && robot_in_of >= 0 && *robot < problem.robots.size()) {
-    const planner::Value arg[] = {problem.robots[*robot]};
-    if (const planner::SlotId s = problem.slot_of(robot_in_of, arg); s >= 0) state[static_cast<std::size_t>(s)] = o;
+  if (const auto s = per_robot_slot(problem, mapping, robot)) {
+    if (const planner::ObjectId o = find_object(problem, target); o >= 0 && *s >= 0) state[static_cast<std::size_t>(*s)] = o;
   } else {
     set_object(problem, find_function(problem, mapping.robot_in, 0), target, state);
   }
@@ -145,13 +157,12 @@ std::vector<planner::Value> with_robot_at(const planner::Problem& problem, const
 
 std::string robot_place_in(const planner::Problem& problem, const StateMapping& mapping,
                            const std::vector<planner::Value>& state, std::optional<std::size_t> robot) {
-  const int robot_in_of = robot ? find_function(problem, mapping.robot_in, 1) : -1;
-  const bool per_robot = robot_in_of >= 0 && *robot < problem.robots.size();
-  const int fn = per_robot ? robot_in_of : find_function(problem, mapping.robot_in, 0);
-  if (fn < 0) return {};
-  std::vector<planner::Value> args;
-  if (per_robot) args.push_back(problem.robots[*robot]);
-  const planner::SlotId s = problem.slot_of(fn, args);
+  planner::SlotId s = -1;
+  if (const auto per_robot = per_robot_slot(problem, mapping, robot)) {
+    s = *per_robot;
+  } else if (const int fn = find_function(problem, mapping.robot_in, 0); fn >= 0) {
+    s = problem.slot_of(fn, {});
+  }
   if (s < 0) return {};
   const planner::Value o = state[static_cast<std::size_t>(s)];
   if (o < 0 || static_cast<std::size_t>(o) >= problem.objects.size()) return {};

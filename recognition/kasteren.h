@@ -313,6 +313,10 @@ struct Evaluation {
 /// matrices (`fold_confusions[k]` belongs to ev.folds[k]).
 void summarise(Evaluation& ev, const std::vector<Eigen::MatrixXi>& fold_confusions);
 
+/// The kClasses x kClasses confusion (annotated x inferred) of day `d` for `inferred`.
+[[nodiscard]] Eigen::MatrixXi day_confusion(const Slices& slices, int d, const std::vector<int>& inferred);
+/// Every day of `slices` but `left_out`, in order: a leave-one-day-out fold's training days.
+[[nodiscard]] std::vector<int> all_days_but(const Slices& slices, int left_out);
 /// Leave one day out with any model: `infer(d)` trains on every day but d and returns day d's
 /// inferred classes; the result is summarised with `options` as its configuration. The fold loop
 /// every model shares (the counted HMM, substates, the softmax hybrid, the CRF).

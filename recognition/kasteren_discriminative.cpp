@@ -82,13 +82,6 @@ void check_options(const DiscriminativeOptions& o) {
 
 }  // namespace
 
-Eigen::MatrixXi day_confusion(const Slices& slices, int d, const std::vector<int>& inferred) {
-  Eigen::MatrixXi c = Eigen::MatrixXi::Zero(kClasses, kClasses);
-  const std::size_t first = slices.day_begin(d);
-  for (std::size_t t = 0; t < inferred.size(); ++t) ++c(slices.labels[first + t], inferred[t]);
-  return c;
-}
-
 void check_training_days(const Slices& slices, const std::vector<int>& days) {
   if (days.empty()) throw std::invalid_argument("a model needs at least one training day");
   std::vector<bool> seen(static_cast<std::size_t>(std::max(slices.days, 0)), false);
@@ -97,13 +90,6 @@ void check_training_days(const Slices& slices, const std::vector<int>& days) {
       throw std::invalid_argument("training day " + std::to_string(d) + " is out of range or repeated");
     seen[static_cast<std::size_t>(d)] = true;
   }
-}
-
-std::vector<int> all_days_but(const Slices& slices, int left_out) {
-  std::vector<int> days;
-  for (int d = 0; d < slices.days; ++d)
-    if (d != left_out) days.push_back(d);
-  return days;
 }
 
 std::string describe(const DiscriminativeOptions& o) {

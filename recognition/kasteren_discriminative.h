@@ -30,12 +30,8 @@
 
 namespace cohabit::recognition::kasteren {
 
-/// The kClasses x kClasses confusion (annotated x inferred) of day `d` for `inferred`.
-[[nodiscard]] Eigen::MatrixXi day_confusion(const Slices& slices, int d, const std::vector<int>& inferred);
 /// Throws std::invalid_argument unless `days` are distinct days of `slices`, at least one.
 void check_training_days(const Slices& slices, const std::vector<int>& days);
-/// Every day of `slices` but `left_out`, in order: a leave-one-day-out fold's training days.
-[[nodiscard]] std::vector<int> all_days_but(const Slices& slices, int left_out);
 
 /// The settings of one discriminative configuration.
 struct DiscriminativeOptions {

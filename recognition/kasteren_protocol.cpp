@@ -353,6 +353,20 @@ void summarise(Evaluation& ev, const std::vector<Eigen::MatrixXi>& fold_confusio
   }
 }
 
+Eigen::MatrixXi day_confusion(const Slices& slices, int d, const std::vector<int>& inferred) {
+  Eigen::MatrixXi c = Eigen::MatrixXi::Zero(kClasses, kClasses);
+  const std::size_t first = slices.day_begin(d);
+  for (std::size_t t = 0; t < inferred.size(); ++t) ++c(slices.labels[first + t], inferred[t]);
+  return c;
+}
+
+std::vector<int> all_days_but(const Slices& slices, int left_out) {
+  std::vector<int> days;
+  for (int d = 0; d < slices.days; ++d)
+    if (d != left_out) days.push_back(d);
+  return days;
+}
+
 Evaluation evaluate_folds(const Slices& slices, const EvaluationOptions& options,
                           const std::function<std::vector<int>(int day)>& infer) {
   if (slices.days < 2) throw std::invalid_argument("leave-one-day-out needs at least two days");
@@ -360,10 +374,7 @@ Evaluation evaluate_folds(const Slices& slices, const EvaluationOptions& options
   ev.options = options;
   std::vector<Eigen::MatrixXi> confusions;
   for (int test = 0; test < slices.days; ++test) {
-    const std::vector<int> inferred = infer(test);
-    Eigen::MatrixXi fold = Eigen::MatrixXi::Zero(kClasses, kClasses);
-    const std::size_t first = slices.day_begin(test);
-    for (std::size_t t = 0; t < inferred.size(); ++t) ++fold(slices.labels[first + t], inferred[t]);
+    const Eigen::MatrixXi fold = day_confusion(slices, test, infer(test));
     FoldResult r;
     r.day = test;
     ev.folds.push_back(r);
@@ -386,10 +397,8 @@ Evaluation leave_one_day_out(const Slices& slices, const EvaluationOptions& opti
     const auto first = static_cast<Eigen::Index>(slices.day_begin(test));
     const FeatureMatrix day = x.middleRows(first, static_cast<Eigen::Index>(per_day));
     if (options.inference != Inference::HsmmViterbi) return infer_day(model, day, options.inference, options.emission_weight);
-    std::vector<int> days;
-    for (int d = 0; d < slices.days; ++d)
-      if (d != test) days.push_back(d);
-    return infer_day_hsmm(model, count_hsmm(slices, days, hsmm_options(options.counting, slices.slices_per_day)), day);
+    const Hsmm chain = count_hsmm(slices, all_days_but(slices, test), hsmm_options(options.counting, slices.slices_per_day));
+    return infer_day_hsmm(model, chain, day);
   });
 }
 

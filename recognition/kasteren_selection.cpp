@@ -9,16 +9,6 @@
 
 namespace cohabit::recognition::kasteren {
 
-namespace {
-
-Eigen::MatrixXi confusion_of(const std::vector<int>& truth, const std::vector<int>& inferred) {
-  Eigen::MatrixXi c = Eigen::MatrixXi::Zero(kClasses, kClasses);
-  for (std::size_t t = 0; t < truth.size(); ++t) ++c(truth[t], inferred[t]);
-  return c;
-}
-
-}  // namespace
-
 FeatureKey feature_key(const EvaluationOptions& o) {
   return {static_cast<int>(o.representation), o.hour_bins, o.silence, o.last_silence, o.last_without};
 }
@@ -86,11 +76,6 @@ BernoulliHmm DayCounts::model(const std::vector<int>& training_days, const Count
 
 FeatureMatrix DayCounts::day(int d) const {
   return x_.middleRows(static_cast<Eigen::Index>(slices_->day_begin(d)), static_cast<Eigen::Index>(slices_->day_length(d)));
-}
-
-std::vector<int> DayCounts::labels(int d) const {
-  const auto begin = slices_->labels.begin() + static_cast<std::ptrdiff_t>(slices_->day_begin(d));
-  return {begin, begin + static_cast<std::ptrdiff_t>(slices_->day_length(d))};
 }
 
 std::vector<EvaluationOptions> selection_grid(const std::vector<Representation>& representations) {
@@ -171,9 +156,7 @@ std::pair<std::size_t, double> best_by_inner_folds(const Slices& slices, int out
       for (const int d : pool)
         if (d != inner) train.push_back(d);
       if (observer) observer(outer, inner, train);
-      const auto first = slices.labels.begin() + static_cast<std::ptrdiff_t>(slices.day_begin(inner));
-      const std::vector<int> truth(first, first + static_cast<std::ptrdiff_t>(slices.day_length(inner)));
-      pooled += confusion_of(truth, infer(k, train, inner));
+      pooled += day_confusion(slices, inner, infer(k, train, inner));
     }
     const double score = selection_score(pooled, timeslice_weight);
     if (score > best_score) {
@@ -213,9 +196,7 @@ NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOpti
   std::vector<int> times_chosen(options.grid.size(), 0);
   for (int outer = 0; outer < slices.days; ++outer) {
     chains.clear();  // no training set recurs across outer folds; keep memory to one fold's chains
-    std::vector<int> pool;  // the outer fold's training days: all that selection may see
-    for (int d = 0; d < slices.days; ++d)
-      if (d != outer) pool.push_back(d);
+    const std::vector<int> pool = all_days_but(slices, outer);  // all that selection may see
     const auto [best, best_score] = best_by_inner_folds(
         slices, outer, pool, options.grid.size(), options.timeslice_weight, options.observer,
         [&](std::size_t k, const std::vector<int>& train, int inner) {
@@ -226,7 +207,7 @@ NestedEvaluation nested_leave_one_day_out(const Slices& slices, const NestedOpti
     if (chosen.inference != Inference::HsmmViterbi) chosen.inference = options.inference;
     const DayCounts& dc = counts.at(feature_key(chosen));
     if (options.observer) options.observer(outer, outer, pool);
-    confusions.push_back(confusion_of(dc.labels(outer), infer(dc, chosen, pool, outer)));
+    confusions.push_back(day_confusion(slices, outer, infer(dc, chosen, pool, outer)));
     FoldResult r;
     r.day = outer;
     out.evaluation.folds.push_back(r);

@@ -49,8 +49,6 @@ class DayCounts {
                                       double emission_weight = 1.0) const;
   /// Infers day `d` by HSMM Viterbi with `model`'s emissions and `chain` (as infer_day_hsmm).
   [[nodiscard]] std::vector<int> infer_hsmm(const BernoulliHmm& model, const Hsmm& chain, int d) const;
-  /// Day `d`'s labels, slices_per_day entries.
-  [[nodiscard]] std::vector<int> labels(int d) const;
   /// The number of days.
   [[nodiscard]] int days() const { return static_cast<int>(per_day_.size()); }
 

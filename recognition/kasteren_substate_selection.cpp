@@ -6,8 +6,6 @@
 #include <string>
 #include <utility>
 
-#include "recognition/kasteren_discriminative.h"  // all_days_but, day_confusion
-
 namespace cohabit::recognition::kasteren {
 
 std::vector<std::vector<int>> substate_split_grid() {
