@@ -64,8 +64,14 @@ int run_plan(const PlanArgs& args) {
 
   std::cout << planner::format_plan(policy, search.space());
   char line[256];
-  std::snprintf(line, sizeof line, "value: %.6f\ncost: %.6f\nexpanded: %llu\nseconds: %.6f\nstatus: %s\n",
-                policy.root().value, policy.root().cost,
+  if (policy.nodes.empty()) {
+    // No policy (a dead-end start, D6): no value or cost to give, as the JSON's null.
+    std::snprintf(line, sizeof line, "value: none\ncost: none\n");
+  } else {
+    std::snprintf(line, sizeof line, "value: %.6f\ncost: %.6f\n", policy.root().value, policy.root().cost);
+  }
+  std::cout << line;
+  std::snprintf(line, sizeof line, "expanded: %llu\nseconds: %.6f\nstatus: %s\n",
                 static_cast<unsigned long long>(search.stats().expanded), search.stats().seconds,
                 planner::to_string(status));
   std::cout << line;

@@ -86,6 +86,9 @@ std::string policy_dot(const planner::Policy& policy, const planner::Search& sea
   // Runs of the same action joined by unobserved edges are drawn as one node (`robot-wait x12`),
   // as format_plan() prints them, so long waits do not stretch the picture.
   const std::size_t count = policy.nodes.size();
+  if (count == 0)  // a dead-end start (D6): one box saying so, with the agendas below as always
+    out += "  nopolicy [shape=octagon, fillcolor=\"#e06666\", label=\"" + dot_string(planner::no_policy_text(space)) +
+           "\"];\n";
   std::vector<int> in_degree(count, 0);
   for (const PolicyNode& n : policy.nodes)
     for (const PolicyEdge& e : n.edges) ++in_degree[static_cast<std::size_t>(e.target)];

@@ -127,8 +127,15 @@ void describe_robots(std::ostringstream& out, const Problem& p) {
   std::vector<std::size_t> actions(p.robots.size(), 0);
   for (const Action& a : p.robot_actions) ++actions[static_cast<std::size_t>(a.robot)];
   Table t;
-  for (std::size_t r = 0; r < p.robots.size(); ++r)
-    t.row(p.objects[static_cast<std::size_t>(p.robots[r])], count(actions[r], "grounded action"));
+  for (std::size_t r = 0; r < p.robots.size(); ++r) {
+    std::string what = count(actions[r], "grounded action");
+    // A robot busy when the plan starts (`robots-under-way`): what it does, from when to when.
+    for (const planner::RobotUnderWay& u : p.under_way)
+      if (static_cast<std::size_t>(u.robot) == r)
+        what += ", under way with " + p.robot_actions[static_cast<std::size_t>(u.action)].name + " from minute " +
+                std::to_string(u.start) + " to " + std::to_string(u.end);
+    t.row(p.objects[static_cast<std::size_t>(p.robots[r])], what);
+  }
   t.print(out, "  ");
 }
 

@@ -53,6 +53,8 @@ struct DeadEnd {
   std::vector<ActionBlock> actions;  ///< every robot action applicable in some situation there
   std::size_t inapplicable = 0;      ///< robot actions whose precondition fails in every situation there
   double stop_value = 0;             ///< what stopping there is worth
+  /// False where a robot is busy (D6): there is no terminal stop there, only joint choices.
+  bool can_stop = true;
   std::string stop_why;              ///< why stopping is worth less than the best
   /// The agendas whose branches forbid the actions, by how many actions each forbids, most first.
   [[nodiscard]] std::vector<std::string> agendas() const;

@@ -151,6 +151,7 @@ DeadEnd describe_dead_end(Search& search, BeliefId b, const std::vector<Step>& p
   for (const Goal& g : p.goals) best += g.weight;
   d.stop_value = space.stop_value(b);
   d.stop_why = stop_reason(space, b, d.stop_value, best);
+  d.can_stop = !(p.several_robots() && space.any_busy(b));
 
   // Per action: where it fails, in the space of every constraint together.
   std::vector<Space::Branch> branches;

@@ -1,4 +1,5 @@
 // planner/explain.h's diagnosis in words and as JSON.
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -69,6 +70,7 @@ std::vector<Group> groups(const DeadEnd& d) {
 }
 
 std::string stop_text(const DeadEnd& d) {
+  if (!d.can_stop) return "no stopping there while a robot is busy (D6)";
   std::string out = "stopping there is worth " + number(d.stop_value);
   if (!d.stop_why.empty()) out += ": " + d.stop_why;
   return out;
@@ -108,7 +110,8 @@ nlohmann::json dead_end_json(const DeadEnd& d) {
     actions.push_back({{"action", a.action}, {"status", status}, {"agendas", a.agendas}, {"breaches", breaches}});
   }
   return {{"minute", d.minute}, {"agendas", d.agendas()}, {"path", d.path}, {"actions", actions},
-          {"inapplicable", d.inapplicable}, {"stop_value", d.stop_value}, {"stop_why", d.stop_why}};
+          {"inapplicable", d.inapplicable}, {"stop_value", d.stop_value}, {"stop_why", d.stop_why},
+          {"can_stop", d.can_stop}};
 }
 
 }  // namespace
@@ -138,7 +141,10 @@ std::vector<std::string> explanation_summary(const Explanation& e) {
 
 std::string explanation_detail(const Explanation& e) {
   if (e.silent()) return "";
-  std::string out = "explanation: value " + number(e.value) + " of the best conceivable " + number(e.best) +
+  // A start with no admissible choice (a robot under way, D6) has no value at all.
+  std::string out = "explanation: " +
+                    (std::isinf(e.value) ? "no policy (the start is a dead end); the best conceivable is " + number(e.best)
+                                         : "value " + number(e.value) + " of the best conceivable " + number(e.best)) +
                     " (every goal); horizon minute " + std::to_string(e.horizon) + "\n";
   for (const Breach& b : e.initial)
     out += "  initial situation: " + b.constraint + " is false in " + agendas_text(b.agendas) + " at minute " +
@@ -183,7 +189,7 @@ nlohmann::json explanation_json(const Explanation& e) {
     const char* why = g.why == LostGoal::Why::Horizon ? "horizon" : g.why == LostGoal::Why::Constraints ? "constraints" : "plan";
     goals.push_back({{"goal", g.goal}, {"lost", g.lost}, {"why", why}});
   }
-  return {{"value", e.value},
+  return {{"value", std::isinf(e.value) ? nlohmann::json(nullptr) : nlohmann::json(e.value)},
           {"best", e.best},
           {"horizon", e.horizon},
           {"summary", explanation_summary(e)},

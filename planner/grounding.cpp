@@ -2,6 +2,7 @@
 // assembles the Problem's settings. Also the few helpers every phase shares.
 #include "planner/grounding.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,6 +10,7 @@
 
 #include "planner/grounding_budget.h"
 #include "planner/grounding_phases.h"
+#include "planner/suggest.h"
 
 namespace cohabit::planner {
 
@@ -109,6 +111,61 @@ void assemble_settings(const ProblemSpec& spec, Problem& p, Diagnostics& diags) 
   p.require_agendas = spec.require_agendas;
 }
 
+/// The action text without blanks, as grounded names are written: `vacuum-clean(v1, r1)` ->
+/// `vacuum-clean(v1,r1)`.
+std::string without_blanks(const std::string& text) {
+  std::string out;
+  for (const char c : text)
+    if (c != ' ' && c != '\t') out += c;
+  return out;
+}
+
+/// Phase 4, after the clocks: `robots-under-way` (D6) -> Problem::under_way, each entry checked
+/// as Problem::under_way_error() checks it, and reported at its own place.
+void assemble_under_way(const ProblemSpec& spec, Problem& p, Diagnostics& diags) {
+  if (spec.robots_under_way.empty()) return;
+  if (!p.several_robots()) {
+    diags.error(spec.robots_under_way.front().loc,
+                "'robots-under-way' needs two or more robots (objects of type 'robot'); this problem has " +
+                    std::to_string(p.robots.size()) + " declared");
+    return;
+  }
+  std::vector<std::string> names;
+  for (const Action& a : p.robot_actions) names.push_back(a.name);
+  for (const RobotUnderWaySpec& u : spec.robots_under_way) {
+    const std::string wanted = without_blanks(u.action.text);
+    const auto at = std::find(names.begin(), names.end(), wanted);
+    if (at == names.end()) {
+      std::string hint = did_you_mean(wanted, names);
+      if (hint.empty() && !names.empty())
+        hint = " (a grounded action: the schema's name and its objects, such as '" + names.front() + "')";
+      diags.error(u.action.loc, "no robot action '" + u.action.text + "' in this problem" + hint);
+      continue;
+    }
+    const auto index = static_cast<std::int32_t>(at - names.begin());
+    const Action& a = p.robot_actions[static_cast<std::size_t>(index)];
+    const auto start = static_cast<Time>(u.start.value);
+    Time end = 0;
+    if (u.end) {
+      end = static_cast<Time>(u.end->value);
+    } else if (a.durations.empty()) {
+      end = static_cast<Time>(std::int64_t{start} + a.duration);  // both at most kMaxMinutes: fits
+    } else {
+      std::string points;
+      for (const DurationPoint& d : a.durations) points += (points.empty() ? "" : ", ") + std::to_string(d.minutes);
+      diags.error(u.loc, "robot action '" + a.name + "' lasts " + points +
+                             " minutes: give the 'end' of the one under way (the robot knows what it drew)");
+      continue;
+    }
+    p.under_way.push_back(RobotUnderWay{a.robot, index, start, end});
+    // The entries before this one passed: what is wrong now is this entry's.
+    if (const std::string wrong = p.under_way_error(); !wrong.empty()) {
+      diags.error(u.loc, wrong);
+      p.under_way.pop_back();
+    }
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Problem> ground(const ProblemSpec& spec, Diagnostics& diags, const Termination& termination) {
@@ -152,6 +209,7 @@ std::unique_ptr<Problem> ground(const ProblemSpec& spec, Diagnostics& diags, con
   }
 
   assemble_settings(spec, *p, diags);
+  if (diags.ok()) assemble_under_way(spec, *p, diags);
   if (!diags.ok()) return nullptr;
   return p;
 }

@@ -152,7 +152,19 @@ void print_chain(const Policy& p, const Space& space, std::int32_t id, int inden
 
 }  // namespace
 
+std::string no_policy_text(const Space& space) {
+  // A robot under way leaves b0 no admissible joint choice (D6): there is nothing to follow.
+  std::string busy;
+  const Problem& prob = space.problem();
+  for (const RobotUnderWay& u : prob.under_way)
+    busy += (busy.empty() ? "" : ", ") + prob.robot_actions[static_cast<std::size_t>(u.action)].name + " (until t=" +
+            std::to_string(u.end) + ")";
+  return "no policy: at t=" + std::to_string(prob.robot_time) +
+         " every joint choice breaks a constraint or leads to a dead end before the actions under way end: " + busy;
+}
+
 std::string format_plan(const Policy& policy, const Space& space) {
+  if (policy.nodes.empty()) return no_policy_text(space) + "\n";
   std::string out;
   std::vector<bool> printed(policy.nodes.size(), false);
   std::vector<Block> todo{{0, 0, {}}};

@@ -56,6 +56,9 @@ Policy extract_policy(Search& search);
 /// observation sequence where the plan branches (naming the human actions seen to end, `relax
 /// ended`), `goto n` where branches join again.
 std::string format_plan(const Policy& policy, const Space& space);
+/// What format_plan() says of an empty policy: the start is a dead end (a robot under way, D6),
+/// with the actions under way and their ends. One line, no newline.
+std::string no_policy_text(const Space& space);
 
 struct Explanation;
 

@@ -176,6 +176,16 @@ struct InitialStateSpec {
   SourceLoc loc;
 };
 
+/// A robot busy at robot-time (`robots-under-way`, D6): `{action: "vacuum-clean(v1,r1)", start:
+/// 3, end: 13}`. The acting robot is the action's; `end` may be left out when the action has one
+/// duration (it is then start + that duration).
+struct RobotUnderWaySpec {
+  Text action;
+  Number start;
+  std::optional<Number> end;
+  SourceLoc loc;
+};
+
 /// A goal (with weight V(g)) or a constraint / search-control rule (weight unused).
 struct NamedFormulaSpec {
   Text name;
@@ -207,6 +217,8 @@ struct ProblemSpec {
   std::vector<NamedFormulaSpec> goals;
   std::vector<NamedFormulaSpec> constraints;
   std::vector<NamedFormulaSpec> search_control;
+  /// `robots-under-way` (D6): robots busy when the plan starts; empty = every robot idle.
+  std::vector<RobotUnderWaySpec> robots_under_way;
   std::optional<Number> success_threshold;
   std::optional<Number> horizon;
   std::optional<Number> robot_time;  ///< rt of the initial situations, default 0

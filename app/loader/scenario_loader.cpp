@@ -213,6 +213,15 @@ bool check_scenario_humans(const ScenarioFile& scenario, const planner::Problem&
 
 bool check_scenario_robots(const ScenarioFile& scenario, const planner::Problem& problem, const sim::FloorPlan& plan,
                            planner::Diagnostics& diags) {
+  if (!problem.under_way.empty()) {
+    // The simulated robots start every run idle on their spots: a plan made for robots half-way
+    // through an action (`robots-under-way`, D6) does not describe them.
+    diags.error(scenario.problem_loc.line > 0 ? scenario.problem_loc : scenario.loc,
+                "the problem has " + std::to_string(problem.under_way.size()) +
+                    " robot(s) under way at its start ('robots-under-way'), but a run starts every robot idle: "
+                    "plan it with 'cohabit plan', or leave 'robots-under-way' out (docs/planner.md D6)");
+    return false;
+  }
   if (!problem.several_robots()) return true;
   try {
     (void)executor::robot_starts(problem, plan, scenario.def.mapping);

@@ -44,7 +44,8 @@ bool check_scenario_paths(const ScenarioFile& scenario, planner::Diagnostics& di
 bool check_scenario_humans(const ScenarioFile& scenario, const planner::Problem& problem, planner::Diagnostics& diags);
 /// Whether the robots of `problem` fit the home `plan` at the start (several robots, D6: a robot
 /// body each, executor::robot_starts): each one on the dock has a bay there, no two start in one
-/// room; otherwise an error at the scenario's `problem:`. True with one robot.
+/// room, and none is under way at the start (`robots-under-way`: a run starts every robot idle);
+/// otherwise an error at the scenario's `problem:`. True with one robot.
 bool check_scenario_robots(const ScenarioFile& scenario, const planner::Problem& problem, const sim::FloorPlan& plan,
                            planner::Diagnostics& diags);
 

@@ -120,7 +120,7 @@ void Loader::read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& 
            {"include", "problem", "domain", "types", "objects", "functions", "definitions", "robot-actions",
             "human-actions", "agendas", "joint-agendas", "initial-state", "initial-states", "goals", "constraints",
             "interaction-constraints", "search-control", "success-threshold", "horizon", "robot-time",
-            "human-time", "require-agendas"});
+            "human-time", "require-agendas", "robots-under-way"});
   // Included files first, so that this file's single values win and its lists come after.
   if (const Entry* include = f.find("include")) read_includes(reader, *include, spec);
 
@@ -144,6 +144,7 @@ void Loader::read_root(FileReader& reader, const YAML::Node& root, ProblemSpec& 
       yaml::read_named_formulas(reader, e, yaml::FormulaKind::Constraint, spec.constraints);
     else if (key == "search-control")
       yaml::read_named_formulas(reader, e, yaml::FormulaKind::SearchControl, spec.search_control);
+    else if (key == "robots-under-way") yaml::read_robots_under_way(reader, e, spec.robots_under_way);
   }
   read_scalars(reader, f, spec);
 }

@@ -153,6 +153,33 @@ void read_joint_agendas(FileReader& reader, const Entry& section, std::vector<pl
   }
 }
 
+void read_robots_under_way(FileReader& reader, const Entry& section, std::vector<planner::RobotUnderWaySpec>& out) {
+  // One entry per robot, and at most 64 robots act together (D6): a longer list is refused
+  // before its entries are read.
+  if (section.value.IsSequence() && !reader.at_most(section.value, section.key.text, section.key.loc, 64, "entries"))
+    return;
+  for (const YAML::Node& item : map_items(reader, section)) {
+    Fields f(reader, item, "in robot under way", {"action", "start", "end"});
+    planner::RobotUnderWaySpec entry;
+    entry.loc = f.loc();
+    std::optional<Text> action = f.required_text("action");
+    const Entry* start = f.require("start");
+    std::optional<planner::Number> begun =
+        start != nullptr ? reader.minutes(start->value, "start", start->key.loc, false) : std::nullopt;
+    std::optional<planner::Number> end;
+    bool ok = action && begun;
+    if (const Entry* e = f.find("end")) {
+      end = reader.minutes(e->value, "end", e->key.loc, false);
+      ok = ok && end.has_value();
+    }
+    if (!ok) continue;
+    entry.action = std::move(*action);
+    entry.start = *begun;
+    entry.end = end;
+    out.push_back(std::move(entry));
+  }
+}
+
 void read_assignments(FileReader& reader, const Entry& section,
                       std::vector<std::pair<Text, Text>>& out) {
   for (const Entry& e : named_entries(reader, section.value, section.key.text, section.key.loc)) {

@@ -42,6 +42,9 @@ void read_agendas(FileReader& reader, const Entry& section, std::vector<planner:
 /// `joint-agendas:` a list of {name, probability, agendas: {human: agenda, ...}} (D5).
 void read_joint_agendas(FileReader& reader, const Entry& section, std::vector<planner::JointAgendaSpec>& out);
 
+/// `robots-under-way:` a list of {action, start, end} (D6), `end` optional.
+void read_robots_under_way(FileReader& reader, const Entry& section, std::vector<planner::RobotUnderWaySpec>& out);
+
 /// A map of variable -> value text (`initial-state:`, or `state:` of an alternative).
 void read_assignments(FileReader& reader, const Entry& section,
                       std::vector<std::pair<planner::Text, planner::Text>>& out);

@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 
+#include "planner/evaluator.h"
 #include "planner/policy.h"
 #include "planner/search.h"
 #include "tests/planner/shipped_examples.h"
@@ -124,6 +125,55 @@ TEST(RobotsExamples, ThePlanPrintsJointChoicesAndWhoseActionsEnded) {
   EXPECT_NE(text.find("robot-clean(v1,r1) + robot-clean(v2,r2)"), std::string::npos) << text;
   EXPECT_NE(text.find("stop(v2)"), std::string::npos) << text;
   EXPECT_NE(text.find("ended: v1, v2"), std::string::npos) << text;
+}
+
+/// `robots-under-way` in a problem file (D6, "Robots under way at the start"): v1 half-way
+/// through the move the policy of two-robots.yaml starts at minute 10. The plan from minute 11 is
+/// that policy's rest: the same value, its cost less the move already paid for, checked as every
+/// policy is, brute force included.
+TEST(RobotsExamples, ARobotUnderWayInTheProblemFile) {
+  auto p = testing::problem_from_file(testing::source_path("scenarios/three-rooms/two-robots-under-way.yaml"));
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->under_way.size(), 1u);
+  EXPECT_EQ(p->under_way[0], (RobotUnderWay{0, p->under_way[0].action, 10, 12}));
+  EXPECT_EQ(p->robot_actions[static_cast<std::size_t>(p->under_way[0].action)].name, "robot-move(v1,r2)");
+  const Planned planned = plan_and_check(*p, 1.0, 9.5 - 1.0, 20261225);
+  expect_robot_parts(planned.doc, {"v1", "v2"});
+  // At the root v1 is busy with its move and only v2 chooses.
+  const auto& root = planned.doc["nodes"][0];
+  EXPECT_EQ(root["time"], 11);
+  EXPECT_EQ(root["belief"][0]["robots"][0]["state"], "busy");
+  EXPECT_EQ(root["belief"][0]["robots"][0]["end"], 12);
+  EXPECT_EQ(root["action"], "robot-wait(v2)");
+  double cost = 0;
+  EXPECT_NEAR(brute_force_value(*p, &cost), 1.0, 1e-9);
+  EXPECT_NEAR(cost, 8.5, 1e-9);
+}
+
+/// A move under way that ends in her room: the start is a dead end, the policy is empty, and the
+/// evaluator accepts that only because the reference's brute force finds the start a dead end too.
+TEST(RobotsExamples, ARobotUnderWayIntoHerRoomLeavesNoPolicy) {
+  auto p = testing::problem_from_file(testing::source_path("scenarios/three-rooms/two-robots-under-way-early.yaml"));
+  ASSERT_TRUE(p);
+  for (const bool prune : {true, false}) {
+    SearchOptions o;
+    o.prune = prune;
+    Search s(*p, o);
+    EXPECT_EQ(s.solve(), SearchStatus::Optimal);
+    EXPECT_EQ(s.node(s.root()).action, kDeadEnd);
+    const Policy policy = extract_policy(s);
+    EXPECT_TRUE(policy.nodes.empty());
+    const PolicyCheck check = check_policy(policy, s);
+    std::string all;
+    for (const std::string& problem : check.problems) all += problem + "\n";
+    EXPECT_TRUE(check.ok) << all;
+    EXPECT_EQ(format_plan(policy, s.space()),
+              "no policy: at t=10 every joint choice breaks a constraint or leads to a dead end before the actions "
+              "under way end: robot-move(v1,r2) (until t=11)\n");
+    const nlohmann::json doc = nlohmann::json::parse(policy_json(policy, s));
+    EXPECT_EQ(doc["root"], -1);
+    EXPECT_TRUE(doc["value"].is_null());
+  }
 }
 
 }  // namespace

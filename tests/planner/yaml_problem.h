@@ -27,16 +27,20 @@ inline std::string write_temp_yaml(const std::string& yaml) {
   return path.string();
 }
 
-/// Loads and grounds `yaml`; fails the test (and returns nullptr) on any error.
-inline std::unique_ptr<Problem> problem_from_yaml(const std::string& yaml) {
+/// Loads and grounds the problem file at `path` where it is, so that its `include:` entries
+/// resolve beside it; fails the test (and returns nullptr) on any error.
+inline std::unique_ptr<Problem> problem_from_file(const std::string& path) {
   Diagnostics diags;
-  auto spec = app::load_problem_file(write_temp_yaml(yaml), diags);
+  auto spec = app::load_problem_file(path, diags);
   std::unique_ptr<Problem> p;
   if (spec) p = ground(*spec, diags);
   diags.sort();
   EXPECT_TRUE(p != nullptr) << diags.format();
   return p;
 }
+
+/// Loads and grounds `yaml`; fails the test (and returns nullptr) on any error.
+inline std::unique_ptr<Problem> problem_from_yaml(const std::string& yaml) { return problem_from_file(write_temp_yaml(yaml)); }
 
 /// The absolute path of a file in the source tree.
 inline std::string source_path(const std::string& rel) { return std::string(COHABIT_SOURCE_DIR) + "/" + rel; }
