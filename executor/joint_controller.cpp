@@ -167,10 +167,52 @@ void JointController::drive(std::size_t r) {
           .with("robot", robot_name(r))
           .with("action", cmd.action_name)
           .with("human_room", human_place_ ? human_place_() : std::string());
+    // Held well past the move's planned end, the plan's timeline has gone on without it: a plan
+    // from where the robot stands may do better than waiting for her to leave (she may never).
+    // Not sooner: most holds end within a few minutes, as she walks on, and the plan goes on.
+    if (sim_.now() >= planned_ms(parts_[r].end) + kHeldReplanMs && replan_from_here(r, "controller-hold-given-up"))
+      return;
+    if (planner_now() >= problem_->horizon + kHeldPastHorizon) {
+      // No plan starts after the horizon, and she stays where the move would go: it is over.
+      sim_.log()
+          .record(sim_.now(), "controller-command-failed", kWho)
+          .with("node", node_)
+          .with("robot", robot_name(r))
+          .with("action", cmd.action_name)
+          .with("why", std::string("held: the human stays where it would go"));
+      end(RunOutcome::command_failed);
+      return;
+    }
     pause(r, kHoldMs, Then::drive, [this, r] { drive(r); });
     return;
   }
   sim_.robot(r).go_to(cmd.argument, [this, r](bool ok, std::string why) { command_done(r, ok, why); });
+}
+
+bool JointController::replan_from_here(std::size_t r, const char* event) {
+  // Once a planner minute; not while a decision is due (it asks itself).
+  const planner::Time now = planner_now();
+  if (!replanner_ || deciding_ || decision_waits_ || replan_asked_ == now) return false;
+  replan_asked_ = now;
+  // In the problem asked robot `r` is idle where it stands (a held move has not begun where it
+  // counts; an away robot's action is over), the other busy robots under way as at a decision.
+  Part& p = parts_[r];
+  const Part before = p;
+  p.done = true;
+  p.away = false;
+  const auto plan = ask(ReplanReason::human_in_the_way, -1);
+  if (!plan || finished()) {
+    if (!finished()) p = before;
+    return finished();
+  }
+  sim_.log()
+      .record(sim_.now(), event, kWho)
+      .with("node", node_)
+      .with("robot", robot_name(r))
+      .with("action", commands_[static_cast<std::size_t>(p.action)].action_name)
+      .with("human_room", human_place_ ? human_place_() : std::string());
+  adopt(*plan, ReplanReason::human_in_the_way);
+  return true;
 }
 
 sim::CommandDone JointController::clean_done(std::size_t r) {

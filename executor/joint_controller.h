@@ -70,15 +70,22 @@
 // (`controller-clean-given-up`): its action is over, the room still dirty, and the next decision
 // replans (`command-failed`), the world being off the plan.
 //
+// Held for her (or away for her, its action over) kHeldReplanMs past its action's planned end,
+// a robot asks for a plan from where it stands (`controller-hold-given-up`,
+// `controller-away-given-up`, replan_from_here()): she may never leave. Ten minutes past the
+// horizon, with no plan adopted, a hold ends the run `command-failed` and an away robot
+// `retreated` (`controller-keep-away-end`).
+//
 // What it does not do (yet): leave a room she comes into while a robot hands over there, or
-// retreat at the end. A drive blocked
+// retreat at the end after a failed command. A drive blocked
 // by the human or by another robot is retried after 10 s, three times per action; a command that
 // fails then ends the run `command-failed`. Log events (who = "controller"): policy-node (with
 // the joint `action`, `plan` 0 and `behind-ms` when late), policy-edge (with `ended`, the robots
 // whose actions ended), controller-late, controller-retry, controller-hold (with `robot` and
 // `human_room`), controller-escape (with `robot`, `from`, `to`, `early` by its own move, `cut`
 // and `left_ms` for a clean cut short), controller-escape-back, controller-escape-blocked,
-// controller-clean-given-up (with `robot`, `action`, `at`),
+// controller-clean-given-up (with `robot`, `action`, `at`), controller-hold-given-up and
+// controller-away-given-up (with `robot`, `action`, `human_room`), controller-keep-away-end,
 // controller-command-failed (with `robot`), controller-wait-for-recognition (with
 // `reason`), unexpected-observation (with `forced` or `replanned`), late-observation, replan,
 // controller-end.
@@ -165,8 +172,15 @@ class JointController : public PlanFollowingController {
   /// at `due` (a move waits first and arrives then).
   void begin(std::size_t r, std::int32_t a, planner::Time minutes, sim::SimTime due);
   /// Drives robot `r` to its action's destination (holding while it is unsafe,
-  /// ControllerOptions::guard), then pads to the end.
+  /// ControllerOptions::guard), then pads to the end. Held kHeldReplanMs past the action's
+  /// planned end, it asks for a plan from where it stands (replan_from_here()); held kHeldPastHorizon minutes past
+  /// the horizon, the run ends `command-failed`.
   void drive(std::size_t r);
+  /// Asks the replanner (reason human-in-the-way, at most once a planner minute) for a plan with
+  /// robot `r` idle where it stands (held before its move, or away for her with its action
+  /// over), the other busy robots under way; adopts it (`event`, then `replan`) and returns true,
+  /// else leaves `r` as it was.
+  bool replan_from_here(std::size_t r, const char* event);
   /// Whether robot `r` arriving where `move` goes breaks a constraint, with the human where she is
   /// believed to be (set_human_place()); false without a believed place.
   [[nodiscard]] bool unsafe_move(std::size_t r, const RobotCommand& move) { return unsafe_at(r, move.argument); }
@@ -192,7 +206,9 @@ class JointController : public PlanFollowingController {
   /// Robot `r`'s early escape by its own move was blocked: it pauses on (`controller-escape-blocked`).
   void escape_blocked(std::size_t r);
   /// Away, robot `r` drives back to the place it left once that place is safe, and takes up its
-  /// pause where it was (`controller-escape-back`); else it looks again after kHoldMs.
+  /// pause where it was (`controller-escape-back`); else it looks again after kHoldMs. With its
+  /// action over, kHeldReplanMs past its end it asks for a plan from where it stands
+  /// (replan_from_here()), and kHeldPastHorizon minutes past the horizon the run ends `retreated`.
   void come_back(std::size_t r);
   /// Whether robot `r`'s route to `to` keeps clear of her body past its first 0.3 m (no route:
   /// false). An escape that is not clear waits for the next look.
@@ -231,9 +247,12 @@ class JointController : public PlanFollowingController {
   sim::SimTime recognized_ms_ = -1;  // the last minute the recognizer has done
   int waited_ = 0;  // minutes the current decision has waited for the recognizer
   std::int32_t leads_to_ = -1;  // deciding_node() while the replanner is asked
+  planner::Time replan_asked_ = -1;  // the planner minute replan_from_here() last asked
   bool new_root_ = true;        // the next node entered is the first plan's root (the timeline starts)
   static constexpr int kMaxRecognitionWaits = 5;
   static constexpr sim::SimTime kHoldMs = 10'000;  // a guarded hold before looking again
+  static constexpr planner::Time kHeldPastHorizon = 10;  // minutes a hold may go on past the horizon
+  static constexpr sim::SimTime kHeldReplanMs = 5 * 60'000;  // held this long past the move's end: replan
   static constexpr int kMaxDriveRetries = 3;
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
   static constexpr sim::SimTime kLookMs = 2'000;  // how often a pausing robot looks whether she came

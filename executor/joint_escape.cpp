@@ -286,6 +286,18 @@ void JointController::come_back(std::size_t r) {
     });
     return;
   }
+  if (parts_[r].done) {
+    // Its action over, it waits for her to leave the place it left, and the decision waits for
+    // it: well past the action's end, a plan from where it stands instead (she may never leave).
+    if (sim_.now() >= planned_ms(parts_[r].end) + kHeldReplanMs && replan_from_here(r, "controller-away-given-up"))
+      return;
+    if (planner_now() >= problem_->horizon + kHeldPastHorizon) {
+      // No plan starts after the horizon: it has kept away from her to the end.
+      sim_.log().record(sim_.now(), "controller-keep-away-end", kWho).with("node", node_).with("robot", robot_name(r));
+      end(RunOutcome::retreated);
+      return;
+    }
+  }
   robot.wait(kHoldMs, [this, r](bool, std::string) { come_back(r); });
 }
 

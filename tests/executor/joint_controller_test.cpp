@@ -483,6 +483,67 @@ TEST(JointController, ARobotThatLeftComesBackToWhereThePlanHasIt) {
     }
 }
 
+/// A sweep row of two-robots-recognized.yaml (`cohabit sweep ... --noise N --sigma S`).
+Lived recognized_sweep_row(const std::string& agenda, double sigma, double noise, std::uint64_t seed) {
+  static const Scenario s = load("scenarios/three-rooms/two-robots-recognized.yaml");
+  EpisodeOptions o = options(agenda);
+  o.sigma = sigma;
+  o.noise = noise;
+  o.seed = seed;
+  return run(o, s);
+}
+
+/// The first event of `kind`, or nullptr.
+const sim::Event* first_of(const Lived& r, const std::string& kind) {
+  for (const sim::Event& e : r.events)
+    if (e.kind == kind) return &e;
+  return nullptr;
+}
+
+TEST(JointController, AMoveHeldForHerLongPastItsEndIsReplannedFromWhereTheRobotStands) {
+  // A1, noise 1 (sweep row): the recognizer says she went to r3 when she stayed in r2, so the
+  // plan has v1 cross r2 to the dock at minute 26. She stays in r2 to the end of the run: the
+  // move held for her, and the run never ended (outcome `running` at minute 82, v1 holding).
+  // Five minutes past the move's planned end it asks for a plan with v1 idle in r1: that plan
+  // keeps it there (0.8, the dock out of reach), and the run ends with it at minute 52.
+  const Lived r = recognized_sweep_row("A1", 0.2, 1, 3067392372329977602ULL);
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_DOUBLE_EQ(r.result.success_degree, 0.8);
+  EXPECT_EQ(r.result.constraint_violation_seconds, 0);
+  const sim::Event* held = first_of(r, "controller-hold");
+  const sim::Event* given_up = first_of(r, "controller-hold-given-up");
+  ASSERT_NE(held, nullptr);
+  ASSERT_NE(given_up, nullptr);
+  EXPECT_EQ(given_up->detail("robot"), "v1");
+  EXPECT_EQ(given_up->detail("action"), "robot-move(v1,r2)");
+  EXPECT_EQ(given_up->detail("human_room"), "r2");
+  // At the planned end (minute 28) plus the five minutes, on the hold's 10 s beat.
+  EXPECT_GE(given_up->time, 33 * 60'000);
+  EXPECT_LT(given_up->time, 33 * 60'000 + 10'000);
+  const sim::Event* replan = first_of(r, "replan");
+  ASSERT_NE(replan, nullptr);
+  bool human_in_the_way = false;
+  for (const sim::Event& e : r.events)
+    human_in_the_way = human_in_the_way || (e.kind == "replan" && e.time == given_up->time &&
+                                            e.detail("reason") == "human-in-the-way");
+  EXPECT_TRUE(human_in_the_way);
+  EXPECT_LE(r.events.back().time, 53 * 60'000);
+}
+
+TEST(JointController, ARobotAwayForHerLongPastItsEndIsReplannedFromWhereItWaits) {
+  // A1, sigma 0.4, noise 2 (sweep row): v2 leaves r2 for the dock as she comes in, its clean
+  // done; she stays in r2, so it never came back and the decision waited for it to the end of
+  // the run (`running`). Five minutes past its action's end it asks for a plan from the dock.
+  const Lived r = recognized_sweep_row("A1", 0.4, 2, 4876404529467631938ULL);
+  EXPECT_EQ(r.result.outcome, RunOutcome::success);
+  EXPECT_DOUBLE_EQ(r.result.success_degree, 0.8);
+  const sim::Event* away = first_of(r, "controller-away-given-up");
+  ASSERT_NE(away, nullptr);
+  EXPECT_EQ(away->detail("robot"), "v2");
+  EXPECT_EQ(away->detail("human_room"), "r2");
+  EXPECT_LE(r.events.back().time, 53 * 60'000);
+}
+
 TEST(JointController, RecognizedEndsAreWaitedFor) {
   // The HMM reports her moves minutes after them: the robots wait for the report rather than
   // give up on the plan.
