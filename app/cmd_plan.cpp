@@ -62,7 +62,10 @@ int run_plan(const PlanArgs& args) {
       search.solve(remaining_budget(budget, problem->bytes_estimate(), grounding_seconds));
   const planner::Policy policy = planner::extract_policy(search);
 
-  std::cout << planner::format_plan(policy, search.space());
+  // An empty policy after a budget stop is no dead end: no choice at the start was finished.
+  const bool none_found = policy.nodes.empty() && status == planner::SearchStatus::Budget;
+  if (none_found) std::cout << "no policy found: the budget ran out before any choice at the start was evaluated\n";
+  else std::cout << planner::format_plan(policy, search.space());
   char line[256];
   if (policy.nodes.empty()) {
     // No policy (a dead-end start, D6): no value or cost to give, as the JSON's null.
@@ -76,7 +79,7 @@ int run_plan(const PlanArgs& args) {
                 planner::to_string(status));
   std::cout << line;
   // Why the value is below the best conceivable, always (silent at the best value).
-  const planner::Explanation why = planner::explain(search);
+  const planner::Explanation why = none_found ? planner::Explanation{} : planner::explain(search);
   for (const std::string& reason : planner::explanation_summary(why)) std::cout << "why: " << reason << '\n';
   if (args.explain) std::cout << planner::explanation_detail(why);
   // The files are written under temporary names and renamed together at the end
@@ -115,7 +118,8 @@ int run_plan(const PlanArgs& args) {
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
   if (status != planner::SearchStatus::Budget) return kExitDone;
   std::cerr << "cohabit plan: budget ran out: " << budget_text(search.stats().stop_reason, budget)
-            << " while searching: the policy above is the best found so far\n";
+            << " while searching: "
+            << (none_found ? "no policy was found before it" : "the policy above is the best found so far") << "\n";
   return kExitBudgetExhausted;
 }
 

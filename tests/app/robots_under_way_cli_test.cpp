@@ -72,6 +72,20 @@ TEST(RobotsUnderWayCli, ADeadEndStartHasNoPolicyInEveryOutput) {
   EXPECT_NE(testing::slurp(dir + "/p.dot").find("nopolicy [shape=octagon"), std::string::npos);
 }
 
+TEST(RobotsUnderWayCli, ABudgetSpentBeforeAnyChoiceIsNoDeadEnd) {
+  // A busy robot at the start leaves the root no terminal stop: stopped after one node, the
+  // search has no policy, which is not the dead end of the case above.
+  const auto r = run_cohabit("plan " + shipped("two-robots-under-way.yaml") + " --max-nodes 1");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_EQ(r.output.rfind("no policy found: the budget ran out before any choice at the start was evaluated\n"
+                           "value: none\ncost: none\n",
+                           0),
+            0u)
+      << r.output;
+  EXPECT_EQ(r.output.find("why:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("while searching: no policy was found before it"), std::string::npos) << r.output;
+}
+
 TEST(RobotsUnderWayCli, EveryMistakeIsRefusedAtItsPlace) {
   refused_testing::expect_refused(
       "under-way",
