@@ -330,6 +330,7 @@ EpisodeResult Episode::result() {
   if (monitor_) r.replans = monitor_->history();
   r.faults = fault_outcomes(*sim_);
   if (policy_controller_ != nullptr) r.retreat = policy_controller_->retreat();
+  if (joint_controller_ != nullptr) r.retreat = joint_controller_->retreat();
   return r;
 }
 

@@ -102,9 +102,11 @@ std::string summary_json(const EpisodeResult& r) {
   }
   // Only runs whose first plan is below the best value have it.
   if (!r.planning_why.empty()) summary["planning_why"] = r.planning_why;
-  if (r.retreat)
+  if (r.retreat) {
     summary["retreat"] = {{"from", r.retreat->from}, {"to", r.retreat->to}, {"reason", r.retreat->reason},
                           {"reached", r.retreat->reached}};
+    if (!r.retreat->robot.empty()) summary["retreat"]["robot"] = r.retreat->robot;
+  }
   return summary.dump(2) + "\n";
 }
 
@@ -119,11 +121,15 @@ std::string verdict(const EpisodeResult& r) {
     std::snprintf(partial, sizeof partial, "partial (%g of %g): ", r.success_degree, best);
     out = partial;
   }
-  if (r.retreat && r.outcome == RunOutcome::retreated)
-    out = "retreated from the " + r.retreat->from + " to the " + r.retreat->to + " (" + r.retreat->reason + "): ";
-  else if (r.retreat)
-    out += "the retreat from the " + r.retreat->from + " to the " + r.retreat->to + " did not get there (" +
-           r.retreat->reason + "): ";
+  if (r.retreat) {
+    const std::string who = r.retreat->robot.empty() ? std::string() : " (" + r.retreat->robot + ")";
+    if (r.outcome == RunOutcome::retreated)
+      out = "retreated" + who + " from the " + r.retreat->from + " to the " + r.retreat->to + " (" + r.retreat->reason +
+            "): ";
+    else
+      out += "the retreat" + who + " from the " + r.retreat->from + " to the " + r.retreat->to + " did not get there (" +
+             r.retreat->reason + "): ";
+  }
   const auto achieved = static_cast<std::size_t>(
       std::count_if(r.goals.begin(), r.goals.end(), [](const GoalResult& g) { return g.achieved; }));
   char text[160];
@@ -232,8 +238,12 @@ std::vector<std::string> story(const EpisodeResult& r, const sim::EventLog& log)
                       (e.kind == "fault-start" ? (e.detail("minutes") == "0" ? std::string(" (for good)") : " (" + e.detail("minutes") + " min)")
                                                : std::string()));
     } else if (e.kind == "controller-retreat") {
-      lines.push_back(when(e.time, r.clock_minutes) + " retreat " + e.detail("from") + " -> " + e.detail("to") + ": " +
-                      e.detail("reason"));
+      const std::string robot = e.detail("robot").empty() ? std::string() : e.detail("robot") + " ";
+      lines.push_back(when(e.time, r.clock_minutes) + " retreat " + robot + e.detail("from") + " -> " + e.detail("to") +
+                      ": " + e.detail("reason"));
+    } else if (e.kind == "controller-plan-given-up") {
+      lines.push_back(when(e.time, r.clock_minutes) + " plan given up: " + e.detail("reason") +
+                      "; the robots keep away from her until the horizon");
     } else if (e.kind == "controller-keep-away-start") {
       lines.push_back(when(e.time, r.clock_minutes) +
                       " stranded (no edge for what it saw, no replanner): keeps away from her until the horizon" +

@@ -112,7 +112,7 @@ void JointController::enter(std::int32_t id) {
   }
   for (std::size_t i = 0; i < starts.size(); ++i) {
     begin(starts[i].first, starts[i].second, minutes[i], due[i]);
-    if (finished()) return;
+    if (over()) return;
   }
   maybe_decide();
 }
@@ -155,7 +155,7 @@ void JointController::begin(std::size_t r, std::int32_t a, planner::Time minutes
 }
 
 void JointController::drive(std::size_t r) {
-  if (finished()) return;
+  if (over()) return;
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(parts_[r].action)];
   if (options_.guard && unsafe_move(r, cmd)) {
     // She is believed where this move would take the robot (her activity ran long, or she came
@@ -224,7 +224,7 @@ sim::CommandDone JointController::clean_done(std::size_t r) {
 }
 
 void JointController::command_done(std::size_t r, bool ok, const std::string& why) {
-  if (finished()) return;
+  if (over()) return;
   Part& part = parts_[r];
   const RobotCommand& cmd = commands_[static_cast<std::size_t>(part.action)];
   if (!ok && why == "blocked" && cmd.kind == CommandKind::go_to && part.retries < kMaxDriveRetries) {
@@ -239,16 +239,7 @@ void JointController::command_done(std::size_t r, bool ok, const std::string& wh
     pause(r, kRetryWaitMs, Then::drive_again, [this, r] { drive(r); });
     return;
   }
-  if (!ok) {
-    sim_.log()
-        .record(sim_.now(), "controller-command-failed", kWho)
-        .with("node", node_)
-        .with("robot", robot_name(r))
-        .with("action", cmd.action_name)
-        .with("why", why);
-    end(RunOutcome::command_failed);
-    return;
-  }
+  if (!ok) return command_failed(r, why);
   const sim::SimTime remaining = part.end_ms - sim_.now();
   if (remaining > 0) {
     pause(r, remaining, Then::rest, [this, r] {
@@ -276,7 +267,7 @@ planner::Time JointController::next_end() const {
 }
 
 void JointController::maybe_decide() {
-  if (finished() || deciding_) return;
+  if (over() || deciding_) return;
   const planner::Time t = next_end();
   if (t < 0) return;
   for (const Part& p : parts_)
@@ -298,7 +289,7 @@ void JointController::recognizer_minute_done() {
 
 void JointController::decision() {
   deciding_ = false;
-  if (finished()) return;
+  if (over()) return;
   // A robot away from its place for her decides once it is back (come_back()); a stopped one
   // takes no part in it.
   if (std::any_of(parts_.begin(), parts_.end(), [](const Part& p) { return p.away && p.state == Part::State::busy; }))

@@ -76,17 +76,33 @@
 // horizon, with no plan adopted, a hold ends the run `command-failed` and an away robot
 // `retreated` (`controller-keep-away-end`).
 //
-// What it does not do (yet): leave a room she comes into while a robot hands over there, or
-// retreat at the end after a failed command. A drive blocked
-// by the human or by another robot is retried after 10 s, three times per action; a command that
-// fails then ends the run `command-failed`. Log events (who = "controller"): policy-node (with
+// A failed command (executor/joint_failure.cpp). A drive blocked by the human or by another
+// robot is retried after 10 s, three times per action. A command that fails then (or at once: no
+// route, the battery empty) is logged `controller-command-failed`, and the monitor is asked for a
+// plan from where the robots stand, that robot idle where it is and the others under way (reason
+// `command-failed`, once per moment). With none, a guarded drive is tried afresh a minute later
+// (`controller-stuck-wait`), five times, asking again each time it fails. Then the plan is given
+// up (`controller-plan-given-up`); unguarded, the run ends `command-failed` where the robots
+// stand. Guarded, until the horizon every robot standing still in the room she is believed in,
+// so that a constraint breaks, leaves for the nearest place of its own that keeps every
+// constraint (a look every 10 s): the first to leave is the run's retreat (`controller-retreat`,
+// with the reason; retreat() says who left which room for which), later ones
+// `controller-keep-away`. At the horizon the run ends `retreated` if a robot had to leave, else
+// `command-failed`.
+//
+// Taking the drink out (20 s) or handing it over (10 s, in her room by the body's own rule) is
+// finished before the robot may leave a room she comes into: the rest of its action is a pause.
+// Log events (who = "controller"): policy-node (with
 // the joint `action`, `plan` 0 and `behind-ms` when late), policy-edge (with `ended`, the robots
 // whose actions ended), controller-late, controller-retry, controller-hold (with `robot` and
 // `human_room`), controller-escape (with `robot`, `from`, `to`, `early` by its own move, `cut`
 // and `left_ms` for a clean cut short), controller-escape-back, controller-escape-blocked,
 // controller-clean-given-up (with `robot`, `action`, `at`), controller-hold-given-up and
 // controller-away-given-up (with `robot`, `action`, `human_room`), controller-keep-away-end,
-// controller-command-failed (with `robot`), controller-wait-for-recognition (with
+// controller-command-failed (with `robot`), controller-stuck-wait (with `robot`, `attempt`),
+// controller-plan-given-up (with `robot`, `reason`), controller-retreat (with `robot`, `from`,
+// `to`, `reason`), controller-retreat-failed,
+// controller-keep-away (with `robot`, `action`, `human_room`), controller-wait-for-recognition (with
 // `reason`), unexpected-observation (with `forced` or `replanned`), late-observation, replan,
 // controller-end.
 //
@@ -151,6 +167,7 @@ class JointController : public PlanFollowingController {
     bool done = false;             ///< busy: its command and padding are over
     bool uncertain = false;        ///< busy: its duration was drawn (D3)
     int retries = 0;               ///< blocked drives retried in this action
+    int stuck_waits = 0;           ///< failed drives of this action tried afresh after a wait
     int holds = 0;                 ///< guarded holds of this action's drive
     sim::SimTime pause_until = -1; ///< in a pause (a wait of its own): when it ends, else -1
     std::function<void()> after_pause;  ///< what the robot does once the pause is over
@@ -218,6 +235,25 @@ class JointController : public PlanFollowingController {
   /// As planned_place(r), read from `state` (the world mapped).
   [[nodiscard]] std::string planned_place(std::size_t r, const std::vector<planner::Value>& state) const;
   void command_done(std::size_t r, bool ok, const std::string& why);
+  /// Robot `r`'s command failed (`why`), its drive's retries spent: a plan from where the robots
+  /// stand, else (guarded, a drive) the drive tried afresh after kStuckWaitMs, else give_up().
+  void command_failed(std::size_t r, const std::string& why);
+  /// No plan goes on after robot `r`'s action failed (`why`). Unguarded, the run ends
+  /// `command-failed`. Guarded, the plan is given up (`controller-plan-given-up`) and the robots
+  /// keep away from her to the horizon (keep_away()).
+  void give_up(std::size_t r, const std::string& why);
+  /// The plan given up: every kRetryWaitMs until the horizon, each robot standing still in her
+  /// way leaves for the nearest place of its own that keeps every constraint (the first to,
+  /// `controller-retreat`, is the run's retreat(); later ones `controller-keep-away`). At the
+  /// horizon the run ends `retreated` if one had to, else `command-failed`.
+  void keep_away();
+  /// Robot `r`'s move to the nearest place (by its route) that keeps every constraint with her
+  /// where she is believed to be, other than where it is, by a route clear of her; nullptr if none.
+  [[nodiscard]] const RobotCommand* nearest_safe_move(std::size_t r);
+  /// Drives robot `r` by `move` while keeping away (the retreat's robot: marks it reached).
+  void keep_away_drive(std::size_t r, const RobotCommand& move);
+  /// The run is over, or its plan was given up (keeping away): the plan's callbacks stand aside.
+  [[nodiscard]] bool over() const noexcept { return finished() || keeping_away_; }
   /// Robot `r`, away from clean `cut` cut short for her, is not back by when it would have
   /// ended: the action is over, its dirt left (`controller-clean-given-up`), and the next
   /// decision replans (reason `command-failed`). Waits for a drive under way to end first.
@@ -249,11 +285,17 @@ class JointController : public PlanFollowingController {
   std::int32_t leads_to_ = -1;  // deciding_node() while the replanner is asked
   planner::Time replan_asked_ = -1;  // the planner minute replan_from_here() last asked
   bool new_root_ = true;        // the next node entered is the first plan's root (the timeline starts)
+  bool keeping_away_ = false;   // the plan was given up after a failed command (give_up())
+  std::string given_up_why_;     // keeping away: the command that failed and why no plan went on
+  std::vector<const RobotCommand*> keep_away_failed_;  // keeping away: per robot, the move that last failed
+  sim::SimTime failed_replan_ms_ = -1;  // when a failed command last asked for a plan
   static constexpr int kMaxRecognitionWaits = 5;
   static constexpr sim::SimTime kHoldMs = 10'000;  // a guarded hold before looking again
   static constexpr planner::Time kHeldPastHorizon = 10;  // minutes a hold may go on past the horizon
   static constexpr sim::SimTime kHeldReplanMs = 5 * 60'000;  // held this long past the move's end: replan
   static constexpr int kMaxDriveRetries = 3;
+  static constexpr sim::SimTime kStuckWaitMs = 60'000;  // a failed drive is tried afresh after this
+  static constexpr int kMaxStuckWaits = 5;
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
   static constexpr sim::SimTime kLookMs = 2'000;  // how often a pausing robot looks whether she came
   static constexpr double kClearM = 0.05;  // an escape's route keeps this far from her body

@@ -30,6 +30,7 @@ void JointController::pause(std::size_t r, sim::SimTime length, Then next, std::
   p.after_pause = std::move(then);
   sim_.robot(r).wait(length, [this, r](bool ok, std::string why) {
     if (!ok && why == "interrupted") return;  // escape() has taken the robot over
+    if (over()) return;
     Part& q = parts_[r];
     q.pause_until = -1;
     std::function<void()> next = std::move(q.after_pause);
@@ -40,7 +41,7 @@ void JointController::pause(std::size_t r, sim::SimTime length, Then next, std::
 }
 
 void JointController::look() {
-  if (finished()) return;
+  if (over()) return;
   if (human_place_)
     for (std::size_t r = 0; r < parts_.size(); ++r) {
       const Part& p = parts_[r];
@@ -54,7 +55,7 @@ void JointController::look() {
       const bool standing = (p.state == Part::State::stopped || (p.state == Part::State::busy && p.done)) &&
                             !sim_.robot(r).busy();
       if ((pausing || standing || cleaning) && in_her_way(r)) escape(r);
-      if (finished()) return;
+      if (over()) return;
     }
   sim_.queue().schedule(kLookMs, [this] { look(); });
 }
@@ -100,7 +101,7 @@ bool JointController::escape(std::size_t r) {
           .with("early", true);
       if (robot.busy()) robot.interrupt_wait();  // its pause's callback stands aside (pause())
       robot.go_to(own.argument, [this, r](bool ok, std::string) {
-        if (finished()) return;
+        if (over()) return;
         if (!ok) return escape_blocked(r);
         parts_[r].pause_until = -1;
         parts_[r].after_pause = {};
@@ -168,7 +169,7 @@ bool JointController::escape(std::size_t r) {
     robot.interrupt_wait();  // its pause's callback stands aside (pause())
   }
   robot.go_to(nearest->argument, [this, r, comes_back](bool ok, std::string) {
-    if (finished()) return;
+    if (over()) return;
     if (!ok) {
       parts_[r].look_after = sim_.now() + kRetryWaitMs;
       sim_.log().record(sim_.now(), "controller-escape-blocked", kWho).with("node", node_).with("robot", robot_name(r));
@@ -181,7 +182,7 @@ bool JointController::escape(std::size_t r) {
 
 void JointController::give_up_clean(std::size_t r, std::uint32_t cut) {
   Part& p = parts_[r];
-  if (finished() || !p.away || p.cuts != cut || p.clean_left <= 0) return;
+  if (over() || !p.away || p.cuts != cut || p.clean_left <= 0) return;
   sim::Robot& robot = sim_.robot(r);
   if (robot.busy() && robot.command() != "wait") {
     // Driving (away, or on its way back): once it stands, so that the next command can start.
@@ -249,7 +250,7 @@ void JointController::resume(std::size_t r) {
 }
 
 void JointController::come_back(std::size_t r) {
-  if (finished() || !parts_[r].away) return;
+  if (over() || !parts_[r].away) return;
   sim::Robot& robot = sim_.robot(r);
   if (parts_[r].done && planned_place(r) == parts_[r].back_to) {
     // Done, and still in its place (the way out was blocked): the decision it is due at goes on
@@ -263,7 +264,7 @@ void JointController::come_back(std::size_t r) {
     if (escape(r)) return;
   } else if (!unsafe_at(r, parts_[r].back_to)) {
     robot.go_to(parts_[r].back_to, [this, r](bool ok, std::string) {
-      if (finished() || !parts_[r].away) return;
+      if (over() || !parts_[r].away) return;
       if (!ok) {
         // Blocked on the way back (her, or another robot): look again.
         sim_.robot(r).wait(kRetryWaitMs, [this, r](bool, std::string) { come_back(r); });

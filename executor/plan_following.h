@@ -101,6 +101,15 @@ class PlanFollower {
   [[nodiscard]] virtual std::vector<planner::RobotUnderWay> under_way() const { return {}; }
 };
 
+/// How a run that could not go on ended gracefully: a robot left the human's room.
+struct Retreat {
+  std::string from;    ///< the room it left (where the human was believed to be)
+  std::string to;      ///< the room it went to
+  std::string reason;  ///< why: the command that failed and why no plan went on
+  bool reached = false;  ///< the drive there ended where it should
+  std::string robot;   ///< which robot, with several (empty with one)
+};
+
 /// The plan followed, the human's observations gathered and the replanner asked, for a
 /// controller that follows a planner policy on a HomeSim. Not used alone: a derived controller
 /// enters nodes (enter()) and decides.
@@ -131,6 +140,8 @@ class PlanFollowingController : public RobotController, public ActivityEndListen
   [[nodiscard]] const std::vector<planner::ObservationSequence>& observed() const noexcept { return observed_; }
   /// How many times the controller switched to a new plan.
   [[nodiscard]] std::size_t replans() const noexcept { return replans_; }
+  /// The retreat after a failed command, if the run gave its plan up so.
+  [[nodiscard]] const std::optional<Retreat>& retreat() const noexcept { return retreat_; }
 
   /// The search and policy being followed now.
   [[nodiscard]] const planner::Search& search() const noexcept override { return *search_; }
@@ -198,6 +209,7 @@ class PlanFollowingController : public RobotController, public ActivityEndListen
   std::vector<RobotCommand> commands_;  // per robot action
   RunOutcome outcome_ = RunOutcome::running;
   bool started_ = false;
+  std::optional<Retreat> retreat_;
   std::int32_t node_ = -1;
   sim::SimTime node_start_ = 0;  // when the current node was entered
   HumanObservations human_obs_;  // the human's, since the current node began

@@ -68,14 +68,6 @@ struct Visit {
   std::int32_t node = 0;   ///< its id in that plan's policy
 };
 
-/// How a run that could not go on ended gracefully: the robot left the human's room.
-struct Retreat {
-  std::string from;    ///< the room it left (where the human was believed to be)
-  std::string to;      ///< the room it went to
-  std::string reason;  ///< why: the command that failed and why no plan went on
-  bool reached = false;  ///< the drive there ended where it should
-};
-
 /// Runs one policy on one HomeSim.
 class PolicyController : public PlanFollowingController {
  public:
@@ -95,8 +87,6 @@ class PolicyController : public PlanFollowingController {
   [[nodiscard]] const planner::Search& first_search() const noexcept { return *first_.search; }
   [[nodiscard]] const planner::Policy& first_policy() const noexcept { return *first_.policy; }
 
-  /// The retreat that ended the run, if it ended so.
-  [[nodiscard]] const std::optional<Retreat>& retreat() const noexcept { return retreat_; }
   /// The node a decision now leads to: the target of the edge the last observations match while
   /// the replanner is asked at the end of an action, else the current node.
   [[nodiscard]] std::int32_t deciding_node() const noexcept override { return deciding_ >= 0 ? deciding_ : node_; }
@@ -219,7 +209,6 @@ class PolicyController : public PlanFollowingController {
   static constexpr sim::SimTime kRetryWaitMs = 10'000;
   std::vector<Visit> visits_;
   PlanToFollow first_;
-  std::optional<Retreat> retreat_;
   /// An unexpected observation left the guarded robot nothing to follow (no monitor, no
   /// edge): it keeps away from her (keep_away()) and the run ends `unexpected-observation`.
   bool stranded_ = false;

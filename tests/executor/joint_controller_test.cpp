@@ -11,25 +11,17 @@
 #include <string>
 #include <vector>
 
-#include "app/loader/scenario_loader.h"
 #include "executor/episode.h"
 #include "executor/joint_controller.h"
 #include "executor/scenario_setup.h"
 #include "executor/state_mapping.h"
 #include "sim/motion.h"
+#include "tests/executor/scenario_file.h"
 
 namespace cohabit::executor {
 namespace {
 
-/// The scenario at `path` (from the source tree's root), loaded with its home and problem.
-Scenario load(const std::string& path) {
-  planner::Diagnostics diags;
-  auto bundle = app::load_scenario_bundle(std::string(COHABIT_SOURCE_DIR) + "/" + path, diags);
-  EXPECT_TRUE(bundle.has_value()) << diags.format();
-  if (!bundle) return Scenario{};
-  return Scenario{bundle->scenario.name, *bundle->problem, bundle->plan, bundle->scenario.def,
-                  bundle->scenario.until_minutes, bundle->scenario.clock_minutes};
-}
+Scenario load(const std::string& path) { return load_scenario_file(path); }
 
 const Scenario& two_robots() {
   static const Scenario s = load("scenarios/three-rooms/two-robots-run.yaml");
