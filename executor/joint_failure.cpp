@@ -1,7 +1,8 @@
 // Several robots after a failed command (executor/joint_controller.h): a plan from where the
-// robots stand, a drive tried afresh, and, when the plan is given up with a robot in her way,
-// the retreat and the keeping away to the horizon. The one-robot controller does the same for
-// its one robot (executor/policy_controller.h, give_up()).
+// robots stand, a drive tried afresh, and, once the plan is given up, the robots keeping away
+// from her to the horizon, the first to leave her room the run's retreat. The one-robot
+// controller (executor/policy_controller.h, give_up()) does the first two alike, but retreats
+// only when its robot stands in her room at the failure, and else ends there.
 #include <string>
 
 #include "executor/joint_controller.h"
