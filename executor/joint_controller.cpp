@@ -194,22 +194,14 @@ bool JointController::replan_from_here(std::size_t r, const char* event) {
   const planner::Time now = planner_now();
   if (!replanner_ || deciding_ || decision_waits_ || replan_asked_ == now) return false;
   replan_asked_ = now;
-  // In the problem asked robot `r` is idle where it stands (a held move has not begun where it
-  // counts; an away robot's action is over), the other busy robots under way as at a decision.
-  Part& p = parts_[r];
-  const Part before = p;
-  p.done = true;
-  p.away = false;
-  const auto plan = ask(ReplanReason::human_in_the_way, -1);
-  if (!plan || finished()) {
-    if (!finished()) p = before;
-    return finished();
-  }
+  // A held move has not begun where it counts; an away robot's action is over.
+  const auto plan = ask_with_idle(r, ReplanReason::human_in_the_way);
+  if (!plan) return finished();
   sim_.log()
       .record(sim_.now(), event, kWho)
       .with("node", node_)
       .with("robot", robot_name(r))
-      .with("action", commands_[static_cast<std::size_t>(p.action)].action_name)
+      .with("action", commands_[static_cast<std::size_t>(parts_[r].action)].action_name)
       .with("human_room", human_place_ ? human_place_() : std::string());
   adopt(*plan, ReplanReason::human_in_the_way);
   return true;
@@ -436,6 +428,15 @@ std::optional<PlanToFollow> JointController::ask(ReplanReason why, std::int32_t 
   std::optional<PlanToFollow> plan = replanner_(why);
   leads_to_ = -1;
   if (finished()) return std::nullopt;
+  return plan;
+}
+
+std::optional<PlanToFollow> JointController::ask_with_idle(std::size_t r, ReplanReason why) {
+  const Part before = parts_[r];
+  parts_[r].done = true;
+  parts_[r].away = false;
+  std::optional<PlanToFollow> plan = ask(why, -1);
+  if (!plan && !finished()) parts_[r] = before;
   return plan;
 }
 

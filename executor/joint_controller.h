@@ -271,6 +271,10 @@ class JointController : public PlanFollowingController {
   /// to enter, -1 for none): the plan to switch to, or nullopt. Not while a robot is away from
   /// its place for her (no plan would start it there).
   [[nodiscard]] std::optional<PlanToFollow> ask(ReplanReason why, std::int32_t leads_to);
+  /// ask() with robot `r` idle where it stands in the problem asked (its action over or not
+  /// begun where it counts), the other busy robots under way as at a decision; without a plan,
+  /// `r` is left as it was.
+  [[nodiscard]] std::optional<PlanToFollow> ask_with_idle(std::size_t r, ReplanReason why);
   [[nodiscard]] const std::string& robot_name(std::size_t r) const;
 
   std::vector<Part> parts_;             // per robot, declaration order

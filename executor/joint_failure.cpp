@@ -29,12 +29,8 @@ void JointController::command_failed(std::size_t r, const std::string& why) {
   // due: it asks the monitor itself.
   if (replanner_ && failed_replan_ms_ != sim_.now() && !deciding_ && !decision_waits_) {
     failed_replan_ms_ = sim_.now();
-    const Part before = part;
-    part.done = true;
-    part.away = false;
-    if (const auto plan = ask(ReplanReason::command_failed, -1)) return adopt(*plan, ReplanReason::command_failed);
+    if (const auto plan = ask_with_idle(r, ReplanReason::command_failed)) return adopt(*plan, ReplanReason::command_failed);
     if (finished()) return;
-    parts_[r] = before;
   }
   // She usually moves on, and a blocked door opens again: a guarded drive waits a minute and is
   // tried afresh (its blocked retries anew, the monitor asked again if it fails), a few times.
