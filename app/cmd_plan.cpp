@@ -79,7 +79,11 @@ int run_plan(const PlanArgs& args) {
                 planner::to_string(status));
   std::cout << line;
   // Why the value is below the best conceivable, always (silent at the best value).
-  const planner::Explanation why = none_found ? planner::Explanation{} : planner::explain(search);
+  // Within what is left of the time budget (at least a tenth of it): re-expanding costs what the
+  // search did, so an unbounded diagnosis could take longer than the search it explains.
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const planner::Explanation why =
+      none_found ? planner::Explanation{} : planner::explain(search, planner::explain_within(budget, spent));
   for (const std::string& reason : planner::explanation_summary(why)) std::cout << "why: " << reason << '\n';
   if (args.explain) std::cout << planner::explanation_detail(why);
   // The files are written under temporary names and renamed together at the end

@@ -2,8 +2,11 @@
 #include "planner/explain.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <unordered_map>
 
@@ -40,6 +43,7 @@ struct Graph {
   };
   std::vector<Node> nodes;
   bool complete = true;
+  std::size_t expanded = 0;  ///< nodes taken from the queue (fewer than `nodes` once out of time)
 };
 
 /// Per agenda index, whether some robot action fails in a situation of that agenda's branch.
@@ -64,7 +68,23 @@ std::vector<bool> blocking_agendas(Space& space, BeliefId b) {
   return out;
 }
 
-Graph explore(Search& search, double best, std::size_t cap) {
+/// When the diagnosis must stop: `seconds` from now (none when it is not finite).
+class Deadline {
+ public:
+  explicit Deadline(double seconds) : seconds_(seconds) {
+    if (std::isfinite(seconds))
+      at_ = std::chrono::steady_clock::now() +
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+  }
+  [[nodiscard]] bool passed() const { return at_ && std::chrono::steady_clock::now() >= *at_; }
+  [[nodiscard]] double seconds() const { return seconds_; }
+
+ private:
+  double seconds_;
+  std::optional<std::chrono::steady_clock::time_point> at_;
+};
+
+Graph explore(Search& search, double best, std::size_t cap, const Deadline& deadline, bool& out_of_time) {
   Space& space = search.space();
   const Problem& p = space.problem();
   Graph g;
@@ -85,8 +105,16 @@ Graph explore(Search& search, double best, std::size_t cap) {
   add(search.root(), kUnknown, {});
   std::vector<std::int32_t> actions;
   while (!queue.empty()) {
+    if (deadline.passed()) {
+      // Out of time: what is still queued is taken as the robot's escape, as beyond the cap.
+      for (const std::uint32_t open : queue) g.nodes[open].kind = Graph::Kind::Escape;
+      g.complete = false;
+      out_of_time = true;
+      break;
+    }
     const std::uint32_t n = queue.front();
     queue.pop_front();
+    ++g.expanded;
     const BeliefId b = g.nodes[n].belief;
     // Where the search found the best value, or the horizon ends the robot's actions, the robot
     // is not stuck: no dead end lies there.
@@ -189,8 +217,10 @@ Forced forced_dead_end(const Graph& g, const Counts& counts) {
 }
 
 /// Whether goal `goal` holds in some situation of some belief situation reachable from the root of
-/// `space` by admissible actions (at most `cap` of them expanded); nullopt when the cap cut it short.
-std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t cap) {
+/// `space` by admissible actions (at most `cap` of them expanded); nullopt when the cap or the
+/// deadline cut it short (`out_of_time` set by the latter).
+std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t cap, const Deadline& deadline,
+                                   bool& out_of_time) {
   const Problem& p = space.problem();
   std::unordered_map<std::uint32_t, bool> seen;
   std::deque<BeliefId> queue{space.initial_belief()};
@@ -198,6 +228,10 @@ std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t c
   bool cut = false;
   std::vector<std::int32_t> actions;
   while (!queue.empty()) {
+    if (deadline.passed()) {
+      out_of_time = true;
+      return std::nullopt;
+    }
     const BeliefId b = queue.front();
     queue.pop_front();
     for (const Weighted& w : space.belief(b))
@@ -274,6 +308,12 @@ std::vector<std::string> DeadEnd::agendas() const {
   return out;
 }
 
+ExplainOptions explain_within(const Termination& budget, double spent_seconds) {
+  ExplainOptions o;
+  if (std::isfinite(budget.max_seconds)) o.max_seconds = std::max(budget.max_seconds - spent_seconds, budget.max_seconds / 10);
+  return o;
+}
+
 Explanation explain(Search& search, const ExplainOptions& options) {
   Space& space = search.space();
   const Problem& p = space.problem();
@@ -286,9 +326,16 @@ Explanation explain(Search& search, const ExplainOptions& options) {
   e.initial = explain_parts::initial_breaches(space, search.root());
   if (!e.initial.empty()) return e;  // every action starts from a forbidden situation: nothing else is reached
 
-  const Graph g = explore(search, e.best, options.max_beliefs);
-  e.examined = g.nodes.size();
+  const Deadline deadline(options.max_seconds);
+  bool out_of_time = false;
+  const auto note_time = [&] {
+    if (out_of_time) e.out_of_time = deadline.seconds();
+  };
+  const Graph g = explore(search, e.best, options.max_beliefs, deadline, out_of_time);
+  // Out of time, the nodes still queued were reached but never looked at.
+  e.examined = out_of_time ? g.expanded : g.nodes.size();
   e.complete = g.complete;
+  note_time();
   const Forced all = forced_dead_end(g, [](const Graph::Node&) { return true; });
   if (all.end != kUnknown) {
     e.dead_end = explain_parts::describe_dead_end(search, g.nodes[all.end].belief, all.path);
@@ -302,11 +349,18 @@ Explanation explain(Search& search, const ExplainOptions& options) {
   }
 
   e.goals = lost_goals(search);
+  // The reachability checks below are skipped once out of time: each lost goal keeps the default
+  // reason (the plan gives it up), which is what it is when nothing more is known.
   for (LostGoal& lost : e.goals) {
     const Goal& goal = *std::find_if(p.goals.begin(), p.goals.end(), [&](const Goal& x) { return x.name == lost.goal; });
     SpaceOptions with{search.options().use_control, !search.options().conformant, std::nullopt};
     Space constrained(p, with);
-    const std::optional<bool> reachable = goal_reachable(constrained, goal, options.max_beliefs);
+    if (out_of_time) {
+      e.complete = false;
+      break;
+    }
+    const std::optional<bool> reachable = goal_reachable(constrained, goal, options.max_beliefs, deadline, out_of_time);
+    note_time();
     if (!reachable) {
       e.complete = false;
       continue;
@@ -314,7 +368,8 @@ Explanation explain(Search& search, const ExplainOptions& options) {
     if (*reachable) continue;  // reachable: the plan gives it up for something worth more
     SpaceOptions free{search.options().use_control, !search.options().conformant, FormulaPool::kTrue};
     Space unconstrained(p, free);
-    const std::optional<bool> without = goal_reachable(unconstrained, goal, options.max_beliefs);
+    const std::optional<bool> without = goal_reachable(unconstrained, goal, options.max_beliefs, deadline, out_of_time);
+    note_time();
     if (!without) e.complete = false;
     lost.why = without.value_or(false) ? LostGoal::Why::Constraints : LostGoal::Why::Horizon;
   }

@@ -11,12 +11,13 @@
 //      through situations the constraints forbid.
 // The dead-end analysis re-expands the belief situations the search left below the best value
 // (the space's memo tables make that a fraction of the search), at most
-// ExplainOptions::max_beliefs of them, and takes the robot's best escape and nature's worst
+// ExplainOptions::max_beliefs of them within ExplainOptions::max_seconds, and takes the robot's best escape and nature's worst
 // branch over that graph in reverse time order (no recursion). To name the constraint it replays
 // the branch in a space that checks one constraint at a time. docs/planner.md, "Why a plan fails".
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -81,7 +82,9 @@ struct Explanation {
   std::vector<std::pair<std::string, DeadEnd>> per_agenda;  ///< each agenda's first such dead end
   std::vector<LostGoal> goals;                 ///< when there is no dead end: the goals lost
   std::size_t examined = 0;                    ///< belief situations the diagnosis expanded
-  bool complete = true;                        ///< false: max_beliefs cut the diagnosis short
+  bool complete = true;                        ///< false: max_beliefs or max_seconds cut the diagnosis short
+  /// Set when max_seconds cut it short: the limit it had (complete is false then too).
+  std::optional<double> out_of_time;
   /// Nothing to explain: the value is the best conceivable.
   [[nodiscard]] bool silent() const { return initial.empty() && !dead_end && goals.empty(); }
 };
@@ -90,7 +93,16 @@ struct ExplainOptions {
   /// At most this many belief situations are re-expanded (and as many for the constraint-free
   /// reachability check of lost goals); beyond them the robot is assumed to escape.
   std::size_t max_beliefs = 20000;
+  /// Wall-clock seconds the whole diagnosis may take. Each re-expansion costs what the search's
+  /// do, so a problem whose search ran out of time would otherwise hold the answer back as long
+  /// again or longer; past the limit the diagnosis stops as at max_beliefs.
+  double max_seconds = std::numeric_limits<double>::infinity();
 };
+
+/// The diagnosis' options under a search's budget: what is left of its time after
+/// `spent_seconds`, but at least a tenth of it, so that a search that spent it all is still
+/// explained (the command then ends within 1.1 times its time budget); no limit without one.
+[[nodiscard]] ExplainOptions explain_within(const Termination& budget, double spent_seconds);
 
 /// The diagnosis of a solved search (see the top of this file); silent() when the root's value is
 /// the best conceivable. Not const: it re-expands belief situations in the search's space.

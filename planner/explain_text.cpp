@@ -9,6 +9,13 @@
 namespace cohabit::planner {
 namespace {
 
+/// `0.5 s`, `12 s`: the limit as the user gave it (%g drops the trailing zeros).
+std::string seconds_text(double seconds) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%g s", seconds);
+  return text;
+}
+
 std::string join(const std::vector<std::string>& parts, const char* sep = ", ") {
   std::string out;
   for (const std::string& p : parts) out += (out.empty() ? "" : sep) + p;
@@ -133,9 +140,14 @@ std::vector<std::string> explanation_summary(const Explanation& e) {
     if (gs.size() > 3) out.push_back("  and " + std::to_string(gs.size() - 3) + " more (--explain)");
   }
   for (const LostGoal& g : e.goals) out.push_back(goal_line(g, e.horizon));
-  if (!e.complete && !e.silent())
-    out.push_back("(the diagnosis looked at " + std::to_string(e.examined) +
-                  " belief situations and stopped: causes beyond them are not shown)");
+  if (!e.complete && !e.silent()) {
+    if (e.out_of_time)
+      out.push_back("(the diagnosis stopped at its time limit of " + seconds_text(*e.out_of_time) + ", having looked at " +
+                    std::to_string(e.examined) + " belief situations: causes beyond them are not shown)");
+    else
+      out.push_back("(the diagnosis looked at " + std::to_string(e.examined) +
+                    " belief situations and stopped: causes beyond them are not shown)");
+  }
   return out;
 }
 
@@ -170,7 +182,10 @@ std::string explanation_detail(const Explanation& e) {
     dead_end("agenda " + agenda + "'s first blocking point (the earliest dead end its branch takes part in)", d);
   for (const LostGoal& g : e.goals) out += "  " + goal_line(g, e.horizon) + "\n";
   out += "  (" + std::to_string(e.examined) + " belief situations re-expanded" +
-         (e.complete ? "" : ", the diagnosis' budget cut it short") + ")\n";
+         (e.complete    ? ""
+          : e.out_of_time ? ", the diagnosis' time limit of " + seconds_text(*e.out_of_time) + " cut it short"
+                          : ", the diagnosis' budget cut it short") +
+         ")\n";
   return out;
 }
 
@@ -189,7 +204,7 @@ nlohmann::json explanation_json(const Explanation& e) {
     const char* why = g.why == LostGoal::Why::Horizon ? "horizon" : g.why == LostGoal::Why::Constraints ? "constraints" : "plan";
     goals.push_back({{"goal", g.goal}, {"lost", g.lost}, {"why", why}});
   }
-  return {{"value", std::isinf(e.value) ? nlohmann::json(nullptr) : nlohmann::json(e.value)},
+  nlohmann::json out = {{"value", std::isinf(e.value) ? nlohmann::json(nullptr) : nlohmann::json(e.value)},
           {"best", e.best},
           {"horizon", e.horizon},
           {"summary", explanation_summary(e)},
@@ -199,6 +214,8 @@ nlohmann::json explanation_json(const Explanation& e) {
           {"lost_goals", goals},
           {"examined", e.examined},
           {"complete", e.complete}};
+  if (e.out_of_time) out["time_limit_seconds"] = *e.out_of_time;
+  return out;
 }
 
 }  // namespace cohabit::planner

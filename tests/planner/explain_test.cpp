@@ -4,6 +4,7 @@
 // forbids the actions it is said to forbid, a lost goal comes back with a longer horizon.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -245,6 +246,42 @@ TEST(Explain, BestValueIsSilent) {
   EXPECT_TRUE(explanation_detail(e).empty());
   EXPECT_TRUE(explanation_json(e).is_null());
   EXPECT_EQ(e.examined, 0u);
+}
+
+TEST(Explain, ATimeLimitCutsItShortAndSaysSo) {
+  // The diagnosis re-expands beliefs at the search's own cost, so cohabit plan bounds it by what
+  // is left of --max-seconds: past its limit it stops, claims no proven reason, and says so.
+  const auto p = problem_from_yaml(flat("bedroom", "20"));
+  ASSERT_TRUE(p);
+  Search s(*p, {});
+  s.solve();
+  const Explanation full = explain(s);
+  ASSERT_TRUE(full.complete);
+  ASSERT_FALSE(full.out_of_time);
+  ExplainOptions o;
+  o.max_seconds = 1e-9;
+  const Explanation cut = explain(s, o);
+  EXPECT_FALSE(cut.complete);
+  ASSERT_TRUE(cut.out_of_time);
+  EXPECT_DOUBLE_EQ(*cut.out_of_time, 1e-9);
+  // The lost goal is still named (that needs no re-expansion), without the reason only the
+  // reachability checks could prove.
+  ASSERT_EQ(cut.goals.size(), 1u);
+  EXPECT_EQ(cut.goals[0].goal, full.goals[0].goal);
+  EXPECT_DOUBLE_EQ(cut.goals[0].lost, full.goals[0].lost);
+  EXPECT_EQ(cut.goals[0].why, LostGoal::Why::Plan);
+  EXPECT_TRUE(contains(summary_text(cut), "(the diagnosis stopped at its time limit of 1e-09 s, having looked at ")) << summary_text(cut);
+  EXPECT_TRUE(contains(explanation_detail(cut), "the diagnosis' time limit of 1e-09 s cut it short"));
+  EXPECT_EQ(explanation_json(cut).at("time_limit_seconds").get<double>(), 1e-9);
+  EXPECT_FALSE(explanation_json(full).contains("time_limit_seconds"));
+}
+
+TEST(Explain, ItsTimeIsWhatTheBudgetLeavesButATenthAtLeast) {
+  EXPECT_TRUE(std::isinf(explain_within(Termination{}, 5).max_seconds));
+  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 4).max_seconds, 6);
+  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 9.5).max_seconds, 1);
+  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 30).max_seconds, 1);
+  EXPECT_EQ(explain_within(Termination::nodes(3), 1).max_beliefs, ExplainOptions{}.max_beliefs);
 }
 
 }  // namespace

@@ -70,6 +70,11 @@ cohabit_hostile(horizon-1e9 3 "^cohabit plan: budget ran out: the memory budget 
   plan ${H}/horizon-1e9.yaml)
 cohabit_hostile(human-time-1e9 3 "^cohabit plan: budget ran out: the memory budget \\(64.0 MiB; --max-memory to raise it\\) while searching" "^status: budget$"
   plan ${H}/human-time-1e9.yaml --max-memory 64)
+# The diagnosis after a time budget ran out gets what is left of it, at least a tenth (here 0.1 s):
+# before, it re-expanded 20 000 beliefs for as long as that took.
+cohabit_hostile(diagnosis-time 3 "^cohabit plan: budget ran out: the time budget \\(1 s; --max-seconds to raise it\\) while searching"
+  "why: \\(the diagnosis stopped at its time limit of [0-9.e+-]+ s, having looked at [0-9]+ belief situations"
+  plan ${H}/diagnosis-time.yaml --max-seconds 1)
 cohabit_hostile(small-memory-budget 3 "^cohabit plan: budget ran out: the memory budget \\(1.0 MiB; --max-memory to raise it\\) while searching" "^status: budget$"
   plan scenarios/peis-home/test-run-problem.yaml --max-memory 1)
 
