@@ -79,11 +79,11 @@ int run_plan(const PlanArgs& args) {
                 planner::to_string(status));
   std::cout << line;
   // Why the value is below the best conceivable, always (silent at the best value).
-  // Within what is left of the time budget (at least a tenth of it): re-expanding costs what the
-  // search did, so an unbounded diagnosis could take longer than the search it explains.
+  // Within what is left of the budgets (at least a tenth of each): re-expanding costs what the
+  // search did, so an unbounded diagnosis could take longer, and more memory, than the search.
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const planner::Explanation why =
-      none_found ? planner::Explanation{} : planner::explain(search, planner::explain_within(budget, spent));
+  const planner::ExplainOptions within = planner::explain_within(budget, spent, problem->bytes_estimate() + search.stats().peak_bytes);
+  const planner::Explanation why = none_found ? planner::Explanation{} : planner::explain(search, within);
   for (const std::string& reason : planner::explanation_summary(why)) std::cout << "why: " << reason << '\n';
   if (args.explain) std::cout << planner::explanation_detail(why);
   // The files are written under temporary names and renamed together at the end

@@ -88,7 +88,7 @@ FirstPlan solve_first(std::shared_ptr<const planner::Problem> problem, const pla
   }
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   plan.policy = planner::extract_policy(*search);
-  plan.why = planner::explanation_summary(planner::explain(*search, planner::explain_within(budget, plan.seconds)));
+  plan.why = planner::explanation_summary(planner::explain(*search, planner::explain_within(budget, plan.seconds, search->stats().peak_bytes)));
   plan.problem = std::move(problem);
   plan.search = std::move(search);
   return plan;

@@ -68,23 +68,38 @@ std::vector<bool> blocking_agendas(Space& space, BeliefId b) {
   return out;
 }
 
-/// When the diagnosis must stop: `seconds` from now (none when it is not finite).
-class Deadline {
+/// What the diagnosis may still spend (ExplainOptions): a deadline (none when max_seconds is not
+/// finite) and bytes beyond what the search held when the diagnosis began. The first limit
+/// reached is kept in `stopped`; memory is measured every 64 checks (Space::bytes() walks lists).
+class Allowance {
  public:
-  explicit Deadline(double seconds) : seconds_(seconds) {
-    if (std::isfinite(seconds))
+  Allowance(const ExplainOptions& o, Search& search)
+      : options_(o), search_(search), held_(search.space().bytes()) {
+    if (std::isfinite(o.max_seconds))
       at_ = std::chrono::steady_clock::now() +
-            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.max_seconds));
   }
-  [[nodiscard]] bool passed() const { return at_ && std::chrono::steady_clock::now() >= *at_; }
-  [[nodiscard]] double seconds() const { return seconds_; }
+  /// Whether a limit is reached, with `own` bytes held by the caller besides the search's tables.
+  [[nodiscard]] bool spent(std::size_t own) {
+    if (stopped != StopReason::none) return true;
+    if (at_ && std::chrono::steady_clock::now() >= *at_) stopped = StopReason::seconds;
+    else if ((checks_++ & 63) == 0) {
+      const std::size_t now = search_.space().bytes();
+      if (now - std::min(held_, now) + own >= options_.max_bytes) stopped = StopReason::bytes;
+    }
+    return stopped != StopReason::none;
+  }
+  StopReason stopped = StopReason::none;
 
  private:
-  double seconds_;
+  const ExplainOptions& options_;
+  Search& search_;
+  std::size_t held_;
+  std::uint32_t checks_ = 0;
   std::optional<std::chrono::steady_clock::time_point> at_;
 };
 
-Graph explore(Search& search, double best, std::size_t cap, const Deadline& deadline, bool& out_of_time) {
+Graph explore(Search& search, double best, std::size_t cap, Allowance& allowance) {
   Space& space = search.space();
   const Problem& p = space.problem();
   Graph g;
@@ -104,12 +119,13 @@ Graph explore(Search& search, double best, std::size_t cap, const Deadline& dead
   };
   add(search.root(), kUnknown, {});
   std::vector<std::int32_t> actions;
+  std::size_t children = 0;
   while (!queue.empty()) {
-    if (deadline.passed()) {
-      // Out of time: what is still queued is taken as the robot's escape, as beyond the cap.
+    // The graph's own memory, roughly: its nodes, their children, the index and the queue.
+    if (allowance.spent(g.nodes.size() * (sizeof(Graph::Node) + 48) + children * sizeof(Graph::Child))) {
+      // Out of time or memory: what is still queued is taken as the robot's escape, as beyond the cap.
       for (const std::uint32_t open : queue) g.nodes[open].kind = Graph::Kind::Escape;
       g.complete = false;
-      out_of_time = true;
       break;
     }
     const std::uint32_t n = queue.front();
@@ -129,6 +145,7 @@ Graph explore(Search& search, double best, std::size_t cap, const Deadline& dead
       if (ex.status != ExpandStatus::Ok) continue;
       Graph::Choice c{a, {}};
       for (const Edge& e : ex.edges) c.children.push_back({add(e.target, n, {a, e.obs, g.nodes[n].rt}), e.obs});
+      children += c.children.size();
       choices.push_back(std::move(c));
     }
     if (choices.empty()) {
@@ -218,9 +235,8 @@ Forced forced_dead_end(const Graph& g, const Counts& counts) {
 
 /// Whether goal `goal` holds in some situation of some belief situation reachable from the root of
 /// `space` by admissible actions (at most `cap` of them expanded); nullopt when the cap or the
-/// deadline cut it short (`out_of_time` set by the latter).
-std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t cap, const Deadline& deadline,
-                                   bool& out_of_time) {
+/// allowance cut it short.
+std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t cap, Allowance& allowance) {
   const Problem& p = space.problem();
   std::unordered_map<std::uint32_t, bool> seen;
   std::deque<BeliefId> queue{space.initial_belief()};
@@ -228,10 +244,7 @@ std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t c
   bool cut = false;
   std::vector<std::int32_t> actions;
   while (!queue.empty()) {
-    if (deadline.passed()) {
-      out_of_time = true;
-      return std::nullopt;
-    }
+    if (allowance.spent(space.bytes() + seen.size() * 40 + queue.size() * sizeof(BeliefId))) return std::nullopt;
     const BeliefId b = queue.front();
     queue.pop_front();
     for (const Weighted& w : space.belief(b))
@@ -308,9 +321,11 @@ std::vector<std::string> DeadEnd::agendas() const {
   return out;
 }
 
-ExplainOptions explain_within(const Termination& budget, double spent_seconds) {
+ExplainOptions explain_within(const Termination& budget, double spent_seconds, std::size_t spent_bytes) {
   ExplainOptions o;
   if (std::isfinite(budget.max_seconds)) o.max_seconds = std::max(budget.max_seconds - spent_seconds, budget.max_seconds / 10);
+  const std::size_t left = budget.max_bytes > spent_bytes ? budget.max_bytes - spent_bytes : 0;
+  o.max_bytes = std::max(left, budget.max_bytes / 10);
   return o;
 }
 
@@ -326,16 +341,17 @@ Explanation explain(Search& search, const ExplainOptions& options) {
   e.initial = explain_parts::initial_breaches(space, search.root());
   if (!e.initial.empty()) return e;  // every action starts from a forbidden situation: nothing else is reached
 
-  const Deadline deadline(options.max_seconds);
-  bool out_of_time = false;
-  const auto note_time = [&] {
-    if (out_of_time) e.out_of_time = deadline.seconds();
+  Allowance allowance(options, search);
+  const auto note_stop = [&] {
+    e.stopped_by = allowance.stopped;
+    if (allowance.stopped == StopReason::seconds) e.limit = options.max_seconds;
+    if (allowance.stopped == StopReason::bytes) e.limit = static_cast<double>(options.max_bytes);
   };
-  const Graph g = explore(search, e.best, options.max_beliefs, deadline, out_of_time);
-  // Out of time, the nodes still queued were reached but never looked at.
-  e.examined = out_of_time ? g.expanded : g.nodes.size();
+  const Graph g = explore(search, e.best, options.max_beliefs, allowance);
+  // Cut short by the allowance, the nodes still queued were reached but never looked at.
+  e.examined = allowance.stopped != StopReason::none ? g.expanded : g.nodes.size();
   e.complete = g.complete;
-  note_time();
+  note_stop();
   const Forced all = forced_dead_end(g, [](const Graph::Node&) { return true; });
   if (all.end != kUnknown) {
     e.dead_end = explain_parts::describe_dead_end(search, g.nodes[all.end].belief, all.path);
@@ -349,18 +365,18 @@ Explanation explain(Search& search, const ExplainOptions& options) {
   }
 
   e.goals = lost_goals(search);
-  // The reachability checks below are skipped once out of time: each lost goal keeps the default
-  // reason (the plan gives it up), which is what it is when nothing more is known.
+  // The reachability checks below are skipped once the allowance is spent: each lost goal keeps
+  // the default reason (the plan gives it up), which is what it is when nothing more is known.
   for (LostGoal& lost : e.goals) {
-    const Goal& goal = *std::find_if(p.goals.begin(), p.goals.end(), [&](const Goal& x) { return x.name == lost.goal; });
-    SpaceOptions with{search.options().use_control, !search.options().conformant, std::nullopt};
-    Space constrained(p, with);
-    if (out_of_time) {
+    if (allowance.stopped != StopReason::none) {
       e.complete = false;
       break;
     }
-    const std::optional<bool> reachable = goal_reachable(constrained, goal, options.max_beliefs, deadline, out_of_time);
-    note_time();
+    const Goal& goal = *std::find_if(p.goals.begin(), p.goals.end(), [&](const Goal& x) { return x.name == lost.goal; });
+    SpaceOptions with{search.options().use_control, !search.options().conformant, std::nullopt};
+    Space constrained(p, with);
+    const std::optional<bool> reachable = goal_reachable(constrained, goal, options.max_beliefs, allowance);
+    note_stop();
     if (!reachable) {
       e.complete = false;
       continue;
@@ -368,8 +384,8 @@ Explanation explain(Search& search, const ExplainOptions& options) {
     if (*reachable) continue;  // reachable: the plan gives it up for something worth more
     SpaceOptions free{search.options().use_control, !search.options().conformant, FormulaPool::kTrue};
     Space unconstrained(p, free);
-    const std::optional<bool> without = goal_reachable(unconstrained, goal, options.max_beliefs, deadline, out_of_time);
-    note_time();
+    const std::optional<bool> without = goal_reachable(unconstrained, goal, options.max_beliefs, allowance);
+    note_stop();
     if (!without) e.complete = false;
     lost.why = without.value_or(false) ? LostGoal::Why::Constraints : LostGoal::Why::Horizon;
   }

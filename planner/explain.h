@@ -11,7 +11,7 @@
 //      through situations the constraints forbid.
 // The dead-end analysis re-expands the belief situations the search left below the best value
 // (the space's memo tables make that a fraction of the search), at most
-// ExplainOptions::max_beliefs of them within ExplainOptions::max_seconds, and takes the robot's best escape and nature's worst
+// ExplainOptions::max_beliefs of them within its time and memory limits, and takes the robot's best escape and nature's worst
 // branch over that graph in reverse time order (no recursion). To name the constraint it replays
 // the branch in a space that checks one constraint at a time. docs/planner.md, "Why a plan fails".
 #pragma once
@@ -82,9 +82,11 @@ struct Explanation {
   std::vector<std::pair<std::string, DeadEnd>> per_agenda;  ///< each agenda's first such dead end
   std::vector<LostGoal> goals;                 ///< when there is no dead end: the goals lost
   std::size_t examined = 0;                    ///< belief situations the diagnosis expanded
-  bool complete = true;                        ///< false: max_beliefs or max_seconds cut the diagnosis short
-  /// Set when max_seconds cut it short: the limit it had (complete is false then too).
-  std::optional<double> out_of_time;
+  bool complete = true;                        ///< false: a limit of ExplainOptions cut the diagnosis short
+  /// StopReason::seconds or ::bytes when max_seconds or max_bytes cut it short (complete is
+  /// false then too); none when only max_beliefs did, or nothing.
+  StopReason stopped_by = StopReason::none;
+  double limit = 0;  ///< that limit: max_seconds, or max_bytes as bytes
   /// Nothing to explain: the value is the best conceivable.
   [[nodiscard]] bool silent() const { return initial.empty() && !dead_end && goals.empty(); }
 };
@@ -97,12 +99,16 @@ struct ExplainOptions {
   /// do, so a problem whose search ran out of time would otherwise hold the answer back as long
   /// again or longer; past the limit the diagnosis stops as at max_beliefs.
   double max_seconds = std::numeric_limits<double>::infinity();
+  /// Bytes the diagnosis may add to what the search holds (its re-expansions grow the search's
+  /// space; its own graph and the goal checks' spaces count too), measured as the search's are.
+  std::size_t max_bytes = std::numeric_limits<std::size_t>::max();
 };
 
 /// The diagnosis' options under a search's budget: what is left of its time after
-/// `spent_seconds`, but at least a tenth of it, so that a search that spent it all is still
-/// explained (the command then ends within 1.1 times its time budget); no limit without one.
-[[nodiscard]] ExplainOptions explain_within(const Termination& budget, double spent_seconds);
+/// `spent_seconds` and of its memory after `spent_bytes`, but at least a tenth of each, so that
+/// a search that spent it all is still explained (the command then ends within about 1.1 times
+/// its budgets); no time limit without a time budget.
+[[nodiscard]] ExplainOptions explain_within(const Termination& budget, double spent_seconds, std::size_t spent_bytes);
 
 /// The diagnosis of a solved search (see the top of this file); silent() when the root's value is
 /// the best conceivable. Not const: it re-expands belief situations in the search's space.

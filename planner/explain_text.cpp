@@ -9,10 +9,12 @@
 namespace cohabit::planner {
 namespace {
 
-/// `0.5 s`, `12 s`: the limit as the user gave it (%g drops the trailing zeros).
-std::string seconds_text(double seconds) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%g s", seconds);
+/// `time limit of 0.5 s`, `memory limit of 30.0 MiB`: the limit that cut the diagnosis short
+/// (%g drops a time's trailing zeros; memory in MiB as the budgets are given).
+std::string limit_text(const Explanation& e) {
+  char text[96];
+  if (e.stopped_by == StopReason::seconds) std::snprintf(text, sizeof text, "time limit of %g s", e.limit);
+  else std::snprintf(text, sizeof text, "memory limit of %.1f MiB", e.limit / (1024.0 * 1024.0));
   return text;
 }
 
@@ -141,8 +143,8 @@ std::vector<std::string> explanation_summary(const Explanation& e) {
   }
   for (const LostGoal& g : e.goals) out.push_back(goal_line(g, e.horizon));
   if (!e.complete && !e.silent()) {
-    if (e.out_of_time)
-      out.push_back("(the diagnosis stopped at its time limit of " + seconds_text(*e.out_of_time) + ", having looked at " +
+    if (e.stopped_by != StopReason::none)
+      out.push_back("(the diagnosis stopped at its " + limit_text(e) + ", having looked at " +
                     std::to_string(e.examined) + " belief situations: causes beyond them are not shown)");
     else
       out.push_back("(the diagnosis looked at " + std::to_string(e.examined) +
@@ -183,7 +185,7 @@ std::string explanation_detail(const Explanation& e) {
   for (const LostGoal& g : e.goals) out += "  " + goal_line(g, e.horizon) + "\n";
   out += "  (" + std::to_string(e.examined) + " belief situations re-expanded" +
          (e.complete    ? ""
-          : e.out_of_time ? ", the diagnosis' time limit of " + seconds_text(*e.out_of_time) + " cut it short"
+          : e.stopped_by != StopReason::none ? ", the diagnosis' " + limit_text(e) + " cut it short"
                           : ", the diagnosis' budget cut it short") +
          ")\n";
   return out;
@@ -214,7 +216,8 @@ nlohmann::json explanation_json(const Explanation& e) {
           {"lost_goals", goals},
           {"examined", e.examined},
           {"complete", e.complete}};
-  if (e.out_of_time) out["time_limit_seconds"] = *e.out_of_time;
+  if (e.stopped_by == StopReason::seconds) out["time_limit_seconds"] = e.limit;
+  if (e.stopped_by == StopReason::bytes) out["memory_limit_bytes"] = static_cast<std::uint64_t>(e.limit);
   return out;
 }
 

@@ -257,13 +257,13 @@ TEST(Explain, ATimeLimitCutsItShortAndSaysSo) {
   s.solve();
   const Explanation full = explain(s);
   ASSERT_TRUE(full.complete);
-  ASSERT_FALSE(full.out_of_time);
+  ASSERT_EQ(full.stopped_by, StopReason::none);
   ExplainOptions o;
   o.max_seconds = 1e-9;
   const Explanation cut = explain(s, o);
   EXPECT_FALSE(cut.complete);
-  ASSERT_TRUE(cut.out_of_time);
-  EXPECT_DOUBLE_EQ(*cut.out_of_time, 1e-9);
+  ASSERT_EQ(cut.stopped_by, StopReason::seconds);
+  EXPECT_DOUBLE_EQ(cut.limit, 1e-9);
   // The lost goal is still named (that needs no re-expansion), without the reason only the
   // reachability checks could prove.
   ASSERT_EQ(cut.goals.size(), 1u);
@@ -274,14 +274,45 @@ TEST(Explain, ATimeLimitCutsItShortAndSaysSo) {
   EXPECT_TRUE(contains(explanation_detail(cut), "the diagnosis' time limit of 1e-09 s cut it short"));
   EXPECT_EQ(explanation_json(cut).at("time_limit_seconds").get<double>(), 1e-9);
   EXPECT_FALSE(explanation_json(full).contains("time_limit_seconds"));
+  EXPECT_FALSE(explanation_json(cut).contains("memory_limit_bytes"));
+}
+
+TEST(Explain, AMemoryLimitCutsItShortAndSaysSo) {
+  // Its re-expansions grow the search's space: under --max-memory they may add what is left.
+  const auto p = problem_from_yaml(flat("bedroom", "20"));
+  ASSERT_TRUE(p);
+  Search s(*p, {});
+  s.solve();
+  ExplainOptions o;
+  o.max_bytes = 0;
+  const Explanation cut = explain(s, o);
+  EXPECT_FALSE(cut.complete);
+  ASSERT_EQ(cut.stopped_by, StopReason::bytes);
+  EXPECT_DOUBLE_EQ(cut.limit, 0);
+  ASSERT_EQ(cut.goals.size(), 1u);
+  EXPECT_EQ(cut.goals[0].why, LostGoal::Why::Plan);
+  EXPECT_TRUE(contains(summary_text(cut), "(the diagnosis stopped at its memory limit of 0.0 MiB, having looked at ")) << summary_text(cut);
+  EXPECT_EQ(explanation_json(cut).at("memory_limit_bytes").get<std::uint64_t>(), 0u);
+  EXPECT_FALSE(explanation_json(cut).contains("time_limit_seconds"));
+  // A limit it stays within changes nothing.
+  o.max_bytes = std::size_t{1} << 30;
+  const Explanation roomy = explain(s, o);
+  EXPECT_TRUE(roomy.complete);
+  EXPECT_EQ(roomy.stopped_by, StopReason::none);
+  EXPECT_EQ(summary_text(roomy), summary_text(explain(s)));
 }
 
 TEST(Explain, ItsTimeIsWhatTheBudgetLeavesButATenthAtLeast) {
-  EXPECT_TRUE(std::isinf(explain_within(Termination{}, 5).max_seconds));
-  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 4).max_seconds, 6);
-  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 9.5).max_seconds, 1);
-  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 30).max_seconds, 1);
-  EXPECT_EQ(explain_within(Termination::nodes(3), 1).max_beliefs, ExplainOptions{}.max_beliefs);
+  EXPECT_TRUE(std::isinf(explain_within(Termination{}, 5, 0).max_seconds));
+  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 4, 0).max_seconds, 6);
+  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 9.5, 0).max_seconds, 1);
+  EXPECT_DOUBLE_EQ(explain_within(Termination::seconds(10), 30, 0).max_seconds, 1);
+  EXPECT_EQ(explain_within(Termination::nodes(3), 1, 0).max_beliefs, ExplainOptions{}.max_beliefs);
+  Termination memory;
+  memory.max_bytes = 1000;
+  EXPECT_EQ(explain_within(memory, 0, 400).max_bytes, 600u);
+  EXPECT_EQ(explain_within(memory, 0, 950).max_bytes, 100u);
+  EXPECT_EQ(explain_within(memory, 0, 5000).max_bytes, 100u);
 }
 
 }  // namespace

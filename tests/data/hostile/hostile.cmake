@@ -75,6 +75,10 @@ cohabit_hostile(human-time-1e9 3 "^cohabit plan: budget ran out: the memory budg
 cohabit_hostile(diagnosis-time 3 "^cohabit plan: budget ran out: the time budget \\(1 s; --max-seconds to raise it\\) while searching"
   "why: \\(the diagnosis stopped at its time limit of [0-9.e+-]+ s, having looked at [0-9]+ belief situations"
   plan ${H}/diagnosis-time.yaml --max-seconds 1)
+# And what is left of the memory budget, at least a tenth (30 MiB): before, it grew past 2 GiB.
+cohabit_hostile(diagnosis-memory 3 "^cohabit plan: budget ran out: the memory budget \\(300.0 MiB; --max-memory to raise it\\) while searching"
+  "why: \\(the diagnosis stopped at its memory limit of 30.0 MiB, having looked at [0-9]+ belief situations"
+  plan ${H}/diagnosis-memory.yaml --max-memory 300)
 cohabit_hostile(small-memory-budget 3 "^cohabit plan: budget ran out: the memory budget \\(1.0 MiB; --max-memory to raise it\\) while searching" "^status: budget$"
   plan scenarios/peis-home/test-run-problem.yaml --max-memory 1)
 
