@@ -79,13 +79,15 @@ class Allowance {
       at_ = std::chrono::steady_clock::now() +
             std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.max_seconds));
   }
-  /// Whether a limit is reached, with `own` bytes held by the caller besides the search's tables.
-  [[nodiscard]] bool spent(std::size_t own) {
+  /// Whether a limit is reached; `own()` gives the bytes the caller holds besides the search's
+  /// tables (called only when memory is measured: it may walk lists too).
+  template <class Own>
+  [[nodiscard]] bool spent(const Own& own) {
     if (stopped != StopReason::none) return true;
     if (at_ && std::chrono::steady_clock::now() >= *at_) stopped = StopReason::seconds;
     else if ((checks_++ & 63) == 0) {
       const std::size_t now = search_.space().bytes();
-      if (now - std::min(held_, now) + own >= options_.max_bytes) stopped = StopReason::bytes;
+      if (now - std::min(held_, now) + own() >= options_.max_bytes) stopped = StopReason::bytes;
     }
     return stopped != StopReason::none;
   }
@@ -122,7 +124,7 @@ Graph explore(Search& search, double best, std::size_t cap, Allowance& allowance
   std::size_t children = 0;
   while (!queue.empty()) {
     // The graph's own memory, roughly: its nodes, their children, the index and the queue.
-    if (allowance.spent(g.nodes.size() * (sizeof(Graph::Node) + 48) + children * sizeof(Graph::Child))) {
+    if (allowance.spent([&] { return g.nodes.size() * (sizeof(Graph::Node) + 48) + children * sizeof(Graph::Child); })) {
       // Out of time or memory: what is still queued is taken as the robot's escape, as beyond the cap.
       for (const std::uint32_t open : queue) g.nodes[open].kind = Graph::Kind::Escape;
       g.complete = false;
@@ -244,7 +246,7 @@ std::optional<bool> goal_reachable(Space& space, const Goal& goal, std::size_t c
   bool cut = false;
   std::vector<std::int32_t> actions;
   while (!queue.empty()) {
-    if (allowance.spent(space.bytes() + seen.size() * 40 + queue.size() * sizeof(BeliefId))) return std::nullopt;
+    if (allowance.spent([&] { return space.bytes() + seen.size() * 40 + queue.size() * sizeof(BeliefId); })) return std::nullopt;
     const BeliefId b = queue.front();
     queue.pop_front();
     for (const Weighted& w : space.belief(b))
