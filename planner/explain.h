@@ -11,8 +11,8 @@
 //      through situations the constraints forbid.
 // The dead-end analysis re-expands the belief situations the search left below the best value
 // (the space's memo tables make that a fraction of the search), at most
-// ExplainOptions::max_beliefs of them within its time and memory limits, and takes the robot's best escape and nature's worst
-// branch over that graph in reverse time order (no recursion). To name the constraint it replays
+// ExplainOptions::max_beliefs of them within its time and memory limits, and takes the robot's
+// best escape and nature's worst branch over that graph in reverse time order (no recursion). To name the constraint it replays
 // the branch in a space that checks one constraint at a time. docs/planner.md, "Why a plan fails".
 #pragma once
 
@@ -95,9 +95,9 @@ struct ExplainOptions {
   /// At most this many belief situations are re-expanded (and as many for the constraint-free
   /// reachability check of lost goals); beyond them the robot is assumed to escape.
   std::size_t max_beliefs = 20000;
-  /// Wall-clock seconds the whole diagnosis may take. Each re-expansion costs what the search's
-  /// do, so a problem whose search ran out of time would otherwise hold the answer back as long
-  /// again or longer; past the limit the diagnosis stops as at max_beliefs.
+  /// Wall-clock seconds the whole diagnosis may take. A re-expansion costs what the search paid
+  /// for that belief, so after a search that ran out of time the diagnosis could take as long
+  /// again or longer; past the limit it stops as at max_beliefs.
   double max_seconds = std::numeric_limits<double>::infinity();
   /// Bytes the diagnosis may add to what the search holds (its re-expansions grow the search's
   /// space; its own graph and the goal checks' spaces count too), measured as the search's are.
